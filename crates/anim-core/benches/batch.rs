@@ -1,0 +1,2 @@
+//! Criterion benchmarks of the batch paths (see issue 3).
+fn main() {}

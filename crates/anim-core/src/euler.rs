@@ -1,0 +1,266 @@
+//! Euler angles: the lecture's yaw/pitch/roll (slides 10–12), all 24 axis orders, the aviation convention,
+//! angle wrapping, the equivalent triple and gimbal lock.
+//!
+//! The lecture's convention (Buss, *3D Computer Graphics*, XII.1): yaw `θy` about y, pitch `θp` about x,
+//! roll `θr` about z, composed as `R = R_yaw · R_pitch · R_roll` (moving axes: yaw first; fixed axes: roll
+//! first). A body looks along +z with its top along +y, so positive yaw steers left, positive pitch dips the
+//! nose, positive roll dips the right wing (−x).
+
+use crate::{AnimError, quat};
+use glam::{DMat3, DQuat, DVec3, EulerRot};
+use std::f64::consts::{PI, TAU};
+
+/// `|cos θp|` below which [`mat3_to_ypr`] treats the pose as gimbal-locked (pitch ±90°).
+///
+/// Then only `θy − θr` (pitch +90°) or `θy + θr` (pitch −90°) is determined, and roll is set to 0.
+/// `1e-9` is about 2·10⁻⁷ degrees from the lock: far enough that `atan2` of the tiny remaining entries
+/// would no longer be noise, close enough that no student-visible pose is treated as locked.
+pub const GIMBAL_LOCK_EPSILON: f64 = 1e-9;
+
+/// Yaw, pitch and roll in radians, in the lecture's convention.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Ypr {
+    /// Rotation about y.
+    pub yaw: f64,
+    /// Rotation about x.
+    pub pitch: f64,
+    /// Rotation about z.
+    pub roll: f64,
+}
+
+impl Ypr {
+    /// The triple `(yaw, pitch, roll)`.
+    pub const fn new(yaw: f64, pitch: f64, roll: f64) -> Self {
+        Self { yaw, pitch, roll }
+    }
+}
+
+/// `R_yaw · R_pitch · R_roll`, the matrix of slide 11 (with its misprints corrected, see below).
+///
+/// Entry by entry, with `s_y = sin θy`, `c_p = cos θp`, …:
+/// ```text
+/// ⎛ s_y s_p s_r + c_y c_r   s_y s_p c_r − c_y s_r   s_y c_p ⎞
+/// ⎜ c_p s_r                 c_p c_r                 −s_p    ⎟
+/// ⎝ c_y s_p s_r − s_y c_r   c_y s_p c_r + s_y s_r   c_y c_p ⎠
+/// ```
+/// The slide prints `s_y s_p c_r − c_y c_p` at (1, 2) and `c_y s_p c_r + s_y c_r` at (3, 2): both are
+/// misprints (they make the matrix non-orthogonal); the product of the three rotations gives `c_y s_r`
+/// and `s_y s_r` there.
+pub fn ypr_to_mat3(yaw: f64, pitch: f64, roll: f64) -> DMat3 {
+    let (sy, cy) = yaw.sin_cos();
+    let (sp, cp) = pitch.sin_cos();
+    let (sr, cr) = roll.sin_cos();
+    DMat3::from_cols(
+        DVec3::new(sy * sp * sr + cy * cr, cp * sr, cy * sp * sr - sy * cr),
+        DVec3::new(sy * sp * cr - cy * sr, cp * cr, cy * sp * cr + sy * sr),
+        DVec3::new(sy * cp, -sp, cy * cp),
+    )
+}
+
+/// The unit quaternion of `R_yaw · R_pitch · R_roll`: `q_yaw · q_pitch · q_roll`, with `w ≥ 0` not enforced
+/// (it is the product of the three half-angle quaternions as they come).
+pub fn ypr_to_quat(yaw: f64, pitch: f64, roll: f64) -> DQuat {
+    let (sy, cy) = (yaw * 0.5).sin_cos();
+    let (sp, cp) = (pitch * 0.5).sin_cos();
+    let (sr, cr) = (roll * 0.5).sin_cos();
+    let qy = DQuat::from_xyzw(0.0, sy, 0.0, cy);
+    let qp = DQuat::from_xyzw(sp, 0.0, 0.0, cp);
+    let qr = DQuat::from_xyzw(0.0, 0.0, sr, cr);
+    quat::mul(quat::mul(qy, qp), qr)
+}
+
+/// Yaw, pitch and roll of a rotation matrix, with `pitch ∈ [−π/2, π/2]` and yaw, roll in `(−π, π]`.
+///
+/// From the entries of [`ypr_to_mat3`]: `θp = asin(−m₁₂)` (row 1, column 2, 0-based; computed as
+/// `atan2(−m₁₂, √(m₀₂² + m₂₂²))`, accurate near ±90°), `θy = atan2(m₀₂, m₂₂)`, `θr = atan2(m₁₀, m₁₁)`.
+/// Continuous in the matrix everywhere away from the lock.
+///
+/// At the gimbal lock (`|cos θp| < GIMBAL_LOCK_EPSILON`) yaw and roll turn about the same axis and only their
+/// difference (pitch +90°) or sum (pitch −90°) is defined: roll is returned as 0 and the whole turn as yaw.
+/// `ypr_to_mat3(mat3_to_ypr(m)) ≈ m` holds there too. `m` should be a rotation; for others the result
+/// is that of the nearest-looking entries, without any guarantee.
+pub fn mat3_to_ypr(m: &DMat3) -> Ypr {
+    // glam is column-major: m.col(c)[r] is row r, column c.
+    let e = |r: usize, c: usize| m.col(c)[r];
+    let cp = e(0, 2).hypot(e(2, 2));
+    let pitch = (-e(1, 2)).atan2(cp);
+    if cp < GIMBAL_LOCK_EPSILON {
+        // Locked: with roll = 0 the top-left 2×2 of rows 0, 2 and columns 0, 1 is a rotation by yaw.
+        // pitch = +90°: m00 = cos(y − r), m01 = sin(y − r); pitch = −90°: m00 = cos(y + r), m01 = −sin(y + r).
+        let yaw = if pitch > 0.0 {
+            e(0, 1).atan2(e(0, 0))
+        } else {
+            (-e(0, 1)).atan2(e(0, 0))
+        };
+        return Ypr::new(yaw, pitch, 0.0);
+    }
+    Ypr::new(e(0, 2).atan2(e(2, 2)), pitch, e(1, 0).atan2(e(1, 1)))
+}
+
+/// Yaw, pitch and roll of a quaternion (normalised first), as [`mat3_to_ypr`] of its matrix.
+///
+/// # Errors
+/// [`AnimError::ZeroQuaternion`] for a zero quaternion.
+pub fn quat_to_ypr(q: DQuat) -> Result<Ypr, AnimError> {
+    let q = quat::normalize(q)?;
+    Ok(mat3_to_ypr(&crate::matrix::quat_to_mat3(q)))
+}
+
+/// `|cos θp| < epsilon`: yaw and roll act about the same axis (slide 12's gimbal lock).
+pub fn is_gimbal_locked(pitch: f64, epsilon: f64) -> bool {
+    pitch.cos().abs() < epsilon
+}
+
+/// The other triple of the same rotation (slide 12): `(θy + 180°, 180° − θp, θr + 180°)`, wrapped into
+/// `(−π, π]`. The slide writes `θy ± 180°, −θp ± 180°, θr ± 180°`; any choice of the signs gives the
+/// same rotation, this one keeps each angle in range.
+pub fn equivalent_ypr(a: Ypr) -> Ypr {
+    Ypr::new(
+        wrap_angle(a.yaw + PI),
+        wrap_angle(PI - a.pitch),
+        wrap_angle(a.roll + PI),
+    )
+}
+
+/// `a` wrapped into `(−π, π]`.
+pub fn wrap_angle(a: f64) -> f64 {
+    let w = (a + PI).rem_euclid(TAU) - PI;
+    // rem_euclid gives [0, 2π), so w ∈ [−π, π); move −π to π.
+    if w <= -PI { w + TAU } else { w }
+}
+
+/// Naive angle interpolation `(1 − t)·a + t·b`: from 170° to −170° it turns 340° through 0°.
+pub fn lerp_angle_naive(a: f64, b: f64, t: f64) -> f64 {
+    a + (b - a) * t
+}
+
+/// Wrap-aware angle interpolation: the short way, through ±180° when that is shorter
+/// (170° → −170° turns 20°, like 170° → 190°). At exactly 180° apart it turns positively.
+/// The result is not wrapped: it runs continuously from `a` to `a + wrap_angle(b − a)`.
+pub fn lerp_angle_shortest(a: f64, b: f64, t: f64) -> f64 {
+    a + wrap_angle(b - a) * t
+}
+
+/// Component-wise naive interpolation of two triples (the "Euler interpolation" of slide 12).
+pub fn lerp_ypr(a: Ypr, b: Ypr, t: f64) -> Ypr {
+    Ypr::new(
+        lerp_angle_naive(a.yaw, b.yaw, t),
+        lerp_angle_naive(a.pitch, b.pitch, t),
+        lerp_angle_naive(a.roll, b.roll, t),
+    )
+}
+
+/// An axis order and kind for the general Euler angles: 12 sequences, each intrinsic or extrinsic.
+///
+/// Intrinsic `XYZ` means `R = R_x(a) · R_y(b) · R_z(c)` (rotate about x, then about the moved y, then the
+/// twice-moved z); extrinsic `XYZ` applies the same rotations about the fixed axes, which is
+/// `R = R_z(c) · R_y(b) · R_x(a)`. The lecture's yaw/pitch/roll is intrinsic `YXZ` (= extrinsic `ZXY` read
+/// backwards).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct EulerOrder {
+    /// The three axes in the order they are named, 0 = x, 1 = y, 2 = z; consecutive axes differ.
+    pub axes: [u8; 3],
+    /// `true` for rotations about the moving (body) axes.
+    pub intrinsic: bool,
+}
+
+impl EulerOrder {
+    /// The lecture's yaw, pitch, roll.
+    pub const YPR: Self = Self {
+        axes: [1, 0, 2],
+        intrinsic: true,
+    };
+
+    /// All 24: the 6 Tait–Bryan and 6 proper-Euler sequences, intrinsic and extrinsic.
+    pub fn all() -> Vec<Self> {
+        let mut v = Vec::with_capacity(24);
+        for intrinsic in [true, false] {
+            for a in 0..3u8 {
+                for b in 0..3u8 {
+                    for c in 0..3u8 {
+                        if a != b && b != c {
+                            v.push(Self {
+                                axes: [a, b, c],
+                                intrinsic,
+                            });
+                        }
+                    }
+                }
+            }
+        }
+        v
+    }
+
+    /// The name, e.g. `"YXZ"` with `" (intrinsic)"` or `" (extrinsic)"`.
+    pub fn name(&self) -> String {
+        let n: String = self
+            .axes
+            .iter()
+            .map(|a| ['X', 'Y', 'Z'][*a as usize])
+            .collect();
+        format!(
+            "{n} ({})",
+            if self.intrinsic {
+                "intrinsic"
+            } else {
+                "extrinsic"
+            }
+        )
+    }
+
+    fn glam(&self) -> EulerRot {
+        use EulerRot::*;
+        let table = [
+            ([0, 1, 2], XYZ, XYZEx),
+            ([0, 2, 1], XZY, XZYEx),
+            ([1, 0, 2], YXZ, YXZEx),
+            ([1, 2, 0], YZX, YZXEx),
+            ([2, 0, 1], ZXY, ZXYEx),
+            ([2, 1, 0], ZYX, ZYXEx),
+            ([0, 1, 0], XYX, XYXEx),
+            ([0, 2, 0], XZX, XZXEx),
+            ([1, 0, 1], YXY, YXYEx),
+            ([1, 2, 1], YZY, YZYEx),
+            ([2, 0, 2], ZXZ, ZXZEx),
+            ([2, 1, 2], ZYZ, ZYZEx),
+        ];
+        let (_, i, e) = table
+            .iter()
+            .find(|(a, _, _)| *a == self.axes)
+            .expect("EulerOrder: consecutive axes must differ");
+        if self.intrinsic { *i } else { *e }
+    }
+
+    /// The rotation of angles `(a, b, c)` (radians) about this order's axes, as a unit quaternion.
+    pub fn to_quat(&self, a: f64, b: f64, c: f64) -> DQuat {
+        let axis = |i: u8| [DVec3::X, DVec3::Y, DVec3::Z][i as usize];
+        let r = |i: usize, angle: f64| DQuat::from_axis_angle(axis(self.axes[i]), angle);
+        let (ra, rb, rc) = (r(0, a), r(1, b), r(2, c));
+        if self.intrinsic {
+            quat::mul(quat::mul(ra, rb), rc)
+        } else {
+            quat::mul(quat::mul(rc, rb), ra)
+        }
+    }
+
+    /// Angles `(a, b, c)` of a unit quaternion in this order, such that `to_quat(a, b, c)` is `±q`.
+    /// Middle angle in `[−π/2, π/2]` (Tait–Bryan) or `[0, π]` (proper Euler); at its lock, one of the
+    /// outer angles is set to 0.
+    pub fn from_quat(&self, q: DQuat) -> (f64, f64, f64) {
+        q.normalize().to_euler(self.glam())
+    }
+}
+
+/// The aviation convention of the slide-10 caption: yaw `ψ` positive to the right, pitch `θ` positive nose
+/// up, roll `φ` positive right wing down, about axes z forward, x right, y down.
+///
+/// As a rotation of the same body in the lecture's world this is `R_y(−ψ) · R_x(−θ) · R_z(φ)`:
+/// the lecture's triple is `(−ψ, −θ, φ)`.
+pub fn ypr_from_aviation(yaw_right: f64, pitch_up: f64, roll_right_down: f64) -> Ypr {
+    Ypr::new(-yaw_right, -pitch_up, roll_right_down)
+}
+
+/// The inverse of [`ypr_from_aviation`]: `(ψ, θ, φ) = (−θy, −θp, θr)`.
+pub fn ypr_to_aviation(a: Ypr) -> (f64, f64, f64) {
+    (-a.yaw, -a.pitch, a.roll)
+}

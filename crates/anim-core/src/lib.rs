@@ -1,0 +1,26 @@
+//! # anim-core
+//!
+//! The mathematics of the lecture *Grafika Komputerowa — Podstawy animacji* (A. Denisiuk, PJATK), on [`glam`].
+//!
+//! - [`hermite`]: Hermite basis, Hermite and Bézier curves, the slide's ease-in (slides 4–5).
+//! - [`follow`]: a camera easing towards a moving target, with and without speed regulation (slides 6–7).
+//! - [`euler`]: yaw/pitch/roll in the lecture's convention `R = R_yaw·R_pitch·R_roll`, all 24 axis orders,
+//!   the aviation convention, angle wrapping, gimbal lock (slides 10–12).
+//! - [`quat`]: the quaternion algebra on non-unit quaternions, axis–angle, `q·v·q⁻¹` (slides 13–16).
+//! - [`matrix`]: quaternion ↔ rotation matrix, `is_rotation`, the nearest rotation of any matrix (slides 9, 17).
+//! - [`interp`]: lerp, nlerp, slerp (as on slide 18 and by the shortest arc), squad, angular speed (slide 18).
+//! - [`track`]: keyframe tracks of positions and orientations.
+//! - [`batch`]: `f32` slice versions of the hot paths, for what the GPU draws.
+//!
+//! Conventions: `f64` everywhere a student reads a number; quaternions are [`glam::DQuat`] (glam stores
+//! `x, y, z, w`; the slides and the JS API write `w` first: use [`quat::from_wxyz`] / [`quat::to_wxyz`]);
+//! angles in radians; matrices are column-major [`glam::DMat3`], printed and exchanged row-major.
+
+pub mod error;
+pub mod euler;
+pub mod interp;
+pub mod matrix;
+pub mod quat;
+
+pub use error::AnimError;
+pub use glam::{DMat3, DQuat, DVec3};

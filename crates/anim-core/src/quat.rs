@@ -1,0 +1,175 @@
+//! The quaternion algebra of slides 13–16, on any quaternion (unit or not).
+//!
+//! `q = q0 + q1·i + q2·j + q3·k` is written `[w, x, y, z] = [q0, q1, q2, q3]`, scalar first as on the slides.
+//! glam's [`DQuat`] stores the same numbers as `x, y, z, w`; [`from_wxyz`] and [`to_wxyz`] convert.
+//! glam's own `inverse` and `Mul` assume unit quaternions in places; the functions here do not.
+
+use crate::AnimError;
+use glam::{DQuat, DVec3};
+
+/// Below this norm a quaternion counts as zero: it has no inverse and no direction.
+pub const ZERO_NORM_EPSILON: f64 = 1e-300;
+
+/// Below this length an axis counts as zero and has no direction.
+pub const ZERO_AXIS_EPSILON: f64 = 1e-300;
+
+/// The quaternion `w + x·i + y·j + z·k` from its components, scalar first.
+#[inline]
+pub fn from_wxyz(q: [f64; 4]) -> DQuat {
+    DQuat::from_xyzw(q[1], q[2], q[3], q[0])
+}
+
+/// The components of `q`, scalar first: `[w, x, y, z]`.
+#[inline]
+pub fn to_wxyz(q: DQuat) -> [f64; 4] {
+    [q.w, q.x, q.y, q.z]
+}
+
+/// The pure quaternion `v1·i + v2·j + v3·k`: ℝ³ inside the quaternions (slide 14).
+#[inline]
+pub fn from_vector(v: DVec3) -> DQuat {
+    DQuat::from_xyzw(v.x, v.y, v.z, 0.0)
+}
+
+/// `a + b`, component-wise.
+#[inline]
+pub fn add(a: DQuat, b: DQuat) -> DQuat {
+    a + b
+}
+
+/// `a − b`, component-wise.
+#[inline]
+pub fn sub(a: DQuat, b: DQuat) -> DQuat {
+    a - b
+}
+
+/// `s·q`: a real number times a quaternion (ℝ inside the quaternions commutes with everything).
+#[inline]
+pub fn scale(q: DQuat, s: f64) -> DQuat {
+    q * s
+}
+
+/// The Hamilton product `a·b`, by the table `i² = j² = k² = −1, ij = k, jk = i, ki = j` (slide 14).
+///
+/// Not commutative: `ij = k` but `ji = −k`. Exact for any quaternions, unit or not.
+#[inline]
+pub fn mul(a: DQuat, b: DQuat) -> DQuat {
+    let (a0, a1, a2, a3) = (a.w, a.x, a.y, a.z);
+    let (b0, b1, b2, b3) = (b.w, b.x, b.y, b.z);
+    DQuat::from_xyzw(
+        a0 * b1 + a1 * b0 + a2 * b3 - a3 * b2,
+        a0 * b2 - a1 * b3 + a2 * b0 + a3 * b1,
+        a0 * b3 + a1 * b2 - a2 * b1 + a3 * b0,
+        a0 * b0 - a1 * b1 - a2 * b2 - a3 * b3,
+    )
+}
+
+/// The conjugate `q* = q0 − q1·i − q2·j − q3·k`.
+#[inline]
+pub fn conj(q: DQuat) -> DQuat {
+    DQuat::from_xyzw(-q.x, -q.y, -q.z, q.w)
+}
+
+/// The norm `‖q‖ = √(q0² + q1² + q2² + q3²)`, computed without overflow or underflow of the squares.
+#[inline]
+pub fn norm(q: DQuat) -> f64 {
+    q.x.hypot(q.y).hypot(q.z.hypot(q.w))
+}
+
+/// The inverse `q⁻¹ = q* / ‖q‖²`, so that `q·q⁻¹ = q⁻¹·q = 1`.
+///
+/// # Errors
+/// [`AnimError::ZeroQuaternion`] when `‖q‖ < ZERO_NORM_EPSILON`.
+pub fn inverse(q: DQuat) -> Result<DQuat, AnimError> {
+    let n = norm(q);
+    if n.is_nan() || n < ZERO_NORM_EPSILON {
+        return Err(AnimError::ZeroQuaternion);
+    }
+    // Divide twice by n rather than once by n², so that tiny and huge norms do not under/overflow.
+    Ok(conj(q) * (1.0 / n) * (1.0 / n))
+}
+
+/// `q / ‖q‖`.
+///
+/// # Errors
+/// [`AnimError::ZeroQuaternion`] when `‖q‖ < ZERO_NORM_EPSILON`.
+pub fn normalize(q: DQuat) -> Result<DQuat, AnimError> {
+    let n = norm(q);
+    if n.is_nan() || n < ZERO_NORM_EPSILON {
+        return Err(AnimError::ZeroQuaternion);
+    }
+    Ok(q * (1.0 / n))
+}
+
+/// The unit quaternion of the rotation by `angle` (radians, right-hand rule) about `axis` (slide 13):
+/// `q = (cos θ/2, sin θ/2 · u)` with `u = axis / ‖axis‖`.
+///
+/// Any angle is accepted; `angle + 2π` gives `−q`, the same rotation.
+///
+/// # Errors
+/// [`AnimError::ZeroVector`] when `‖axis‖ < ZERO_AXIS_EPSILON`.
+pub fn from_axis_angle(axis: DVec3, angle: f64) -> Result<DQuat, AnimError> {
+    let len = axis.length();
+    if len.is_nan() || len < ZERO_AXIS_EPSILON {
+        return Err(AnimError::ZeroVector);
+    }
+    let u = axis / len;
+    let (s, c) = (angle * 0.5).sin_cos();
+    Ok(DQuat::from_xyzw(u.x * s, u.y * s, u.z * s, c))
+}
+
+/// The axis and angle of a quaternion, as on slide 13: `θ = 2·arccos q0`, `u = (q1, q2, q3) / sin(θ/2)`.
+///
+/// `q` is normalised first, so any non-zero quaternion is accepted. The angle lies in `[0, 2π]`
+/// (`−q` gives `2π − θ` about `−u`, which is the same rotation). It is computed as `2·atan2(‖(q1,q2,q3)‖, q0)`,
+/// which equals `2·arccos q0` but keeps full precision near 0 and 2π, where `arccos` loses half its digits.
+///
+/// When the angle is 0 or 2π (`(q1, q2, q3) = 0`, the identity rotation) every axis is right;
+/// the x axis `(1, 0, 0)` is returned.
+///
+/// # Errors
+/// [`AnimError::ZeroQuaternion`] when `‖q‖ < ZERO_NORM_EPSILON`.
+pub fn to_axis_angle(q: DQuat) -> Result<(DVec3, f64), AnimError> {
+    let q = normalize(q)?;
+    let v = DVec3::new(q.x, q.y, q.z);
+    let s = v.length();
+    let angle = 2.0 * s.atan2(q.w);
+    // The identity: sin(θ/2) = 0, the slide's division by √(1 − q0²) is 0/0.
+    if s == 0.0 {
+        return Ok((DVec3::X, angle));
+    }
+    Ok((v / s, angle))
+}
+
+/// Rotates `v` by `q`: `q·v·q⁻¹` with `v` as the pure quaternion `v1·i + v2·j + v3·k` (slide 16).
+///
+/// Any non-zero `q` is accepted: its norm cancels in `q·v·q⁻¹`, so `q` and `s·q` rotate alike.
+///
+/// # Errors
+/// [`AnimError::ZeroQuaternion`] when `‖q‖ < ZERO_NORM_EPSILON`.
+pub fn rotate(q: DQuat, v: DVec3) -> Result<DVec3, AnimError> {
+    let r = mul(mul(q, from_vector(v)), inverse(q)?);
+    Ok(DVec3::new(r.x, r.y, r.z))
+}
+
+/// `q` or `−q`, whichever has `w ≥ 0` (for `w = 0`: the first non-zero of x, y, z positive).
+///
+/// Both are the same rotation; this picks one so that rotations can be compared component by component.
+pub fn canonical(q: DQuat) -> DQuat {
+    let key = [q.w, q.x, q.y, q.z]
+        .into_iter()
+        .find(|c| *c != 0.0)
+        .unwrap_or(0.0);
+    if key < 0.0 { -q } else { q }
+}
+
+/// The angle (radians, in `[0, π]`) of the rotation that takes `a` to `b`: the distance between two
+/// orientations, with `q` and `−q` counted as one. Both must be non-zero; they are normalised.
+pub fn rotation_angle_between(a: DQuat, b: DQuat) -> f64 {
+    let (a, b) = (a.normalize(), b.normalize());
+    // 2·atan2(‖a − b‖, ‖a + b‖) is the 4D angle accurate at 0 and π; folding picks the shorter of q, −q.
+    let d = (a - b).length();
+    let s = (a + b).length();
+    let half = d.atan2(s).min(s.atan2(d));
+    4.0 * half
+}

@@ -1,0 +1,21 @@
+//! # anim-render
+//!
+//! The wgpu renderer of the Animation Basics Playground. A [`Renderer`] is built on a device and queue it is
+//! given, and draws into a [`wgpu::TextureView`] it is handed ([`Renderer::render`]): it never owns a surface,
+//! so the same scene renders offscreen in `cargo test` and on a page's canvas (WebGPU or WebGL2).
+//!
+//! The frame's data crosses in one call per kind as flat `f32` slices with a documented layout
+//! ([`Renderer::set_bodies`], [`Renderer::set_camera`]); buffers only grow, so nothing is allocated per frame
+//! once running.
+//!
+//! Coordinates are the lecture's: right-handed, y up; a body's nose points along its +z, its top along +y
+//! and its left wing along +x, so that positive yaw (about y) steers left, positive pitch (about x) dips the
+//! nose and positive roll (about z) dips the right wing, as in the caption of Figure XII.1 (slide 10).
+
+mod camera;
+mod mesh;
+mod renderer;
+
+pub use camera::OrbitCamera;
+pub use mesh::{MeshVertex, airplane_mesh, axes_mesh, grid_lines};
+pub use renderer::{BODY_FLOATS, BodyDataError, Renderer, RendererOptions};

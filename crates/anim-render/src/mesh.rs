@@ -1,0 +1,163 @@
+//! Geometry of the scene elements, built once on the CPU: triangle meshes with flat normals and
+//! per-vertex colours, and line lists.
+
+use bytemuck::{Pod, Zeroable};
+use glam::Vec3;
+
+/// One vertex of a lit triangle mesh or of a line: position, normal (zero for lines), linear RGB colour.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
+pub struct MeshVertex {
+    /// Model-space position.
+    pub position: [f32; 3],
+    /// Model-space unit normal; `[0, 0, 0]` marks an unlit vertex (lines, labels).
+    pub normal: [f32; 3],
+    /// Linear RGB.
+    pub color: [f32; 3],
+}
+
+/// Colours of the scene, linear RGB; axes follow the usual x red, y green, z blue.
+pub mod palette {
+    pub const X_AXIS: [f32; 3] = [0.85, 0.08, 0.06];
+    pub const Y_AXIS: [f32; 3] = [0.10, 0.62, 0.10];
+    pub const Z_AXIS: [f32; 3] = [0.06, 0.22, 0.90];
+    pub const FUSELAGE: [f32; 3] = [0.78, 0.80, 0.84];
+    pub const NOSE: [f32; 3] = [0.95, 0.40, 0.02];
+    pub const WING: [f32; 3] = [0.55, 0.60, 0.68];
+    pub const CANOPY: [f32; 3] = [0.04, 0.10, 0.30];
+    pub const FIN: [f32; 3] = [0.95, 0.70, 0.05];
+    /// Navigation lights: red on the left wing tip (+x), green on the right (−x), as on real aircraft.
+    pub const LEFT_LIGHT: [f32; 3] = [0.90, 0.02, 0.02];
+    pub const RIGHT_LIGHT: [f32; 3] = [0.02, 0.75, 0.10];
+    pub const GRID: [f32; 3] = [0.035, 0.040, 0.050];
+    pub const GRID_MAJOR: [f32; 3] = [0.075, 0.085, 0.10];
+}
+
+fn push_quad(out: &mut Vec<MeshVertex>, corners: [Vec3; 4], color: [f32; 3]) {
+    let n = (corners[1] - corners[0])
+        .cross(corners[2] - corners[0])
+        .normalize_or_zero();
+    for i in [0, 1, 2, 0, 2, 3] {
+        out.push(MeshVertex {
+            position: corners[i].to_array(),
+            normal: n.to_array(),
+            color,
+        });
+    }
+}
+
+fn push_triangle(out: &mut Vec<MeshVertex>, a: Vec3, b: Vec3, c: Vec3, color: [f32; 3]) {
+    let n = (b - a).cross(c - a).normalize_or_zero();
+    for p in [a, b, c] {
+        out.push(MeshVertex {
+            position: p.to_array(),
+            normal: n.to_array(),
+            color,
+        });
+    }
+}
+
+/// An axis-aligned box from `lo` to `hi`, faces wound counter-clockwise seen from outside.
+fn push_box(out: &mut Vec<MeshVertex>, lo: Vec3, hi: Vec3, color: [f32; 3]) {
+    let c = |x: bool, y: bool, z: bool| {
+        Vec3::new(
+            if x { hi.x } else { lo.x },
+            if y { hi.y } else { lo.y },
+            if z { hi.z } else { lo.z },
+        )
+    };
+    let (f, t) = (false, true);
+    push_quad(out, [c(t, f, f), c(t, t, f), c(t, t, t), c(t, f, t)], color); // +x
+    push_quad(out, [c(f, f, f), c(f, f, t), c(f, t, t), c(f, t, f)], color); // −x
+    push_quad(out, [c(f, t, f), c(f, t, t), c(t, t, t), c(t, t, f)], color); // +y
+    push_quad(out, [c(f, f, f), c(t, f, f), c(t, f, t), c(f, f, t)], color); // −y
+    push_quad(out, [c(f, f, t), c(t, f, t), c(t, t, t), c(f, t, t)], color); // +z
+    push_quad(out, [c(f, f, f), c(f, t, f), c(t, t, f), c(t, f, f)], color); // −z
+}
+
+/// A four-sided pyramid with its square base (half-size `r`) centred at `base` facing −`dir`,
+/// its apex at `base + dir`. `dir` must be along a coordinate axis.
+fn push_pyramid(out: &mut Vec<MeshVertex>, base: Vec3, dir: Vec3, r: f32, color: [f32; 3]) {
+    let axis = dir.normalize();
+    let u = axis.any_orthonormal_vector();
+    let v = axis.cross(u);
+    let corners = [
+        base + r * (u + v),
+        base + r * (-u + v),
+        base + r * (-u - v),
+        base + r * (u - v),
+    ];
+    let apex = base + dir;
+    for i in 0..4 {
+        push_triangle(out, corners[i], corners[(i + 1) % 4], apex, color);
+    }
+    push_quad(out, [corners[3], corners[2], corners[1], corners[0]], color);
+}
+
+/// The airplane: nose along +z (orange cone), top along +y (dark canopy and yellow tail fin), left wing
+/// along +x (red tip light), right wing along −x (green tip light). About 2.4 units long and wide.
+pub fn airplane_mesh() -> Vec<MeshVertex> {
+    use palette::*;
+    let mut m = Vec::with_capacity(512);
+    let v = Vec3::new;
+    push_box(&mut m, v(-0.13, -0.13, -1.0), v(0.13, 0.13, 0.8), FUSELAGE);
+    push_pyramid(&mut m, v(0.0, 0.0, 0.8), v(0.0, 0.0, 0.45), 0.13, NOSE);
+    push_box(&mut m, v(-0.09, 0.13, 0.25), v(0.09, 0.24, 0.62), CANOPY);
+    push_box(&mut m, v(-1.05, -0.03, -0.22), v(1.05, 0.03, 0.28), WING);
+    push_box(
+        &mut m,
+        v(1.05, -0.045, -0.22),
+        v(1.2, 0.045, 0.28),
+        LEFT_LIGHT,
+    );
+    push_box(
+        &mut m,
+        v(-1.2, -0.045, -0.22),
+        v(-1.05, 0.045, 0.28),
+        RIGHT_LIGHT,
+    );
+    push_box(&mut m, v(-0.45, -0.025, -1.0), v(0.45, 0.025, -0.72), WING);
+    push_box(&mut m, v(-0.025, 0.13, -1.0), v(0.025, 0.62, -0.66), FIN);
+    m
+}
+
+/// The three body axes as arrows of length `len` from the origin: x red, y green, z blue, each ending in a
+/// pointed head so that the positive direction reads at a glance.
+pub fn axes_mesh(len: f32) -> Vec<MeshVertex> {
+    use palette::*;
+    let mut m = Vec::with_capacity(256);
+    let (w, head, head_r) = (0.025 * len, 0.18 * len, 0.06 * len);
+    let shaft = len - head;
+    for (dir, color) in [(Vec3::X, X_AXIS), (Vec3::Y, Y_AXIS), (Vec3::Z, Z_AXIS)] {
+        let lo = Vec3::splat(-w) + dir * w;
+        let hi = Vec3::splat(w) + dir * (shaft - w);
+        push_box(&mut m, lo.min(hi), lo.max(hi), color);
+        push_pyramid(&mut m, dir * shaft, dir * head, head_r, color);
+    }
+    m
+}
+
+/// A square ground grid at height `y` of half-size `half` with lines every `step`, as a line list;
+/// every fifth line, and the two through the origin, brighter.
+pub fn grid_lines(y: f32, half: f32, step: f32) -> Vec<MeshVertex> {
+    let n = (half / step).round() as i32;
+    let mut out = Vec::with_capacity((4 * (2 * n + 1)) as usize);
+    for i in -n..=n {
+        let s = i as f32 * step;
+        let color = if i % 5 == 0 {
+            palette::GRID_MAJOR
+        } else {
+            palette::GRID
+        };
+        let line = |a: Vec3, b: Vec3| {
+            [a, b].map(|p| MeshVertex {
+                position: p.to_array(),
+                normal: [0.0; 3],
+                color,
+            })
+        };
+        out.extend(line(Vec3::new(s, y, -half), Vec3::new(s, y, half)));
+        out.extend(line(Vec3::new(-half, y, s), Vec3::new(half, y, s)));
+    }
+    out
+}

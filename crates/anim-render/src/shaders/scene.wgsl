@@ -1,0 +1,86 @@
+// The scene shader: lit instanced meshes (bodies, axes) and unlit world-space lines (grid).
+//
+// Instance layout (matches BODY_FLOATS in renderer.rs): position.xyz, scale, then the orientation
+// quaternion as w, x, y, z (scalar first, as on the slides and in the JS API).
+
+struct Globals {
+    view_proj: mat4x4<f32>,
+    // xyz: unit direction towards the light, world space.
+    light_dir: vec4<f32>,
+    // x: 1.0 when the target is not an sRGB format and the shader must encode, 0.0 otherwise.
+    params: vec4<f32>,
+};
+
+@group(0) @binding(0) var<uniform> globals: Globals;
+
+struct VertexOut {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) normal: vec3<f32>,
+    @location(1) color: vec3<f32>,
+};
+
+// Rotates v by the unit quaternion q = (w, u): v + 2w(u × v) + 2u × (u × v), which equals q·v·q⁻¹.
+fn rotate(q: vec4<f32>, v: vec3<f32>) -> vec3<f32> {
+    let u = q.yzw;
+    let t = 2.0 * cross(u, v);
+    return v + q.x * t + cross(u, t);
+}
+
+@vertex
+fn vs_mesh(
+    @location(0) position: vec3<f32>,
+    @location(1) normal: vec3<f32>,
+    @location(2) color: vec3<f32>,
+    @location(3) pos_scale: vec4<f32>,
+    @location(4) rot_wxyz: vec4<f32>,
+) -> VertexOut {
+    // Normalise here so that a slightly non-unit quaternion from the page never shears the body.
+    let len = length(rot_wxyz);
+    var q = vec4<f32>(1.0, 0.0, 0.0, 0.0);
+    if (len > 0.0) {
+        q = rot_wxyz / len;
+    }
+    let world = pos_scale.xyz + pos_scale.w * rotate(q, position);
+    var out: VertexOut;
+    out.clip = globals.view_proj * vec4<f32>(world, 1.0);
+    out.normal = rotate(q, normal);
+    out.color = color;
+    return out;
+}
+
+@vertex
+fn vs_line(
+    @location(0) position: vec3<f32>,
+    @location(1) normal: vec3<f32>,
+    @location(2) color: vec3<f32>,
+) -> VertexOut {
+    var out: VertexOut;
+    out.clip = globals.view_proj * vec4<f32>(position, 1.0);
+    out.normal = vec3<f32>(0.0);
+    out.color = color;
+    return out;
+}
+
+fn srgb_encode(c: vec3<f32>) -> vec3<f32> {
+    let lo = c * 12.92;
+    let hi = 1.055 * pow(c, vec3<f32>(1.0 / 2.4)) - 0.055;
+    return select(hi, lo, c <= vec3<f32>(0.0031308));
+}
+
+@fragment
+fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
+    var rgb = in.color;
+    let n_len = length(in.normal);
+    // Zero normal: an unlit line. Otherwise a key light, a sky/ground fill and ambient.
+    if (n_len > 0.0) {
+        let n = in.normal / n_len;
+        let key = max(dot(n, globals.light_dir.xyz), 0.0);
+        let sky = 0.5 + 0.5 * n.y;
+        rgb = in.color * (0.18 + 0.72 * key + 0.22 * sky);
+    }
+    rgb = clamp(rgb, vec3<f32>(0.0), vec3<f32>(1.0));
+    if (globals.params.x > 0.5) {
+        rgb = srgb_encode(rgb);
+    }
+    return vec4<f32>(rgb, 1.0);
+}

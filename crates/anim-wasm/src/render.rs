@@ -1,0 +1,210 @@
+//! The canvas renderer (exported to JavaScript): anim-render on a wgpu surface made from an HTML canvas.
+//!
+//! Built with exactly one of the features `render-webgpu` (browser WebGPU) or `render-webgl` (wgpu's GL
+//! backend on WebGL2).
+
+use crate::args;
+use anim_render::{OrbitCamera, Renderer, RendererOptions};
+use std::sync::Arc;
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicBool, Ordering};
+use wasm_bindgen::prelude::*;
+
+#[cfg(all(feature = "render-webgpu", feature = "render-webgl"))]
+compile_error!("build anim-wasm with one of render-webgpu and render-webgl, not both");
+
+#[cfg(feature = "render-webgpu")]
+const BACKENDS: wgpu::Backends = wgpu::Backends::BROWSER_WEBGPU;
+#[cfg(feature = "render-webgpu")]
+const BACKEND_NAME: &str = "webgpu";
+#[cfg(feature = "render-webgl")]
+const BACKENDS: wgpu::Backends = wgpu::Backends::GL;
+#[cfg(feature = "render-webgl")]
+const BACKEND_NAME: &str = "webgl2";
+
+/// A 3D view on one canvas: owns the surface and device, hands each frame's view to anim-render.
+#[wasm_bindgen]
+pub struct CanvasRenderer {
+    surface: wgpu::Surface<'static>,
+    device: wgpu::Device,
+    queue: wgpu::Queue,
+    config: wgpu::SurfaceConfiguration,
+    renderer: Renderer,
+    lost: Arc<AtomicBool>,
+    gpu_error: Arc<Mutex<Option<String>>>,
+}
+
+#[wasm_bindgen]
+impl CanvasRenderer {
+    /// Makes a renderer on `canvas` with this build's backend. Rejects with an `Error` saying why when the
+    /// browser has no such GPU access (no WebGPU adapter, WebGL2 refused, …); the canvas is then unusable
+    /// for the other backend (a canvas keeps its first context), so fall back on a fresh canvas.
+    pub async fn create(canvas: web_sys::HtmlCanvasElement) -> Result<CanvasRenderer, JsValue> {
+        let (width, height) = (canvas.width().max(1), canvas.height().max(1));
+        let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
+        desc.backends = BACKENDS;
+        let instance = wgpu::Instance::new(desc);
+        let surface = instance
+            .create_surface(wgpu::SurfaceTarget::Canvas(canvas))
+            .map_err(|e| args::error(format!("{BACKEND_NAME}: cannot draw on the canvas: {e}")))?;
+        let adapter = instance
+            .request_adapter(&wgpu::RequestAdapterOptions {
+                power_preference: wgpu::PowerPreference::LowPower,
+                force_fallback_adapter: false,
+                compatible_surface: Some(&surface),
+                apply_limit_buckets: false,
+            })
+            .await
+            .map_err(|e| args::error(format!("{BACKEND_NAME}: no graphics adapter: {e}")))?;
+        let (device, queue) = adapter
+            .request_device(&wgpu::DeviceDescriptor {
+                label: Some("anim-wasm device"),
+                required_limits: wgpu::Limits::downlevel_webgl2_defaults()
+                    .using_resolution(adapter.limits()),
+                ..Default::default()
+            })
+            .await
+            .map_err(|e| {
+                args::error(format!("{BACKEND_NAME}: the adapter refused a device: {e}"))
+            })?;
+        let lost = Arc::new(AtomicBool::new(false));
+        let lost_flag = lost.clone();
+        device.set_device_lost_callback(move |_, _| lost_flag.store(true, Ordering::Relaxed));
+        let gpu_error = Arc::new(Mutex::new(None));
+        let error_slot = gpu_error.clone();
+        device.on_uncaptured_error(Arc::new(move |e: wgpu::Error| {
+            if let Ok(mut slot) = error_slot.lock() {
+                slot.get_or_insert_with(|| e.to_string());
+            }
+        }));
+        let mut config = surface
+            .get_default_config(&adapter, width, height)
+            .ok_or_else(|| {
+                args::error(format!(
+                    "{BACKEND_NAME}: the canvas cannot be configured for this adapter"
+                ))
+            })?;
+        config.alpha_mode = wgpu::CompositeAlphaMode::Opaque;
+        config.present_mode = wgpu::PresentMode::Fifo;
+        surface.configure(&device, &config);
+        let sample_count = RendererOptions::supported_sample_count(&adapter, config.format);
+        let renderer = Renderer::new(
+            &device,
+            &queue,
+            RendererOptions {
+                color_format: config.format,
+                sample_count,
+            },
+            width,
+            height,
+        );
+        Ok(CanvasRenderer {
+            surface,
+            device,
+            queue,
+            config,
+            renderer,
+            lost,
+            gpu_error,
+        })
+    }
+
+    /// `"webgpu"` or `"webgl2"`: the backend of this build.
+    #[wasm_bindgen(getter)]
+    pub fn backend(&self) -> String {
+        BACKEND_NAME.into()
+    }
+
+    /// MSAA samples in use (1 or 4).
+    #[wasm_bindgen(getter, js_name = sampleCount)]
+    pub fn sample_count(&self) -> u32 {
+        self.renderer.options().sample_count
+    }
+
+    /// Sets the drawing-buffer size in device pixels. A zero size (a hidden canvas) is remembered and
+    /// nothing is drawn until a non-zero size comes.
+    pub fn resize(&mut self, width: u32, height: u32) {
+        if width == 0 || height == 0 {
+            self.config.width = 0;
+            return;
+        }
+        self.config.width = width;
+        self.config.height = height;
+        self.surface.configure(&self.device, &self.config);
+        self.renderer.resize(width, height);
+    }
+
+    /// Replaces the bodies: 8 floats each, position x, y, z; scale; orientation quaternion w, x, y, z.
+    /// Throws (and keeps the previous bodies) on a wrong length or a non-finite number.
+    #[wasm_bindgen(js_name = setBodies)]
+    pub fn set_bodies(&mut self, data: &[f32]) -> Result<(), JsValue> {
+        self.renderer
+            .set_bodies(data)
+            .map_err(|e| args::error(format!("bodies: {e}")))
+    }
+
+    /// Turns the orbit camera by `(dx, dy)` radians (drag right: positive dx).
+    pub fn orbit(&mut self, dx: f32, dy: f32) -> Result<(), JsValue> {
+        args::number("dx", dx as f64)?;
+        args::number("dy", dy as f64)?;
+        let mut c = self.renderer.camera();
+        c.orbit(dx, dy);
+        self.renderer.set_camera(c);
+        Ok(())
+    }
+
+    /// Multiplies the camera distance by `factor` (> 1 zooms out), within the camera's range.
+    pub fn zoom(&mut self, factor: f32) -> Result<(), JsValue> {
+        if !(factor.is_finite() && factor > 0.0) {
+            return Err(args::error(format!(
+                "factor must be a positive finite number, got {factor}"
+            )));
+        }
+        let mut c = self.renderer.camera();
+        c.zoom(factor);
+        self.renderer.set_camera(c);
+        Ok(())
+    }
+
+    /// Puts the camera back to its default three-quarter view.
+    #[wasm_bindgen(js_name = resetCamera)]
+    pub fn reset_camera(&mut self) {
+        self.renderer.set_camera(OrbitCamera::default());
+    }
+
+    /// Draws one frame. Returns `true` when a frame was presented, `false` when it was skipped (hidden
+    /// canvas, surface busy or being reconfigured); throws when the device is lost or a GPU error occurred.
+    pub fn render(&mut self) -> Result<bool, JsValue> {
+        if self.lost.load(Ordering::Relaxed) {
+            return Err(args::error(format!(
+                "{BACKEND_NAME}: the GPU device was lost"
+            )));
+        }
+        if let Some(e) = self.gpu_error.lock().ok().and_then(|mut s| s.take()) {
+            return Err(args::error(format!("{BACKEND_NAME}: GPU error: {e}")));
+        }
+        if self.config.width == 0 {
+            return Ok(false);
+        }
+        let frame = match self.surface.get_current_texture() {
+            wgpu::CurrentSurfaceTexture::Success(f)
+            | wgpu::CurrentSurfaceTexture::Suboptimal(f) => f,
+            wgpu::CurrentSurfaceTexture::Timeout | wgpu::CurrentSurfaceTexture::Occluded => {
+                return Ok(false);
+            }
+            wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
+                self.surface.configure(&self.device, &self.config);
+                return Ok(false);
+            }
+            wgpu::CurrentSurfaceTexture::Validation => {
+                return Err(args::error(format!(
+                    "{BACKEND_NAME}: the canvas texture could not be acquired"
+                )));
+            }
+        };
+        let view = frame.texture.create_view(&Default::default());
+        self.renderer.render(&view);
+        self.queue.present(frame);
+        Ok(true)
+    }
+}

@@ -1,0 +1,100 @@
+// Installs what the playground needs, skipping what is already there. Each check is cheap, so a second
+// run installs nothing and takes a second or two.
+import { existsSync, readFileSync, statSync } from 'node:fs';
+import { join } from 'node:path';
+import { ROOT, capture, log, run } from './run.mjs';
+
+export const WASM_PACK_VERSION = '0.15.1';
+
+/** The wasm-bindgen version that Cargo.lock pins; the CLI must be exactly this version. */
+export function wasmBindgenVersion() {
+  const lock = readFileSync(join(ROOT, 'Cargo.lock'), 'utf8');
+  const m = lock.match(/name = "wasm-bindgen"\nversion = "([^"]+)"/);
+  if (!m) throw new Error('Cargo.lock does not pin wasm-bindgen');
+  return m[1];
+}
+
+async function rustTarget() {
+  if (!capture('rustup', ['--version'])) {
+    throw new Error('rustup is not installed: see https://rustup.rs (then run this command again)');
+  }
+  const installed = capture('rustup', ['target', 'list', '--installed']) ?? '';
+  if (!installed.split('\n').includes('wasm32-unknown-unknown')) {
+    await run('Adding the Rust target wasm32-unknown-unknown', 'rustup', ['target', 'add', 'wasm32-unknown-unknown']);
+  }
+}
+
+async function cargoTool(bin, crate, version, extra) {
+  const out = capture(bin, ['--version']);
+  if (out && out.includes(version)) return;
+  await run(
+    `Installing ${crate} ${version} with cargo (once; several minutes)`,
+    'cargo',
+    ['install', crate, '--version', version, '--force', ...extra],
+  );
+}
+
+async function npmPackages() {
+  const marker = join(ROOT, 'node_modules', '.package-lock.json');
+  const lock = join(ROOT, 'package-lock.json');
+  if (existsSync(marker) && statSync(marker).mtimeMs >= statSync(lock).mtimeMs) return;
+  await run('Installing npm packages (npm ci)', 'npm', ['ci', '--no-audit', '--no-fund']);
+}
+
+/** Everything `npm start` and `npm run build` need: Rust's wasm target, wasm-bindgen-cli, wasm-pack, npm packages. */
+export async function setupBuild() {
+  await rustTarget();
+  // --locked fails for wasm-bindgen-cli here: its lock pins a crate version the registry lacks.
+  await cargoTool('wasm-bindgen', 'wasm-bindgen-cli', wasmBindgenVersion(), []);
+  await cargoTool('wasm-pack', 'wasm-pack', WASM_PACK_VERSION, ['--locked']);
+  await npmPackages();
+}
+
+const DEBIAN_TEST_PACKAGES = [
+  'chromium',
+  'chromium-driver',
+  'mesa-vulkan-drivers',
+  'libvulkan1',
+  'libegl1',
+  'libegl-mesa0',
+  'libgl1-mesa-dri',
+];
+
+/**
+ * What the tests need beyond the build: a Chromium with its driver, and Mesa's software Vulkan/GL for
+ * native wgpu. On Debian as root they are installed with apt; elsewhere CHROME_PATH (and CHROMEDRIVER)
+ * must point at them. Returns the paths to use.
+ */
+export async function setupTest() {
+  await setupBuild();
+  const isDebian = existsSync('/etc/debian_version') && capture('dpkg', ['--version']) !== null;
+  const isRoot = process.getuid?.() === 0;
+  if (isDebian) {
+    const missing = DEBIAN_TEST_PACKAGES.filter((p) => {
+      const s = capture('dpkg-query', ['-W', '-f=${Status}', p]);
+      return !(s && s.includes('install ok installed'));
+    });
+    if (missing.length && isRoot) {
+      const env = { ...process.env, DEBIAN_FRONTEND: 'noninteractive' };
+      await run('Updating the apt package lists', 'apt-get', ['update'], { env });
+      await run(`Installing ${missing.join(', ')} with apt`, 'apt-get', ['install', '-y', '--no-install-recommends', ...missing], { env });
+    } else if (missing.length && !process.env.CHROME_PATH) {
+      throw new Error(
+        `the tests need these Debian packages: ${missing.join(' ')}\n` +
+          `  install them with: sudo apt-get install -y ${missing.join(' ')}\n` +
+          '  (or set CHROME_PATH and CHROMEDRIVER to a Chromium and its chromedriver)',
+      );
+    }
+  }
+  const chrome = process.env.CHROME_PATH || (existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : null);
+  const driver = process.env.CHROMEDRIVER || (existsSync('/usr/bin/chromedriver') ? '/usr/bin/chromedriver' : null);
+  if (!chrome || !driver) {
+    throw new Error(
+      'no Chromium found for the browser tests. On Debian: apt-get install -y chromium chromium-driver ' +
+        'mesa-vulkan-drivers libvulkan1 libegl1 libegl-mesa0 libgl1-mesa-dri; elsewhere set CHROME_PATH ' +
+        'to a Chromium or Chrome binary and CHROMEDRIVER to the matching chromedriver.',
+    );
+  }
+  log(`browser: ${chrome}, driver: ${driver}`);
+  return { chrome, driver };
+}

@@ -1,0 +1,85 @@
+// The slerp demo in headless Chromium, on WebGPU and on WebGL2, against the production build.
+import { after, before, describe, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { join } from 'node:path';
+import { serve } from './lib/server.mjs';
+import { GPU_FLAGS, NO_GPU_FLAGS, colourCount, decodePng, differentFraction, launch, openPage, screenshotPath } from './lib/browser.mjs';
+
+const DIST = join(import.meta.dirname, '..', '..', 'web', 'dist');
+let server;
+let context;
+
+before(async () => {
+  server = await serve(DIST);
+  context = await launch(GPU_FLAGS);
+});
+after(async () => {
+  await context?.close();
+  await server?.close();
+});
+
+async function openDemo(query) {
+  const { page, problems } = await openPage(context);
+  await page.goto(`${server.url}?${query}`);
+  await page.waitForSelector('main.demo[data-ready="true"]', { timeout: 30_000 });
+  return { page, problems };
+}
+
+async function canvasShot(page, name) {
+  const buf = await page.locator('canvas.view3d').screenshot({ path: screenshotPath(name) });
+  return decodePng(buf);
+}
+
+for (const backend of ['webgpu', 'webgl2']) {
+  describe(`slerp demo on ${backend}`, () => {
+    test('draws with the backend asked for, not blank, and t moves the body', async () => {
+      const { page, problems } = await openDemo(`demo=slerp&backend=${backend}&lang=en&t=0`);
+      assert.equal(await page.locator('canvas.view3d').getAttribute('data-backend'), backend);
+      const at0 = await canvasShot(page, `slerp-${backend}-t0`);
+      assert.ok(colourCount(at0) > 20, `canvas looks blank (${colourCount(at0)} colours)`);
+      const before = await page.locator('[data-value="qt"]').textContent();
+      await page.locator('input[type="range"][name="t"]').fill('1');
+      await page.waitForFunction((b) => document.querySelector('[data-value="qt"]')?.textContent !== b, before);
+      await page.waitForTimeout(300);
+      const at1 = await canvasShot(page, `slerp-${backend}-t1`);
+      const changed = differentFraction(at0, at1);
+      assert.ok(changed > 0.01, `pixels at t=0 and t=1 differ in only ${(changed * 100).toFixed(2)}%`);
+      await page.screenshot({ path: screenshotPath(`slerp-${backend}-page`), fullPage: true });
+      assert.deepEqual(problems, []);
+      await page.close();
+    });
+
+    test('numbers at t=1 equal q1 (the shortest-arc end), shown as a rotation of q1', async () => {
+      const { page, problems } = await openDemo(`demo=slerp&backend=${backend}&lang=en&t=1`);
+      const q1 = await page.locator('[data-value="q1"]').textContent();
+      const qt = await page.locator('[data-value="qt"]').textContent();
+      const parse = (s) => JSON.parse(s);
+      const a = parse(q1), b = parse(qt);
+      const dot = a.reduce((s, v, i) => s + v * b[i], 0);
+      assert.ok(Math.abs(Math.abs(dot) - 1) < 1e-3, `q(1) = ${qt} is not the rotation q1 = ${q1}`);
+      assert.deepEqual(problems, []);
+      await page.close();
+    });
+  });
+}
+
+describe('slerp demo without any GPU access', () => {
+  test('shows a readable message instead of a blank canvas, with no uncaught exception', async () => {
+    const noGpu = await launch(NO_GPU_FLAGS);
+    try {
+      const { page, problems } = await openPage(noGpu);
+      await page.goto(`${server.url}?demo=slerp&lang=en`);
+      const msg = page.locator('.gpu-message');
+      await msg.waitFor({ timeout: 30_000 });
+      assert.match(await msg.textContent(), /No access to 3D graphics/);
+      assert.equal(await page.locator('canvas.view3d').count(), 0);
+      // The numbers still work without a GPU.
+      assert.match(await page.locator('[data-value="qt"]').textContent(), /^\[/);
+      await page.screenshot({ path: screenshotPath('slerp-no-gpu-page'), fullPage: true });
+      assert.deepEqual(problems.filter((p) => p.startsWith('uncaught')), []);
+      await page.close();
+    } finally {
+      await noGpu.close();
+    }
+  });
+});

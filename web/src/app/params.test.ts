@@ -1,0 +1,56 @@
+import { describe, expect, test } from 'vitest';
+import { formatParam, readNumbers, readPageParams, writePageParams } from './params';
+import { browserLang } from './i18n';
+import { readState, writeState, DEFAULT_STATE } from '../demos/slerp/state';
+
+describe('page parameters', () => {
+  test('language follows the browser, lang= overrides it', () => {
+    expect(readPageParams('', ['pl-PL', 'en']).lang).toBe('pl');
+    expect(readPageParams('', ['de', 'en-GB']).lang).toBe('en');
+    expect(readPageParams('?lang=en', ['pl']).lang).toBe('en');
+    expect(browserLang([])).toBe('en');
+  });
+
+  test('malformed values fall back to defaults and are reported', () => {
+    const p = readPageParams('?lang=xx&backend=<script>&embed=yes&demo=%3Cimg%20src%3Dx%3E', ['pl']);
+    expect(p.lang).toBe('pl');
+    expect(p.backend).toBe('auto');
+    expect(p.embed).toBe(false);
+    expect(p.demo).toBeNull();
+    expect(p.invalid.sort()).toEqual(['backend', 'demo', 'embed', 'lang']);
+  });
+
+  test('numbers: wrong count, non-numbers and infinities are refused; values are clamped', () => {
+    const invalid: string[] = [];
+    const p = new URLSearchParams('a=1,2&b=1,x,3&c=1,Infinity,3&d=500,-500,7&e=1,,3');
+    expect(readNumbers(p, 'a', [0, 0, 0], -180, 180, invalid)).toEqual([0, 0, 0]);
+    expect(readNumbers(p, 'b', [0, 0, 0], -180, 180, invalid)).toEqual([0, 0, 0]);
+    expect(readNumbers(p, 'c', [0, 0, 0], -180, 180, invalid)).toEqual([0, 0, 0]);
+    expect(readNumbers(p, 'd', [0, 0, 0], -180, 180, invalid)).toEqual([180, -180, 7]);
+    expect(readNumbers(p, 'e', [0, 0, 0], -180, 180, invalid)).toEqual([0, 0, 0]);
+    expect(invalid).toEqual(['a', 'b', 'c', 'e']);
+  });
+
+  test('formatParam drops trailing zeros', () => {
+    expect(formatParam(0.5)).toBe('0.5');
+    expect(formatParam(120)).toBe('120');
+    expect(formatParam(-0.33333333, 4)).toBe('-0.3333');
+  });
+});
+
+describe('slerp demo state', () => {
+  test('round trip through the URL', () => {
+    const s = { a: [10, -20.5, 30] as [number, number, number], b: [-170, 89, 0] as [number, number, number], t: 0.125 };
+    const query = writePageParams({ demo: 'slerp', lang: 'en', backend: 'auto', embed: false }, writeState(s));
+    const page = readPageParams(query, []);
+    expect(page.demo).toBe('slerp');
+    expect(readState(page.search, page.invalid)).toEqual(s);
+    expect(page.invalid).toEqual([]);
+  });
+
+  test('no parameters: the defaults', () => {
+    const invalid: string[] = [];
+    expect(readState(new URLSearchParams(''), invalid)).toEqual(DEFAULT_STATE);
+    expect(invalid).toEqual([]);
+  });
+});

@@ -1,0 +1,24 @@
+// What a demo module gets from the page and gives back.
+
+import type { MathApi } from '../app/math';
+import type { PageParams } from '../app/params';
+import type { StringKey } from '../app/i18n';
+
+export interface DemoContext {
+  /** The demo's root element; it carries `data-ready="true"` once the first frame is drawn. */
+  root: HTMLElement;
+  page: PageParams;
+  math: MathApi;
+  /** Writes the demo's state into the URL (replacing the history entry). */
+  setUrlState(state: Record<string, string>): void;
+  /** Tells the page (and tests) that the first frame is on screen. */
+  markReady(): void;
+}
+
+export interface DemoInfo {
+  id: string;
+  title: StringKey;
+  card: StringKey;
+  /** Loads the demo's module only when it is opened. */
+  load(): Promise<{ mount(ctx: DemoContext): Promise<void> }>;
+}

@@ -1,0 +1,252 @@
+// A 3D view on a canvas: picks WebGPU or WebGL2, loads that renderer build only, redraws on demand,
+// turns pointer, wheel, touch and keys into camera moves, and shows a readable message instead of a
+// blank canvas when there is no GPU access.
+
+import type { CanvasRenderer } from '../wasm/webgpu/anim_render_webgpu.js';
+import type { BackendChoice } from '../app/params';
+import { t, type Lang } from '../app/i18n';
+import { h, replaceChildren } from '../ui/dom';
+import { button } from '../ui/controls';
+
+export type Backend = 'webgpu' | 'webgl2';
+
+interface GpuNavigator {
+  gpu?: { requestAdapter(): Promise<unknown> };
+}
+
+/** Loads the renderer build of `backend` (each is its own wasm; only the one used is downloaded). */
+async function loadRenderer(backend: Backend): Promise<typeof CanvasRenderer> {
+  if (backend === 'webgpu') {
+    const m = await import('../wasm/webgpu/anim_render_webgpu.js');
+    await m.default();
+    return m.CanvasRenderer;
+  }
+  const m = await import('../wasm/webgl/anim_render_webgl.js');
+  await m.default();
+  return m.CanvasRenderer as unknown as typeof CanvasRenderer;
+}
+
+/** The backends to try, in order, for a choice: WebGPU first only when the browser has an adapter. */
+export async function backendOrder(choice: BackendChoice): Promise<Backend[]> {
+  if (choice === 'webgpu') return ['webgpu'];
+  if (choice === 'webgl2') return ['webgl2'];
+  const gpu = (navigator as Navigator & GpuNavigator).gpu;
+  if (gpu) {
+    try {
+      if (await gpu.requestAdapter()) return ['webgpu', 'webgl2'];
+    } catch {
+      // An adapter request that throws means no WebGPU here; WebGL2 may still work.
+    }
+  }
+  return ['webgl2'];
+}
+
+export interface View3DOptions {
+  backend: BackendChoice;
+  lang: Lang;
+  /** Called once, after the first frame has been presented. */
+  onFirstFrame?: (backend: Backend) => void;
+  /** Accessible description of what the view shows. */
+  label: string;
+}
+
+/** The 3D view of one demo. Create with [`View3D.mount`]; feed it bodies; it draws when asked. */
+export class View3D {
+  private renderer: CanvasRenderer | null = null;
+  private canvas: HTMLCanvasElement | null = null;
+  private bodies: Float32Array = new Float32Array(0);
+  private frameRequested = false;
+  private firstFrameDone = false;
+  private retries = 0;
+  private readonly resizeObserver = new ResizeObserver(() => this.fitCanvas());
+  private readonly pointers = new Map<number, { x: number; y: number }>();
+
+  private constructor(
+    private readonly host: HTMLElement,
+    private readonly opts: View3DOptions,
+  ) {}
+
+  /** Builds the view inside `host` (which sets its size through CSS). Never rejects: failures show in the page. */
+  static async mount(host: HTMLElement, opts: View3DOptions): Promise<View3D> {
+    const view = new View3D(host, opts);
+    await view.start();
+    return view;
+  }
+
+  /** The backend drawing now, or null when none could start. */
+  get backend(): Backend | null {
+    return this.renderer ? (this.renderer.backend as Backend) : null;
+  }
+
+  /** Replaces the bodies (8 floats each: position xyz, scale, quaternion wxyz) and schedules a frame. */
+  setBodies(data: Float32Array): void {
+    this.bodies = data;
+    if (this.renderer) {
+      this.renderer.setBodies(data);
+      this.requestRender();
+    }
+  }
+
+  /** Schedules one frame on the next animation frame (several requests in one frame draw once). */
+  requestRender(): void {
+    if (this.frameRequested || !this.renderer) return;
+    this.frameRequested = true;
+    requestAnimationFrame(() => this.drawFrame());
+  }
+
+  private async start(): Promise<void> {
+    replaceChildren(this.host, h('div', { class: 'view-status' }, t(this.opts.lang, 'loading')));
+    const order = await backendOrder(this.opts.backend);
+    const failures: string[] = [];
+    for (const backend of order) {
+      // A canvas keeps the first context it gives out, so each attempt gets a fresh one.
+      const canvas = h('canvas', { class: 'view3d', tabindex: 0, role: 'img', 'aria-label': this.opts.label });
+      replaceChildren(this.host, canvas);
+      this.sizeCanvas(canvas);
+      try {
+        const Renderer = await loadRenderer(backend);
+        this.renderer = await Renderer.create(canvas);
+        this.canvas = canvas;
+        break;
+      } catch (e) {
+        failures.push(`${backend}: ${e instanceof Error ? e.message : String(e)}`);
+      }
+    }
+    if (!this.renderer || !this.canvas) {
+      this.showMessage('noGpuTitle', t(this.opts.lang, 'noGpuBody'), failures);
+      return;
+    }
+    this.host.append(
+      h('div', { class: 'view-tools' }, button(t(this.opts.lang, 'resetView'), () => this.camera((r) => r.resetCamera()), { class: 'small' })),
+      h('p', { class: 'view-help' }, t(this.opts.lang, 'viewHelp')),
+    );
+    this.resizeObserver.observe(this.canvas);
+    this.bindInput(this.canvas);
+    this.fitCanvas();
+    this.renderer.setBodies(this.bodies);
+    this.requestRender();
+  }
+
+  private showMessage(titleKey: 'noGpuTitle' | 'gpuErrorTitle', body: string, details: string[]): void {
+    this.resizeObserver.disconnect();
+    this.renderer?.free();
+    this.renderer = null;
+    this.canvas = null;
+    this.host.dataset.gpu = 'unavailable';
+    replaceChildren(
+      this.host,
+      h(
+        'div',
+        { class: 'gpu-message', role: 'alert' },
+        h('strong', {}, t(this.opts.lang, titleKey)),
+        h('p', {}, body),
+        details.length ? h('details', {}, h('summary', {}, 'Details'), h('pre', {}, details.join('\n'))) : null,
+        titleKey === 'gpuErrorTitle' ? button(t(this.opts.lang, 'retry'), () => void this.start()) : null,
+      ),
+    );
+  }
+
+  private sizeCanvas(canvas: HTMLCanvasElement): boolean {
+    const dpr = Math.min(window.devicePixelRatio || 1, 3);
+    const w = Math.max(0, Math.round(canvas.clientWidth * dpr));
+    const h_ = Math.max(0, Math.round(canvas.clientHeight * dpr));
+    if (canvas.width === w && canvas.height === h_) return false;
+    canvas.width = w;
+    canvas.height = h_;
+    return true;
+  }
+
+  private fitCanvas(): void {
+    if (!this.canvas || !this.renderer) return;
+    this.sizeCanvas(this.canvas);
+    this.renderer.resize(this.canvas.width, this.canvas.height);
+    this.requestRender();
+  }
+
+  private drawFrame(): void {
+    this.frameRequested = false;
+    const r = this.renderer;
+    if (!r || !this.canvas) return;
+    let presented: boolean;
+    try {
+      presented = r.render();
+    } catch (e) {
+      this.showMessage('gpuErrorTitle', e instanceof Error ? e.message : String(e), []);
+      return;
+    }
+    if (!presented) {
+      // Hidden, or the surface was busy: try again a few frames later, without spinning forever.
+      if (this.retries++ < 120 && this.canvas.width > 0) this.requestRender();
+      return;
+    }
+    this.retries = 0;
+    if (!this.firstFrameDone) {
+      this.firstFrameDone = true;
+      this.canvas.dataset.backend = r.backend;
+      this.opts.onFirstFrame?.(r.backend as Backend);
+    }
+  }
+
+  private camera(f: (r: CanvasRenderer) => void): void {
+    if (!this.renderer) return;
+    f(this.renderer);
+    this.requestRender();
+  }
+
+  private bindInput(canvas: HTMLCanvasElement): void {
+    canvas.style.touchAction = 'none';
+    canvas.addEventListener('pointerdown', (e) => {
+      canvas.setPointerCapture(e.pointerId);
+      this.pointers.set(e.pointerId, { x: e.clientX, y: e.clientY });
+    });
+    const release = (e: PointerEvent) => this.pointers.delete(e.pointerId);
+    canvas.addEventListener('pointerup', release);
+    canvas.addEventListener('pointercancel', release);
+    canvas.addEventListener('pointermove', (e) => {
+      const prev = this.pointers.get(e.pointerId);
+      if (!prev) return;
+      if (this.pointers.size === 2) {
+        // Pinch: the ratio of the fingers' distances before and after this move.
+        const other = [...this.pointers.entries()].find(([id]) => id !== e.pointerId)?.[1];
+        if (other) {
+          const before = Math.hypot(prev.x - other.x, prev.y - other.y);
+          const after = Math.hypot(e.clientX - other.x, e.clientY - other.y);
+          if (before > 0 && after > 0) this.camera((r) => r.zoom(before / after));
+        }
+      } else {
+        const dx = (e.clientX - prev.x) * 0.008;
+        const dy = (e.clientY - prev.y) * 0.008;
+        this.camera((r) => r.orbit(dx, dy));
+      }
+      this.pointers.set(e.pointerId, { x: e.clientX, y: e.clientY });
+    });
+    canvas.addEventListener(
+      'wheel',
+      (e) => {
+        e.preventDefault();
+        this.camera((r) => r.zoom(Math.exp(Math.max(-200, Math.min(200, e.deltaY)) * 0.0015)));
+      },
+      { passive: false },
+    );
+    canvas.addEventListener('dblclick', () => this.camera((r) => r.resetCamera()));
+    canvas.addEventListener('keydown', (e) => {
+      const step = 0.08;
+      const actions: Record<string, (r: CanvasRenderer) => void> = {
+        ArrowLeft: (r) => r.orbit(-step, 0),
+        ArrowRight: (r) => r.orbit(step, 0),
+        ArrowUp: (r) => r.orbit(0, step),
+        ArrowDown: (r) => r.orbit(0, -step),
+        '+': (r) => r.zoom(1 / 1.1),
+        '=': (r) => r.zoom(1 / 1.1),
+        '-': (r) => r.zoom(1.1),
+        '0': (r) => r.resetCamera(),
+        Home: (r) => r.resetCamera(),
+      };
+      const a = actions[e.key];
+      if (a) {
+        e.preventDefault();
+        this.camera(a);
+      }
+    });
+  }
+}
