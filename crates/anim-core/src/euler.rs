@@ -13,8 +13,9 @@ use std::f64::consts::{PI, TAU};
 /// `|cos θp|` below which [`mat3_to_ypr`] treats the pose as gimbal-locked (pitch ±90°).
 ///
 /// Then only `θy − θr` (pitch +90°) or `θy + θr` (pitch −90°) is determined, and roll is set to 0.
-/// `1e-9` is about 2·10⁻⁷ degrees from the lock: far enough that `atan2` of the tiny remaining entries
-/// would no longer be noise, close enough that no student-visible pose is treated as locked.
+/// `1e-9` is about 6·10⁻⁸ degrees from the lock: below it yaw's entries `s_y c_p`, `c_y c_p` are within a
+/// few million ulps of rounding noise and yaw alone would be meaningless; no pose a student sets with a
+/// slider is that close.
 pub const GIMBAL_LOCK_EPSILON: f64 = 1e-9;
 
 /// Yaw, pitch and roll in radians, in the lecture's convention.
@@ -71,30 +72,39 @@ pub fn ypr_to_quat(yaw: f64, pitch: f64, roll: f64) -> DQuat {
 
 /// Yaw, pitch and roll of a rotation matrix, with `pitch ∈ [−π/2, π/2]` and yaw, roll in `(−π, π]`.
 ///
-/// From the entries of [`ypr_to_mat3`]: `θp = asin(−m₁₂)` (row 1, column 2, 0-based; computed as
-/// `atan2(−m₁₂, √(m₀₂² + m₂₂²))`, accurate near ±90°), `θy = atan2(m₀₂, m₂₂)`, `θr = atan2(m₁₀, m₁₁)`.
-/// Continuous in the matrix everywhere away from the lock.
+/// From the entries of [`ypr_to_mat3`] (0-based row, column): `θp = asin(−m₁₂)` (computed as
+/// `atan2(−m₁₂, √(m₀₂² + m₂₂²))`, accurate near ±90°) and `θy = atan2(m₀₂, m₂₂)`. Roll is not taken from
+/// `atan2(m₁₀, m₁₁)`, whose entries vanish near the lock, but from the sum or difference that stays well
+/// defined there: `m₀₀ − m₂₁ = (1 − s_p)·cos(θy + θr)`, `m₀₁ + m₂₀ = (s_p − 1)·sin(θy + θr)` for
+/// `θp < 0`, and `m₀₀ + m₂₁ = (1 + s_p)·cos(θy − θr)`, `m₀₁ − m₂₀ = (1 + s_p)·sin(θy − θr)` for `θp ≥ 0`.
+/// So whatever rounding does to yaw near the lock, roll compensates and `ypr_to_mat3(mat3_to_ypr(m))`
+/// reproduces `m` to rounding everywhere. Continuous in `m` away from the lock.
 ///
-/// At the gimbal lock (`|cos θp| < GIMBAL_LOCK_EPSILON`) yaw and roll turn about the same axis and only their
-/// difference (pitch +90°) or sum (pitch −90°) is defined: roll is returned as 0 and the whole turn as yaw.
-/// `ypr_to_mat3(mat3_to_ypr(m)) ≈ m` holds there too. `m` should be a rotation; for others the result
-/// is that of the nearest-looking entries, without any guarantee.
+/// At the gimbal lock (`|cos θp| < GIMBAL_LOCK_EPSILON`) yaw and roll turn about the same axis and only
+/// `θy + θr` (pitch −90°) or `θy − θr` (pitch +90°) is defined: yaw is that whole turn and roll is 0.
+/// `m` should be a rotation; for others the result has no meaning.
 pub fn mat3_to_ypr(m: &DMat3) -> Ypr {
     // glam is column-major: m.col(c)[r] is row r, column c.
     let e = |r: usize, c: usize| m.col(c)[r];
     let cp = e(0, 2).hypot(e(2, 2));
     let pitch = (-e(1, 2)).atan2(cp);
-    if cp < GIMBAL_LOCK_EPSILON {
-        // Locked: with roll = 0 the top-left 2×2 of rows 0, 2 and columns 0, 1 is a rotation by yaw.
-        // pitch = +90°: m00 = cos(y − r), m01 = sin(y − r); pitch = −90°: m00 = cos(y + r), m01 = −sin(y + r).
-        let yaw = if pitch > 0.0 {
-            e(0, 1).atan2(e(0, 0))
+    let locked = cp < GIMBAL_LOCK_EPSILON;
+    let yaw = if locked { 0.0 } else { e(0, 2).atan2(e(2, 2)) };
+    if pitch < 0.0 {
+        let sum = (-(e(0, 1) + e(2, 0))).atan2(e(0, 0) - e(2, 1));
+        if locked {
+            Ypr::new(sum, pitch, 0.0)
         } else {
-            (-e(0, 1)).atan2(e(0, 0))
-        };
-        return Ypr::new(yaw, pitch, 0.0);
+            Ypr::new(yaw, pitch, wrap_angle(sum - yaw))
+        }
+    } else {
+        let diff = (e(0, 1) - e(2, 0)).atan2(e(0, 0) + e(2, 1));
+        if locked {
+            Ypr::new(diff, pitch, 0.0)
+        } else {
+            Ypr::new(yaw, pitch, wrap_angle(yaw - diff))
+        }
     }
-    Ypr::new(e(0, 2).atan2(e(2, 2)), pitch, e(1, 0).atan2(e(1, 1)))
 }
 
 /// Yaw, pitch and roll of a quaternion (normalised first), as [`mat3_to_ypr`] of its matrix.

@@ -16,11 +16,15 @@
 //! `x, y, z, w`; the slides and the JS API write `w` first: use [`quat::from_wxyz`] / [`quat::to_wxyz`]);
 //! angles in radians; matrices are column-major [`glam::DMat3`], printed and exchanged row-major.
 
+pub mod batch;
 pub mod error;
 pub mod euler;
+pub mod follow;
+pub mod hermite;
 pub mod interp;
 pub mod matrix;
 pub mod quat;
+pub mod track;
 
 pub use error::AnimError;
 pub use glam::{DMat3, DQuat, DVec3};

@@ -1,0 +1,204 @@
+//! `f32` batch versions of the hot paths, over flat slices, for what the GPU draws.
+//!
+//! Layout: a quaternion is 4 consecutive floats `w, x, y, z`; a 3×3 matrix 9 floats row-major. Each
+//! function processes `n` items, checks that every slice has the length `n` implies, and writes `out`.
+//! Loops are written over plain arrays so that LLVM vectorises them (wasm `simd128` when the build
+//! enables it, SSE/AVX natively); no trigonometric function is called.
+
+use crate::AnimError;
+
+fn check(name: &'static str, slice_len: usize, expected: usize) -> Result<(), AnimError> {
+    if slice_len == expected {
+        Ok(())
+    } else {
+        Err(AnimError::LengthMismatch {
+            name,
+            expected,
+            actual: slice_len,
+        })
+    }
+}
+
+/// Terms of Eberly's series for the slerp weights ("A Fast and Accurate Algorithm for Computing SLERP",
+/// D. Eberly, 2011): `sin(tθ)/sin θ = t·(1 + b₁(1 + b₂(1 + …)))` with `bᵢ = (uᵢt² − vᵢ)(cos θ − 1)`,
+/// `uᵢ = 1/(i(2i+1))`, `vᵢ = i/(2i+1)`, the last pair scaled by [`SERIES_MU`] to absorb the truncated tail.
+///
+/// Sixteen terms: measured over θ ∈ [0°, 90°] and t ∈ [0, 1] (the range after the shortest-arc flip) the
+/// weights' error is 3.1·10⁻⁸ in exact arithmetic, below half an `f32` ulp of 1; with eight terms it
+/// would be 2·10⁻⁵, visible in the sixth digit.
+pub const SERIES_TERMS: usize = 16;
+
+/// The scale of the last term, fitted for [`SERIES_TERMS`] = 16 (Eberly's 1.853 is for 8 terms).
+pub const SERIES_MU: f64 = 1.918;
+
+const fn series() -> ([f32; SERIES_TERMS], [f32; SERIES_TERMS]) {
+    let mut u = [0.0f32; SERIES_TERMS];
+    let mut v = [0.0f32; SERIES_TERMS];
+    let mut i = 0;
+    while i < SERIES_TERMS {
+        let k = (i + 1) as f64;
+        let scale = if i + 1 == SERIES_TERMS {
+            SERIES_MU
+        } else {
+            1.0
+        };
+        u[i] = (scale / (k * (2.0 * k + 1.0))) as f32;
+        v[i] = (scale * k / (2.0 * k + 1.0)) as f32;
+        i += 1;
+    }
+    (u, v)
+}
+
+const U: [f32; SERIES_TERMS] = series().0;
+const V: [f32; SERIES_TERMS] = series().1;
+
+/// The slerp weights `sin((1−t)θ)/sin θ` and `sin(tθ)/sin θ` for `cos θ = x ∈ [0, 1]`, without any
+/// trigonometric call (see [`SERIES_TERMS`] for the accuracy).
+#[inline(always)]
+fn slerp_weights(x: f32, t: f32) -> (f32, f32) {
+    let xm1 = x - 1.0;
+    let d = 1.0 - t;
+    let (tt, dd) = (t * t, d * d);
+    let mut ct = 1.0f32;
+    let mut cd = 1.0f32;
+    let mut i = SERIES_TERMS;
+    while i > 0 {
+        i -= 1;
+        ct = 1.0 + (U[i] * tt - V[i]) * xm1 * ct;
+        cd = 1.0 + (U[i] * dd - V[i]) * xm1 * cd;
+    }
+    (d * cd, t * ct)
+}
+
+#[inline(always)]
+fn slerp_one(a: &[f32], b: &[f32], t: f32, out: &mut [f32]) {
+    let dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+    // The q/−q flip for the shortest arc, as a sign on b's weight (branch-free).
+    let sign = if dot < 0.0 { -1.0 } else { 1.0 };
+    let (wa, wb) = slerp_weights((dot * sign).min(1.0), t);
+    let wb = wb * sign;
+    for k in 0..4 {
+        out[k] = wa * a[k] + wb * b[k];
+    }
+}
+
+/// `n` slerps by the shortest arc, one `t` for all: `out[i] = slerp_shortest(a[i], b[i], t)`.
+/// Inputs should be unit quaternions; results are unit to about 10⁻⁶.
+///
+/// # Errors
+/// [`AnimError::LengthMismatch`] unless `a`, `b`, `out` have the same length, a multiple of 4.
+pub fn slerp(a: &[f32], b: &[f32], t: f32, out: &mut [f32]) -> Result<(), AnimError> {
+    let n4 = a.len() - a.len() % 4;
+    check("a", a.len(), n4)?;
+    check("b", b.len(), n4)?;
+    check("out", out.len(), n4)?;
+    for ((a, b), o) in a
+        .chunks_exact(4)
+        .zip(b.chunks_exact(4))
+        .zip(out.chunks_exact_mut(4))
+    {
+        slerp_one(a, b, t, o);
+    }
+    Ok(())
+}
+
+/// `n` slerps by the shortest arc with one `t` each: `out[i] = slerp_shortest(a[i], b[i], t[i])`.
+///
+/// # Errors
+/// [`AnimError::LengthMismatch`] unless `a`, `b`, `out` have `4n` floats and `t` has `n`.
+pub fn slerp_each(a: &[f32], b: &[f32], t: &[f32], out: &mut [f32]) -> Result<(), AnimError> {
+    let n = t.len();
+    check("a", a.len(), 4 * n)?;
+    check("b", b.len(), 4 * n)?;
+    check("out", out.len(), 4 * n)?;
+    for (((a, b), o), &t) in a
+        .chunks_exact(4)
+        .zip(b.chunks_exact(4))
+        .zip(out.chunks_exact_mut(4))
+        .zip(t)
+    {
+        slerp_one(a, b, t, o);
+    }
+    Ok(())
+}
+
+/// `n` normalised lerps by the shortest arc (the chord with b flipped when `a·b < 0`, then normalised).
+///
+/// # Errors
+/// [`AnimError::LengthMismatch`] unless `a`, `b`, `out` have the same length, a multiple of 4.
+pub fn nlerp(a: &[f32], b: &[f32], t: f32, out: &mut [f32]) -> Result<(), AnimError> {
+    let n4 = a.len() - a.len() % 4;
+    check("a", a.len(), n4)?;
+    check("b", b.len(), n4)?;
+    check("out", out.len(), n4)?;
+    for ((a, b), o) in a
+        .chunks_exact(4)
+        .zip(b.chunks_exact(4))
+        .zip(out.chunks_exact_mut(4))
+    {
+        let dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+        let wb = if dot < 0.0 { -t } else { t };
+        let wa = 1.0 - t;
+        let mut c = [0.0f32; 4];
+        for k in 0..4 {
+            c[k] = wa * a[k] + wb * b[k];
+        }
+        let len2 = c[0] * c[0] + c[1] * c[1] + c[2] * c[2] + c[3] * c[3];
+        // A zero chord (antipodal at t = 1/2 cannot happen after the flip; zero inputs can) stays zero.
+        let inv = if len2 > 0.0 { 1.0 / len2.sqrt() } else { 0.0 };
+        for k in 0..4 {
+            o[k] = c[k] * inv;
+        }
+    }
+    Ok(())
+}
+
+/// `n` Hamilton products `out[i] = a[i]·b[i]`.
+///
+/// # Errors
+/// [`AnimError::LengthMismatch`] unless `a`, `b`, `out` have the same length, a multiple of 4.
+pub fn mul(a: &[f32], b: &[f32], out: &mut [f32]) -> Result<(), AnimError> {
+    let n4 = a.len() - a.len() % 4;
+    check("a", a.len(), n4)?;
+    check("b", b.len(), n4)?;
+    check("out", out.len(), n4)?;
+    for ((a, b), o) in a
+        .chunks_exact(4)
+        .zip(b.chunks_exact(4))
+        .zip(out.chunks_exact_mut(4))
+    {
+        let (a0, a1, a2, a3) = (a[0], a[1], a[2], a[3]);
+        let (b0, b1, b2, b3) = (b[0], b[1], b[2], b[3]);
+        o[0] = a0 * b0 - a1 * b1 - a2 * b2 - a3 * b3;
+        o[1] = a0 * b1 + a1 * b0 + a2 * b3 - a3 * b2;
+        o[2] = a0 * b2 - a1 * b3 + a2 * b0 + a3 * b1;
+        o[3] = a0 * b3 + a1 * b2 - a2 * b1 + a3 * b0;
+    }
+    Ok(())
+}
+
+/// `n` rotation matrices (9 floats each, row-major) of unit quaternions, by slide 17's formula.
+/// The quaternions are not normalised (that would cost a square root each); give unit ones.
+///
+/// # Errors
+/// [`AnimError::LengthMismatch`] unless `q` has `4n` floats and `out` `9n`.
+pub fn quat_to_mat3(q: &[f32], out: &mut [f32]) -> Result<(), AnimError> {
+    let n = q.len() / 4;
+    check("q", q.len(), 4 * n)?;
+    check("out", out.len(), 9 * n)?;
+    for (q, m) in q.chunks_exact(4).zip(out.chunks_exact_mut(9)) {
+        let (w, x, y, z) = (q[0], q[1], q[2], q[3]);
+        let (xx, yy, zz) = (x * x, y * y, z * z);
+        let (xy, xz, yz, wx, wy, wz) = (x * y, x * z, y * z, w * x, w * y, w * z);
+        m[0] = 1.0 - 2.0 * (yy + zz);
+        m[1] = 2.0 * (xy - wz);
+        m[2] = 2.0 * (xz + wy);
+        m[3] = 2.0 * (xy + wz);
+        m[4] = 1.0 - 2.0 * (xx + zz);
+        m[5] = 2.0 * (yz - wx);
+        m[6] = 2.0 * (xz - wy);
+        m[7] = 2.0 * (yz + wx);
+        m[8] = 1.0 - 2.0 * (xx + yy);
+    }
+    Ok(())
+}
