@@ -123,3 +123,129 @@ pub fn out_mat3(m: DMat3) -> Vec<f64> {
 pub fn out_vec3(v: DVec3) -> Vec<f64> {
     v.to_array().to_vec()
 }
+
+/// A curve point: a number, or an array of numbers (any dimension).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Point {
+    /// A plain number.
+    Scalar(f64),
+    /// An array's components.
+    Vector(Vec<f64>),
+}
+
+impl Point {
+    fn components(&self) -> &[f64] {
+        match self {
+            Self::Scalar(x) => core::slice::from_ref(x),
+            Self::Vector(v) => v,
+        }
+    }
+}
+
+/// A number or an array of finite numbers.
+pub fn point(name: &str, v: &JsValue) -> Result<Point, JsValue> {
+    if let Some(x) = v.as_f64() {
+        return Ok(Point::Scalar(number(name, x)?));
+    }
+    let values = any_numbers(name, v).map_err(|_| {
+        error(format!(
+            "{name} must be a number or an array of numbers, got {}",
+            type_name(v)
+        ))
+    })?;
+    if values.is_empty() {
+        return Err(error(format!("{name} must not be empty")));
+    }
+    Ok(Point::Vector(values))
+}
+
+/// Points of one shape (all numbers, or arrays of one length), as component lists, and whether they are
+/// scalars. The first point's shape is the one the others must match.
+pub fn points(named: &[(&str, &JsValue)]) -> Result<(Vec<Vec<f64>>, bool), JsValue> {
+    let mut out = Vec::with_capacity(named.len());
+    let mut shape: Option<(bool, usize, &str)> = None;
+    for (name, v) in named {
+        let p = point(name, v)?;
+        let this = (matches!(p, Point::Scalar(_)), p.components().len());
+        match shape {
+            None => shape = Some((this.0, this.1, name)),
+            Some((s, n, first)) if (s, n) != this => {
+                let describe = |s: bool, n: usize| {
+                    if s {
+                        "a number".to_string()
+                    } else {
+                        format!("an array of {n}")
+                    }
+                };
+                return Err(error(format!(
+                    "{name} must have the shape of {first} ({}), got {}",
+                    describe(s, n),
+                    describe(this.0, this.1)
+                )));
+            }
+            _ => {}
+        }
+        out.push(p.components().to_vec());
+    }
+    Ok((out, shape.map(|s| s.0).unwrap_or(true)))
+}
+
+/// Applies `f` component by component and returns a number (scalar points) or a `Float64Array`.
+pub fn map_components(
+    points: &[Vec<f64>],
+    scalar: bool,
+    f: impl Fn(&[f64]) -> Result<f64, JsValue>,
+) -> Result<JsValue, JsValue> {
+    let n = points.first().map_or(0, Vec::len);
+    let mut out = Vec::with_capacity(n);
+    let mut args = vec![0.0; points.len()];
+    for k in 0..n {
+        for (a, p) in args.iter_mut().zip(points) {
+            *a = p[k];
+        }
+        out.push(f(&args)?);
+    }
+    Ok(if scalar {
+        JsValue::from_f64(out[0])
+    } else {
+        js_sys::Float64Array::from(out.as_slice()).into()
+    })
+}
+
+/// A parameter that must lie in `[lo, hi]`.
+pub fn in_range(name: &str, v: f64, lo: f64, hi: f64) -> Result<f64, JsValue> {
+    let v = number(name, v)?;
+    if (lo..=hi).contains(&v) {
+        Ok(v)
+    } else {
+        Err(error(format!("{name} must lie in [{lo}, {hi}], got {v}")))
+    }
+}
+
+/// A `Float32Array`.
+pub fn f32_array(name: &str, v: &JsValue) -> Result<js_sys::Float32Array, JsValue> {
+    v.dyn_ref::<js_sys::Float32Array>().cloned().ok_or_else(|| {
+        error(format!(
+            "{name} must be a Float32Array, got {}",
+            type_name(v)
+        ))
+    })
+}
+
+/// A rotation matrix: 9 numbers row-major, orthonormal with determinant +1 within `ROTATION_TOLERANCE`.
+pub fn rotation_matrix(name: &str, v: &JsValue) -> Result<DMat3, JsValue> {
+    let m = matrix(name, v)?;
+    let (e, det) = anim_core::matrix::rotation_defect(&m);
+    if e > anim_core::matrix::ROTATION_TOLERANCE
+        || (det - 1.0).abs() > anim_core::matrix::ROTATION_TOLERANCE
+    {
+        return Err(core_error(
+            name,
+            AnimError::NotARotation {
+                orthogonality_error: e,
+                determinant: det,
+            },
+        ));
+    }
+    Ok(m)
+}

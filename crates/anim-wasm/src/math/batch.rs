@@ -1,0 +1,139 @@
+//! Batches over `Float32Array`s: 4 floats per quaternion `w, x, y, z`, 9 per matrix (row-major).
+//! Inputs are copied into wasm memory once per call and the result copied into `out`.
+
+use crate::args;
+use anim_core::batch;
+use wasm_bindgen::prelude::*;
+
+fn read(name: &str, v: &JsValue) -> Result<Vec<f32>, JsValue> {
+    let d = args::f32_array(name, v)?.to_vec();
+    // One pass to keep the promise of no silent NaN: a non-finite input is named, not propagated.
+    if let Some(i) = d.iter().position(|x| !x.is_finite()) {
+        return Err(args::error(format!(
+            "{name}[{i}] must be a finite number, got {}",
+            d[i]
+        )));
+    }
+    Ok(d)
+}
+
+fn write(out: &js_sys::Float32Array, data: &[f32]) {
+    out.copy_from(data);
+}
+
+fn out_array(name: &str, v: &JsValue, len: usize) -> Result<js_sys::Float32Array, JsValue> {
+    let out = args::f32_array(name, v)?;
+    if out.length() as usize != len {
+        return Err(args::error(format!(
+            "{name} must have {len} floats, got {}",
+            out.length()
+        )));
+    }
+    Ok(out)
+}
+
+fn quats(name: &str, v: &JsValue) -> Result<Vec<f32>, JsValue> {
+    let d = read(name, v)?;
+    if d.len() % 4 != 0 {
+        return Err(args::error(format!(
+            "{name} must hold 4 floats per quaternion, got {}",
+            d.len()
+        )));
+    }
+    Ok(d)
+}
+
+fn same_len(name: &str, d: &[f32], len: usize) -> Result<(), JsValue> {
+    if d.len() == len {
+        Ok(())
+    } else {
+        Err(args::error(format!(
+            "{name} must have {len} floats like a, got {}",
+            d.len()
+        )))
+    }
+}
+
+/// `n` slerps by the shortest arc into `out`: `t` one number for all, or a `Float32Array` of `n`.
+#[wasm_bindgen(js_name = slerpBatch)]
+pub fn slerp_batch(
+    #[wasm_bindgen(unchecked_param_type = "Float32Array")] a: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Float32Array")] b: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "number | Float32Array")] t: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Float32Array")] out: JsValue,
+) -> Result<(), JsValue> {
+    let a = quats("a", &a)?;
+    let b = read("b", &b)?;
+    same_len("b", &b, a.len())?;
+    let out = out_array("out", &out, a.len())?;
+    let mut result = vec![0.0f32; a.len()];
+    if let Some(t) = t.as_f64() {
+        let t = args::number("t", t)? as f32;
+        batch::slerp(&a, &b, t, &mut result).map_err(|e| args::error(e.to_string()))?;
+    } else {
+        if !t.is_instance_of::<js_sys::Float32Array>() {
+            return Err(args::error("t must be a number or a Float32Array"));
+        }
+        let ts = read("t", &t)?;
+        if ts.len() * 4 != a.len() {
+            return Err(args::error(format!(
+                "t must have {} floats (one per quaternion), got {}",
+                a.len() / 4,
+                ts.len()
+            )));
+        }
+        batch::slerp_each(&a, &b, &ts, &mut result).map_err(|e| args::error(e.to_string()))?;
+    }
+    write(&out, &result);
+    Ok(())
+}
+
+/// `n` normalised lerps by the shortest arc into `out`.
+#[wasm_bindgen(js_name = nlerpBatch)]
+pub fn nlerp_batch(
+    #[wasm_bindgen(unchecked_param_type = "Float32Array")] a: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Float32Array")] b: JsValue,
+    t: f64,
+    #[wasm_bindgen(unchecked_param_type = "Float32Array")] out: JsValue,
+) -> Result<(), JsValue> {
+    let a = quats("a", &a)?;
+    let b = read("b", &b)?;
+    same_len("b", &b, a.len())?;
+    let out = out_array("out", &out, a.len())?;
+    let mut result = vec![0.0f32; a.len()];
+    batch::nlerp(&a, &b, args::number("t", t)? as f32, &mut result)
+        .map_err(|e| args::error(e.to_string()))?;
+    write(&out, &result);
+    Ok(())
+}
+
+/// `n` Hamilton products `a[i]·b[i]` into `out`.
+#[wasm_bindgen(js_name = quatMulBatch)]
+pub fn quat_mul_batch(
+    #[wasm_bindgen(unchecked_param_type = "Float32Array")] a: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Float32Array")] b: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Float32Array")] out: JsValue,
+) -> Result<(), JsValue> {
+    let a = quats("a", &a)?;
+    let b = read("b", &b)?;
+    same_len("b", &b, a.len())?;
+    let out = out_array("out", &out, a.len())?;
+    let mut result = vec![0.0f32; a.len()];
+    batch::mul(&a, &b, &mut result).map_err(|e| args::error(e.to_string()))?;
+    write(&out, &result);
+    Ok(())
+}
+
+/// `n` rotation matrices (9 floats each, row-major) of unit quaternions into `out` (9n floats).
+#[wasm_bindgen(js_name = quatToMat3Batch)]
+pub fn quat_to_mat3_batch(
+    #[wasm_bindgen(unchecked_param_type = "Float32Array")] q: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Float32Array")] out: JsValue,
+) -> Result<(), JsValue> {
+    let q = quats("q", &q)?;
+    let out = out_array("out", &out, q.len() / 4 * 9)?;
+    let mut result = vec![0.0f32; q.len() / 4 * 9];
+    batch::quat_to_mat3(&q, &mut result).map_err(|e| args::error(e.to_string()))?;
+    write(&out, &result);
+    Ok(())
+}
