@@ -8,6 +8,7 @@ export async function buildSite() {
   await setupBuild();
   await buildWasm({ profile: 'release' });
   await run('Type-checking the web front-end', join(BIN, 'tsc'), ['-p', 'web/tsconfig.json', '--noEmit']);
+  await run('Type-checking the TypeScript tests', join(BIN, 'tsc'), ['-p', 'web/tsconfig.test.json', '--noEmit']);
   await run('Building the static site into web/dist', join(BIN, 'vite'), ['build', '--config', 'web/vite.config.ts']);
   log(`static site: ${join(ROOT, 'web', 'dist')} (open index.html through any static server, or copy the folder)`);
 }
