@@ -27,9 +27,7 @@ fn data(seed: u32) -> Vec<f32> {
 }
 
 fn quats(v: &[f32]) -> Vec<Quat> {
-    v.chunks_exact(4)
-        .map(|c| Quat::from_xyzw(c[1], c[2], c[3], c[0]))
-        .collect()
+    v.chunks_exact(4).map(|c| Quat::from_xyzw(c[1], c[2], c[3], c[0])).collect()
 }
 
 fn benches(c: &mut Criterion) {
@@ -44,47 +42,28 @@ fn benches(c: &mut Criterion) {
         bch.iter(|| batch::slerp(black_box(&a), black_box(&b), 0.3, &mut out).unwrap())
     });
     g.bench_function(BenchmarkId::new("slerp", "glam Quat::slerp"), |bch| {
-        bch.iter(|| {
-            qout.iter_mut()
-                .zip(&qa)
-                .zip(&qb)
-                .for_each(|((o, a), b)| *o = black_box(*a).slerp(*b, 0.3))
-        })
+        bch.iter(|| qout.iter_mut().zip(&qa).zip(&qb).for_each(|((o, a), b)| *o = black_box(*a).slerp(*b, 0.3)))
     });
     g.bench_function(BenchmarkId::new("nlerp", "anim-core batch"), |bch| {
         bch.iter(|| batch::nlerp(black_box(&a), black_box(&b), 0.3, &mut out).unwrap())
     });
     g.bench_function(BenchmarkId::new("nlerp", "glam Quat::lerp"), |bch| {
-        bch.iter(|| {
-            qout.iter_mut()
-                .zip(&qa)
-                .zip(&qb)
-                .for_each(|((o, a), b)| *o = black_box(*a).lerp(*b, 0.3))
-        })
+        bch.iter(|| qout.iter_mut().zip(&qa).zip(&qb).for_each(|((o, a), b)| *o = black_box(*a).lerp(*b, 0.3)))
     });
     g.bench_function(BenchmarkId::new("mul", "anim-core batch"), |bch| {
         bch.iter(|| batch::mul(black_box(&a), black_box(&b), &mut out).unwrap())
     });
     g.bench_function(BenchmarkId::new("mul", "glam Quat * Quat"), |bch| {
-        bch.iter(|| {
-            qout.iter_mut()
-                .zip(&qa)
-                .zip(&qb)
-                .for_each(|((o, a), b)| *o = black_box(*a) * *b)
-        })
+        bch.iter(|| qout.iter_mut().zip(&qa).zip(&qb).for_each(|((o, a), b)| *o = black_box(*a) * *b))
     });
     g.bench_function(BenchmarkId::new("to_mat3", "anim-core batch"), |bch| {
         bch.iter(|| batch::quat_to_mat3(black_box(&a), &mut out9).unwrap())
     });
     g.bench_function(BenchmarkId::new("to_mat3", "glam Mat3::from_quat"), |bch| {
         bch.iter(|| {
-            out9.chunks_exact_mut(9).zip(&qa).for_each(|(o, q)| {
-                o.copy_from_slice(
-                    &glam::Mat3::from_quat(black_box(*q))
-                        .transpose()
-                        .to_cols_array(),
-                )
-            })
+            out9.chunks_exact_mut(9)
+                .zip(&qa)
+                .for_each(|(o, q)| o.copy_from_slice(&glam::Mat3::from_quat(black_box(*q)).transpose().to_cols_array()))
         })
     });
     g.finish();

@@ -8,15 +8,7 @@
 use crate::AnimError;
 
 fn check(name: &'static str, slice_len: usize, expected: usize) -> Result<(), AnimError> {
-    if slice_len == expected {
-        Ok(())
-    } else {
-        Err(AnimError::LengthMismatch {
-            name,
-            expected,
-            actual: slice_len,
-        })
-    }
+    if slice_len == expected { Ok(()) } else { Err(AnimError::LengthMismatch { name, expected, actual: slice_len }) }
 }
 
 /// Terms of Eberly's series for the slerp weights ("A Fast and Accurate Algorithm for Computing SLERP",
@@ -37,11 +29,7 @@ const fn series() -> ([f32; SERIES_TERMS], [f32; SERIES_TERMS]) {
     let mut i = 0;
     while i < SERIES_TERMS {
         let k = (i + 1) as f64;
-        let scale = if i + 1 == SERIES_TERMS {
-            SERIES_MU
-        } else {
-            1.0
-        };
+        let scale = if i + 1 == SERIES_TERMS { SERIES_MU } else { 1.0 };
         u[i] = (scale / (k * (2.0 * k + 1.0))) as f32;
         v[i] = (scale * k / (2.0 * k + 1.0)) as f32;
         i += 1;
@@ -92,11 +80,7 @@ pub fn slerp(a: &[f32], b: &[f32], t: f32, out: &mut [f32]) -> Result<(), AnimEr
     check("a", a.len(), n4)?;
     check("b", b.len(), n4)?;
     check("out", out.len(), n4)?;
-    for ((a, b), o) in a
-        .chunks_exact(4)
-        .zip(b.chunks_exact(4))
-        .zip(out.chunks_exact_mut(4))
-    {
+    for ((a, b), o) in a.chunks_exact(4).zip(b.chunks_exact(4)).zip(out.chunks_exact_mut(4)) {
         slerp_one(a, b, t, o);
     }
     Ok(())
@@ -111,12 +95,7 @@ pub fn slerp_each(a: &[f32], b: &[f32], t: &[f32], out: &mut [f32]) -> Result<()
     check("a", a.len(), 4 * n)?;
     check("b", b.len(), 4 * n)?;
     check("out", out.len(), 4 * n)?;
-    for (((a, b), o), &t) in a
-        .chunks_exact(4)
-        .zip(b.chunks_exact(4))
-        .zip(out.chunks_exact_mut(4))
-        .zip(t)
-    {
+    for (((a, b), o), &t) in a.chunks_exact(4).zip(b.chunks_exact(4)).zip(out.chunks_exact_mut(4)).zip(t) {
         slerp_one(a, b, t, o);
     }
     Ok(())
@@ -131,11 +110,7 @@ pub fn nlerp(a: &[f32], b: &[f32], t: f32, out: &mut [f32]) -> Result<(), AnimEr
     check("a", a.len(), n4)?;
     check("b", b.len(), n4)?;
     check("out", out.len(), n4)?;
-    for ((a, b), o) in a
-        .chunks_exact(4)
-        .zip(b.chunks_exact(4))
-        .zip(out.chunks_exact_mut(4))
-    {
+    for ((a, b), o) in a.chunks_exact(4).zip(b.chunks_exact(4)).zip(out.chunks_exact_mut(4)) {
         let dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
         let wb = if dot < 0.0 { -t } else { t };
         let wa = 1.0 - t;
@@ -162,11 +137,7 @@ pub fn mul(a: &[f32], b: &[f32], out: &mut [f32]) -> Result<(), AnimError> {
     check("a", a.len(), n4)?;
     check("b", b.len(), n4)?;
     check("out", out.len(), n4)?;
-    for ((a, b), o) in a
-        .chunks_exact(4)
-        .zip(b.chunks_exact(4))
-        .zip(out.chunks_exact_mut(4))
-    {
+    for ((a, b), o) in a.chunks_exact(4).zip(b.chunks_exact(4)).zip(out.chunks_exact_mut(4)) {
         let (a0, a1, a2, a3) = (a[0], a[1], a[2], a[3]);
         let (b0, b1, b2, b3) = (b[0], b[1], b[2], b[3]);
         o[0] = a0 * b0 - a1 * b1 - a2 * b2 - a3 * b3;

@@ -50,31 +50,21 @@ pub enum AnimError {
 impl fmt::Display for AnimError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Self::ZeroQuaternion => write!(
-                f,
-                "the quaternion is zero (norm below {:e})",
-                crate::quat::ZERO_NORM_EPSILON
-            ),
+            Self::ZeroQuaternion => {
+                write!(f, "the quaternion is zero (norm below {:e})", crate::quat::ZERO_NORM_EPSILON)
+            }
             Self::ZeroVector => write!(f, "the vector has zero length"),
-            Self::NotARotation {
-                orthogonality_error,
-                determinant,
-            } => write!(
+            Self::NotARotation { orthogonality_error, determinant } => write!(
                 f,
                 "the matrix is not a rotation (max |MᵀM − I| = {orthogonality_error:.3e}, det = {determinant:.6})"
             ),
-            Self::EmptyInterval { u0, u1 } => write!(
-                f,
-                "the interval [{u0}, {u1}] is empty: u1 must be greater than u0"
-            ),
+            Self::EmptyInterval { u0, u1 } => {
+                write!(f, "the interval [{u0}, {u1}] is empty: u1 must be greater than u0")
+            }
             Self::OutOfRange { name, value, range } => {
                 write!(f, "{name} = {value} is outside {range}")
             }
-            Self::LengthMismatch {
-                name,
-                expected,
-                actual,
-            } => {
+            Self::LengthMismatch { name, expected, actual } => {
                 write!(f, "{name} has length {actual}, expected {expected}")
             }
             Self::BadKeys(why) => write!(f, "bad keys: {why}"),

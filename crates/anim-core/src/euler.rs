@@ -92,18 +92,10 @@ pub fn mat3_to_ypr(m: &DMat3) -> Ypr {
     let yaw = if locked { 0.0 } else { e(0, 2).atan2(e(2, 2)) };
     if pitch < 0.0 {
         let sum = (-(e(0, 1) + e(2, 0))).atan2(e(0, 0) - e(2, 1));
-        if locked {
-            Ypr::new(sum, pitch, 0.0)
-        } else {
-            Ypr::new(yaw, pitch, wrap_angle(sum - yaw))
-        }
+        if locked { Ypr::new(sum, pitch, 0.0) } else { Ypr::new(yaw, pitch, wrap_angle(sum - yaw)) }
     } else {
         let diff = (e(0, 1) - e(2, 0)).atan2(e(0, 0) + e(2, 1));
-        if locked {
-            Ypr::new(diff, pitch, 0.0)
-        } else {
-            Ypr::new(yaw, pitch, wrap_angle(yaw - diff))
-        }
+        if locked { Ypr::new(diff, pitch, 0.0) } else { Ypr::new(yaw, pitch, wrap_angle(yaw - diff)) }
     }
 }
 
@@ -125,11 +117,7 @@ pub fn is_gimbal_locked(pitch: f64, epsilon: f64) -> bool {
 /// `(−π, π]`. The slide writes `θy ± 180°, −θp ± 180°, θr ± 180°`; any choice of the signs gives the
 /// same rotation, this one keeps each angle in range.
 pub fn equivalent_ypr(a: Ypr) -> Ypr {
-    Ypr::new(
-        wrap_angle(a.yaw + PI),
-        wrap_angle(PI - a.pitch),
-        wrap_angle(a.roll + PI),
-    )
+    Ypr::new(wrap_angle(a.yaw + PI), wrap_angle(PI - a.pitch), wrap_angle(a.roll + PI))
 }
 
 /// `a` wrapped into `(−π, π]`.
@@ -176,10 +164,7 @@ pub struct EulerOrder {
 
 impl EulerOrder {
     /// The lecture's yaw, pitch, roll.
-    pub const YPR: Self = Self {
-        axes: [1, 0, 2],
-        intrinsic: true,
-    };
+    pub const YPR: Self = Self { axes: [1, 0, 2], intrinsic: true };
 
     /// All 24: the 6 Tait–Bryan and 6 proper-Euler sequences, intrinsic and extrinsic.
     pub fn all() -> Vec<Self> {
@@ -189,10 +174,7 @@ impl EulerOrder {
                 for b in 0..3u8 {
                     for c in 0..3u8 {
                         if a != b && b != c {
-                            v.push(Self {
-                                axes: [a, b, c],
-                                intrinsic,
-                            });
+                            v.push(Self { axes: [a, b, c], intrinsic });
                         }
                     }
                 }
@@ -203,19 +185,8 @@ impl EulerOrder {
 
     /// The name, e.g. `"YXZ"` with `" (intrinsic)"` or `" (extrinsic)"`.
     pub fn name(&self) -> String {
-        let n: String = self
-            .axes
-            .iter()
-            .map(|a| ['X', 'Y', 'Z'][*a as usize])
-            .collect();
-        format!(
-            "{n} ({})",
-            if self.intrinsic {
-                "intrinsic"
-            } else {
-                "extrinsic"
-            }
-        )
+        let n: String = self.axes.iter().map(|a| ['X', 'Y', 'Z'][*a as usize]).collect();
+        format!("{n} ({})", if self.intrinsic { "intrinsic" } else { "extrinsic" })
     }
 
     fn glam(&self) -> EulerRot {
@@ -234,10 +205,8 @@ impl EulerOrder {
             ([2, 0, 2], ZXZ, ZXZEx),
             ([2, 1, 2], ZYZ, ZYZEx),
         ];
-        let (_, i, e) = table
-            .iter()
-            .find(|(a, _, _)| *a == self.axes)
-            .expect("EulerOrder: consecutive axes must differ");
+        let (_, i, e) =
+            table.iter().find(|(a, _, _)| *a == self.axes).expect("EulerOrder: consecutive axes must differ");
         if self.intrinsic { *i } else { *e }
     }
 
@@ -246,11 +215,7 @@ impl EulerOrder {
         let axis = |i: u8| [DVec3::X, DVec3::Y, DVec3::Z][i as usize];
         let r = |i: usize, angle: f64| DQuat::from_axis_angle(axis(self.axes[i]), angle);
         let (ra, rb, rc) = (r(0, a), r(1, b), r(2, c));
-        if self.intrinsic {
-            quat::mul(quat::mul(ra, rb), rc)
-        } else {
-            quat::mul(quat::mul(rc, rb), ra)
-        }
+        if self.intrinsic { quat::mul(quat::mul(ra, rb), rc) } else { quat::mul(quat::mul(rc, rb), ra) }
     }
 
     /// Angles `(a, b, c)` of a unit quaternion in this order, such that `to_quat(a, b, c)` is `±q`.

@@ -34,18 +34,10 @@ pub fn step_predictive<P: Point>(c_prev: P, c: P, target: P, alpha: f64) -> P {
 /// [`AnimError::OutOfRange`] unless `τ > 0` and `dt > 0`, both finite.
 pub fn alpha_from_time_constant(tau: f64, dt: f64) -> Result<f64, AnimError> {
     if !(tau > 0.0 && tau.is_finite()) {
-        return Err(AnimError::OutOfRange {
-            name: "tau",
-            value: tau,
-            range: "(0, ∞)",
-        });
+        return Err(AnimError::OutOfRange { name: "tau", value: tau, range: "(0, ∞)" });
     }
     if !(dt > 0.0 && dt.is_finite()) {
-        return Err(AnimError::OutOfRange {
-            name: "dt",
-            value: dt,
-            range: "(0, ∞)",
-        });
+        return Err(AnimError::OutOfRange { name: "dt", value: dt, range: "(0, ∞)" });
     }
     Ok(-(-dt / tau).exp_m1())
 }
@@ -65,18 +57,9 @@ pub enum Filter {
 ///
 /// # Errors
 /// [`AnimError::OutOfRange`] unless `0 < α < 1`.
-pub fn simulate<P: Point>(
-    start: P,
-    targets: &[P],
-    alpha: f64,
-    filter: Filter,
-) -> Result<Vec<P>, AnimError> {
+pub fn simulate<P: Point>(start: P, targets: &[P], alpha: f64, filter: Filter) -> Result<Vec<P>, AnimError> {
     if !(alpha > 0.0 && alpha < 1.0) {
-        return Err(AnimError::OutOfRange {
-            name: "alpha",
-            value: alpha,
-            range: "(0, 1)",
-        });
+        return Err(AnimError::OutOfRange { name: "alpha", value: alpha, range: "(0, 1)" });
     }
     let mut out = Vec::with_capacity(targets.len() + 1);
     out.push(start);

@@ -19,23 +19,13 @@ impl<T: Copy + Add<Output = T> + Sub<Output = T> + Mul<f64, Output = T>> Point f
 #[inline]
 pub fn basis(u: f64) -> [f64; 4] {
     let v = 1.0 - u;
-    [
-        (1.0 + 2.0 * u) * v * v,
-        u * v * v,
-        -u * u * v,
-        u * u * (3.0 - 2.0 * u),
-    ]
+    [(1.0 + 2.0 * u) * v * v, u * v * v, -u * u * v, u * u * (3.0 - 2.0 * u)]
 }
 
 /// `[H0'(u), H1'(u), H2'(u), H3'(u)]`: `6u² − 6u`, `3u² − 4u + 1`, `3u² − 2u`, `6u − 6u²`.
 #[inline]
 pub fn basis_derivative(u: f64) -> [f64; 4] {
-    [
-        6.0 * u * u - 6.0 * u,
-        3.0 * u * u - 4.0 * u + 1.0,
-        3.0 * u * u - 2.0 * u,
-        6.0 * u - 6.0 * u * u,
-    ]
+    [6.0 * u * u - 6.0 * u, 3.0 * u * u - 4.0 * u + 1.0, 3.0 * u * u - 2.0 * u, 6.0 * u - 6.0 * u * u]
 }
 
 /// The Hermite curve `q(u) = x0·H0(u) + v0·H1(u) + v1·H2(u) + x1·H3(u)` (slide 5): from `x0` with velocity
@@ -73,14 +63,7 @@ pub fn ease_in<P: Point>(p0: P, v0: P, p1: P, u0: f64, u1: f64, u: f64) -> Resul
 ///
 /// # Errors
 /// [`AnimError::EmptyInterval`] when `u1 <= u0`.
-pub fn ease_in_velocity<P: Point>(
-    p0: P,
-    v0: P,
-    p1: P,
-    u0: f64,
-    u1: f64,
-    u: f64,
-) -> Result<P, AnimError> {
+pub fn ease_in_velocity<P: Point>(p0: P, v0: P, p1: P, u0: f64, u1: f64, u: f64) -> Result<P, AnimError> {
     let d = interval(u0, u1)?;
     let s = (u - u0) / d;
     if !(0.0..=1.0).contains(&s) {
@@ -92,11 +75,7 @@ pub fn ease_in_velocity<P: Point>(
 
 fn interval(u0: f64, u1: f64) -> Result<f64, AnimError> {
     let d = u1 - u0;
-    if d > 0.0 && d.is_finite() {
-        Ok(d)
-    } else {
-        Err(AnimError::EmptyInterval { u0, u1 })
-    }
+    if d > 0.0 && d.is_finite() { Ok(d) } else { Err(AnimError::EmptyInterval { u0, u1 }) }
 }
 
 /// The cubic Bézier curve with control points `p0 … p3`, evaluated through its Hermite form (slide 5):

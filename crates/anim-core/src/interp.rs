@@ -118,11 +118,7 @@ pub fn exp_pure(p: DQuat) -> DQuat {
     let v = glam::DVec3::new(p.x, p.y, p.z);
     let theta = v.length();
     // sin θ / θ → 1 as θ → 0.
-    let k = if theta > 0.0 {
-        theta.sin() / theta
-    } else {
-        1.0
-    };
+    let k = if theta > 0.0 { theta.sin() / theta } else { 1.0 };
     DQuat::from_xyzw(v.x * k, v.y * k, v.z * k, theta.cos())
 }
 
@@ -131,8 +127,5 @@ pub fn exp_pure(p: DQuat) -> DQuat {
 ///
 /// Returns `n` entries for `n + 1` samples (none for fewer than two).
 pub fn angular_speed(samples: &[DQuat], dt: f64) -> Vec<f64> {
-    samples
-        .windows(2)
-        .map(|w| quat::rotation_angle_between(w[0], w[1]) / dt)
-        .collect()
+    samples.windows(2).map(|w| quat::rotation_angle_between(w[0], w[1]) / dt).collect()
 }

@@ -11,21 +11,9 @@ pub fn quat_to_mat3(q: DQuat) -> DMat3 {
     let q = quat::normalize(q).unwrap_or(DQuat::IDENTITY);
     let (q0, q1, q2, q3) = (q.w, q.x, q.y, q.z);
     DMat3::from_cols(
-        DVec3::new(
-            q0 * q0 + q1 * q1 - q2 * q2 - q3 * q3,
-            2.0 * (q1 * q2 + q3 * q0),
-            2.0 * (q1 * q3 - q2 * q0),
-        ),
-        DVec3::new(
-            2.0 * (q1 * q2 - q3 * q0),
-            q0 * q0 - q1 * q1 + q2 * q2 - q3 * q3,
-            2.0 * (q2 * q3 + q1 * q0),
-        ),
-        DVec3::new(
-            2.0 * (q1 * q3 + q2 * q0),
-            2.0 * (q2 * q3 - q1 * q0),
-            q0 * q0 - q1 * q1 - q2 * q2 + q3 * q3,
-        ),
+        DVec3::new(q0 * q0 + q1 * q1 - q2 * q2 - q3 * q3, 2.0 * (q1 * q2 + q3 * q0), 2.0 * (q1 * q3 - q2 * q0)),
+        DVec3::new(2.0 * (q1 * q2 - q3 * q0), q0 * q0 - q1 * q1 + q2 * q2 - q3 * q3, 2.0 * (q2 * q3 + q1 * q0)),
+        DVec3::new(2.0 * (q1 * q3 + q2 * q0), 2.0 * (q2 * q3 - q1 * q0), q0 * q0 - q1 * q1 - q2 * q2 + q3 * q3),
     )
 }
 
@@ -52,10 +40,7 @@ pub const ROTATION_TOLERANCE: f64 = 1e-6;
 
 /// `(max |MᵀM − I|, det M)`: how far `m` is from orthonormal, and its determinant.
 pub fn rotation_defect(m: &DMat3) -> (f64, f64) {
-    let e = (m.transpose() * *m - DMat3::IDENTITY)
-        .to_cols_array()
-        .iter()
-        .fold(0.0f64, |a, x| a.max(x.abs()));
+    let e = (m.transpose() * *m - DMat3::IDENTITY).to_cols_array().iter().fold(0.0f64, |a, x| a.max(x.abs()));
     (e, m.determinant())
 }
 
@@ -78,13 +63,8 @@ pub fn is_rotation(m: &DMat3, tolerance: f64) -> bool {
 /// [`AnimError::NotARotation`] unless `is_rotation(m, ROTATION_TOLERANCE)`.
 pub fn mat3_to_quat(m: &DMat3) -> Result<(DQuat, QuatBranch), AnimError> {
     let (orthogonality_error, determinant) = rotation_defect(m);
-    if !(orthogonality_error <= ROTATION_TOLERANCE
-        && (determinant - 1.0).abs() <= ROTATION_TOLERANCE)
-    {
-        return Err(AnimError::NotARotation {
-            orthogonality_error,
-            determinant,
-        });
+    if !(orthogonality_error <= ROTATION_TOLERANCE && (determinant - 1.0).abs() <= ROTATION_TOLERANCE) {
+        return Err(AnimError::NotARotation { orthogonality_error, determinant });
     }
     Ok(mat3_to_quat_unchecked(m))
 }
@@ -95,51 +75,14 @@ pub fn mat3_to_quat_unchecked(m: &DMat3) -> (DQuat, QuatBranch) {
     let (m00, m11, m22) = (e(0, 0), e(1, 1), e(2, 2));
     let tr = m00 + m11 + m22;
     // 4q0² = 1 + Tr, 4q1² = 1 + m00 − m11 − m22, …: pick the largest, the best-conditioned divisor.
-    let candidates = [
-        1.0 + tr,
-        1.0 + m00 - m11 - m22,
-        1.0 - m00 + m11 - m22,
-        1.0 - m00 - m11 + m22,
-    ];
+    let candidates = [1.0 + tr, 1.0 + m00 - m11 - m22, 1.0 - m00 + m11 - m22, 1.0 - m00 - m11 + m22];
     let best = (0..4).fold(0, |b, i| if candidates[i] > candidates[b] { i } else { b });
     let s = 2.0 * candidates[best].max(0.0).sqrt(); // s = 4·q_best
     let (q, branch) = match best {
-        0 => (
-            [
-                s / 4.0,
-                (e(2, 1) - e(1, 2)) / s,
-                (e(0, 2) - e(2, 0)) / s,
-                (e(1, 0) - e(0, 1)) / s,
-            ],
-            QuatBranch::W,
-        ),
-        1 => (
-            [
-                (e(2, 1) - e(1, 2)) / s,
-                s / 4.0,
-                (e(0, 1) + e(1, 0)) / s,
-                (e(0, 2) + e(2, 0)) / s,
-            ],
-            QuatBranch::X,
-        ),
-        2 => (
-            [
-                (e(0, 2) - e(2, 0)) / s,
-                (e(0, 1) + e(1, 0)) / s,
-                s / 4.0,
-                (e(1, 2) + e(2, 1)) / s,
-            ],
-            QuatBranch::Y,
-        ),
-        _ => (
-            [
-                (e(1, 0) - e(0, 1)) / s,
-                (e(0, 2) + e(2, 0)) / s,
-                (e(1, 2) + e(2, 1)) / s,
-                s / 4.0,
-            ],
-            QuatBranch::Z,
-        ),
+        0 => ([s / 4.0, (e(2, 1) - e(1, 2)) / s, (e(0, 2) - e(2, 0)) / s, (e(1, 0) - e(0, 1)) / s], QuatBranch::W),
+        1 => ([(e(2, 1) - e(1, 2)) / s, s / 4.0, (e(0, 1) + e(1, 0)) / s, (e(0, 2) + e(2, 0)) / s], QuatBranch::X),
+        2 => ([(e(0, 2) - e(2, 0)) / s, (e(0, 1) + e(1, 0)) / s, s / 4.0, (e(1, 2) + e(2, 1)) / s], QuatBranch::Y),
+        _ => ([(e(1, 0) - e(0, 1)) / s, (e(0, 2) + e(2, 0)) / s, (e(1, 2) + e(2, 1)) / s, s / 4.0], QuatBranch::Z),
     };
     let q = quat::from_wxyz(q).normalize();
     // The sign convention of the JS API: w ≥ 0 (w = 0: leave the sign the branch gave).
@@ -153,12 +96,7 @@ pub fn mat3_to_quat_naive(m: &DMat3) -> DQuat {
     let e = |r: usize, c: usize| m.col(c)[r];
     let q0 = (1.0 + e(0, 0) + e(1, 1) + e(2, 2)).max(0.0).sqrt() / 2.0;
     let d = 4.0 * q0;
-    quat::from_wxyz([
-        q0,
-        (e(2, 1) - e(1, 2)) / d,
-        (e(0, 2) - e(2, 0)) / d,
-        (e(1, 0) - e(0, 1)) / d,
-    ])
+    quat::from_wxyz([q0, (e(2, 1) - e(1, 2)) / d, (e(0, 2) - e(2, 0)) / d, (e(1, 0) - e(0, 1)) / d])
 }
 
 /// The rotation nearest to any matrix `m` in the Frobenius norm: the `R ∈ SO(3)` that maximises `tr(Rᵀm)`,
@@ -183,12 +121,7 @@ pub fn nearest_rotation(m: &DMat3) -> (DQuat, DMat3) {
     ];
     let (values, vectors) = jacobi_eigen4(n);
     let best = (0..4).fold(0, |b, i| if values[i] > values[b] { i } else { b });
-    let v = [
-        vectors[0][best],
-        vectors[1][best],
-        vectors[2][best],
-        vectors[3][best],
-    ];
+    let v = [vectors[0][best], vectors[1][best], vectors[2][best], vectors[3][best]];
     let q = quat::from_wxyz(v).normalize();
     let q = if q.w < 0.0 { -q } else { q };
     (q, quat_to_mat3(q))
@@ -198,12 +131,7 @@ pub fn nearest_rotation(m: &DMat3) -> (DQuat, DMat3) {
 // Rows p and q are updated together, entry by entry: an index loop says that most plainly.
 #[allow(clippy::needless_range_loop)]
 fn jacobi_eigen4(mut a: [[f64; 4]; 4]) -> ([f64; 4], [[f64; 4]; 4]) {
-    let mut v = [
-        [1.0, 0.0, 0.0, 0.0],
-        [0.0, 1.0, 0.0, 0.0],
-        [0.0, 0.0, 1.0, 0.0],
-        [0.0, 0.0, 0.0, 1.0],
-    ];
+    let mut v = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]];
     for _sweep in 0..50 {
         let off: f64 = (0..4)
             .flat_map(|i| (0..4).filter(move |&j| j != i).map(move |j| (i, j)))

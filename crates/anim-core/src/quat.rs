@@ -156,10 +156,7 @@ pub fn rotate(q: DQuat, v: DVec3) -> Result<DVec3, AnimError> {
 ///
 /// Both are the same rotation; this picks one so that rotations can be compared component by component.
 pub fn canonical(q: DQuat) -> DQuat {
-    let key = [q.w, q.x, q.y, q.z]
-        .into_iter()
-        .find(|c| *c != 0.0)
-        .unwrap_or(0.0);
+    let key = [q.w, q.x, q.y, q.z].into_iter().find(|c| *c != 0.0).unwrap_or(0.0);
     if key < 0.0 { -q } else { q }
 }
 
@@ -172,4 +169,24 @@ pub fn rotation_angle_between(a: DQuat, b: DQuat) -> f64 {
     let s = (a + b).length();
     let half = d.atan2(s).min(s.atan2(d));
     4.0 * half
+}
+
+/// The shortest rotation taking the direction of `from` to the direction of `to`, as a unit quaternion:
+/// `rotate(from_rotation_arc(a, b), a)` is parallel to `b`.
+///
+/// Opposite directions (180°): every axis perpendicular to `from` works; the one from
+/// `DVec3::any_orthonormal_vector` is used.
+///
+/// # Errors
+/// [`AnimError::ZeroVector`] when either vector has zero length.
+pub fn from_rotation_arc(from: DVec3, to: DVec3) -> Result<DQuat, AnimError> {
+    let (a, b) = (from.try_normalize().ok_or(AnimError::ZeroVector)?, to.try_normalize().ok_or(AnimError::ZeroVector)?);
+    let d = a.dot(b);
+    // Antiparallel: 1 + d = 0, the half-way vector is undefined; turn 180° about any perpendicular axis.
+    if d < -1.0 + 1e-12 {
+        let axis = a.any_orthonormal_vector();
+        return Ok(DQuat::from_xyzw(axis.x, axis.y, axis.z, 0.0));
+    }
+    let c = a.cross(b);
+    Ok(DQuat::from_xyzw(c.x, c.y, c.z, 1.0 + d).normalize())
 }

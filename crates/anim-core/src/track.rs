@@ -51,11 +51,7 @@ fn check_times(times: impl Iterator<Item = f64>) -> Result<(), AnimError> {
         prev = t;
         any = true;
     }
-    if any {
-        Ok(())
-    } else {
-        Err(AnimError::BadKeys("a track needs at least one key"))
-    }
+    if any { Ok(()) } else { Err(AnimError::BadKeys("a track needs at least one key")) }
 }
 
 /// The segment `i` with `times[i] <= t < times[i + 1]` and the local parameter in `[0, 1]`, or `None`
@@ -93,11 +89,7 @@ impl PositionTrack {
             PositionInterp::EaseInOut | PositionInterp::Linear => DVec3::ZERO,
             PositionInterp::CatmullRom => {
                 let (a, b) = (i.saturating_sub(1), (i + 1).min(k.len() - 1));
-                if a == b {
-                    DVec3::ZERO
-                } else {
-                    (k[b].value - k[a].value) / (k[b].time - k[a].time)
-                }
+                if a == b { DVec3::ZERO } else { (k[b].value - k[a].value) / (k[b].time - k[a].time) }
             }
         }
     }
@@ -114,13 +106,7 @@ impl PositionTrack {
                 }
                 // Velocities per second become velocities per unit of u: times the segment's duration.
                 let d = b.time - a.time;
-                hermite::curve(
-                    a.value,
-                    self.key_velocity(i) * d,
-                    self.key_velocity(i + 1) * d,
-                    b.value,
-                    u,
-                )
+                hermite::curve(a.value, self.key_velocity(i) * d, self.key_velocity(i + 1) * d, b.value, u)
             }
         }
     }
@@ -175,18 +161,8 @@ impl OrientationTrack {
         }
         let times: Vec<f64> = keys.iter().map(|k| k.time).collect();
         let (controls_out, controls_in) = squad_controls(&times, &qs);
-        let angles = qs
-            .iter()
-            .map(|q| euler::quat_to_ypr(*q).expect("normalised above"))
-            .collect();
-        Ok(Self {
-            times,
-            keys: qs,
-            controls_out,
-            controls_in,
-            angles,
-            interp,
-        })
+        let angles = qs.iter().map(|q| euler::quat_to_ypr(*q).expect("normalised above")).collect();
+        Ok(Self { times, keys: qs, controls_out, controls_in, angles, interp })
     }
 
     /// The orientation at time `t` (clamped to the first and last key), a unit quaternion.
@@ -195,14 +171,10 @@ impl OrientationTrack {
             Err(i) => self.keys[i],
             Ok((i, u)) => match self.interp {
                 OrientationInterp::Slerp => interp::slerp(self.keys[i], self.keys[i + 1], u),
-                OrientationInterp::Squad => interp::squad(
-                    self.keys[i],
-                    self.controls_out[i],
-                    self.controls_in[i + 1],
-                    self.keys[i + 1],
-                    u,
-                )
-                .normalize(),
+                OrientationInterp::Squad => {
+                    interp::squad(self.keys[i], self.controls_out[i], self.controls_in[i + 1], self.keys[i + 1], u)
+                        .normalize()
+                }
                 OrientationInterp::Euler => {
                     let a = euler::lerp_ypr(self.angles[i], self.angles[i + 1], u);
                     euler::ypr_to_quat(a.yaw, a.pitch, a.roll)
@@ -228,26 +200,16 @@ fn squad_controls(times: &[f64], qs: &[DQuat]) -> (Vec<DQuat>, Vec<DQuat>) {
         let q = qs[i];
         let qi = quat::conj(q);
         let (a, h0) = if i > 0 {
-            (
-                interp::log_unit(quat::mul(qi, qs[i - 1])),
-                times[i] - times[i - 1],
-            )
+            (interp::log_unit(quat::mul(qi, qs[i - 1])), times[i] - times[i - 1])
         } else {
             (DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0), 0.0)
         };
         let (b, h1) = if i + 1 < n {
-            (
-                interp::log_unit(quat::mul(qi, qs[i + 1])),
-                times[i + 1] - times[i],
-            )
+            (interp::log_unit(quat::mul(qi, qs[i + 1])), times[i + 1] - times[i])
         } else {
             (DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0), 0.0)
         };
-        let omega = if h0 + h1 > 0.0 {
-            (b - a) * (1.0 / (h0 + h1))
-        } else {
-            b * 0.0
-        };
+        let omega = if h0 + h1 > 0.0 { (b - a) * (1.0 / (h0 + h1)) } else { b * 0.0 };
         out.push(quat::mul(q, interp::exp_pure((omega * h1 - b) * 0.5)));
         inn.push(quat::mul(q, interp::exp_pure((-a - omega * h0) * 0.5)));
     }

@@ -149,4 +149,19 @@ tests! {
             }
         }
     }
+
+    fn rotation_arc_matches_nalgebra() {
+        let mut rng = Rng::new(106);
+        for i in 0..2000 {
+            let a = DVec3::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(-1.0, 1.0));
+            let b = if i % 10 == 0 { -a * 2.0 } else { DVec3::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(-1.0, 1.0)) };
+            let q = quat::from_rotation_arc(a, b).unwrap();
+            assert!((quat::rotate(q, a.normalize()).unwrap() - b.normalize()).length() < 1e-12);
+            if i % 10 != 0 {
+                let na = UnitQuaternion::rotation_between(&Vector3::new(a.x, a.y, a.z), &Vector3::new(b.x, b.y, b.z)).unwrap();
+                same_rotation(q, from_na(&na), 1e-12);
+            }
+        }
+        assert!(quat::from_rotation_arc(DVec3::ZERO, DVec3::X).is_err());
+    }
 }

@@ -7,15 +7,11 @@ use common::*;
 browser!();
 
 fn flat(qs: &[DQuat]) -> Vec<f32> {
-    qs.iter()
-        .flat_map(|q| quat::to_wxyz(*q).map(|c| c as f32))
-        .collect()
+    qs.iter().flat_map(|q| quat::to_wxyz(*q).map(|c| c as f32)).collect()
 }
 
 fn unflat(v: &[f32]) -> Vec<DQuat> {
-    v.chunks_exact(4)
-        .map(|c| quat::from_wxyz([c[0] as f64, c[1] as f64, c[2] as f64, c[3] as f64]))
-        .collect()
+    v.chunks_exact(4).map(|c| quat::from_wxyz([c[0] as f64, c[1] as f64, c[2] as f64, c[3] as f64])).collect()
 }
 
 tests! {

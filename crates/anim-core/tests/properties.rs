@@ -8,9 +8,7 @@ use std::f64::consts::{FRAC_PI_2, PI};
 
 fn unit_quat() -> impl Strategy<Value = DQuat> {
     (-1.0..1.0f64, -1.0..1.0f64, -1.0..1.0f64, -1.0..1.0f64)
-        .prop_filter("not near zero", |(a, b, c, d)| {
-            a * a + b * b + c * c + d * d > 1e-3
-        })
+        .prop_filter("not near zero", |(a, b, c, d)| a * a + b * b + c * c + d * d > 1e-3)
         .prop_map(|(a, b, c, d)| DQuat::from_xyzw(a, b, c, d).normalize())
 }
 
@@ -21,9 +19,7 @@ fn unit_axis() -> impl Strategy<Value = DVec3> {
 }
 
 fn rot_dist(a: DQuat, b: DQuat) -> f64 {
-    (a.normalize() - b.normalize())
-        .length()
-        .min((a.normalize() + b.normalize()).length())
+    (a.normalize() - b.normalize()).length().min((a.normalize() + b.normalize()).length())
 }
 
 proptest! {

@@ -9,16 +9,11 @@ use serde_json::Value;
 browser!();
 
 fn vectors() -> Value {
-    serde_json::from_str(include_str!("../../../tests/vectors/vectors.json"))
-        .expect("vectors.json parses")
+    serde_json::from_str(include_str!("../../../tests/vectors/vectors.json")).expect("vectors.json parses")
 }
 
 fn nums(v: &Value) -> Vec<f64> {
-    v.as_array()
-        .expect("array")
-        .iter()
-        .map(|x| x.as_f64().expect("number"))
-        .collect()
+    v.as_array().expect("array").iter().map(|x| x.as_f64().expect("number")).collect()
 }
 
 fn q(v: &Value) -> DQuat {

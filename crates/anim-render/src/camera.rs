@@ -21,13 +21,7 @@ impl Default for OrbitCamera {
     /// Three-quarter view from the front-left and above, so that nose, top and left wing of an unrotated
     /// body are all visible.
     fn default() -> Self {
-        Self {
-            target: Vec3::ZERO,
-            azimuth: 0.65,
-            elevation: 0.38,
-            distance: 6.0,
-            fov_y: 40f32.to_radians(),
-        }
+        Self { target: Vec3::ZERO, azimuth: 0.65, elevation: 0.38, distance: 6.0, fov_y: 40f32.to_radians() }
     }
 }
 
@@ -44,11 +38,7 @@ impl OrbitCamera {
 
     /// The view-projection matrix for an aspect ratio `width / height` (wgpu's clip space, z in [0, 1]).
     pub fn view_proj(&self, aspect: f32) -> Mat4 {
-        let aspect = if aspect.is_finite() && aspect > 0.0 {
-            aspect
-        } else {
-            1.0
-        };
+        let aspect = if aspect.is_finite() && aspect > 0.0 { aspect } else { 1.0 };
         let view = glam::camera::rh::view::look_at_mat4(self.eye(), self.target, Vec3::Y);
         let proj = glam::camera::rh::proj::directx::perspective(self.fov_y, aspect, 0.05, 200.0);
         proj * view

@@ -5,7 +5,7 @@
 //! so the same scene renders offscreen in `cargo test` and on a page's canvas (WebGPU or WebGL2).
 //!
 //! The frame's data crosses in one call per kind as flat `f32` slices with a documented layout
-//! ([`Renderer::set_bodies`], [`Renderer::set_camera`]); buffers only grow, so nothing is allocated per frame
+//! ([`Renderer::set_bodies`], [`Renderer::set_lines`], [`Renderer::set_camera`]); buffers only grow, so nothing is allocated per frame
 //! once running.
 //!
 //! Coordinates are the lecture's: right-handed, y up; a body's nose points along its +z, its top along +y
@@ -17,5 +17,8 @@ mod mesh;
 mod renderer;
 
 pub use camera::OrbitCamera;
-pub use mesh::{MeshVertex, airplane_mesh, axes_mesh, grid_lines};
-pub use renderer::{BODY_FLOATS, BodyDataError, Renderer, RendererOptions};
+pub use mesh::{MeshVertex, airplane_mesh, axes_mesh, camera_mesh, grid_lines, ring_mesh, sphere_mesh, up_arrow_mesh};
+pub use renderer::{
+    BODY_FLOATS, BodyDataError, KIND_AIRPLANE, KIND_ARROW, KIND_CAMERA, KIND_RING, KIND_SPHERE, LINE_VERTEX_FLOATS,
+    Renderer, RendererOptions,
+};

@@ -29,42 +29,33 @@ pub mod palette {
     /// Navigation lights: red on the left wing tip (+x), green on the right (−x), as on real aircraft.
     pub const LEFT_LIGHT: [f32; 3] = [0.90, 0.02, 0.02];
     pub const RIGHT_LIGHT: [f32; 3] = [0.02, 0.75, 0.10];
+    pub const CAMERA_BODY: [f32; 3] = [0.30, 0.34, 0.42];
+    pub const LENS: [f32; 3] = [0.05, 0.05, 0.07];
+    pub const LENS_RING: [f32; 3] = [0.95, 0.40, 0.02];
+    pub const UP_ARROW: [f32; 3] = [0.95, 0.85, 0.20];
+    pub const WHITE: [f32; 3] = [0.90, 0.90, 0.90];
     pub const GRID: [f32; 3] = [0.035, 0.040, 0.050];
     pub const GRID_MAJOR: [f32; 3] = [0.075, 0.085, 0.10];
 }
 
 fn push_quad(out: &mut Vec<MeshVertex>, corners: [Vec3; 4], color: [f32; 3]) {
-    let n = (corners[1] - corners[0])
-        .cross(corners[2] - corners[0])
-        .normalize_or_zero();
+    let n = (corners[1] - corners[0]).cross(corners[2] - corners[0]).normalize_or_zero();
     for i in [0, 1, 2, 0, 2, 3] {
-        out.push(MeshVertex {
-            position: corners[i].to_array(),
-            normal: n.to_array(),
-            color,
-        });
+        out.push(MeshVertex { position: corners[i].to_array(), normal: n.to_array(), color });
     }
 }
 
 fn push_triangle(out: &mut Vec<MeshVertex>, a: Vec3, b: Vec3, c: Vec3, color: [f32; 3]) {
     let n = (b - a).cross(c - a).normalize_or_zero();
     for p in [a, b, c] {
-        out.push(MeshVertex {
-            position: p.to_array(),
-            normal: n.to_array(),
-            color,
-        });
+        out.push(MeshVertex { position: p.to_array(), normal: n.to_array(), color });
     }
 }
 
 /// An axis-aligned box from `lo` to `hi`, faces wound counter-clockwise seen from outside.
 fn push_box(out: &mut Vec<MeshVertex>, lo: Vec3, hi: Vec3, color: [f32; 3]) {
     let c = |x: bool, y: bool, z: bool| {
-        Vec3::new(
-            if x { hi.x } else { lo.x },
-            if y { hi.y } else { lo.y },
-            if z { hi.z } else { lo.z },
-        )
+        Vec3::new(if x { hi.x } else { lo.x }, if y { hi.y } else { lo.y }, if z { hi.z } else { lo.z })
     };
     let (f, t) = (false, true);
     push_quad(out, [c(t, f, f), c(t, t, f), c(t, t, t), c(t, f, t)], color); // +x
@@ -81,12 +72,7 @@ fn push_pyramid(out: &mut Vec<MeshVertex>, base: Vec3, dir: Vec3, r: f32, color:
     let axis = dir.normalize();
     let u = axis.any_orthonormal_vector();
     let v = axis.cross(u);
-    let corners = [
-        base + r * (u + v),
-        base + r * (-u + v),
-        base + r * (-u - v),
-        base + r * (u - v),
-    ];
+    let corners = [base + r * (u + v), base + r * (-u + v), base + r * (-u - v), base + r * (u - v)];
     let apex = base + dir;
     for i in 0..4 {
         push_triangle(out, corners[i], corners[(i + 1) % 4], apex, color);
@@ -104,18 +90,8 @@ pub fn airplane_mesh() -> Vec<MeshVertex> {
     push_pyramid(&mut m, v(0.0, 0.0, 0.8), v(0.0, 0.0, 0.45), 0.13, NOSE);
     push_box(&mut m, v(-0.09, 0.13, 0.25), v(0.09, 0.24, 0.62), CANOPY);
     push_box(&mut m, v(-1.05, -0.03, -0.22), v(1.05, 0.03, 0.28), WING);
-    push_box(
-        &mut m,
-        v(1.05, -0.045, -0.22),
-        v(1.2, 0.045, 0.28),
-        LEFT_LIGHT,
-    );
-    push_box(
-        &mut m,
-        v(-1.2, -0.045, -0.22),
-        v(-1.05, 0.045, 0.28),
-        RIGHT_LIGHT,
-    );
+    push_box(&mut m, v(1.05, -0.045, -0.22), v(1.2, 0.045, 0.28), LEFT_LIGHT);
+    push_box(&mut m, v(-1.2, -0.045, -0.22), v(-1.05, 0.045, 0.28), RIGHT_LIGHT);
     push_box(&mut m, v(-0.45, -0.025, -1.0), v(0.45, 0.025, -0.72), WING);
     push_box(&mut m, v(-0.025, 0.13, -1.0), v(0.025, 0.62, -0.66), FIN);
     m
@@ -134,6 +110,125 @@ pub fn axes_mesh(len: f32) -> Vec<MeshVertex> {
         push_box(&mut m, lo.min(hi), lo.max(hi), color);
         push_pyramid(&mut m, dir * shaft, dir * head, head_r, color);
     }
+    // Labels just beyond each tip, made of strokes (thin boxes) in the plane the axis leaves from.
+    let s = 0.09 * len;
+    let at = |d: Vec3| d * (len + 1.4 * s);
+    push_glyph(&mut m, 'x', at(Vec3::X) + Vec3::new(0.0, 1.2 * s, 0.0), Vec3::X, Vec3::Y, s, X_AXIS);
+    push_glyph(&mut m, 'y', at(Vec3::Y), Vec3::X, Vec3::Y, s, Y_AXIS);
+    push_glyph(&mut m, 'z', at(Vec3::Z) + Vec3::new(0.0, 1.2 * s, 0.0), Vec3::Z, Vec3::Y, s, Z_AXIS);
+    m
+}
+
+/// A thin box from `a` to `b` (a stroke of a glyph) of half-thickness `w`.
+fn push_stroke(out: &mut Vec<MeshVertex>, a: Vec3, b: Vec3, w: f32, color: [f32; 3]) {
+    let d = b - a;
+    let len = d.length();
+    if len == 0.0 {
+        return;
+    }
+    let f = d / len;
+    let u = f.any_orthonormal_vector();
+    let v = f.cross(u);
+    let c = |s: f32, t: f32, e: Vec3| e + w * (s * u + t * v);
+    let (p, q) = (a, b);
+    let quads = [
+        [c(-1.0, -1.0, p), c(1.0, -1.0, p), c(1.0, -1.0, q), c(-1.0, -1.0, q)],
+        [c(1.0, -1.0, p), c(1.0, 1.0, p), c(1.0, 1.0, q), c(1.0, -1.0, q)],
+        [c(1.0, 1.0, p), c(-1.0, 1.0, p), c(-1.0, 1.0, q), c(1.0, 1.0, q)],
+        [c(-1.0, 1.0, p), c(-1.0, -1.0, p), c(-1.0, -1.0, q), c(-1.0, 1.0, q)],
+    ];
+    for quad in quads {
+        push_quad(out, quad, color);
+    }
+}
+
+/// The letter `x`, `y` or `z` of height `2s` centred at `c`, in the plane of `right` and `up`.
+fn push_glyph(out: &mut Vec<MeshVertex>, letter: char, c: Vec3, right: Vec3, up: Vec3, s: f32, color: [f32; 3]) {
+    let p = |x: f32, y: f32| c + s * (x * right + y * up);
+    let w = 0.12 * s;
+    let strokes: &[((f32, f32), (f32, f32))] = match letter {
+        'x' => &[((-0.7, -1.0), (0.7, 1.0)), ((-0.7, 1.0), (0.7, -1.0))],
+        'y' => &[((-0.7, 1.0), (0.0, 0.0)), ((0.7, 1.0), (0.0, 0.0)), ((0.0, 0.0), (0.0, -1.0))],
+        _ => &[((-0.7, 1.0), (0.7, 1.0)), ((0.7, 1.0), (-0.7, -1.0)), ((-0.7, -1.0), (0.7, -1.0))],
+    };
+    for ((ax, ay), (bx, by)) in strokes {
+        push_stroke(out, p(*ax, *ay), p(*bx, *by), w, color);
+    }
+}
+
+/// A spaceship-like camera: a box with a dark lens and an orange lens ring at the front (+z), a fin and a
+/// handle on top (+y), a yellow stripe on its left side (+x). About 1.6 long.
+pub fn camera_mesh() -> Vec<MeshVertex> {
+    use palette::*;
+    let mut m = Vec::with_capacity(512);
+    let v = Vec3::new;
+    push_box(&mut m, v(-0.35, -0.3, -0.7), v(0.35, 0.3, 0.45), CAMERA_BODY);
+    push_box(&mut m, v(-0.24, -0.24, 0.45), v(0.24, 0.24, 0.62), LENS_RING);
+    push_box(&mut m, v(-0.17, -0.17, 0.62), v(0.17, 0.17, 0.8), LENS);
+    push_box(&mut m, v(-0.03, 0.3, -0.65), v(0.03, 0.62, -0.15), FIN);
+    push_box(&mut m, v(0.35, -0.06, -0.6), v(0.38, 0.06, 0.35), UP_ARROW);
+    push_box(&mut m, v(-0.38, -0.06, -0.6), v(-0.35, 0.06, 0.35), WHITE);
+    m
+}
+
+/// A ring (torus) of radius 1 about the z axis, in the xy plane, with tube radius `tube`, white (tinted
+/// per instance), and four tick marks so that its turning is visible.
+pub fn ring_mesh(tube: f32) -> Vec<MeshVertex> {
+    let (seg, sides) = (72, 10);
+    let mut m = Vec::with_capacity(seg * sides * 6 + 64);
+    let point = |i: usize, j: usize| {
+        let a = i as f32 / seg as f32 * core::f32::consts::TAU;
+        let b = j as f32 / sides as f32 * core::f32::consts::TAU;
+        let centre = Vec3::new(a.cos(), a.sin(), 0.0);
+        let n = centre * b.cos() + Vec3::Z * b.sin();
+        (centre + tube * n, n)
+    };
+    for i in 0..seg {
+        for j in 0..sides {
+            let corners = [point(i, j), point(i + 1, j), point(i + 1, j + 1), point(i, j + 1)];
+            for k in [0, 1, 2, 0, 2, 3] {
+                let (p, n) = corners[k];
+                m.push(MeshVertex { position: p.to_array(), normal: n.to_array(), color: palette::WHITE });
+            }
+        }
+    }
+    for k in 0..4 {
+        let a = k as f32 * core::f32::consts::FRAC_PI_2;
+        let d = Vec3::new(a.cos(), a.sin(), 0.0);
+        push_box(
+            &mut m,
+            d * (1.0 - 2.5 * tube) - Vec3::splat(1.5 * tube),
+            d * (1.0 - 2.5 * tube) + Vec3::splat(1.5 * tube),
+            palette::WHITE,
+        );
+    }
+    m
+}
+
+/// A sphere of radius 1 (latitude–longitude, smooth normals), white (tinted per instance).
+pub fn sphere_mesh(rings: usize, segments: usize) -> Vec<MeshVertex> {
+    let mut m = Vec::with_capacity(rings * segments * 6);
+    let p = |i: usize, j: usize| {
+        let th = i as f32 / rings as f32 * core::f32::consts::PI;
+        let ph = j as f32 / segments as f32 * core::f32::consts::TAU;
+        Vec3::new(th.sin() * ph.cos(), th.cos(), th.sin() * ph.sin())
+    };
+    for i in 0..rings {
+        for j in 0..segments {
+            let c = [p(i, j), p(i + 1, j), p(i + 1, j + 1), p(i, j + 1)];
+            for k in [0, 2, 1, 0, 3, 2] {
+                m.push(MeshVertex { position: c[k].to_array(), normal: c[k].to_array(), color: palette::WHITE });
+            }
+        }
+    }
+    m
+}
+
+/// An arrow of length 1 along +y from the origin (the "up" direction), yellow.
+pub fn up_arrow_mesh() -> Vec<MeshVertex> {
+    let mut m = Vec::with_capacity(64);
+    push_box(&mut m, Vec3::new(-0.03, 0.0, -0.03), Vec3::new(0.03, 0.78, 0.03), palette::UP_ARROW);
+    push_pyramid(&mut m, Vec3::new(0.0, 0.78, 0.0), Vec3::new(0.0, 0.22, 0.0), 0.08, palette::UP_ARROW);
     m
 }
 
@@ -144,18 +239,8 @@ pub fn grid_lines(y: f32, half: f32, step: f32) -> Vec<MeshVertex> {
     let mut out = Vec::with_capacity((4 * (2 * n + 1)) as usize);
     for i in -n..=n {
         let s = i as f32 * step;
-        let color = if i % 5 == 0 {
-            palette::GRID_MAJOR
-        } else {
-            palette::GRID
-        };
-        let line = |a: Vec3, b: Vec3| {
-            [a, b].map(|p| MeshVertex {
-                position: p.to_array(),
-                normal: [0.0; 3],
-                color,
-            })
-        };
+        let color = if i % 5 == 0 { palette::GRID_MAJOR } else { palette::GRID };
+        let line = |a: Vec3, b: Vec3| [a, b].map(|p| MeshVertex { position: p.to_array(), normal: [0.0; 3], color });
         out.extend(line(Vec3::new(s, y, -half), Vec3::new(s, y, half)));
         out.extend(line(Vec3::new(-half, y, s), Vec3::new(half, y, s)));
     }

@@ -10,26 +10,15 @@ const Q0_YPR: [f64; 3] = [-30.0, 0.0, 0.0];
 const Q1_YPR: [f64; 3] = [120.0, -35.0, 60.0];
 
 fn scene_bodies(t: f64) -> Vec<f32> {
-    let q = |ypr: [f64; 3]| {
-        euler::ypr_to_quat(
-            ypr[0].to_radians(),
-            ypr[1].to_radians(),
-            ypr[2].to_radians(),
-        )
-    };
+    let q = |ypr: [f64; 3]| euler::ypr_to_quat(ypr[0].to_radians(), ypr[1].to_radians(), ypr[2].to_radians());
     let q = interp::slerp_shortest(q(Q0_YPR), q(Q1_YPR), t);
-    vec![
-        0.0, 0.0, 0.0, 1.0, q.w as f32, q.x as f32, q.y as f32, q.z as f32,
-    ]
+    bodies(&[Body::new(anim_render::KIND_AIRPLANE, q).axes(1.7).up(1.3)])
 }
 
 // Tolerance: lavapipe is deterministic run to run, but llvmpipe (GL) and other Mesa versions move
 // antialiased edge pixels; 0.5% of pixels off by more than 24 covers that and still catches a body
 // turned by one degree (which changes about 2% of this picture).
-const TOL: Tolerance = Tolerance {
-    channel: 24,
-    max_fraction: 0.005,
-};
+const TOL: Tolerance = Tolerance { channel: 24, max_fraction: 0.005 };
 
 #[test]
 fn slerp_scene_matches_reference() {
@@ -48,19 +37,9 @@ fn slerp_scene_changes_between_t0_and_t1() {
     let a = render_rgba(&gpu, &mut r, 160, 120);
     r.set_bodies(&scene_bodies(1.0)).unwrap();
     let b = render_rgba(&gpu, &mut r, 160, 120);
-    assert!(
-        non_background_fraction(&a) > 0.05,
-        "the body covers too little of the picture"
-    );
-    let changed = a
-        .chunks_exact(4)
-        .zip(b.chunks_exact(4))
-        .filter(|(p, q)| p != q)
-        .count();
-    assert!(
-        changed as f64 / (160.0 * 120.0) > 0.02,
-        "t = 0 and t = 1 look the same ({changed} pixels differ)"
-    );
+    assert!(non_background_fraction(&a) > 0.05, "the body covers too little of the picture");
+    let changed = a.chunks_exact(4).zip(b.chunks_exact(4)).filter(|(p, q)| p != q).count();
+    assert!(changed as f64 / (160.0 * 120.0) > 0.02, "t = 0 and t = 1 look the same ({changed} pixels differ)");
 }
 
 #[test]
@@ -69,11 +48,14 @@ fn body_data_of_wrong_length_is_refused_and_keeps_the_old_bodies() {
     let mut r = new_renderer(&gpu, 64, 64);
     r.set_bodies(&scene_bodies(0.0)).unwrap();
     let before = render_rgba(&gpu, &mut r, 64, 64);
-    assert!(r.set_bodies(&[0.0; 7]).is_err());
-    assert!(
-        r.set_bodies(&[f32::NAN, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0])
-            .is_err()
-    );
+    assert!(r.set_bodies(&[0.0; 15]).is_err());
+    let mut nan = scene_bodies(0.0);
+    nan[0] = f32::NAN;
+    assert!(r.set_bodies(&nan).is_err());
+    let mut bad_kind = scene_bodies(0.0);
+    bad_kind[12] = 9.0;
+    assert!(r.set_bodies(&bad_kind).is_err());
+    assert!(r.set_lines(&[0.0; 6]).is_err());
     assert_eq!(render_rgba(&gpu, &mut r, 64, 64), before);
 }
 

@@ -17,21 +17,14 @@ pub fn core_error(name: &str, e: AnimError) -> JsValue {
 
 /// A finite number.
 pub fn number(name: &str, v: f64) -> Result<f64, JsValue> {
-    if v.is_finite() {
-        Ok(v)
-    } else {
-        Err(error(format!("{name} must be a finite number, got {v}")))
-    }
+    if v.is_finite() { Ok(v) } else { Err(error(format!("{name} must be a finite number, got {v}"))) }
 }
 
 /// The numbers of an `Array`, `Float64Array` or `Float32Array`, all finite, exactly `len` of them.
 pub fn numbers(name: &str, v: &JsValue, len: usize) -> Result<Vec<f64>, JsValue> {
     let values = any_numbers(name, v)?;
     if values.len() != len {
-        return Err(error(format!(
-            "{name} must have {len} numbers, got {}",
-            values.len()
-        )));
+        return Err(error(format!("{name} must have {len} numbers, got {}", values.len())));
     }
     Ok(values)
 }
@@ -49,33 +42,22 @@ pub fn any_numbers(name: &str, v: &JsValue) -> Result<Vec<f64>, JsValue> {
             match item.as_f64() {
                 Some(x) => out.push(x),
                 None => {
-                    return Err(error(format!(
-                        "{name}[{i}] must be a number, got {}",
-                        type_name(&item)
-                    )));
+                    return Err(error(format!("{name}[{i}] must be a number, got {}", type_name(&item))));
                 }
             }
         }
         out
     } else {
-        return Err(error(format!(
-            "{name} must be an array of numbers, got {}",
-            type_name(v)
-        )));
+        return Err(error(format!("{name} must be an array of numbers, got {}", type_name(v))));
     };
     if let Some(i) = values.iter().position(|x| !x.is_finite()) {
-        return Err(error(format!(
-            "{name}[{i}] must be a finite number, got {}",
-            values[i]
-        )));
+        return Err(error(format!("{name}[{i}] must be a finite number, got {}", values[i])));
     }
     Ok(values)
 }
 
 fn type_name(v: &JsValue) -> String {
-    v.js_typeof()
-        .as_string()
-        .unwrap_or_else(|| "unknown".into())
+    v.js_typeof().as_string().unwrap_or_else(|| "unknown".into())
 }
 
 /// A quaternion `[w, x, y, z]`, any norm.
@@ -88,9 +70,7 @@ pub fn quaternion(name: &str, v: &JsValue) -> Result<DQuat, JsValue> {
 pub fn nonzero_quaternion(name: &str, v: &JsValue) -> Result<DQuat, JsValue> {
     let q = quaternion(name, v)?;
     if quat::normalize(q).is_err() {
-        return Err(error(format!(
-            "{name} must be a non-zero quaternion, got [0, 0, 0, 0]"
-        )));
+        return Err(error(format!("{name} must be a non-zero quaternion, got [0, 0, 0, 0]")));
     }
     Ok(q)
 }
@@ -104,9 +84,7 @@ pub fn vector(name: &str, v: &JsValue) -> Result<DVec3, JsValue> {
 /// A 3×3 matrix, 9 numbers row-major.
 pub fn matrix(name: &str, v: &JsValue) -> Result<DMat3, JsValue> {
     let n = numbers(name, v, 9)?;
-    Ok(DMat3::from_cols_array(&[
-        n[0], n[3], n[6], n[1], n[4], n[7], n[2], n[5], n[8],
-    ]))
+    Ok(DMat3::from_cols_array(&[n[0], n[3], n[6], n[1], n[4], n[7], n[2], n[5], n[8]]))
 }
 
 /// `q` as `[w, x, y, z]`.
@@ -147,12 +125,8 @@ pub fn point(name: &str, v: &JsValue) -> Result<Point, JsValue> {
     if let Some(x) = v.as_f64() {
         return Ok(Point::Scalar(number(name, x)?));
     }
-    let values = any_numbers(name, v).map_err(|_| {
-        error(format!(
-            "{name} must be a number or an array of numbers, got {}",
-            type_name(v)
-        ))
-    })?;
+    let values = any_numbers(name, v)
+        .map_err(|_| error(format!("{name} must be a number or an array of numbers, got {}", type_name(v))))?;
     if values.is_empty() {
         return Err(error(format!("{name} must not be empty")));
     }
@@ -171,11 +145,7 @@ pub fn points(named: &[(&str, &JsValue)]) -> Result<(Vec<Vec<f64>>, bool), JsVal
             None => shape = Some((this.0, this.1, name)),
             Some((s, n, first)) if (s, n) != this => {
                 let describe = |s: bool, n: usize| {
-                    if s {
-                        "a number".to_string()
-                    } else {
-                        format!("an array of {n}")
-                    }
+                    if s { "a number".to_string() } else { format!("an array of {n}") }
                 };
                 return Err(error(format!(
                     "{name} must have the shape of {first} ({}), got {}",
@@ -205,47 +175,28 @@ pub fn map_components(
         }
         out.push(f(&args)?);
     }
-    Ok(if scalar {
-        JsValue::from_f64(out[0])
-    } else {
-        js_sys::Float64Array::from(out.as_slice()).into()
-    })
+    Ok(if scalar { JsValue::from_f64(out[0]) } else { js_sys::Float64Array::from(out.as_slice()).into() })
 }
 
 /// A parameter that must lie in `[lo, hi]`.
 pub fn in_range(name: &str, v: f64, lo: f64, hi: f64) -> Result<f64, JsValue> {
     let v = number(name, v)?;
-    if (lo..=hi).contains(&v) {
-        Ok(v)
-    } else {
-        Err(error(format!("{name} must lie in [{lo}, {hi}], got {v}")))
-    }
+    if (lo..=hi).contains(&v) { Ok(v) } else { Err(error(format!("{name} must lie in [{lo}, {hi}], got {v}"))) }
 }
 
 /// A `Float32Array`.
 pub fn f32_array(name: &str, v: &JsValue) -> Result<js_sys::Float32Array, JsValue> {
-    v.dyn_ref::<js_sys::Float32Array>().cloned().ok_or_else(|| {
-        error(format!(
-            "{name} must be a Float32Array, got {}",
-            type_name(v)
-        ))
-    })
+    v.dyn_ref::<js_sys::Float32Array>()
+        .cloned()
+        .ok_or_else(|| error(format!("{name} must be a Float32Array, got {}", type_name(v))))
 }
 
 /// A rotation matrix: 9 numbers row-major, orthonormal with determinant +1 within `ROTATION_TOLERANCE`.
 pub fn rotation_matrix(name: &str, v: &JsValue) -> Result<DMat3, JsValue> {
     let m = matrix(name, v)?;
     let (e, det) = anim_core::matrix::rotation_defect(&m);
-    if e > anim_core::matrix::ROTATION_TOLERANCE
-        || (det - 1.0).abs() > anim_core::matrix::ROTATION_TOLERANCE
-    {
-        return Err(core_error(
-            name,
-            AnimError::NotARotation {
-                orthogonality_error: e,
-                determinant: det,
-            },
-        ));
+    if e > anim_core::matrix::ROTATION_TOLERANCE || (det - 1.0).abs() > anim_core::matrix::ROTATION_TOLERANCE {
+        return Err(core_error(name, AnimError::NotARotation { orthogonality_error: e, determinant: det }));
     }
     Ok(m)
 }

@@ -59,14 +59,11 @@ impl CanvasRenderer {
         let (device, queue) = adapter
             .request_device(&wgpu::DeviceDescriptor {
                 label: Some("anim-wasm device"),
-                required_limits: wgpu::Limits::downlevel_webgl2_defaults()
-                    .using_resolution(adapter.limits()),
+                required_limits: wgpu::Limits::downlevel_webgl2_defaults().using_resolution(adapter.limits()),
                 ..Default::default()
             })
             .await
-            .map_err(|e| {
-                args::error(format!("{BACKEND_NAME}: the adapter refused a device: {e}"))
-            })?;
+            .map_err(|e| args::error(format!("{BACKEND_NAME}: the adapter refused a device: {e}")))?;
         let lost = Arc::new(AtomicBool::new(false));
         let lost_flag = lost.clone();
         device.set_device_lost_callback(move |_, _| lost_flag.store(true, Ordering::Relaxed));
@@ -79,11 +76,7 @@ impl CanvasRenderer {
         }));
         let mut config = surface
             .get_default_config(&adapter, width, height)
-            .ok_or_else(|| {
-                args::error(format!(
-                    "{BACKEND_NAME}: the canvas cannot be configured for this adapter"
-                ))
-            })?;
+            .ok_or_else(|| args::error(format!("{BACKEND_NAME}: the canvas cannot be configured for this adapter")))?;
         config.alpha_mode = wgpu::CompositeAlphaMode::Opaque;
         config.present_mode = wgpu::PresentMode::Fifo;
         surface.configure(&device, &config);
@@ -91,22 +84,11 @@ impl CanvasRenderer {
         let renderer = Renderer::new(
             &device,
             &queue,
-            RendererOptions {
-                color_format: config.format,
-                sample_count,
-            },
+            RendererOptions { color_format: config.format, sample_count },
             width,
             height,
         );
-        Ok(CanvasRenderer {
-            surface,
-            device,
-            queue,
-            config,
-            renderer,
-            lost,
-            gpu_error,
-        })
+        Ok(CanvasRenderer { surface, device, queue, config, renderer, lost, gpu_error })
     }
 
     /// `"webgpu"` or `"webgl2"`: the backend of this build.
@@ -134,13 +116,51 @@ impl CanvasRenderer {
         self.renderer.resize(width, height);
     }
 
-    /// Replaces the bodies: 8 floats each, position x, y, z; scale; orientation quaternion w, x, y, z.
-    /// Throws (and keeps the previous bodies) on a wrong length or a non-finite number.
+    /// Replaces the bodies: 16 floats each — position x, y, z; scale; quaternion w, x, y, z; tint r, g, b;
+    /// tint amount; kind (0 airplane, 1 camera, 2 ring, 3 sphere, 4 arrow); opacity; axes length; up-arrow
+    /// length (see anim-render's `BODY_FLOATS`). Throws (and keeps the previous bodies) on a wrong length,
+    /// a non-finite number or an unknown kind.
     #[wasm_bindgen(js_name = setBodies)]
     pub fn set_bodies(&mut self, data: &[f32]) -> Result<(), JsValue> {
-        self.renderer
-            .set_bodies(data)
-            .map_err(|e| args::error(format!("bodies: {e}")))
+        self.renderer.set_bodies(data).map_err(|e| args::error(format!("bodies: {e}")))
+    }
+
+    /// Replaces the world-space lines: a line list, 6 floats per vertex (x, y, z, r, g, b), two vertices
+    /// per segment. Throws (and keeps the previous lines) on a wrong length or a non-finite number.
+    #[wasm_bindgen(js_name = setLines)]
+    pub fn set_lines(&mut self, data: &[f32]) -> Result<(), JsValue> {
+        self.renderer.set_lines(data).map_err(|e| args::error(format!("lines: {e}")))
+    }
+
+    /// Shows or hides the ground grid and world axes.
+    #[wasm_bindgen(js_name = setShowGrid)]
+    pub fn set_show_grid(&mut self, show: bool) {
+        self.renderer.set_show_grid(show);
+    }
+
+    /// Sets the orbit camera: target point, azimuth and elevation (radians), distance.
+    #[wasm_bindgen(js_name = setCamera)]
+    pub fn set_camera(
+        &mut self,
+        tx: f32,
+        ty: f32,
+        tz: f32,
+        azimuth: f32,
+        elevation: f32,
+        distance: f32,
+    ) -> Result<(), JsValue> {
+        for (n, v) in
+            [("tx", tx), ("ty", ty), ("tz", tz), ("azimuth", azimuth), ("elevation", elevation), ("distance", distance)]
+        {
+            args::number(n, v as f64)?;
+        }
+        let mut c = self.renderer.camera();
+        c.target = glam::Vec3::new(tx, ty, tz);
+        c.azimuth = azimuth;
+        c.elevation = elevation.clamp(-OrbitCamera::MAX_ELEVATION, OrbitCamera::MAX_ELEVATION);
+        c.distance = distance.clamp(1.0, 60.0);
+        self.renderer.set_camera(c);
+        Ok(())
     }
 
     /// Turns the orbit camera by `(dx, dy)` radians (drag right: positive dx).
@@ -156,9 +176,7 @@ impl CanvasRenderer {
     /// Multiplies the camera distance by `factor` (> 1 zooms out), within the camera's range.
     pub fn zoom(&mut self, factor: f32) -> Result<(), JsValue> {
         if !(factor.is_finite() && factor > 0.0) {
-            return Err(args::error(format!(
-                "factor must be a positive finite number, got {factor}"
-            )));
+            return Err(args::error(format!("factor must be a positive finite number, got {factor}")));
         }
         let mut c = self.renderer.camera();
         c.zoom(factor);
@@ -176,9 +194,7 @@ impl CanvasRenderer {
     /// canvas, surface busy or being reconfigured); throws when the device is lost or a GPU error occurred.
     pub fn render(&mut self) -> Result<bool, JsValue> {
         if self.lost.load(Ordering::Relaxed) {
-            return Err(args::error(format!(
-                "{BACKEND_NAME}: the GPU device was lost"
-            )));
+            return Err(args::error(format!("{BACKEND_NAME}: the GPU device was lost")));
         }
         if let Some(e) = self.gpu_error.lock().ok().and_then(|mut s| s.take()) {
             return Err(args::error(format!("{BACKEND_NAME}: GPU error: {e}")));
@@ -187,8 +203,7 @@ impl CanvasRenderer {
             return Ok(false);
         }
         let frame = match self.surface.get_current_texture() {
-            wgpu::CurrentSurfaceTexture::Success(f)
-            | wgpu::CurrentSurfaceTexture::Suboptimal(f) => f,
+            wgpu::CurrentSurfaceTexture::Success(f) | wgpu::CurrentSurfaceTexture::Suboptimal(f) => f,
             wgpu::CurrentSurfaceTexture::Timeout | wgpu::CurrentSurfaceTexture::Occluded => {
                 return Ok(false);
             }
@@ -197,9 +212,7 @@ impl CanvasRenderer {
                 return Ok(false);
             }
             wgpu::CurrentSurfaceTexture::Validation => {
-                return Err(args::error(format!(
-                    "{BACKEND_NAME}: the canvas texture could not be acquired"
-                )));
+                return Err(args::error(format!("{BACKEND_NAME}: the canvas texture could not be acquired")));
             }
         };
         let view = frame.texture.create_view(&Default::default());

@@ -40,7 +40,7 @@ describe('page parameters', () => {
 
 describe('slerp demo state', () => {
   test('round trip through the URL', () => {
-    const s = { a: [10, -20.5, 30] as [number, number, number], b: [-170, 89, 0] as [number, number, number], t: 0.125 };
+    const s = { a: [10, -20.5, 30] as [number, number, number], b: [-170, 89, 0] as [number, number, number], t: 0.125, way: 'slide' as const };
     const query = writePageParams({ demo: 'slerp', lang: 'en', backend: 'auto', embed: false }, writeState(s));
     const page = readPageParams(query, []);
     expect(page.demo).toBe('slerp');

@@ -41,9 +41,20 @@ export async function backendOrder(choice: BackendChoice): Promise<Backend[]> {
   return ['webgl2'];
 }
 
+/** Where the orbit camera starts and returns on reset. */
+export interface CameraPose {
+  target?: [number, number, number];
+  azimuth?: number;
+  elevation?: number;
+  distance?: number;
+}
+
 export interface View3DOptions {
   backend: BackendChoice;
   lang: Lang;
+  camera?: CameraPose;
+  /** Ground grid and world axes (default shown). */
+  grid?: boolean;
   /** Called once, after the first frame has been presented. */
   onFirstFrame?: (backend: Backend) => void;
   /** Accessible description of what the view shows. */
@@ -55,6 +66,7 @@ export class View3D {
   private renderer: CanvasRenderer | null = null;
   private canvas: HTMLCanvasElement | null = null;
   private bodies: Float32Array = new Float32Array(0);
+  private lines: Float32Array = new Float32Array(0);
   private frameRequested = false;
   private firstFrameDone = false;
   private retries = 0;
@@ -78,13 +90,28 @@ export class View3D {
     return this.renderer ? (this.renderer.backend as Backend) : null;
   }
 
-  /** Replaces the bodies (8 floats each: position xyz, scale, quaternion wxyz) and schedules a frame. */
-  setBodies(data: Float32Array): void {
-    this.bodies = data;
+  /** Replaces the scene (see gpu/scene.ts for the layout) and schedules a frame. */
+  setScene(scene: { bodies: Float32Array; lines: Float32Array }): void {
+    this.bodies = scene.bodies;
+    this.lines = scene.lines;
     if (this.renderer) {
-      this.renderer.setBodies(data);
+      this.renderer.setBodies(scene.bodies);
+      this.renderer.setLines(scene.lines);
       this.requestRender();
     }
+  }
+
+  /** Puts the camera at the demo's start pose. */
+  resetCamera(): void {
+    this.camera((r) => this.applyCamera(r));
+  }
+
+  private applyCamera(r: CanvasRenderer): void {
+    const c = this.opts.camera;
+    r.resetCamera();
+    if (!c) return;
+    const t = c.target ?? [0, 0, 0];
+    r.setCamera(t[0], t[1], t[2], c.azimuth ?? 0.65, c.elevation ?? 0.38, c.distance ?? 6);
   }
 
   /** Schedules one frame on the next animation frame (several requests in one frame draw once). */
@@ -117,13 +144,16 @@ export class View3D {
       return;
     }
     this.host.append(
-      h('div', { class: 'view-tools' }, button(t(this.opts.lang, 'resetView'), () => this.camera((r) => r.resetCamera()), { class: 'small' })),
+      h('div', { class: 'view-tools' }, button(t(this.opts.lang, 'resetView'), () => this.resetCamera(), { class: 'small' })),
       h('p', { class: 'view-help' }, t(this.opts.lang, 'viewHelp')),
     );
     this.resizeObserver.observe(this.canvas);
     this.bindInput(this.canvas);
     this.fitCanvas();
+    this.renderer.setShowGrid(this.opts.grid ?? true);
+    this.applyCamera(this.renderer);
     this.renderer.setBodies(this.bodies);
+    this.renderer.setLines(this.lines);
     this.requestRender();
   }
 
@@ -228,7 +258,7 @@ export class View3D {
       },
       { passive: false },
     );
-    canvas.addEventListener('dblclick', () => this.camera((r) => r.resetCamera()));
+    canvas.addEventListener('dblclick', () => this.resetCamera());
     canvas.addEventListener('keydown', (e) => {
       const step = 0.08;
       const actions: Record<string, (r: CanvasRenderer) => void> = {
@@ -239,8 +269,8 @@ export class View3D {
         '+': (r) => r.zoom(1 / 1.1),
         '=': (r) => r.zoom(1 / 1.1),
         '-': (r) => r.zoom(1.1),
-        '0': (r) => r.resetCamera(),
-        Home: (r) => r.resetCamera(),
+        '0': (r) => this.applyCamera(r),
+        Home: (r) => this.applyCamera(r),
       };
       const a = actions[e.key];
       if (a) {

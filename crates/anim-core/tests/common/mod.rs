@@ -30,11 +30,7 @@ pub(crate) use browser;
 /// `|a − b| <= tol`, printing both and the difference otherwise.
 #[track_caller]
 pub fn close(a: f64, b: f64, tol: f64) {
-    assert!(
-        (a - b).abs() <= tol,
-        "expected {b}, got {a} (difference {:e}, tolerance {tol:e})",
-        a - b
-    );
+    assert!((a - b).abs() <= tol, "expected {b}, got {a} (difference {:e}, tolerance {tol:e})", a - b);
 }
 
 /// Component-wise, as quaternions (q and −q are different here).
@@ -52,9 +48,7 @@ pub fn close_q(a: DQuat, b: DQuat, tol: f64) {
 /// As rotations: q and −q count as the same.
 #[track_caller]
 pub fn same_rotation(a: DQuat, b: DQuat, tol: f64) {
-    let d = (a.normalize() - b.normalize())
-        .length()
-        .min((a.normalize() + b.normalize()).length());
+    let d = (a.normalize() - b.normalize()).length().min((a.normalize() + b.normalize()).length());
     assert!(
         d <= tol,
         "expected rotation {:?}, got {:?} (distance up to sign {d:e}, tolerance {tol:e})",
@@ -66,14 +60,8 @@ pub fn same_rotation(a: DQuat, b: DQuat, tol: f64) {
 /// Entry-wise matrices.
 #[track_caller]
 pub fn close_m(a: &DMat3, b: &DMat3, tol: f64) {
-    let d = (*a - *b)
-        .to_cols_array()
-        .iter()
-        .fold(0.0f64, |m, x| m.max(x.abs()));
-    assert!(
-        d <= tol,
-        "expected {b:?}, got {a:?} (max |difference| = {d:e}, tolerance {tol:e})"
-    );
+    let d = (*a - *b).to_cols_array().iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    assert!(d <= tol, "expected {b:?}, got {a:?} (max |difference| = {d:e}, tolerance {tol:e})");
 }
 
 /// A deterministic stream of pseudo-random numbers (xorshift), the same natively and in wasm.
@@ -96,11 +84,7 @@ impl Rng {
     }
     /// A unit quaternion, uniform on the 3-sphere (Shoemake's method).
     pub fn unit_quat(&mut self) -> DQuat {
-        let (u1, u2, u3) = (
-            self.next(),
-            self.next() * std::f64::consts::TAU,
-            self.next() * std::f64::consts::TAU,
-        );
+        let (u1, u2, u3) = (self.next(), self.next() * std::f64::consts::TAU, self.next() * std::f64::consts::TAU);
         let (a, b) = ((1.0 - u1).sqrt(), u1.sqrt());
         DQuat::from_xyzw(a * u2.sin(), a * u2.cos(), b * u3.sin(), b * u3.cos())
     }

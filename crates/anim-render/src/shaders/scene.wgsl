@@ -1,7 +1,8 @@
 // The scene shader: lit instanced meshes (bodies, axes) and unlit world-space lines (grid).
 //
-// Instance layout (matches BODY_FLOATS in renderer.rs): position.xyz, scale, then the orientation
-// quaternion as w, x, y, z (scalar first, as on the slides and in the JS API).
+// Instance layout (matches BODY_FLOATS in renderer.rs): position.xyz, scale; the orientation quaternion as
+// w, x, y, z (scalar first, as on the slides and in the JS API); tint rgb and amount; kind, opacity, axes
+// length, up-arrow length (the last two are used on the CPU).
 
 struct Globals {
     view_proj: mat4x4<f32>,
@@ -17,6 +18,7 @@ struct VertexOut {
     @builtin(position) clip: vec4<f32>,
     @location(0) normal: vec3<f32>,
     @location(1) color: vec3<f32>,
+    @location(2) opacity: f32,
 };
 
 // Rotates v by the unit quaternion q = (w, u): v + 2w(u × v) + 2u × (u × v), which equals q·v·q⁻¹.
@@ -33,6 +35,8 @@ fn vs_mesh(
     @location(2) color: vec3<f32>,
     @location(3) pos_scale: vec4<f32>,
     @location(4) rot_wxyz: vec4<f32>,
+    @location(5) tint: vec4<f32>,
+    @location(6) params: vec4<f32>,
 ) -> VertexOut {
     // Normalise here so that a slightly non-unit quaternion from the page never shears the body.
     let len = length(rot_wxyz);
@@ -44,20 +48,18 @@ fn vs_mesh(
     var out: VertexOut;
     out.clip = globals.view_proj * vec4<f32>(world, 1.0);
     out.normal = rotate(q, normal);
-    out.color = color;
+    out.color = mix(color, tint.rgb, clamp(tint.a, 0.0, 1.0));
+    out.opacity = clamp(params.y, 0.0, 1.0);
     return out;
 }
 
 @vertex
-fn vs_line(
-    @location(0) position: vec3<f32>,
-    @location(1) normal: vec3<f32>,
-    @location(2) color: vec3<f32>,
-) -> VertexOut {
+fn vs_line(@location(0) position: vec3<f32>, @location(1) color: vec3<f32>) -> VertexOut {
     var out: VertexOut;
     out.clip = globals.view_proj * vec4<f32>(position, 1.0);
     out.normal = vec3<f32>(0.0);
     out.color = color;
+    out.opacity = 1.0;
     return out;
 }
 
@@ -82,5 +84,5 @@ fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
     if (globals.params.x > 0.5) {
         rgb = srgb_encode(rgb);
     }
-    return vec4<f32>(rgb, 1.0);
+    return vec4<f32>(rgb, in.opacity);
 }

@@ -21,9 +21,7 @@ pub fn gpu() -> Gpu {
     let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
     desc.backends = wgpu::Backends::VULKAN | wgpu::Backends::GL;
     let instance = wgpu::Instance::new(desc);
-    let adapters = pollster::block_on(
-        instance.enumerate_adapters(wgpu::Backends::VULKAN | wgpu::Backends::GL),
-    );
+    let adapters = pollster::block_on(instance.enumerate_adapters(wgpu::Backends::VULKAN | wgpu::Backends::GL));
     let adapter = adapters
         .iter()
         .find(|a| a.get_info().device_type == wgpu::DeviceType::Cpu && a.get_info().backend == wgpu::Backend::Vulkan)
@@ -39,16 +37,11 @@ pub fn gpu() -> Gpu {
         });
     let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
         label: Some("anim-render test device"),
-        required_limits:
-            wgpu::Limits::downlevel_webgl2_defaults().using_resolution(adapter.limits()),
+        required_limits: wgpu::Limits::downlevel_webgl2_defaults().using_resolution(adapter.limits()),
         ..Default::default()
     }))
     .expect("the software adapter refused a device with WebGL2 limits");
-    Gpu {
-        adapter,
-        device,
-        queue,
-    }
+    Gpu { adapter, device, queue }
 }
 
 /// Renders one frame of `renderer` into a fresh `width × height` texture and returns its RGBA8 pixels.
@@ -56,11 +49,7 @@ pub fn render_rgba(gpu: &Gpu, renderer: &mut Renderer, width: u32, height: u32) 
     renderer.resize(width, height);
     let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
         label: Some("anim-render test target"),
-        size: wgpu::Extent3d {
-            width,
-            height,
-            depth_or_array_layers: 1,
-        },
+        size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
         mip_level_count: 1,
         sample_count: 1,
         dimension: wgpu::TextureDimension::D2,
@@ -81,23 +70,13 @@ pub fn render_rgba(gpu: &Gpu, renderer: &mut Renderer, width: u32, height: u32) 
         texture.as_image_copy(),
         wgpu::TexelCopyBufferInfo {
             buffer: &buffer,
-            layout: wgpu::TexelCopyBufferLayout {
-                offset: 0,
-                bytes_per_row: Some(row),
-                rows_per_image: Some(height),
-            },
+            layout: wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(row), rows_per_image: Some(height) },
         },
-        wgpu::Extent3d {
-            width,
-            height,
-            depth_or_array_layers: 1,
-        },
+        wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
     );
     gpu.queue.submit([encoder.finish()]);
     buffer.map_async(wgpu::MapMode::Read, .., |r| r.expect("map readback buffer"));
-    gpu.device
-        .poll(wgpu::PollType::wait_indefinitely())
-        .expect("poll device");
+    gpu.device.poll(wgpu::PollType::wait_indefinitely()).expect("poll device");
     let view = buffer.get_mapped_range(..).expect("mapped range");
     let mut out = Vec::with_capacity((width * height * 4) as usize);
     for y in 0..height as usize {
@@ -109,16 +88,7 @@ pub fn render_rgba(gpu: &Gpu, renderer: &mut Renderer, width: u32, height: u32) 
 
 pub fn new_renderer(gpu: &Gpu, width: u32, height: u32) -> Renderer {
     let sample_count = RendererOptions::supported_sample_count(&gpu.adapter, FORMAT);
-    Renderer::new(
-        &gpu.device,
-        &gpu.queue,
-        RendererOptions {
-            color_format: FORMAT,
-            sample_count,
-        },
-        width,
-        height,
-    )
+    Renderer::new(&gpu.device, &gpu.queue, RendererOptions { color_format: FORMAT, sample_count }, width, height)
 }
 
 fn reference_dir() -> PathBuf {
@@ -132,14 +102,11 @@ fn output_dir() -> PathBuf {
 }
 
 pub fn write_png(path: &std::path::Path, rgba: &[u8], width: u32, height: u32) {
-    let file =
-        std::fs::File::create(path).unwrap_or_else(|e| panic!("create {}: {e}", path.display()));
+    let file = std::fs::File::create(path).unwrap_or_else(|e| panic!("create {}: {e}", path.display()));
     let mut enc = png::Encoder::new(std::io::BufWriter::new(file), width, height);
     enc.set_color(png::ColorType::Rgba);
     enc.set_depth(png::BitDepth::Eight);
-    enc.write_header()
-        .and_then(|mut w| w.write_image_data(rgba))
-        .expect("write png");
+    enc.write_header().and_then(|mut w| w.write_image_data(rgba)).expect("write png");
 }
 
 fn read_png(path: &std::path::Path) -> (Vec<u8>, u32, u32) {
@@ -155,12 +122,7 @@ fn read_png(path: &std::path::Path) -> (Vec<u8>, u32, u32) {
     let mut reader = dec.read_info().expect("png header");
     let mut buf = vec![0; reader.output_buffer_size()];
     let info = reader.next_frame(&mut buf).expect("png data");
-    assert_eq!(
-        info.color_type,
-        png::ColorType::Rgba,
-        "{} must be RGBA",
-        path.display()
-    );
+    assert_eq!(info.color_type, png::ColorType::Rgba, "{} must be RGBA", path.display());
     buf.truncate(info.buffer_size());
     (buf, info.width, info.height)
 }
@@ -189,25 +151,12 @@ pub fn assert_matches_reference(name: &str, rgba: &[u8], width: u32, height: u32
         return;
     }
     let (expected, w, h) = read_png(&reference);
-    assert_eq!(
-        (w, h),
-        (width, height),
-        "{name}: reference is {w}×{h}, rendered {width}×{height}"
-    );
+    assert_eq!((w, h), (width, height), "{name}: reference is {w}×{h}, rendered {width}×{height}");
     let mut diff = vec![0u8; rgba.len()];
     let mut different = 0usize;
     let mut max_delta = 0u8;
-    for (i, (a, e)) in rgba
-        .chunks_exact(4)
-        .zip(expected.chunks_exact(4))
-        .enumerate()
-    {
-        let delta = a
-            .iter()
-            .zip(e)
-            .map(|(x, y)| x.abs_diff(*y))
-            .max()
-            .unwrap_or(0);
+    for (i, (a, e)) in rgba.chunks_exact(4).zip(expected.chunks_exact(4)).enumerate() {
+        let delta = a.iter().zip(e).map(|(x, y)| x.abs_diff(*y)).max().unwrap_or(0);
         max_delta = max_delta.max(delta);
         if delta > tol.channel {
             different += 1;
@@ -217,12 +166,7 @@ pub fn assert_matches_reference(name: &str, rgba: &[u8], width: u32, height: u32
     }
     let fraction = different as f64 / (width * height) as f64;
     if fraction > tol.max_fraction {
-        write_png(
-            &out.join(format!("{name}-difference.png")),
-            &diff,
-            width,
-            height,
-        );
+        write_png(&out.join(format!("{name}-difference.png")), &diff, width, height);
         panic!(
             "{name}: {different} pixels ({:.3}%) differ by more than {} (largest difference {max_delta}); allowed {:.3}%. \
              See target/render-test-output/{name}-actual.png and -difference.png",
@@ -236,9 +180,78 @@ pub fn assert_matches_reference(name: &str, rgba: &[u8], width: u32, height: u32
 /// Fraction of pixels that differ from the top-left pixel (the background) by more than 8 in a channel.
 pub fn non_background_fraction(rgba: &[u8]) -> f64 {
     let bg = &rgba[0..4];
-    let n = rgba
-        .chunks_exact(4)
-        .filter(|p| p.iter().zip(bg).any(|(a, b)| a.abs_diff(*b) > 8))
-        .count();
+    let n = rgba.chunks_exact(4).filter(|p| p.iter().zip(bg).any(|(a, b)| a.abs_diff(*b) > 8)).count();
     n as f64 / (rgba.len() / 4) as f64
+}
+
+/// One body record of [`anim_render::BODY_FLOATS`] floats.
+#[derive(Clone, Copy, Debug)]
+pub struct Body {
+    pub position: [f32; 3],
+    pub scale: f32,
+    pub rotation: anim_core::DQuat,
+    pub tint: [f32; 4],
+    pub kind: u32,
+    pub opacity: f32,
+    pub axes: f32,
+    pub up: f32,
+}
+
+impl Body {
+    pub fn new(kind: u32, rotation: anim_core::DQuat) -> Self {
+        Self { position: [0.0; 3], scale: 1.0, rotation, tint: [0.0; 4], kind, opacity: 1.0, axes: 0.0, up: 0.0 }
+    }
+    pub fn at(mut self, p: [f32; 3]) -> Self {
+        self.position = p;
+        self
+    }
+    pub fn scale(mut self, s: f32) -> Self {
+        self.scale = s;
+        self
+    }
+    pub fn tint(mut self, rgb: [f32; 3], amount: f32) -> Self {
+        self.tint = [rgb[0], rgb[1], rgb[2], amount];
+        self
+    }
+    pub fn opacity(mut self, o: f32) -> Self {
+        self.opacity = o;
+        self
+    }
+    pub fn axes(mut self, len: f32) -> Self {
+        self.axes = len;
+        self
+    }
+    pub fn up(mut self, len: f32) -> Self {
+        self.up = len;
+        self
+    }
+    pub fn push(&self, out: &mut Vec<f32>) {
+        let q = self.rotation;
+        out.extend_from_slice(&self.position);
+        out.extend_from_slice(&[self.scale, q.w as f32, q.x as f32, q.y as f32, q.z as f32]);
+        out.extend_from_slice(&self.tint);
+        out.extend_from_slice(&[self.kind as f32, self.opacity, self.axes, self.up]);
+    }
+}
+
+pub fn bodies(list: &[Body]) -> Vec<f32> {
+    let mut v = Vec::new();
+    for b in list {
+        b.push(&mut v);
+    }
+    v
+}
+
+/// A line list from polylines: each `(points, colour)` becomes consecutive segments.
+pub fn polylines(list: &[(Vec<[f32; 3]>, [f32; 3])]) -> Vec<f32> {
+    let mut v = Vec::new();
+    for (pts, c) in list {
+        for w in pts.windows(2) {
+            for p in [w[0], w[1]] {
+                v.extend_from_slice(&p);
+                v.extend_from_slice(c);
+            }
+        }
+    }
+    v
 }

@@ -9,10 +9,7 @@ fn read(name: &str, v: &JsValue) -> Result<Vec<f32>, JsValue> {
     let d = args::f32_array(name, v)?.to_vec();
     // One pass to keep the promise of no silent NaN: a non-finite input is named, not propagated.
     if let Some(i) = d.iter().position(|x| !x.is_finite()) {
-        return Err(args::error(format!(
-            "{name}[{i}] must be a finite number, got {}",
-            d[i]
-        )));
+        return Err(args::error(format!("{name}[{i}] must be a finite number, got {}", d[i])));
     }
     Ok(d)
 }
@@ -24,10 +21,7 @@ fn write(out: &js_sys::Float32Array, data: &[f32]) {
 fn out_array(name: &str, v: &JsValue, len: usize) -> Result<js_sys::Float32Array, JsValue> {
     let out = args::f32_array(name, v)?;
     if out.length() as usize != len {
-        return Err(args::error(format!(
-            "{name} must have {len} floats, got {}",
-            out.length()
-        )));
+        return Err(args::error(format!("{name} must have {len} floats, got {}", out.length())));
     }
     Ok(out)
 }
@@ -35,10 +29,7 @@ fn out_array(name: &str, v: &JsValue, len: usize) -> Result<js_sys::Float32Array
 fn quats(name: &str, v: &JsValue) -> Result<Vec<f32>, JsValue> {
     let d = read(name, v)?;
     if d.len() % 4 != 0 {
-        return Err(args::error(format!(
-            "{name} must hold 4 floats per quaternion, got {}",
-            d.len()
-        )));
+        return Err(args::error(format!("{name} must hold 4 floats per quaternion, got {}", d.len())));
     }
     Ok(d)
 }
@@ -47,10 +38,7 @@ fn same_len(name: &str, d: &[f32], len: usize) -> Result<(), JsValue> {
     if d.len() == len {
         Ok(())
     } else {
-        Err(args::error(format!(
-            "{name} must have {len} floats like a, got {}",
-            d.len()
-        )))
+        Err(args::error(format!("{name} must have {len} floats like a, got {}", d.len())))
     }
 }
 
@@ -101,8 +89,7 @@ pub fn nlerp_batch(
     same_len("b", &b, a.len())?;
     let out = out_array("out", &out, a.len())?;
     let mut result = vec![0.0f32; a.len()];
-    batch::nlerp(&a, &b, args::number("t", t)? as f32, &mut result)
-        .map_err(|e| args::error(e.to_string()))?;
+    batch::nlerp(&a, &b, args::number("t", t)? as f32, &mut result).map_err(|e| args::error(e.to_string()))?;
     write(&out, &result);
     Ok(())
 }

@@ -38,13 +38,7 @@ pub fn squad(
     t: f64,
 ) -> Result<Vec<f64>, JsValue> {
     let q = |n, v| args::nonzero_quaternion(n, v);
-    Ok(out_quat(interp::squad(
-        q("q1", &q1)?,
-        q("s1", &s1)?,
-        q("s2", &s2)?,
-        q("q2", &q2)?,
-        args::number("t", t)?,
-    )))
+    Ok(out_quat(interp::squad(q("q1", &q1)?, q("s1", &s1)?, q("s2", &s2)?, q("q2", &q2)?, args::number("t", t)?)))
 }
 
 /// Squad's inner control at key `q` between `prev` and `next` (evenly spaced keys).
@@ -55,11 +49,7 @@ pub fn squad_control(
     #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] next: JsValue,
 ) -> Result<Vec<f64>, JsValue> {
     let n = |name, v| args::nonzero_quaternion(name, v).map(|q| q.normalize());
-    Ok(out_quat(interp::squad_control(
-        n("prev", &prev)?,
-        n("q", &q)?,
-        n("next", &next)?,
-    )))
+    Ok(out_quat(interp::squad_control(n("prev", &prev)?, n("q", &q)?, n("next", &next)?)))
 }
 
 /// Angular speed along samples (4 numbers each, flat) spaced `dt` apart: `n − 1` values for `n` samples.
@@ -70,23 +60,14 @@ pub fn angular_speed(
 ) -> Result<Vec<f64>, JsValue> {
     let v = args::any_numbers("samples", &samples)?;
     if v.len() % 4 != 0 {
-        return Err(args::error(format!(
-            "samples must hold 4 numbers per quaternion, got {} numbers",
-            v.len()
-        )));
+        return Err(args::error(format!("samples must hold 4 numbers per quaternion, got {} numbers", v.len())));
     }
     let dt = args::number("dt", dt)?;
     if dt <= 0.0 {
         return Err(args::error(format!("dt must be positive, got {dt}")));
     }
-    let qs: Vec<_> = v
-        .chunks_exact(4)
-        .map(|c| anim_core::quat::from_wxyz([c[0], c[1], c[2], c[3]]))
-        .collect();
-    if let Some(i) = qs
-        .iter()
-        .position(|q| anim_core::quat::norm(*q) < anim_core::quat::ZERO_NORM_EPSILON)
-    {
+    let qs: Vec<_> = v.chunks_exact(4).map(|c| anim_core::quat::from_wxyz([c[0], c[1], c[2], c[3]])).collect();
+    if let Some(i) = qs.iter().position(|q| anim_core::quat::norm(*q) < anim_core::quat::ZERO_NORM_EPSILON) {
         return Err(args::error(format!("samples: quaternion {i} is zero")));
     }
     Ok(interp::angular_speed(&qs, dt))

@@ -5,3 +5,4 @@ mod batch;
 mod curves;
 mod interp;
 mod rotations;
+mod track;

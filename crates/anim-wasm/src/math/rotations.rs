@@ -7,11 +7,7 @@ use anim_core::{matrix, quat};
 use wasm_bindgen::prelude::*;
 
 fn angles(yaw: f64, pitch: f64, roll: f64) -> Result<(f64, f64, f64), JsValue> {
-    Ok((
-        args::number("yaw", yaw)?,
-        args::number("pitch", pitch)?,
-        args::number("roll", roll)?,
-    ))
+    Ok((args::number("yaw", yaw)?, args::number("pitch", pitch)?, args::number("roll", roll)?))
 }
 
 fn ypr_out(a: Ypr) -> Vec<f64> {
@@ -31,9 +27,7 @@ pub fn ypr_to_mat3(yaw: f64, pitch: f64, roll: f64) -> Result<Vec<f64>, JsValue>
 pub fn mat3_to_ypr(
     #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] m: JsValue,
 ) -> Result<Vec<f64>, JsValue> {
-    Ok(ypr_out(euler::mat3_to_ypr(&args::rotation_matrix(
-        "m", &m,
-    )?)))
+    Ok(ypr_out(euler::mat3_to_ypr(&args::rotation_matrix("m", &m)?)))
 }
 
 /// `q_yaw · q_pitch · q_roll`, the quaternion of `R_yaw · R_pitch · R_roll`.
@@ -49,9 +43,7 @@ pub fn quat_to_ypr(
     #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue,
 ) -> Result<Vec<f64>, JsValue> {
     let q = args::nonzero_quaternion("q", &q)?;
-    Ok(ypr_out(
-        euler::quat_to_ypr(q).map_err(|e| args::core_error("q", e))?,
-    ))
+    Ok(ypr_out(euler::quat_to_ypr(q).map_err(|e| args::core_error("q", e))?))
 }
 
 /// The other triple of the same rotation: `(yaw + π, π − pitch, roll + π)`, wrapped into (−π, π] (slide 12).
@@ -84,36 +76,20 @@ pub fn ypr_to_aviation(yaw: f64, pitch: f64, roll: f64) -> Result<Vec<f64>, JsVa
 }
 
 fn order(axes: &str, intrinsic: bool) -> Result<EulerOrder, JsValue> {
-    let a: Vec<u8> = axes
-        .chars()
-        .filter_map(|c| "XYZ".find(c.to_ascii_uppercase()).map(|i| i as u8))
-        .collect();
+    let a: Vec<u8> = axes.chars().filter_map(|c| "XYZ".find(c.to_ascii_uppercase()).map(|i| i as u8)).collect();
     if a.len() != 3 || axes.len() != 3 || a[0] == a[1] || a[1] == a[2] {
         return Err(args::error(format!(
             "axes must be three of X, Y, Z with no two neighbours equal (like \"YXZ\" or \"ZXZ\"), got {axes:?}"
         )));
     }
-    Ok(EulerOrder {
-        axes: [a[0], a[1], a[2]],
-        intrinsic,
-    })
+    Ok(EulerOrder { axes: [a[0], a[1], a[2]], intrinsic })
 }
 
 /// The quaternion of Euler angles `a, b, c` about `axes` (e.g. `"YXZ"`), intrinsic (moving axes) or extrinsic.
 #[wasm_bindgen(js_name = eulerToQuat)]
-pub fn euler_to_quat(
-    axes: &str,
-    intrinsic: bool,
-    a: f64,
-    b: f64,
-    c: f64,
-) -> Result<Vec<f64>, JsValue> {
+pub fn euler_to_quat(axes: &str, intrinsic: bool, a: f64, b: f64, c: f64) -> Result<Vec<f64>, JsValue> {
     let o = order(axes, intrinsic)?;
-    Ok(out_quat(o.to_quat(
-        args::number("a", a)?,
-        args::number("b", b)?,
-        args::number("c", c)?,
-    )))
+    Ok(out_quat(o.to_quat(args::number("a", a)?, args::number("b", b)?, args::number("c", c)?)))
 }
 
 /// Euler angles `[a, b, c]` about `axes` of a non-zero quaternion.
@@ -136,9 +112,7 @@ pub fn quat_from_axis_angle(
 ) -> Result<Vec<f64>, JsValue> {
     let axis = args::vector("axis", &axis)?;
     let angle = args::number("angle", angle)?;
-    quat::from_axis_angle(axis, angle)
-        .map(out_quat)
-        .map_err(|e| args::core_error("axis", e))
+    quat::from_axis_angle(axis, angle).map(out_quat).map_err(|e| args::core_error("axis", e))
 }
 
 /// `{ axis, angle }` of a non-zero quaternion: angle `2·arccos q0` in [0, 2π], unit axis (x for the identity).
@@ -149,11 +123,7 @@ pub fn quat_to_axis_angle(
     let q = args::nonzero_quaternion("q", &q)?;
     let (axis, angle) = quat::to_axis_angle(q).map_err(|e| args::core_error("q", e))?;
     let obj = js_sys::Object::new();
-    js_sys::Reflect::set(
-        &obj,
-        &"axis".into(),
-        &js_sys::Float64Array::from(out_vec3(axis).as_slice()),
-    )?;
+    js_sys::Reflect::set(&obj, &"axis".into(), &js_sys::Float64Array::from(out_vec3(axis).as_slice()))?;
     js_sys::Reflect::set(&obj, &"angle".into(), &angle.into())?;
     Ok(obj.into())
 }
@@ -180,29 +150,21 @@ binary!(/// The Hamilton product `a·b` (not commutative).
 
 /// The conjugate `q*`.
 #[wasm_bindgen(js_name = quatConj)]
-pub fn quat_conj(
-    #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue,
-) -> Result<Vec<f64>, JsValue> {
+pub fn quat_conj(#[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue) -> Result<Vec<f64>, JsValue> {
     Ok(out_quat(quat::conj(args::quaternion("q", &q)?)))
 }
 
 /// The norm `‖q‖`.
 #[wasm_bindgen(js_name = quatNorm)]
-pub fn quat_norm(
-    #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue,
-) -> Result<f64, JsValue> {
+pub fn quat_norm(#[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue) -> Result<f64, JsValue> {
     Ok(quat::norm(args::quaternion("q", &q)?))
 }
 
 /// The inverse `q* / ‖q‖²`; throws for a zero quaternion.
 #[wasm_bindgen(js_name = quatInv)]
-pub fn quat_inv(
-    #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue,
-) -> Result<Vec<f64>, JsValue> {
+pub fn quat_inv(#[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue) -> Result<Vec<f64>, JsValue> {
     let q = args::nonzero_quaternion("q", &q)?;
-    quat::inverse(q)
-        .map(out_quat)
-        .map_err(|e| args::core_error("q", e))
+    quat::inverse(q).map(out_quat).map_err(|e| args::core_error("q", e))
 }
 
 /// `q·v·q⁻¹` (slide 16) for any non-zero `q`.
@@ -213,9 +175,7 @@ pub fn quat_rotate(
 ) -> Result<Vec<f64>, JsValue> {
     let q = args::nonzero_quaternion("q", &q)?;
     let v = args::vector("v", &v)?;
-    quat::rotate(q, v)
-        .map(out_vec3)
-        .map_err(|e| args::core_error("q", e))
+    quat::rotate(q, v).map(out_vec3).map_err(|e| args::core_error("q", e))
 }
 
 /// The rotation matrix of slide 17 (q normalised first).
@@ -223,9 +183,7 @@ pub fn quat_rotate(
 pub fn quat_to_mat3(
     #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue,
 ) -> Result<Vec<f64>, JsValue> {
-    Ok(out_mat3(matrix::quat_to_mat3(args::nonzero_quaternion(
-        "q", &q,
-    )?)))
+    Ok(out_mat3(matrix::quat_to_mat3(args::nonzero_quaternion("q", &q)?)))
 }
 
 /// The unit quaternion (w ≥ 0) of a rotation matrix, robust near 180°; throws unless `m` is a rotation.
@@ -251,11 +209,7 @@ pub fn mat3_to_quat_detailed(
         matrix::QuatBranch::Z => "z",
     };
     let obj = js_sys::Object::new();
-    js_sys::Reflect::set(
-        &obj,
-        &"q".into(),
-        &js_sys::Float64Array::from(out_quat(q).as_slice()),
-    )?;
+    js_sys::Reflect::set(&obj, &"q".into(), &js_sys::Float64Array::from(out_quat(q).as_slice()))?;
     js_sys::Reflect::set(&obj, &"branch".into(), &name.into())?;
     Ok(obj.into())
 }
@@ -265,9 +219,7 @@ pub fn mat3_to_quat_detailed(
 pub fn mat3_to_quat_naive(
     #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] m: JsValue,
 ) -> Result<Vec<f64>, JsValue> {
-    Ok(out_quat(matrix::mat3_to_quat_naive(&args::matrix(
-        "m", &m,
-    )?)))
+    Ok(out_quat(matrix::mat3_to_quat_naive(&args::matrix("m", &m)?)))
 }
 
 /// Whether `m` is a rotation (orthonormal, det +1) within `tolerance` (default 1e-6).
@@ -295,16 +247,8 @@ pub fn nearest_rotation(
 ) -> Result<JsValue, JsValue> {
     let (q, r) = matrix::nearest_rotation(&args::matrix("m", &m)?);
     let obj = js_sys::Object::new();
-    js_sys::Reflect::set(
-        &obj,
-        &"q".into(),
-        &js_sys::Float64Array::from(out_quat(q).as_slice()),
-    )?;
-    js_sys::Reflect::set(
-        &obj,
-        &"m".into(),
-        &js_sys::Float64Array::from(out_mat3(r).as_slice()),
-    )?;
+    js_sys::Reflect::set(&obj, &"q".into(), &js_sys::Float64Array::from(out_quat(q).as_slice()))?;
+    js_sys::Reflect::set(&obj, &"m".into(), &js_sys::Float64Array::from(out_mat3(r).as_slice()))?;
     Ok(obj.into())
 }
 
@@ -314,10 +258,7 @@ pub fn rotation_angle_between(
     #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] a: JsValue,
     #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] b: JsValue,
 ) -> Result<f64, JsValue> {
-    Ok(quat::rotation_angle_between(
-        args::nonzero_quaternion("a", &a)?,
-        args::nonzero_quaternion("b", &b)?,
-    ))
+    Ok(quat::rotation_angle_between(args::nonzero_quaternion("a", &a)?, args::nonzero_quaternion("b", &b)?))
 }
 
 /// `a` wrapped into (−π, π].
@@ -329,19 +270,21 @@ pub fn wrap_angle(a: f64) -> Result<f64, JsValue> {
 /// Naive angle interpolation `a + (b − a)·t`.
 #[wasm_bindgen(js_name = lerpAngleNaive)]
 pub fn lerp_angle_naive(a: f64, b: f64, t: f64) -> Result<f64, JsValue> {
-    Ok(euler::lerp_angle_naive(
-        args::number("a", a)?,
-        args::number("b", b)?,
-        args::number("t", t)?,
-    ))
+    Ok(euler::lerp_angle_naive(args::number("a", a)?, args::number("b", b)?, args::number("t", t)?))
 }
 
 /// Wrap-aware angle interpolation: the short way round (170° → −170° turns 20°).
 #[wasm_bindgen(js_name = lerpAngleShortest)]
 pub fn lerp_angle_shortest(a: f64, b: f64, t: f64) -> Result<f64, JsValue> {
-    Ok(euler::lerp_angle_shortest(
-        args::number("a", a)?,
-        args::number("b", b)?,
-        args::number("t", t)?,
-    ))
+    Ok(euler::lerp_angle_shortest(args::number("a", a)?, args::number("b", b)?, args::number("t", t)?))
+}
+
+/// The shortest rotation taking the direction of `from` to that of `to` (180°: about some perpendicular axis).
+#[wasm_bindgen(js_name = quatFromTwoVectors)]
+pub fn quat_from_two_vectors(
+    #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] from: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] to: JsValue,
+) -> Result<Vec<f64>, JsValue> {
+    let (a, b) = (args::vector("from", &from)?, args::vector("to", &to)?);
+    quat::from_rotation_arc(a, b).map(out_quat).map_err(|e| args::core_error("from/to", e))
 }

@@ -1,91 +1,122 @@
-// The slerp demo: two orientations set by yaw/pitch/roll sliders, t and a play button; the airplane
-// drawn at slerp(q0, q1, t). State lives in `state`; the numbers come from anim-core; drawing from View3D.
+// The slerp demo: slide 18's figure live, and lerp, nlerp and slerp of two orientations side by side in 3D
+// with their angular speed. State in `state`; numbers from anim-core; drawing by View3D and Plot.
 
 import { t as tr } from '../../app/i18n';
-import { View3D } from '../../gpu/view3d';
-import { button, slider, type Slider } from '../../ui/controls';
+import { Colors, SceneBuilder } from '../../gpu/scene';
+import { slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
+import { Plot } from '../../ui/plot';
+import { DEG, fieldset, fmt, fmtList, layout, player, plotCanvas, readout, view3d, yprSliders } from '../kit';
 import type { DemoContext } from '../types';
 import { readState, writeState, type SlerpState } from './state';
+import { S } from './strings';
 
-const DEG = Math.PI / 180;
-const fmt = (v: number) => (Math.abs(v) < 5e-5 ? 0 : v).toFixed(4);
-const fmtQ = (q: ArrayLike<number>) => `[${Array.from(q, fmt).join(', ')}]`;
+const SAMPLES = 64;
 
 export async function mount(ctx: DemoContext): Promise<void> {
-  const { lang } = ctx.page;
-  const L = (k: Parameters<typeof tr>[1]) => tr(lang, k);
+  const m = ctx.math;
+  const L = (k: Parameters<typeof tr>[1]) => tr(ctx.page.lang, k);
+  const s = S(ctx.page.lang);
   const state: SlerpState = readState(ctx.page.search, ctx.page.invalid);
-  let playing = false;
 
-  const readout = h('div', { class: 'readout', 'data-testid': 'slerp-readout' });
-  const viewHost = h('div', { class: 'view-host' });
-  const view = View3D.mount(viewHost, { backend: ctx.page.backend, lang, label: L('slerpTitle'), onFirstFrame: () => ctx.markReady() });
-
-  const q = (ypr: readonly number[]) => ctx.math.yprToQuat((ypr[0] ?? 0) * DEG, (ypr[1] ?? 0) * DEG, (ypr[2] ?? 0) * DEG);
+  const { host, view } = view3d(ctx, s('threeLabel'), { camera: { azimuth: 0.45, elevation: 0.35, distance: 11 } });
+  const values = h('div', { 'data-testid': 'slerp-readout' });
+  const figure = new Plot(plotCanvas(s('figureLabel'), true));
+  const speed = new Plot(plotCanvas(s('speed')));
+  const q = (ypr: readonly number[]) => m.yprToQuat((ypr[0] ?? 0) * DEG, (ypr[1] ?? 0) * DEG, (ypr[2] ?? 0) * DEG);
+  const interp = (q0: Float64Array, q1: Float64Array, t: number) => (state.way === 'short' ? m.slerpShortest(q0, q1, t) : m.slerp(q0, q1, t));
 
   function update(): void {
     const q0 = q(state.a);
     const q1 = q(state.b);
-    const qt = ctx.math.slerpShortest(q0, q1, state.t);
-    const dot = q0.reduce((s, v, i) => s + v * (q1[i] ?? 0), 0);
-    const angle = ctx.math.rotationAngleBetween(q0, q1) / DEG;
+    // lerp and nlerp take the same q1 as slerp does, so all three run between the same two quaternions.
+    const dot = q0.reduce((acc, v, i) => acc + v * (q1[i] ?? 0), 0);
+    const q1used = state.way === 'short' && dot < 0 ? q1.map((v) => -v) : q1;
+    const ql = m.lerp(q0, q1used, state.t);
+    const qn = m.nlerp(q0, q1used, state.t);
+    const qs = interp(q0, q1, state.t);
+    const ts = Array.from({ length: SAMPLES + 1 }, (_, i) => i / SAMPLES);
+    const pathS = ts.map((t) => interp(q0, q1, t));
+    const pathN = ts.map((t) => m.nlerp(q0, q1used, t));
+    const flat = (p: Float64Array[]) => { const f = new Float64Array(4 * p.length); p.forEach((v, i) => f.set(v, 4 * i)); return f; };
+    const wS = m.angularSpeed(flat(pathS), 1 / SAMPLES);
+    const wN = m.angularSpeed(flat(pathN), 1 / SAMPLES);
+
+    const nose = [0, 0, 1.3];
+    const scene = new SceneBuilder();
+    const xs = [-3.6, 0, 3.6];
+    [[ql, Colors.grey], [qn, Colors.blue], [qs, Colors.orange]].forEach(([qq, color], i) => {
+      const qv = qq as Float64Array;
+      scene.body({ position: [xs[i]!, 0, 0], rotation: qv, scale: i === 0 ? m.quatNorm(qv) : 1, axes: 1.6 });
+      const trail = (i === 2 ? pathS : pathN).map((p) => { const r = m.quatRotate(p, nose); return [r[0]! + xs[i]!, r[1]!, r[2]!]; });
+      scene.polyline(trail, color as readonly [number, number, number]);
+    });
+    void view.then((v) => v.setScene(scene.build()));
+
+    // Slide 18's figure: the (1, i) plane, where slerp from 1 to i is (cos 90°t, sin 90°t).
+    const one = [1, 0, 0, 0], i4 = [0, 1, 0, 0];
+    const circle = Array.from({ length: 91 }, (_, k) => m.slerp(one, i4, k / 90));
+    const third = m.slerp(one, i4, 1 / 3), thirdL = m.lerp(one, i4, 1 / 3);
+    const nowS = m.slerp(one, i4, state.t), nowL = m.lerp(one, i4, state.t);
+    figure.draw({
+      x: [-0.15, 1.15], y: [-0.15, 1.15], xLabel: '1', yLabel: 'i',
+      series: [
+        { xs: circle.map((c) => c[0]!), ys: circle.map((c) => c[1]!), color: '#f08c1a', label: 'slerp' },
+        { xs: [1, 0], ys: [0, 1], color: '#4a8cff', label: 'lerp' },
+        { xs: [0, nowS[0]!], ys: [0, nowS[1]!], color: '#5b6472', width: 1, dash: [4, 4] },
+      ],
+      markers: [
+        { x: third[0]!, y: third[1]!, color: '#f08c1a', label: 'α=1/3' },
+        { x: thirdL[0]!, y: thirdL[1]!, color: '#4a8cff', label: 'α=1/3' },
+        { x: nowS[0]!, y: nowS[1]!, color: '#ffd27a' },
+        { x: nowL[0]!, y: nowL[1]!, color: '#9cc0ff' },
+      ],
+    });
+    speed.draw({
+      x: [0, 1], y: [0, Math.max(60, ...wN.map((w) => w / DEG)) * 1.1], xLabel: 't', yLabel: '°/t',
+      series: [
+        { xs: ts.slice(0, -1).map((t) => t + 0.5 / SAMPLES), ys: Array.from(wS, (w) => w / DEG), color: '#f08c1a', label: 'slerp' },
+        { xs: ts.slice(0, -1).map((t) => t + 0.5 / SAMPLES), ys: Array.from(wN, (w) => w / DEG), color: '#4a8cff', label: 'lerp, nlerp' },
+      ],
+      cursor: state.t,
+    });
+    const phi = 2 * Math.atan2(Math.hypot(...q0.map((v, i) => v - (q1[i] ?? 0))), Math.hypot(...q0.map((v, i) => v + (q1[i] ?? 0))));
     replaceChildren(
-      readout,
-      h('dl', {},
-        h('dt', {}, 'q₀'), h('dd', { 'data-value': 'q0' }, fmtQ(q0)),
-        h('dt', {}, 'q₁'), h('dd', { 'data-value': 'q1' }, fmtQ(q1)),
-        h('dt', {}, `q(${state.t.toFixed(3)})`), h('dd', { 'data-value': 'qt' }, fmtQ(qt)),
-        h('dt', {}, L('slerpAngle')), h('dd', { 'data-value': 'angle' }, `${angle.toFixed(2)}°`),
-      ),
-      dot < 0 ? h('p', { class: 'note' }, L('slerpFlip')) : null,
+      values,
+      readout([
+        ['q₀', 'q0', fmtList(q0)],
+        ['q₁', 'q1', fmtList(q1)],
+        [s('dot'), 'dot', fmt(dot)],
+        [`φ`, 'phi', `${fmt(phi / DEG, 2)}°`],
+        [`lerp(${fmt(state.t, 3)})`, 'lerp', fmtList(ql)],
+        [`nlerp(${fmt(state.t, 3)})`, 'nlerp', fmtList(qn)],
+        [`slerp(${fmt(state.t, 3)})`, 'qt', fmtList(qs)],
+        [L('slerpAngle'), 'angle', `${fmt(m.rotationAngleBetween(q0, q1) / DEG, 2)}°`],
+      ]),
+      h('p', { class: 'note' }, `${s('lerpNote')}${fmt(m.quatNorm(ql))}`),
+      dot < 0 && state.way === 'short' ? h('p', { class: 'note' }, L('slerpFlip')) : null,
     );
-    void view.then((v) => v.setBodies(new Float32Array([0, 0, 0, 1, ...qt])));
     ctx.setUrlState(writeState(state));
   }
 
-  const triple = (key: 'a' | 'b'): HTMLElement => {
-    const names = ['yaw', 'pitch', 'roll'] as const;
-    return h('div', { class: 'triple' }, ...names.map((n, i) =>
-      slider({
-        label: L(n), name: `${key}-${n}`, min: i === 1 ? -90 : -180, max: i === 1 ? 90 : 180, step: 1,
-        value: state[key][i] ?? 0, unit: '°',
-        onInput: (v) => { state[key][i] = v; update(); },
-      }).element));
-  };
+  const tSlider = slider({ label: L('slerpT'), name: 't', min: 0, max: 1, step: 0.001, value: state.t, onInput: (v) => { state.t = v; update(); } });
+  const play = player(ctx, 3, () => state.t, (t) => { state.t = t; tSlider.set(Number(t.toFixed(3))); update(); });
+  const way = h('select', { name: 'way', 'aria-label': s('way') },
+    h('option', { value: 'short', selected: state.way === 'short' }, s('wayShort')),
+    h('option', { value: 'slide', selected: state.way === 'slide' }, s('waySlide')));
+  way.addEventListener('change', () => { state.way = way.value === 'slide' ? 'slide' : 'short'; update(); });
 
-  const tSlider: Slider = slider({ label: L('slerpT'), name: 't', min: 0, max: 1, step: 0.001, value: state.t, onInput: (v) => { state.t = v; update(); } });
-  const playButton = button(L('play'), () => togglePlay(), { class: 'play', 'aria-pressed': 'false' });
-  let last = 0;
-  function tick(now: number): void {
-    if (!playing) return;
-    const dt = last ? (now - last) / 1000 : 0;
-    last = now;
-    state.t = (state.t + dt / 3) % 1;
-    tSlider.set(Number(state.t.toFixed(3)));
-    update();
-    requestAnimationFrame(tick);
-  }
-  function togglePlay(): void {
-    playing = !playing;
-    playButton.textContent = L(playing ? 'pause' : 'play');
-    playButton.setAttribute('aria-pressed', String(playing));
-    last = 0;
-    if (playing) requestAnimationFrame(tick);
-  }
-
-  replaceChildren(
-    ctx.root,
-    h('header', { class: 'demo-head' }, h('h1', {}, L('slerpTitle')), h('p', { class: 'lead' }, L('slerpLead'))),
-    h('div', { class: 'demo-body' },
-      h('section', { class: 'controls' },
-        h('fieldset', {}, h('legend', {}, L('slerpStart')), triple('a')),
-        h('fieldset', {}, h('legend', {}, L('slerpEnd')), triple('b')),
-        h('fieldset', {}, h('legend', {}, L('slerpCurrent')), h('div', { class: 'row' }, tSlider.element, playButton), readout),
-      ),
-      viewHost,
-    ),
-  );
+  layout(ctx, L('slerpTitle'), L('slerpLead'), [
+    fieldset(L('slerpStart'), yprSliders(ctx, 'a', state.a, update).element),
+    fieldset(L('slerpEnd'), yprSliders(ctx, 'b', state.b, update).element),
+    fieldset(L('slerpCurrent'), tSlider.element, h('div', { class: 'row' }, play, h('label', {}, s('way'), ' ', way)), values),
+  ], [
+    host,
+    h('p', { class: 'caption' }, s('labels')),
+    h('div', { class: 'plots' },
+      h('figure', {}, figure.canvas, h('figcaption', {}, s('figure'), ' ', s('third'))),
+      h('figure', {}, speed.canvas, h('figcaption', {}, s('speed')))),
+  ]);
   update();
   await view;
 }

@@ -1,0 +1,189 @@
+//! One reference image per scene element and one composed scene, on the software adapter; plus the
+//! extremes (0 and 10,000 bodies) and the orbit camera.
+
+mod common;
+
+use anim_core::{DQuat, DVec3, euler, interp, quat};
+use anim_render::{KIND_AIRPLANE, KIND_ARROW, KIND_CAMERA, KIND_RING, KIND_SPHERE, OrbitCamera};
+use common::*;
+
+const W: u32 = 320;
+const H: u32 = 240;
+const D: f64 = std::f64::consts::PI / 180.0;
+
+// Tolerance, set on lavapipe (Mesa 22, Vulkan): runs there are byte-identical; another Mesa version or
+// llvmpipe moves antialiased edge pixels and thin lines by a little. 0.6% of pixels off by more than 24
+// allows that and still fails for a body turned by one degree or a missing element.
+const TOL: Tolerance = Tolerance { channel: 24, max_fraction: 0.006 };
+
+fn ypr(y: f64, p: f64, r: f64) -> DQuat {
+    euler::ypr_to_quat(y * D, p * D, r * D)
+}
+
+fn render(name: &str, data: &[f32], lines: &[f32], camera: Option<OrbitCamera>, grid: bool) -> Vec<u8> {
+    let gpu = gpu();
+    let mut r = new_renderer(&gpu, W, H);
+    r.set_bodies(data).unwrap();
+    r.set_lines(lines).unwrap();
+    r.set_show_grid(grid);
+    if let Some(c) = camera {
+        r.set_camera(c);
+    }
+    let px = render_rgba(&gpu, &mut r, W, H);
+    assert!(non_background_fraction(&px) > 0.02, "{name}: the picture is nearly empty");
+    assert_matches_reference(name, &px, W, H, TOL);
+    px
+}
+
+/// The airplane with its body axes (labelled) and up arrow: nose, wings, fin and top readable.
+#[test]
+fn element_airplane() {
+    render(
+        "element-airplane",
+        &bodies(&[Body::new(KIND_AIRPLANE, ypr(20.0, -15.0, 25.0)).axes(1.7).up(1.3)]),
+        &[],
+        None,
+        true,
+    );
+}
+
+/// The spaceship-like camera with its axes and up arrow.
+#[test]
+fn element_camera() {
+    render(
+        "element-camera",
+        &bodies(&[Body::new(KIND_CAMERA, ypr(-35.0, 10.0, 0.0)).scale(1.6).axes(1.1).up(0.9)]),
+        &[],
+        None,
+        true,
+    );
+}
+
+/// Gimbal rings in the lecture's order (yaw outermost about y, pitch about x, roll innermost about z),
+/// at pitch −90°: the roll ring has turned into the yaw ring's plane.
+#[test]
+fn element_gimbal_rings_locked() {
+    let (y, p, r) = (30.0, -90.0, 0.0);
+    // A ring is drawn about its local z; turn z onto the ring's axis first.
+    let to_y = quat::from_axis_angle(DVec3::X, -90.0 * D).unwrap();
+    let to_x = quat::from_axis_angle(DVec3::Y, 90.0 * D).unwrap();
+    let yaw_ring = quat::mul(ypr(y, 0.0, 0.0), to_y);
+    let pitch_ring = quat::mul(ypr(y, p, 0.0), to_x);
+    let roll_ring = ypr(y, p, r);
+    let data = bodies(&[
+        Body::new(KIND_RING, yaw_ring).scale(2.0).tint([0.10, 0.62, 0.10], 1.0),
+        Body::new(KIND_RING, pitch_ring).scale(1.75).tint([0.85, 0.08, 0.06], 1.0),
+        Body::new(KIND_RING, roll_ring).scale(1.5).tint([0.06, 0.22, 0.90], 1.0),
+        Body::new(KIND_AIRPLANE, ypr(y, p, r)).scale(0.55),
+    ]);
+    render("element-gimbal-locked", &data, &[], None, true);
+}
+
+/// The unit sphere (translucent) with points, a great-circle arc (slerp) and the chord (lerp) between them.
+#[test]
+fn element_sphere_arc_chord() {
+    let (a, b) = (DVec3::new(1.0, 0.0, 0.0), DVec3::new(0.0, 0.6, 0.8));
+    let qa = DQuat::from_xyzw(a.x, a.y, a.z, 0.0);
+    let qb = DQuat::from_xyzw(b.x, b.y, b.z, 0.0);
+    let pt = |q: DQuat| [q.x as f32 * 2.0, q.y as f32 * 2.0, q.z as f32 * 2.0];
+    let arc: Vec<[f32; 3]> = (0..=48).map(|i| pt(interp::slerp(qa, qb, i as f64 / 48.0))).collect();
+    let chord: Vec<[f32; 3]> = (0..=1).map(|i| pt(interp::lerp(qa, qb, i as f64))).collect();
+    let lines = polylines(&[(arc, [0.95, 0.5, 0.05]), (chord, [0.3, 0.6, 1.0])]);
+    let third = interp::slerp(qa, qb, 1.0 / 3.0);
+    let lerp_third = interp::lerp(qa, qb, 1.0 / 3.0);
+    let data = bodies(&[
+        Body::new(KIND_SPHERE, DQuat::IDENTITY).scale(2.0).tint([0.5, 0.55, 0.65], 1.0).opacity(0.18),
+        Body::new(KIND_SPHERE, DQuat::IDENTITY).at(pt(third)).scale(0.07).tint([0.95, 0.5, 0.05], 1.0),
+        Body::new(KIND_SPHERE, DQuat::IDENTITY).at(pt(lerp_third)).scale(0.07).tint([0.3, 0.6, 1.0], 1.0),
+        Body::new(KIND_ARROW, DQuat::IDENTITY).scale(2.0).tint([0.9, 0.9, 0.9], 1.0),
+    ]);
+    render("element-sphere", &data, &lines, None, false);
+}
+
+/// Onion skin: ghost copies at sampled times along a slerp, and the trail of the nose.
+#[test]
+fn element_ghosts_and_trail() {
+    let (q0, q1) = (ypr(-60.0, 0.0, 0.0), ypr(80.0, -40.0, 70.0));
+    let mut list = Vec::new();
+    for i in 0..=4 {
+        let q = interp::slerp_shortest(q0, q1, i as f64 / 4.0);
+        list.push(Body::new(KIND_AIRPLANE, q).opacity(if i == 4 { 1.0 } else { 0.25 }).axes(if i == 4 {
+            1.6
+        } else {
+            0.0
+        }));
+    }
+    let nose: Vec<[f32; 3]> = (0..=64)
+        .map(|i| {
+            let q = interp::slerp_shortest(q0, q1, i as f64 / 64.0);
+            quat::rotate(q, DVec3::new(0.0, 0.0, 1.25)).unwrap().as_vec3().to_array()
+        })
+        .collect();
+    render("element-ghosts-trail", &bodies(&list), &polylines(&[(nose, [0.95, 0.75, 0.1])]), None, true);
+}
+
+/// A composed scene: a camera following an airplane along a path, with both paths drawn.
+#[test]
+fn composed_follow_scene() {
+    let path: Vec<[f32; 3]> = (0..=80)
+        .map(|i| {
+            let a = i as f32 / 80.0 * std::f32::consts::TAU;
+            [2.2 * a.cos(), 0.3 * (2.0 * a).sin(), 2.2 * a.sin()]
+        })
+        .collect();
+    let cam_path: Vec<[f32; 3]> = path.iter().map(|p| [p[0] * 0.8, p[1] + 0.8, p[2] * 0.8]).collect();
+    let lines = polylines(&[(path, [0.95, 0.5, 0.05]), (cam_path, [0.3, 0.6, 1.0])]);
+    let data = bodies(&[
+        Body::new(KIND_AIRPLANE, ypr(180.0, 0.0, -20.0)).at([2.2, 0.0, 0.0]).scale(0.45).axes(1.6),
+        Body::new(KIND_CAMERA, ypr(150.0, 15.0, 0.0)).at([1.6, 0.8, -0.9]).scale(0.5).up(1.2),
+    ]);
+    let camera = OrbitCamera { distance: 8.0, elevation: 0.7, ..OrbitCamera::default() };
+    render("composed-follow", &data, &lines, Some(camera), true);
+}
+
+#[test]
+fn zero_bodies_draw_the_empty_scene() {
+    let gpu = gpu();
+    let mut r = new_renderer(&gpu, 64, 64);
+    r.set_bodies(&[]).unwrap();
+    let px = render_rgba(&gpu, &mut r, 64, 64);
+    assert!(non_background_fraction(&px) > 0.01, "the grid should still show");
+}
+
+#[test]
+fn ten_thousand_bodies() {
+    let gpu = gpu();
+    let mut r = new_renderer(&gpu, 256, 256);
+    let mut list = Vec::with_capacity(10_000);
+    for i in 0..10_000 {
+        let (x, z) = ((i % 100) as f32 * 0.12 - 6.0, (i / 100) as f32 * 0.12 - 6.0);
+        list.push(Body::new(KIND_AIRPLANE, ypr(i as f64 * 7.0, 0.0, 0.0)).at([x, 0.0, z]).scale(0.05).axes(1.5));
+    }
+    let data = bodies(&list);
+    r.set_bodies(&data).unwrap();
+    let a = render_rgba(&gpu, &mut r, 256, 256);
+    // Setting the same bodies again reuses the buffers and draws the same picture.
+    r.set_bodies(&data).unwrap();
+    let b = render_rgba(&gpu, &mut r, 256, 256);
+    assert!(non_background_fraction(&a) > 0.2);
+    assert_eq!(a, b);
+}
+
+#[test]
+fn orbiting_the_camera_changes_the_picture() {
+    let gpu = gpu();
+    let mut r = new_renderer(&gpu, 128, 96);
+    r.set_show_grid(false);
+    r.set_bodies(&bodies(&[Body::new(KIND_AIRPLANE, DQuat::IDENTITY).axes(1.7)])).unwrap();
+    let a = render_rgba(&gpu, &mut r, 128, 96);
+    let mut c = r.camera();
+    c.orbit(0.8, 0.2);
+    r.set_camera(c);
+    let b = render_rgba(&gpu, &mut r, 128, 96);
+    let changed = a.chunks_exact(4).zip(b.chunks_exact(4)).filter(|(p, q)| p != q).count();
+    assert!(changed > 500, "only {changed} pixels changed");
+    c.zoom(2.0);
+    r.set_camera(c);
+    let z = render_rgba(&gpu, &mut r, 128, 96);
+    assert!(non_background_fraction(&z) < non_background_fraction(&b), "zooming out should make the body smaller");
+}

@@ -1,0 +1,78 @@
+//! Keyframe tracks, sampled at many times in one call.
+
+use crate::args::{self, out_quat};
+use anim_core::track::{
+    OrientationInterp, OrientationKey, OrientationTrack, PositionInterp, PositionKey, PositionTrack,
+};
+use anim_core::{DVec3, quat};
+use wasm_bindgen::prelude::*;
+
+fn times(name: &str, v: &JsValue) -> Result<Vec<f64>, JsValue> {
+    args::any_numbers(name, v)
+}
+
+/// Positions (flat, 3 numbers per time) of a position track sampled at `at`. Keys: `times` (strictly
+/// increasing), `values` and `tangents` (3 numbers per key; tangents used by `"hermite"` only).
+/// `mode`: `"linear"`, `"hermite"`, `"catmull-rom"` or `"ease-in-out"`. Clamped outside the keys.
+#[wasm_bindgen(js_name = samplePositionTrack)]
+pub fn sample_position_track(
+    #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] key_times: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] values: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] tangents: JsValue,
+    mode: &str,
+    #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] at: JsValue,
+) -> Result<Vec<f64>, JsValue> {
+    let t = times("times", &key_times)?;
+    let v = args::numbers("values", &values, 3 * t.len())?;
+    let g = args::numbers("tangents", &tangents, 3 * t.len())?;
+    let mode = match mode {
+        "linear" => PositionInterp::Linear,
+        "hermite" => PositionInterp::Hermite,
+        "catmull-rom" => PositionInterp::CatmullRom,
+        "ease-in-out" => PositionInterp::EaseInOut,
+        other => {
+            return Err(args::error(format!(
+                "mode must be \"linear\", \"hermite\", \"catmull-rom\" or \"ease-in-out\", got {other:?}"
+            )));
+        }
+    };
+    let keys = (0..t.len())
+        .map(|i| PositionKey {
+            time: t[i],
+            value: DVec3::new(v[3 * i], v[3 * i + 1], v[3 * i + 2]),
+            tangent: DVec3::new(g[3 * i], g[3 * i + 1], g[3 * i + 2]),
+        })
+        .collect();
+    let track = PositionTrack::new(keys, mode).map_err(|e| args::core_error("times", e))?;
+    let at = times("at", &at)?;
+    Ok(at.iter().flat_map(|&s| track.sample(s).to_array()).collect())
+}
+
+/// Orientations (flat, 4 numbers `w, x, y, z` per time) of an orientation track sampled at `at`. Keys:
+/// `times` (strictly increasing) and `rotations` (4 numbers per key, non-zero). `mode`: `"slerp"`,
+/// `"squad"` or `"euler"` (naive yaw/pitch/roll interpolation, for comparison).
+#[wasm_bindgen(js_name = sampleOrientationTrack)]
+pub fn sample_orientation_track(
+    #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] key_times: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] rotations: JsValue,
+    mode: &str,
+    #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] at: JsValue,
+) -> Result<Vec<f64>, JsValue> {
+    let t = times("times", &key_times)?;
+    let r = args::numbers("rotations", &rotations, 4 * t.len())?;
+    let mode = match mode {
+        "slerp" => OrientationInterp::Slerp,
+        "squad" => OrientationInterp::Squad,
+        "euler" => OrientationInterp::Euler,
+        other => return Err(args::error(format!("mode must be \"slerp\", \"squad\" or \"euler\", got {other:?}"))),
+    };
+    let keys: Vec<OrientationKey> = (0..t.len())
+        .map(|i| OrientationKey {
+            time: t[i],
+            rotation: quat::from_wxyz([r[4 * i], r[4 * i + 1], r[4 * i + 2], r[4 * i + 3]]),
+        })
+        .collect();
+    let track = OrientationTrack::new(&keys, mode).map_err(|e| args::core_error("rotations", e))?;
+    let at = times("at", &at)?;
+    Ok(at.iter().flat_map(|&s| out_quat(track.sample(s))).collect())
+}

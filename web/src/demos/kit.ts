@@ -1,0 +1,99 @@
+// Pieces every demo uses: the page layout, yaw/pitch/roll sliders, readouts, play/pause, formatting.
+
+import { t as tr, type StringKey } from '../app/i18n';
+import { View3D, type CameraPose } from '../gpu/view3d';
+import { button, slider, type Slider } from '../ui/controls';
+import { h, replaceChildren } from '../ui/dom';
+import type { DemoContext } from './types';
+
+export const DEG = Math.PI / 180;
+
+/** A number to 4 decimals, −0 shown as 0. */
+export const fmt = (v: number, digits = 4) => (Math.abs(v) < 0.5 * 10 ** -digits ? 0 : v).toFixed(digits);
+/** `[a, b, c, …]` to 4 decimals. */
+export const fmtList = (q: ArrayLike<number>, digits = 4) => `[${Array.from(q, (v) => fmt(v, digits)).join(', ')}]`;
+
+/** Lays out a demo: title and lead, controls on the left, the 3D view and extras on the right. */
+export function layout(
+  ctx: DemoContext,
+  title: string,
+  lead: string,
+  controls: (HTMLElement | null)[],
+  main: (HTMLElement | null)[],
+): void {
+  replaceChildren(
+    ctx.root,
+    h('header', { class: 'demo-head' }, h('h1', {}, title), h('p', { class: 'lead' }, lead)),
+    h('div', { class: 'demo-body' }, h('section', { class: 'controls' }, ...controls), h('section', { class: 'main' }, ...main)),
+  );
+}
+
+export function fieldset(legend: string, ...children: (HTMLElement | null)[]): HTMLElement {
+  return h('fieldset', {}, h('legend', {}, legend), ...children);
+}
+
+/** A 3D view in a host element; resolves when it started (or showed why it could not). */
+export function view3d(ctx: DemoContext, label: string, opts: { camera?: CameraPose; grid?: boolean; tall?: boolean } = {}) {
+  const host = h('div', { class: opts.tall === false ? 'view-host short' : 'view-host' });
+  const view = View3D.mount(host, {
+    backend: ctx.page.backend,
+    lang: ctx.page.lang,
+    label,
+    onFirstFrame: () => ctx.markReady(),
+    ...(opts.camera ? { camera: opts.camera } : {}),
+    ...(opts.grid === undefined ? {} : { grid: opts.grid }),
+  });
+  return { host, view };
+}
+
+/** Three sliders for yaw, pitch, roll in degrees, bound to `triple`; `onChange` after each move. */
+export function yprSliders(ctx: DemoContext, name: string, triple: number[], onChange: () => void): { element: HTMLElement; set(v: number[]): void } {
+  const keys: StringKey[] = ['yaw', 'pitch', 'roll'];
+  const sliders: Slider[] = keys.map((k, i) =>
+    slider({
+      label: tr(ctx.page.lang, k), name: `${name}-${k}`, min: -180, max: 180, step: 1, value: triple[i] ?? 0, unit: '°',
+      onInput: (v) => { triple[i] = v; onChange(); },
+    }),
+  );
+  return {
+    element: h('div', { class: 'triple' }, ...sliders.map((s) => s.element)),
+    set(v) { v.forEach((x, i) => { triple[i] = x; sliders[i]?.set(x); }); },
+  };
+}
+
+/** A `<dl>` of labelled values; each value element carries `data-value` for tests. */
+export function readout(rows: [label: string | Node, key: string, value: string | Node][]): HTMLElement {
+  return h('dl', { class: 'readout' }, ...rows.flatMap(([label, key, value]) => [h('dt', {}, label), h('dd', { 'data-value': key }, value)]));
+}
+
+/** Play/pause for a parameter in [0, 1] that loops every `seconds`. */
+export function player(ctx: DemoContext, seconds: number, get: () => number, set: (t: number) => void): HTMLButtonElement {
+  let playing = false;
+  let last = 0;
+  const L = (k: StringKey) => tr(ctx.page.lang, k);
+  const b = button(L('play'), () => {
+    playing = !playing;
+    b.textContent = L(playing ? 'pause' : 'play');
+    b.setAttribute('aria-pressed', String(playing));
+    last = 0;
+    if (playing) requestAnimationFrame(tick);
+  }, { class: 'play', 'aria-pressed': 'false' });
+  function tick(now: number): void {
+    if (!playing || !b.isConnected) return;
+    const dt = last ? (now - last) / 1000 : 0;
+    last = now;
+    set((get() + dt / seconds) % 1);
+    requestAnimationFrame(tick);
+  }
+  return b;
+}
+
+/** A note that corrects a slide, visibly marked. */
+export function slideNote(text: string): HTMLElement {
+  return h('p', { class: 'slide-note' }, text);
+}
+
+/** A 2D plot canvas element. */
+export function plotCanvas(label: string, tall = false): HTMLCanvasElement {
+  return h('canvas', { class: tall ? 'plot tall' : 'plot', role: 'img', 'aria-label': label });
+}

@@ -1,0 +1,87 @@
+// The scene a demo hands to View3D, in the renderer's layout (anim-render's BODY_FLOATS and
+// LINE_VERTEX_FLOATS, documented there): 16 floats per body, 6 per line vertex.
+
+export const BODY_FLOATS = 16;
+export const LINE_VERTEX_FLOATS = 6;
+
+export const Kind = { airplane: 0, camera: 1, ring: 2, sphere: 3, arrow: 4 } as const;
+export type KindName = keyof typeof Kind;
+
+export type Vec3 = readonly [number, number, number] | Float64Array | readonly number[];
+export type Rgb = readonly [number, number, number];
+
+export interface BodyOptions {
+  kind?: KindName;
+  position?: Vec3;
+  scale?: number;
+  /** Quaternion w, x, y, z. */
+  rotation: ArrayLike<number>;
+  /** Flat colour over the mesh's own (amount 1), or none. */
+  tint?: Rgb;
+  tintAmount?: number;
+  /** Below 1: drawn translucent (ghosts). */
+  opacity?: number;
+  /** Body-axes length in units of the scale; 0 hides them. */
+  axes?: number;
+  /** "Up" arrow length in units of the scale; 0 hides it. */
+  up?: number;
+}
+
+/** Colours of the page's scene, linear RGB (the renderer encodes sRGB). */
+export const Colors = {
+  x: [0.85, 0.08, 0.06],
+  y: [0.1, 0.62, 0.1],
+  z: [0.06, 0.22, 0.9],
+  orange: [0.95, 0.45, 0.03],
+  blue: [0.2, 0.5, 1.0],
+  purple: [0.55, 0.2, 0.85],
+  yellow: [0.95, 0.8, 0.1],
+  white: [0.85, 0.85, 0.85],
+  grey: [0.35, 0.38, 0.45],
+} satisfies Record<string, Rgb>;
+
+/** Collects bodies and lines for one frame. */
+export class SceneBuilder {
+  private readonly b: number[] = [];
+  private readonly l: number[] = [];
+
+  body(o: BodyOptions): this {
+    const p = o.position ?? [0, 0, 0];
+    const q = o.rotation;
+    const tint = o.tint ?? [0, 0, 0];
+    this.b.push(
+      p[0] ?? 0, p[1] ?? 0, p[2] ?? 0, o.scale ?? 1,
+      q[0] ?? 1, q[1] ?? 0, q[2] ?? 0, q[3] ?? 0,
+      tint[0], tint[1], tint[2], o.tint ? (o.tintAmount ?? 1) : 0,
+      Kind[o.kind ?? 'airplane'], o.opacity ?? 1, o.axes ?? 0, o.up ?? 0,
+    );
+    return this;
+  }
+
+  /** A small sphere at `p`. */
+  point(p: Vec3, color: Rgb, radius = 0.06): this {
+    return this.body({ kind: 'sphere', position: p, scale: radius, rotation: [1, 0, 0, 0], tint: color });
+  }
+
+  /** Consecutive segments through `points` (flat xyz, or a list of triples). */
+  polyline(points: ArrayLike<number> | readonly Vec3[], color: Rgb): this {
+    const flat: number[] = [];
+    for (let i = 0; i < points.length; i++) {
+      const v = (points as ArrayLike<unknown>)[i];
+      if (typeof v === 'number') flat.push(v);
+      else flat.push(...Array.from(v as ArrayLike<number>).slice(0, 3));
+    }
+    for (let i = 0; i + 5 < flat.length; i += 3) {
+      this.l.push(flat[i]!, flat[i + 1]!, flat[i + 2]!, ...color, flat[i + 3]!, flat[i + 4]!, flat[i + 5]!, ...color);
+    }
+    return this;
+  }
+
+  segment(a: Vec3, b: Vec3, color: Rgb): this {
+    return this.polyline([a, b], color);
+  }
+
+  build(): { bodies: Float32Array; lines: Float32Array } {
+    return { bodies: new Float32Array(this.b), lines: new Float32Array(this.l) };
+  }
+}

@@ -1,0 +1,176 @@
+// Line plots on a 2D canvas: axes with ticks, several series, markers, a cursor, draggable handles.
+// Drawing only: the numbers come from the demo (and through it from anim-core).
+
+export interface Series {
+  xs: ArrayLike<number>;
+  ys: ArrayLike<number>;
+  color: string;
+  label?: string;
+  width?: number;
+  dash?: number[];
+}
+
+export interface Marker {
+  x: number;
+  y: number;
+  color: string;
+  label?: string;
+  /** A handle the student can drag (drawn larger, with a ring). */
+  handle?: string;
+}
+
+export interface PlotSpec {
+  x: [number, number];
+  y: [number, number];
+  xLabel?: string;
+  yLabel?: string;
+  series: Series[];
+  markers?: Marker[];
+  /** Vertical line at this x. */
+  cursor?: number;
+  /** Arrows from (x, y) by (dx, dy), in data units. */
+  arrows?: { x: number; y: number; dx: number; dy: number; color: string; handle?: string }[];
+}
+
+const PAD = { l: 44, r: 12, t: 12, b: 30 };
+
+function ticks(lo: number, hi: number, n = 5): number[] {
+  const span = hi - lo;
+  if (!(span > 0)) return [lo];
+  const step0 = span / n;
+  const mag = 10 ** Math.floor(Math.log10(step0));
+  const step = [1, 2, 2.5, 5, 10].map((k) => k * mag).find((s) => s >= step0) ?? step0;
+  const out: number[] = [];
+  for (let v = Math.ceil(lo / step) * step; v <= hi + 1e-9 * span; v += step) out.push(Math.abs(v) < 1e-12 ? 0 : v);
+  return out;
+}
+
+/** A plot bound to a canvas; `draw(spec)` redraws; handles report drags in data coordinates. */
+export class Plot {
+  private spec: PlotSpec | null = null;
+  private dragging: string | null = null;
+
+  constructor(
+    readonly canvas: HTMLCanvasElement,
+    private readonly onDrag?: (handle: string, x: number, y: number) => void,
+  ) {
+    new ResizeObserver(() => this.spec && this.draw(this.spec)).observe(canvas);
+    if (onDrag) this.bindDrag();
+  }
+
+  private toPx(spec: PlotSpec, w: number, h: number) {
+    const sx = (x: number) => PAD.l + ((x - spec.x[0]) / (spec.x[1] - spec.x[0])) * (w - PAD.l - PAD.r);
+    const sy = (y: number) => h - PAD.b - ((y - spec.y[0]) / (spec.y[1] - spec.y[0])) * (h - PAD.t - PAD.b);
+    const ix = (px: number) => spec.x[0] + ((px - PAD.l) / (w - PAD.l - PAD.r)) * (spec.x[1] - spec.x[0]);
+    const iy = (py: number) => spec.y[0] + ((h - PAD.b - py) / (h - PAD.t - PAD.b)) * (spec.y[1] - spec.y[0]);
+    return { sx, sy, ix, iy };
+  }
+
+  draw(spec: PlotSpec): void {
+    this.spec = spec;
+    const c = this.canvas;
+    const dpr = window.devicePixelRatio || 1;
+    const w = c.clientWidth, h = c.clientHeight;
+    if (w === 0 || h === 0) return;
+    c.width = Math.round(w * dpr);
+    c.height = Math.round(h * dpr);
+    const g = c.getContext('2d');
+    if (!g) return;
+    g.setTransform(dpr, 0, 0, dpr, 0, 0);
+    g.clearRect(0, 0, w, h);
+    const { sx, sy } = this.toPx(spec, w, h);
+    g.font = '11px system-ui, sans-serif';
+    g.strokeStyle = '#2a313c';
+    g.fillStyle = '#9aa4b2';
+    g.lineWidth = 1;
+    for (const t of ticks(spec.x[0], spec.x[1])) {
+      g.beginPath(); g.moveTo(sx(t), PAD.t); g.lineTo(sx(t), h - PAD.b); g.stroke();
+      g.textAlign = 'center'; g.fillText(String(+t.toFixed(3)), sx(t), h - PAD.b + 14);
+    }
+    for (const t of ticks(spec.y[0], spec.y[1])) {
+      g.beginPath(); g.moveTo(PAD.l, sy(t)); g.lineTo(w - PAD.r, sy(t)); g.stroke();
+      g.textAlign = 'right'; g.fillText(String(+t.toFixed(3)), PAD.l - 5, sy(t) + 4);
+    }
+    g.strokeStyle = '#5b6472';
+    if (spec.y[0] < 0 && spec.y[1] > 0) { g.beginPath(); g.moveTo(PAD.l, sy(0)); g.lineTo(w - PAD.r, sy(0)); g.stroke(); }
+    if (spec.xLabel) { g.textAlign = 'right'; g.fillText(spec.xLabel, w - PAD.r, h - 3); }
+    if (spec.yLabel) { g.textAlign = 'left'; g.fillText(spec.yLabel, 4, 10); }
+    g.save();
+    g.beginPath(); g.rect(PAD.l, PAD.t, w - PAD.l - PAD.r, h - PAD.t - PAD.b); g.clip();
+    for (const s of spec.series) {
+      g.strokeStyle = s.color; g.lineWidth = s.width ?? 2; g.setLineDash(s.dash ?? []);
+      g.beginPath();
+      for (let i = 0; i < s.xs.length; i++) {
+        const X = sx(s.xs[i]!), Y = sy(s.ys[i]!);
+        if (i === 0) g.moveTo(X, Y); else g.lineTo(X, Y);
+      }
+      g.stroke();
+    }
+    g.setLineDash([]);
+    if (spec.cursor !== undefined) {
+      g.strokeStyle = '#f08c1a'; g.lineWidth = 1;
+      g.beginPath(); g.moveTo(sx(spec.cursor), PAD.t); g.lineTo(sx(spec.cursor), h - PAD.b); g.stroke();
+    }
+    for (const a of spec.arrows ?? []) {
+      const x0 = sx(a.x), y0 = sy(a.y), x1 = sx(a.x + a.dx), y1 = sy(a.y + a.dy);
+      g.strokeStyle = g.fillStyle = a.color; g.lineWidth = 2;
+      g.beginPath(); g.moveTo(x0, y0); g.lineTo(x1, y1); g.stroke();
+      const ang = Math.atan2(y1 - y0, x1 - x0);
+      g.beginPath(); g.moveTo(x1, y1);
+      g.lineTo(x1 - 9 * Math.cos(ang - 0.4), y1 - 9 * Math.sin(ang - 0.4));
+      g.lineTo(x1 - 9 * Math.cos(ang + 0.4), y1 - 9 * Math.sin(ang + 0.4)); g.fill();
+      if (a.handle) { g.beginPath(); g.arc(x1, y1, 7, 0, 2 * Math.PI); g.stroke(); }
+    }
+    for (const m of spec.markers ?? []) {
+      g.fillStyle = m.color;
+      g.beginPath(); g.arc(sx(m.x), sy(m.y), m.handle ? 6 : 4, 0, 2 * Math.PI); g.fill();
+      if (m.handle) { g.strokeStyle = '#e6e9ee'; g.lineWidth = 1.5; g.beginPath(); g.arc(sx(m.x), sy(m.y), 9, 0, 2 * Math.PI); g.stroke(); }
+      if (m.label) { g.fillStyle = '#e6e9ee'; g.textAlign = 'left'; g.fillText(m.label, sx(m.x) + 8, sy(m.y) - 8); }
+    }
+    g.restore();
+    let lx = PAD.l + 6;
+    for (const s of spec.series.filter((s) => s.label)) {
+      g.fillStyle = s.color; g.fillRect(lx, PAD.t + 4, 14, 3);
+      g.fillStyle = '#e6e9ee'; g.textAlign = 'left'; g.fillText(s.label!, lx + 18, PAD.t + 9);
+      lx += 26 + g.measureText(s.label!).width;
+    }
+  }
+
+  private handles(): { id: string; x: number; y: number }[] {
+    const s = this.spec;
+    if (!s) return [];
+    return [
+      ...(s.markers ?? []).filter((m) => m.handle).map((m) => ({ id: m.handle!, x: m.x, y: m.y })),
+      ...(s.arrows ?? []).filter((a) => a.handle).map((a) => ({ id: a.handle!, x: a.x + a.dx, y: a.y + a.dy })),
+    ];
+  }
+
+  private bindDrag(): void {
+    const c = this.canvas;
+    c.style.touchAction = 'none';
+    const local = (e: PointerEvent) => {
+      const r = c.getBoundingClientRect();
+      return { px: e.clientX - r.left, py: e.clientY - r.top };
+    };
+    c.addEventListener('pointerdown', (e) => {
+      if (!this.spec) return;
+      const { px, py } = local(e);
+      const { sx, sy } = this.toPx(this.spec, c.clientWidth, c.clientHeight);
+      let best: string | null = null, bestD = 16;
+      for (const hnd of this.handles()) {
+        const d = Math.hypot(sx(hnd.x) - px, sy(hnd.y) - py);
+        if (d < bestD) { best = hnd.id; bestD = d; }
+      }
+      if (best) { this.dragging = best; c.setPointerCapture(e.pointerId); e.preventDefault(); }
+    });
+    c.addEventListener('pointermove', (e) => {
+      if (!this.dragging || !this.spec) return;
+      const { px, py } = local(e);
+      const { ix, iy } = this.toPx(this.spec, c.clientWidth, c.clientHeight);
+      this.onDrag?.(this.dragging, ix(px), iy(py));
+    });
+    const end = () => (this.dragging = null);
+    c.addEventListener('pointerup', end);
+    c.addEventListener('pointercancel', end);
+  }
+}
