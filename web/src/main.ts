@@ -43,11 +43,16 @@ function copyLinkButton(): HTMLElement {
   return b;
 }
 
+const notices = h('p', { class: 'notice', role: 'status', hidden: true });
+
+/** Shows which URL parameters were invalid (the page's own, and the demo's once it has read its state). */
+function showNotices(): void {
+  notices.hidden = page.invalid.length === 0;
+  notices.textContent = `${L('badUrl')} ${[...new Set(page.invalid)].join(', ')}`;
+}
+
 function shell(content: HTMLElement): void {
-  const notices =
-    page.invalid.length > 0
-      ? h('p', { class: 'notice', role: 'status' }, `${L('badUrl')} ${[...new Set(page.invalid)].join(', ')}`)
-      : null;
+  showNotices();
   if (page.embed) {
     replaceChildren(app, notices, content);
     return;
@@ -88,6 +93,7 @@ async function start(): Promise<void> {
   replaceChildren(root, h('p', { class: 'view-status' }, L('loading')));
   const [math, module] = await Promise.all([loadMath(), info.load()]);
   await module.mount({ root, page, math, setUrlState, markReady: () => (root.dataset.ready = 'true') });
+  showNotices();
 }
 
 function showFatal(e: unknown): void {

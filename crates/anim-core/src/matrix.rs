@@ -72,10 +72,7 @@ pub fn mat3_to_quat(m: &DMat3) -> Result<(DQuat, QuatBranch), AnimError> {
 /// [`mat3_to_quat`] without the check: for a non-rotation the result is a unit quaternion of no meaning.
 pub fn mat3_to_quat_unchecked(m: &DMat3) -> (DQuat, QuatBranch) {
     let e = |r: usize, c: usize| m.col(c)[r];
-    let (m00, m11, m22) = (e(0, 0), e(1, 1), e(2, 2));
-    let tr = m00 + m11 + m22;
-    // 4q0² = 1 + Tr, 4q1² = 1 + m00 − m11 − m22, …: pick the largest, the best-conditioned divisor.
-    let candidates = [1.0 + tr, 1.0 + m00 - m11 - m22, 1.0 - m00 + m11 - m22, 1.0 - m00 - m11 + m22];
+    let candidates = branch_candidates(m);
     let best = (0..4).fold(0, |b, i| if candidates[i] > candidates[b] { i } else { b });
     let s = 2.0 * candidates[best].max(0.0).sqrt(); // s = 4·q_best
     let (q, branch) = match best {
@@ -87,6 +84,14 @@ pub fn mat3_to_quat_unchecked(m: &DMat3) -> (DQuat, QuatBranch) {
     let q = quat::from_wxyz(q).normalize();
     // The sign convention of the JS API: w ≥ 0 (w = 0: leave the sign the branch gave).
     (if q.w < 0.0 { -q } else { q }, branch)
+}
+
+/// `[4q0², 4q1², 4q2², 4q3²]` as the diagonal gives them: `1 + Tr M`, `1 + m00 − m11 − m22`,
+/// `1 − m00 + m11 − m22`, `1 − m00 − m11 + m22`. [`mat3_to_quat`] divides by the largest.
+pub fn branch_candidates(m: &DMat3) -> [f64; 4] {
+    let (m00, m11, m22) = (m.x_axis.x, m.y_axis.y, m.z_axis.z);
+    let tr = m00 + m11 + m22;
+    [1.0 + tr, 1.0 + m00 - m11 - m22, 1.0 - m00 + m11 - m22, 1.0 - m00 - m11 + m22]
 }
 
 /// The textbook formula only: `q0 = √(1 + Tr M)/2`, then `q1 = (m21 − m12)/(4q0)`, … — the W branch for

@@ -190,3 +190,17 @@ pub fn from_rotation_arc(from: DVec3, to: DVec3) -> Result<DQuat, AnimError> {
     let c = a.cross(b);
     Ok(DQuat::from_xyzw(c.x, c.y, c.z, 1.0 + d).normalize())
 }
+
+/// The orientation whose +z axis points along `forward` and whose +y axis is as close to `up` as a right
+/// angle to `forward` allows (a camera or spaceship "looking at" something with a given "up", slide 8).
+///
+/// # Errors
+/// [`AnimError::ZeroVector`] when `forward` is zero, or `up` is zero or parallel to `forward` (no unique
+/// roll then).
+pub fn look_rotation(forward: DVec3, up: DVec3) -> Result<DQuat, AnimError> {
+    let f = forward.try_normalize().ok_or(AnimError::ZeroVector)?;
+    // The body's x axis (its left, for the lecture's bodies) is up × forward; zero when they are parallel.
+    let x = up.cross(f).try_normalize().ok_or(AnimError::ZeroVector)?;
+    let y = f.cross(x);
+    Ok(DQuat::from_mat3(&glam::DMat3::from_cols(x, y, f)))
+}

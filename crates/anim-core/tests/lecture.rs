@@ -277,4 +277,16 @@ tests! {
         let (r, b) = matrix::mat3_to_quat(&DMat3::IDENTITY).unwrap();
         assert_eq!((r, b), (DQuat::IDENTITY, QuatBranch::W));
     }
+
+    /// Slide 8: a camera looking along a direction with an "up": its z is the direction, its y leans up.
+    fn slide8_look_rotation_with_up() {
+        let f = DVec3::new(1.0, -0.5, 2.0);
+        let q = quat::look_rotation(f, DVec3::Y).unwrap();
+        assert!((quat::rotate(q, DVec3::Z).unwrap() - f.normalize()).length() < 1e-15);
+        let y = quat::rotate(q, DVec3::Y).unwrap();
+        assert!(y.y > 0.0 && y.dot(f).abs() < 1e-15);
+        // Its x is horizontal: no roll.
+        assert!(quat::rotate(q, DVec3::X).unwrap().y.abs() < 1e-15);
+        assert!(quat::look_rotation(DVec3::Y, DVec3::Y).is_err());
+    }
 }

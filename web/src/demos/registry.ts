@@ -3,7 +3,15 @@
 import type { DemoInfo } from './types';
 
 export const DEMOS: readonly DemoInfo[] = [
-  { id: 'slerp', title: 'slerpTitle', card: 'demoSlerpCard', load: () => import('./slerp/index') },
+  { id: 'hermite', title: 'demoHermite', card: 'demoHermiteCard', slides: '4–5', load: () => import('./hermite/index') },
+  { id: 'follow', title: 'demoFollow', card: 'demoFollowCard', slides: '6–7', load: () => import('./follow/index') },
+  { id: 'orientation', title: 'demoOrientation', card: 'demoOrientationCard', slides: '8–9', load: () => import('./orientation/index') },
+  { id: 'ypr', title: 'demoYpr', card: 'demoYprCard', slides: '10–11', load: () => import('./ypr/index') },
+  { id: 'euler-troubles', title: 'demoEuler', card: 'demoEulerCard', slides: '12', load: () => import('./euler-troubles/index') },
+  { id: 'quaternions', title: 'demoQuat', card: 'demoQuatCard', slides: '13–16', load: () => import('./quaternions/index') },
+  { id: 'quat-matrix', title: 'demoQuatMatrix', card: 'demoQuatMatrixCard', slides: '17', load: () => import('./quat-matrix/index') },
+  { id: 'slerp', title: 'slerpTitle', card: 'demoSlerpCard', slides: '18', load: () => import('./slerp/index') },
+  { id: 'keyframes', title: 'demoKeyframes', card: 'demoKeyframesCard', slides: '1, 4–5, 18', load: () => import('./keyframes/index') },
 ];
 
 export function findDemo(id: string): DemoInfo | undefined {

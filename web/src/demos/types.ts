@@ -19,6 +19,8 @@ export interface DemoInfo {
   id: string;
   title: StringKey;
   card: StringKey;
+  /** The lecture's slides it makes live. */
+  slides: string;
   /** Loads the demo's module only when it is opened. */
   load(): Promise<{ mount(ctx: DemoContext): Promise<void> }>;
 }

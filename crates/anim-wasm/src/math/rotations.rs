@@ -195,8 +195,9 @@ pub fn mat3_to_quat(
     Ok(out_quat(matrix::mat3_to_quat_unchecked(&m).0))
 }
 
-/// `{ q, branch }`: [`mat3_to_quat`] and which component it recovered first (`"w"`, `"x"`, `"y"`, `"z"`).
-#[wasm_bindgen(js_name = mat3ToQuatDetailed, unchecked_return_type = "{ q: Float64Array; branch: 'w' | 'x' | 'y' | 'z' }")]
+/// `{ q, branch, trace, candidates }`: [`mat3_to_quat`], which component it recovered first (`"w"`, `"x"`,
+/// `"y"`, `"z"`), the trace, and `[4q0², 4q1², 4q2², 4q3²]` from the diagonal (the largest picks the branch).
+#[wasm_bindgen(js_name = mat3ToQuatDetailed, unchecked_return_type = "{ q: Float64Array; branch: 'w' | 'x' | 'y' | 'z'; trace: number; candidates: Float64Array }")]
 pub fn mat3_to_quat_detailed(
     #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] m: JsValue,
 ) -> Result<JsValue, JsValue> {
@@ -211,6 +212,8 @@ pub fn mat3_to_quat_detailed(
     let obj = js_sys::Object::new();
     js_sys::Reflect::set(&obj, &"q".into(), &js_sys::Float64Array::from(out_quat(q).as_slice()))?;
     js_sys::Reflect::set(&obj, &"branch".into(), &name.into())?;
+    js_sys::Reflect::set(&obj, &"trace".into(), &(m.x_axis.x + m.y_axis.y + m.z_axis.z).into())?;
+    js_sys::Reflect::set(&obj, &"candidates".into(), &js_sys::Float64Array::from(matrix::branch_candidates(&m).as_slice()))?;
     Ok(obj.into())
 }
 
@@ -287,4 +290,29 @@ pub fn quat_from_two_vectors(
 ) -> Result<Vec<f64>, JsValue> {
     let (a, b) = (args::vector("from", &from)?, args::vector("to", &to)?);
     quat::from_rotation_arc(a, b).map(out_quat).map_err(|e| args::core_error("from/to", e))
+}
+
+/// The orientation whose +z looks along `forward` with +y as close to `up` as possible (a camera's "up").
+#[wasm_bindgen(js_name = lookRotation)]
+pub fn look_rotation(
+    #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] forward: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] up: JsValue,
+) -> Result<Vec<f64>, JsValue> {
+    let (f, u) = (args::vector("forward", &forward)?, args::vector("up", &up)?);
+    quat::look_rotation(f, u)
+        .map(|q| out_quat(quat::canonical(q)))
+        .map_err(|_| args::error("forward must be non-zero and not parallel to up"))
+}
+
+/// `{ orthogonality, determinant, columnLengths }`: how far any 3×3 matrix is from a rotation.
+#[wasm_bindgen(js_name = mat3Defect, unchecked_return_type = "{ orthogonality: number; determinant: number; columnLengths: Float64Array }")]
+pub fn mat3_defect(#[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] m: JsValue) -> Result<JsValue, JsValue> {
+    let m = args::matrix("m", &m)?;
+    let (e, det) = matrix::rotation_defect(&m);
+    let lengths: Vec<f64> = (0..3).map(|c| m.col(c).length()).collect();
+    let obj = js_sys::Object::new();
+    js_sys::Reflect::set(&obj, &"orthogonality".into(), &e.into())?;
+    js_sys::Reflect::set(&obj, &"determinant".into(), &det.into())?;
+    js_sys::Reflect::set(&obj, &"columnLengths".into(), &js_sys::Float64Array::from(lengths.as_slice()))?;
+    Ok(obj.into())
 }

@@ -1,0 +1,184 @@
+// Every demo on WebGPU and on WebGL2: it becomes ready, draws a non-blank canvas, a control changes the
+// picture and the numbers, and nothing is logged as an error. Then the URL round trip, embed=1, the
+// language switch, hostile URLs, and the lecture's numbers where the lecture puts them.
+import { after, before, describe, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { join } from 'node:path';
+import { serve } from './lib/server.mjs';
+import { GPU_FLAGS, colourCount, decodePng, differentFraction, launch, openPage, screenshotPath } from './lib/browser.mjs';
+
+const DIST = join(import.meta.dirname, '..', '..', 'web', 'dist');
+
+/** Each demo's control to move: a range input's name and the value to set. */
+const DEMOS = {
+  hermite: ['u', '3.6'],
+  follow: ['alpha', '0.3'],
+  orientation: ['part', 'up'],
+  ypr: ['ypr-yaw', '120'],
+  'euler-troubles': ['t', '0.9'],
+  quaternions: ['angle', '160'],
+  'quat-matrix': ['angle', '120'],
+  slerp: ['t', '1'],
+  keyframes: ['time', '4.5'],
+};
+
+let server;
+let context;
+before(async () => {
+  server = await serve(DIST);
+  context = await launch(GPU_FLAGS);
+});
+after(async () => {
+  await context?.close();
+  await server?.close();
+});
+
+async function open(query) {
+  const { page, problems } = await openPage(context);
+  await page.goto(`${server.url}?${query}`);
+  await page.waitForSelector('main.demo[data-ready="true"]', { timeout: 30_000 });
+  await page.waitForTimeout(150);
+  return { page, problems };
+}
+
+const readouts = (page) => page.$$eval('.readout', (els) => els.map((e) => e.textContent).join('|'));
+const shot = async (page, name) => decodePng(await page.locator('canvas.view3d').screenshot({ path: screenshotPath(name) }));
+
+async function move(page, name, value) {
+  const el = page.locator(`[name="${name}"]`).first();
+  if ((await el.evaluate((e) => e.tagName)) === 'SELECT') await el.selectOption(value);
+  else await el.fill(value);
+}
+
+for (const backend of ['webgpu', 'webgl2']) {
+  describe(`every demo on ${backend}`, () => {
+    for (const [demo, [control, value]] of Object.entries(DEMOS)) {
+      test(`${demo}: ready, drawn, and ${control} changes the picture and the numbers`, async () => {
+        const { page, problems } = await open(`demo=${demo}&backend=${backend}&lang=en`);
+        assert.equal(await page.locator('canvas.view3d').getAttribute('data-backend'), backend);
+        const before = await shot(page, `${demo}-${backend}-before`);
+        assert.ok(colourCount(before) > 20, `${demo}: the canvas looks blank`);
+        const numbers = await readouts(page);
+        await move(page, control, value);
+        await page.waitForFunction((b) => [...document.querySelectorAll('.readout')].map((e) => e.textContent).join('|') !== b, numbers, { timeout: 5000 });
+        await page.waitForTimeout(250);
+        const afterShot = await shot(page, `${demo}-${backend}-after`);
+        const changed = differentFraction(before, afterShot);
+        assert.ok(changed > 0.003, `${demo}: moving ${control} changed only ${(changed * 100).toFixed(2)}% of the pixels`);
+        await page.screenshot({ path: screenshotPath(`page-${demo}-${backend}`), fullPage: true });
+        assert.deepEqual(problems, []);
+        await page.close();
+      });
+    }
+  });
+}
+
+describe('the page around the demos', () => {
+  test('the index lists every demo', async () => {
+    const { page, problems } = await openPage(context);
+    await page.goto(`${server.url}?lang=en`);
+    const ids = await page.$$eval('.cards a[data-demo]', (as) => as.map((a) => a.dataset.demo));
+    assert.deepEqual(ids.sort(), Object.keys(DEMOS).sort());
+    await page.screenshot({ path: screenshotPath('index'), fullPage: true });
+    assert.deepEqual(problems, []);
+    await page.close();
+  });
+
+  test('URL round trip: the link reproduces the state', async () => {
+    const { page } = await open('demo=ypr&lang=en&backend=webgl2');
+    await move(page, 'ypr-pitch', '-33');
+    await move(page, 'ypr-roll', '71');
+    await page.waitForTimeout(200);
+    const href = page.url();
+    const numbers = await readouts(page);
+    assert.match(href, /ypr=40,-33,71/);
+    const again = await open(href.split('?')[1]);
+    assert.equal(await readouts(again.page), numbers);
+    assert.deepEqual(again.problems, []);
+    await page.close();
+    await again.page.close();
+  });
+
+  test('embed=1 shows only the demo', async () => {
+    const { page, problems } = await open('demo=slerp&embed=1&lang=en&backend=webgl2');
+    assert.equal(await page.locator('header.site').count(), 0);
+    assert.equal(await page.locator('body.embed').count(), 1);
+    await page.screenshot({ path: screenshotPath('embed-slerp'), fullPage: true });
+    assert.deepEqual(problems, []);
+    await page.close();
+  });
+
+  test('the language switch changes the words, <html lang> and keeps the state', async () => {
+    const { page } = await open('demo=slerp&lang=pl&backend=webgl2&t=0.25');
+    assert.equal(await page.getAttribute('html', 'lang'), 'pl');
+    assert.match(await page.locator('h1').textContent(), /interpolacja orientacji/);
+    await page.locator('a.lang').click();
+    await page.waitForSelector('main.demo[data-ready="true"]');
+    assert.equal(await page.getAttribute('html', 'lang'), 'en');
+    assert.match(await page.locator('h1').textContent(), /interpolating orientations/);
+    assert.match(page.url(), /t=0\.25/);
+    await page.close();
+  });
+
+  test('a hostile or malformed URL falls back to defaults with a notice and injects nothing', async () => {
+    const { page, problems } = await openPage(context);
+    await page.goto(`${server.url}?demo=slerp&lang=xx&q0=1,2,x&t=<img src=x onerror=alert(1)>&backend=webgl2`);
+    await page.waitForSelector('main.demo[data-ready="true"]');
+    assert.match(await page.locator('.notice').textContent(), /q0/);
+    assert.equal(await page.locator('img').count(), 0);
+    assert.equal(await page.inputValue('input[name="a-yaw"]'), '-30');
+    await page.goto(`${server.url}?demo=%3Cscript%3Ealert(1)%3C/script%3E`);
+    await page.waitForSelector('.notice');
+    assert.equal(await page.locator('script:not([type])').count(), 0);
+    assert.deepEqual(problems.filter((p) => p.startsWith('uncaught')), []);
+    await page.close();
+  });
+
+  test('slide 9: the averaged matrix shows determinant 1/4 and is not a rotation', async () => {
+    const { page } = await open('demo=orientation&part=avg&lang=en&backend=webgl2');
+    assert.equal(await page.locator('[data-value="det"]').textContent(), '0.250000');
+    assert.equal(await page.locator('[data-value="lengths"]').textContent(), '[0.7071, 0.7071, 0.7071]');
+    assert.equal(await page.locator('[data-value="is-rotation"]').textContent(), 'no');
+    await page.close();
+  });
+
+  test('slide 15: the exercise q_α·q_β checks a typed answer', async () => {
+    const { page } = await open('demo=quaternions&ex=4&lang=en&backend=webgl2');
+    assert.match(await page.locator('[data-value="task"]').textContent(), /q_α · q_β/);
+    await page.fill('input[name="answer"]', '1/2, 1/2, 1/2, 1/2');
+    await page.click('[data-action="check"]');
+    assert.equal(await page.locator('[data-value="verdict"]').textContent(), 'Correct!');
+    await page.fill('input[name="answer"]', '1/2, -1/2, 1/2, 1/2');
+    await page.click('[data-action="check"]');
+    assert.match(await page.locator('[data-value="verdict"]').textContent(), /Not yet/);
+    assert.equal(await page.locator('[data-value="ba"]').textContent().then((t) => t.replace(/\s/g, '')), '0.5000−0.5000i+0.5000j+0.5000k');
+    await page.close();
+  });
+
+  test('slide 12: the gimbal-lock midpoints are 33.68° apart', async () => {
+    const { page } = await open('demo=euler-troubles&part=lock&lang=en&backend=webgl2');
+    assert.equal(await page.locator('[data-value="euler-mid"]').textContent(), '45.00°, -45.00°, -45.00°');
+    assert.equal(await page.locator('[data-value="between"]').textContent(), '33.6842°');
+    await page.close();
+  });
+
+  test('keyframes: add and delete keys, export and import JSON', async () => {
+    const { page, problems } = await open('demo=keyframes&lang=en&backend=webgl2&time=1');
+    const count = async () => (await page.locator('[data-value="selected"]').textContent()).split('/ ')[1];
+    assert.equal(await count(), '4');
+    await page.click('[data-action="add-key"]');
+    assert.equal(await count(), '5');
+    const json = await page.inputValue('textarea[readonly]');
+    await page.click('[data-action="remove-key"]');
+    assert.equal(await count(), '4');
+    await page.fill('textarea:not([readonly])', json);
+    await page.click('[data-action="import"]');
+    assert.equal(await count(), '5');
+    await page.fill('textarea:not([readonly])', '{"format": "nope"}');
+    await page.click('[data-action="import"]');
+    assert.match(await page.locator('p.note[role="status"]').textContent(), /Not loaded: format/);
+    assert.equal(await count(), '5');
+    assert.deepEqual(problems, []);
+    await page.close();
+  });
+});

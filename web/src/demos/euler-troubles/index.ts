@@ -1,0 +1,192 @@
+// The troubles of Euler-angle interpolation (slide 12): the 360° period, two triples for one pose, and
+// the gimbal lock of (0°, 0°, 0°) → (90°, −90°, −90°), Euler interpolation against slerp, with gimbal rings.
+
+import { formatParam, readNumber, readNumbers } from '../../app/params';
+import { strings } from '../../app/strings';
+import { Colors, SceneBuilder } from '../../gpu/scene';
+import { slider } from '../../ui/controls';
+import { h, replaceChildren } from '../../ui/dom';
+import { Plot } from '../../ui/plot';
+import { DEG, fieldset, fmt, fmtList, layout, player, plotCanvas, readout, view3d, yprSliders } from '../kit';
+import type { DemoContext } from '../types';
+
+const S = strings(
+  {
+    title: 'Kłopoty z kątami Eulera',
+    lead: 'Slajd 12: okres 360°, dwie trójki kątów dla jednej orientacji i blokada przegubu (gimbal lock). Porównaj interpolację kątów z interpolacją kwaternionów.',
+    part: 'Przykład',
+    wrap: 'okres 360°: od 170° do −170°',
+    twins: 'dwie trójki, jedna orientacja',
+    lock: 'gimbal lock: (0°, 0°, 0°) → (90°, −90°, −90°)',
+    t: 'parametr t',
+    from: 'yaw początkowy',
+    to: 'yaw końcowy',
+    naive: 'naiwnie (1 − t)·a + t·b',
+    short: 'krótszą drogą (przez ±180°)',
+    wrapNote: 'Naiwnie samolot obraca się o 340° przez 0°; krótszą drogą o 20° przez 180° (jak od 170° do 190°).',
+    twinsNote: 'Trójka (θy + 180°, 180° − θp, θr + 180°) daje tę samą orientację (na slajdzie: θy ± 180°, −θp ± 180°, θr ± 180°). Interpolacja kątów do jednej lub drugiej trójki daje różne ruchy.',
+    lockNote: 'Przy pochyleniu −90° oś przechylenia pokrywa się z osią odchylenia (pierścienie leżą w jednej płaszczyźnie): (90°, −90°, −90°) to ten sam obrót co samo pochylenie o −90°. Slerp idzie wprost; interpolacja kątów przechodzi przez (45°, −45°, −45°), okrężną drogą.',
+    end: 'orientacja końcowa (yaw, pitch, roll)',
+    between: 'kąt między środkami',
+    mid: 'środek (t = 1/2)',
+    euler: 'interpolacja kątów Eulera',
+    slerp: 'slerp kwaternionów',
+    same: 'kąt obrotu między nimi',
+    view: 'Porównanie dwóch interpolacji',
+    plot: 'Yaw w funkcji t',
+  },
+  {
+    title: 'The troubles of Euler angles',
+    lead: 'Slide 12: the 360° period, two angle triples for one orientation, and gimbal lock. Compare interpolating the angles with interpolating quaternions.',
+    part: 'Example',
+    wrap: 'the 360° period: from 170° to −170°',
+    twins: 'two triples, one pose',
+    lock: 'gimbal lock: (0°, 0°, 0°) → (90°, −90°, −90°)',
+    t: 'parameter t',
+    from: 'start yaw',
+    to: 'end yaw',
+    naive: 'naive (1 − t)·a + t·b',
+    short: 'the short way (through ±180°)',
+    wrapNote: 'Naively the airplane turns 340° through 0°; the short way it turns 20° through 180° (like from 170° to 190°).',
+    twinsNote: 'The triple (θy + 180°, 180° − θp, θr + 180°) gives the same orientation (the slide: θy ± 180°, −θp ± 180°, θr ± 180°). Interpolating the angles towards one triple or the other gives different motions.',
+    lockNote: 'At pitch −90° the roll axis coincides with the yaw axis (the rings lie in one plane): (90°, −90°, −90°) is the same rotation as a pitch of −90° alone. Slerp goes straight there; interpolating the angles passes (45°, −45°, −45°), the long way round.',
+    end: 'end orientation (yaw, pitch, roll)',
+    between: 'angle between the midpoints',
+    mid: 'midpoint (t = 1/2)',
+    euler: 'Euler-angle interpolation',
+    slerp: 'quaternion slerp',
+    same: 'rotation angle between them',
+    view: 'Two interpolations compared',
+    plot: 'Yaw as a function of t',
+  },
+);
+
+type Part = 'wrap' | 'twins' | 'lock';
+
+export async function mount(ctx: DemoContext): Promise<void> {
+  const m = ctx.math;
+  const s = S(ctx.page.lang);
+  const p = ctx.page.search, inv = ctx.page.invalid;
+  const partRaw = p.get('part');
+  if (partRaw !== null && !['wrap', 'twins', 'lock'].includes(partRaw)) inv.push('part');
+  let part: Part = partRaw === 'twins' || partRaw === 'lock' ? partRaw : 'wrap';
+  let t = readNumber(p, 't', 0.5, 0, 1, inv);
+  const wrapEnds = readNumbers(p, 'wrap', [170, -170], -180, 180, inv);
+  const twin = readNumbers(p, 'twin', [30, 40, -20], -180, 180, inv);
+  const lockEnd = readNumbers(p, 'end', [90, -90, -90], -180, 180, inv);
+
+  const { host, view } = view3d(ctx, s('view'), { camera: { azimuth: 0.6, elevation: 0.35, distance: 9 } });
+  const plot = new Plot(plotCanvas(s('plot')));
+  const values = h('div');
+  const note = h('p', { class: 'note' });
+  const q = (a: readonly number[]) => m.yprToQuat((a[0] ?? 0) * DEG, (a[1] ?? 0) * DEG, (a[2] ?? 0) * DEG);
+  const lerp3 = (a: number[], b: number[], u: number) => a.map((v, i) => v + ((b[i] ?? 0) - v) * u);
+  const plotFigure = h('figure', {}, plot.canvas, h('figcaption', {}, s('plot')));
+  const partBoxes: Record<Part, HTMLElement> = { wrap: h('div'), twins: h('div'), lock: h('div') };
+
+  /** The three gimbal rings of a yaw/pitch/roll triple (degrees) around a body at `x`. */
+  function rings(scene: SceneBuilder, a: number[], x: number): void {
+    const toY = m.quatFromAxisAngle([1, 0, 0], -Math.PI / 2);
+    const toX = m.quatFromAxisAngle([0, 1, 0], Math.PI / 2);
+    scene.body({ kind: 'ring', position: [x, 0, 0], rotation: m.quatMul(q([a[0]!, 0, 0]), toY), scale: 1.9, tint: Colors.y });
+    scene.body({ kind: 'ring', position: [x, 0, 0], rotation: m.quatMul(q([a[0]!, a[1]!, 0]), toX), scale: 1.65, tint: Colors.x });
+    scene.body({ kind: 'ring', position: [x, 0, 0], rotation: q(a), scale: 1.4, tint: Colors.z });
+  }
+
+  function trail(scene: SceneBuilder, f: (u: number) => ArrayLike<number>, x: number, color: readonly [number, number, number]): void {
+    const pts = Array.from({ length: 49 }, (_, i) => { const r = m.quatRotate(f(i / 48), [0, 0, 1.3]); return [r[0]! + x, r[1]!, r[2]!]; });
+    scene.polyline(pts, color);
+  }
+
+  function update(): void {
+    for (const k of Object.keys(partBoxes) as Part[]) partBoxes[k].hidden = k !== part;
+    plotFigure.hidden = part !== 'wrap';
+    const scene = new SceneBuilder();
+    if (part === 'wrap') {
+      const [a, b] = [wrapEnds[0]! * DEG, wrapEnds[1]! * DEG];
+      const yn = m.lerpAngleNaive(a, b, t), ys = m.lerpAngleShortest(a, b, t);
+      scene.body({ position: [-2.2, 0, 0], rotation: m.yprToQuat(yn, 0, 0), axes: 1.5 });
+      scene.body({ position: [2.2, 0, 0], rotation: m.yprToQuat(ys, 0, 0), axes: 1.5 });
+      trail(scene, (u) => m.yprToQuat(m.lerpAngleNaive(a, b, u), 0, 0), -2.2, Colors.blue);
+      trail(scene, (u) => m.yprToQuat(m.lerpAngleShortest(a, b, u), 0, 0), 2.2, Colors.orange);
+      const us = Array.from({ length: 101 }, (_, i) => i / 100);
+      plot.draw({
+        x: [0, 1], y: [-200, 200], xLabel: 't', yLabel: 'yaw (°)', cursor: t,
+        series: [
+          { xs: us, ys: us.map((u) => m.lerpAngleNaive(a, b, u) / DEG), color: '#4a8cff', label: s('naive') },
+          { xs: us, ys: us.map((u) => m.lerpAngleShortest(a, b, u) / DEG), color: '#f08c1a', label: s('short') },
+        ],
+      });
+      note.textContent = s('wrapNote');
+      replaceChildren(values, readout([
+        [s('naive'), 'naive', `${fmt(yn / DEG, 2)}°`],
+        [s('short'), 'short', `${fmt(ys / DEG, 2)}° = ${fmt(m.wrapAngle(ys) / DEG, 2)}°`],
+      ]));
+    } else if (part === 'twins') {
+      const e = Array.from(m.equivalentYpr(twin[0]! * DEG, twin[1]! * DEG, twin[2]! * DEG), (v) => v / DEG);
+      const qa = q(twin), qb = q(e);
+      scene.body({ position: [-2.2, 0, 0], rotation: qa, axes: 1.5 });
+      scene.body({ position: [2.2, 0, 0], rotation: qb, axes: 1.5 });
+      rings(scene, twin, -2.2);
+      rings(scene, e, 2.2);
+      // Interpolating from the identity towards each triple: different paths to one pose.
+      trail(scene, (u) => q(lerp3([0, 0, 0], twin, u)), -2.2, Colors.blue);
+      trail(scene, (u) => q(lerp3([0, 0, 0], e, u)), 2.2, Colors.orange);
+      note.textContent = s('twinsNote');
+      replaceChildren(values, readout([
+        ['(θy, θp, θr)', 'triple-a', twin.map((v) => `${fmt(v, 2)}°`).join(', ')],
+        ["(θy', θp', θr')", 'triple-b', e.map((v) => `${fmt(v, 2)}°`).join(', ')],
+        ['q', 'q-a', fmtList(qa)],
+        ["q'", 'q-b', fmtList(qb)],
+        [s('same'), 'same', `${fmt(m.rotationAngleBetween(qa, qb) / DEG, 6)}°`],
+      ]));
+    } else {
+      const start = [0, 0, 0];
+      const eul = lerp3(start, lockEnd, t);
+      const qe = q(eul);
+      const qs = m.slerpShortest(q(start), q(lockEnd), t);
+      scene.body({ position: [-2.4, 0, 0], rotation: qe, axes: 1.4, scale: 0.8 });
+      rings(scene, eul, -2.4);
+      scene.body({ position: [2.4, 0, 0], rotation: qs, axes: 1.4, scale: 0.8 });
+      trail(scene, (u) => q(lerp3(start, lockEnd, u)), -2.4, Colors.blue);
+      trail(scene, (u) => m.slerpShortest(q(start), q(lockEnd), u), 2.4, Colors.orange);
+      const midE = q(lerp3(start, lockEnd, 0.5)), midS = m.slerpShortest(q(start), q(lockEnd), 0.5);
+      const midSypr = Array.from(m.quatToYpr(midS), (v) => v / DEG);
+      note.textContent = s('lockNote');
+      replaceChildren(values, readout([
+        [`${s('euler')} (t)`, 'euler-now', eul.map((v) => `${fmt(v, 2)}°`).join(', ')],
+        [`${s('euler')}, ${s('mid')}`, 'euler-mid', lerp3(start, lockEnd, 0.5).map((v) => `${fmt(v, 2)}°`).join(', ')],
+        [`${s('slerp')}, ${s('mid')}`, 'slerp-mid', midSypr.map((v) => `${fmt(v, 2)}°`).join(', ')],
+        [s('between'), 'between', `${fmt(m.rotationAngleBetween(midE, midS) / DEG, 4)}°`],
+        ['q(1)', 'q-end', fmtList(q(lockEnd))],
+      ]));
+    }
+    void view.then((v) => v.setScene(scene.build()));
+    ctx.setUrlState({
+      part, t: formatParam(t, 4),
+      wrap: wrapEnds.map((v) => formatParam(v, 2)).join(','),
+      twin: twin.map((v) => formatParam(v, 2)).join(','),
+      end: lockEnd.map((v) => formatParam(v, 2)).join(','),
+    });
+  }
+
+  const partSel = h('select', { name: 'part', 'aria-label': s('part') },
+    ...(['wrap', 'twins', 'lock'] as Part[]).map((k) => h('option', { value: k, selected: part === k }, s(k))));
+  partSel.addEventListener('change', () => { part = partSel.value as Part; update(); });
+  const tSlider = slider({ label: s('t'), name: 't', min: 0, max: 1, step: 0.001, value: t, onInput: (v) => { t = v; update(); } });
+  const play = player(ctx, 4, () => t, (v) => { t = v; tSlider.set(Number(v.toFixed(3))); update(); });
+  const wrapSliders = [0, 1].map((i) => slider({
+    label: s(i === 0 ? 'from' : 'to'), name: `wrap-${i}`, min: -180, max: 180, step: 1, value: wrapEnds[i]!, unit: '°',
+    onInput: (v) => { wrapEnds[i] = v; update(); },
+  }).element);
+  partBoxes.wrap.append(...wrapSliders);
+  partBoxes.twins.append(yprSliders(ctx, 'twin', twin, update).element);
+  partBoxes.lock.append(h('p', {}, s('end')), yprSliders(ctx, 'end', lockEnd, update).element);
+
+  layout(ctx, s('title'), s('lead'), [
+    fieldset(s('part'), partSel, partBoxes.wrap, partBoxes.twins, partBoxes.lock),
+    fieldset(s('t'), tSlider.element, play, values),
+  ], [host, note, plotFigure]);
+  update();
+  await view;
+}

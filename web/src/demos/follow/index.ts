@@ -1,0 +1,250 @@
+// A camera following a moving target (slides 6–7): the simple filter and the speed-regulated one side by
+// side, α under the student's hand, the target's path picked or drawn by hand, both trajectories and the
+// distance to the target over time, and what changes with the frame rate.
+
+import { formatParam, readNumber } from '../../app/params';
+import { strings } from '../../app/strings';
+import { Colors, SceneBuilder } from '../../gpu/scene';
+import { slider } from '../../ui/controls';
+import { h, replaceChildren } from '../../ui/dom';
+import { Plot } from '../../ui/plot';
+import { fieldset, fmt, layout, player, plotCanvas, readout, view3d } from '../kit';
+import type { DemoContext } from '../types';
+
+const S = strings(
+  {
+    title: 'Kamera podążająca za celem',
+    lead: 'Kamera w c_i podąża za obiektem w T_i: c_{i+1} = (1 − α)c_i + αT_{i+1} (slajd 6). Z regulacją prędkości kamera przewiduje c′ = 2c_i − c_{i−1}: c_{i+1} = (1 − α)(2c_i − c_{i−1}) + αT_{i+1} (slajd 7).',
+    path: 'Tor celu',
+    circle: 'okrąg',
+    eight: 'ósemka',
+    stop: 'ruszanie i zatrzymywanie',
+    drawn: 'narysowany ręcznie',
+    draw: 'Narysuj tor (przeciągnij po polu)',
+    alpha: 'α',
+    fps: 'klatki na sekundę',
+    mode: 'α przy zmianie liczby klatek',
+    fixed: 'stałe α na klatkę (zależy od fps)',
+    tau: 'α = 1 − exp(−Δt/τ), τ = 0,25 s (niezależne od fps)',
+    time: 'czas',
+    simple: 'prosty filtr (slajd 6)',
+    predictive: 'z regulacją prędkości (slajd 7)',
+    top: 'Widok z góry: cel (pomarańczowy), prosty filtr (niebieski), z regulacją (fioletowy)',
+    dist: 'Odległość od celu w czasie',
+    lag: 'średnia odległość',
+    fpsTable: 'średnia odległość przy 30 / 60 / 120 fps',
+    view: 'Cel (samolot) i dwie kamery',
+    note: 'Prosty filtr zostaje w tyle o v(1 − α)/α za celem o stałej prędkości v; z regulacją prędkości dogania go, ale przestrzeliwuje, gdy cel staje lub skręca. Przy stałym α na klatkę zachowanie zależy od liczby klatek; α z czasu τ daje to samo wygładzenie przy każdej.',
+  },
+  {
+    title: 'A camera following a target',
+    lead: 'The camera at c_i follows the object at T_i: c_{i+1} = (1 − α)c_i + αT_{i+1} (slide 6). With speed regulation the camera predicts c′ = 2c_i − c_{i−1}: c_{i+1} = (1 − α)(2c_i − c_{i−1}) + αT_{i+1} (slide 7).',
+    path: 'The target’s path',
+    circle: 'circle',
+    eight: 'figure eight',
+    stop: 'stop and go',
+    drawn: 'drawn by hand',
+    draw: 'Draw the path (drag across the field)',
+    alpha: 'α',
+    fps: 'frames per second',
+    mode: 'α when the frame rate changes',
+    fixed: 'fixed α per frame (depends on fps)',
+    tau: 'α = 1 − exp(−Δt/τ), τ = 0.25 s (independent of fps)',
+    time: 'time',
+    simple: 'simple filter (slide 6)',
+    predictive: 'speed-regulated (slide 7)',
+    top: 'Top view: target (orange), simple filter (blue), speed-regulated (purple)',
+    dist: 'Distance to the target over time',
+    lag: 'mean distance',
+    fpsTable: 'mean distance at 30 / 60 / 120 fps',
+    view: 'The target (airplane) and two cameras',
+    note: 'The simple filter lags v(1 − α)/α behind a target moving at constant velocity v; the speed-regulated one catches up but overshoots when the target stops or turns. With a fixed α per frame the behaviour depends on the frame rate; α from a time constant τ gives the same smoothing at every rate.',
+  },
+);
+
+type PathKind = 'circle' | 'eight' | 'stop' | 'drawn';
+const DURATION = 8;
+
+/** The target's position at time `t` (seconds) on a path; drawn paths are polylines walked at constant speed. */
+function targetAt(kind: PathKind, t: number, drawn: number[][]): [number, number, number] {
+  const w = (2 * Math.PI) / DURATION;
+  if (kind === 'circle') return [3 * Math.cos(w * t), 0, 3 * Math.sin(w * t)];
+  if (kind === 'eight') return [3 * Math.sin(w * t), 0.3 * Math.sin(2 * w * t), 2 * Math.sin(2 * w * t)];
+  if (kind === 'stop') {
+    // Moves for 1 s, stops for 1 s, along a square.
+    const phase = t % 2, k = Math.floor(t / 2) % 4;
+    const f = Math.min(1, phase);
+    const s = f * f * (3 - 2 * f);
+    const corners = [[-2.5, -2.5], [2.5, -2.5], [2.5, 2.5], [-2.5, 2.5]];
+    const a = corners[k]!, b = corners[(k + 1) % 4]!;
+    return [a[0]! + (b[0]! - a[0]!) * s, 0, a[1]! + (b[1]! - a[1]!) * s];
+  }
+  if (drawn.length < 2) return [0, 0, 0];
+  const lens = drawn.slice(1).map((p, i) => Math.hypot(p[0]! - drawn[i]![0]!, p[1]! - drawn[i]![1]!));
+  const total = lens.reduce((x, y) => x + y, 0) || 1;
+  let d = ((t / DURATION) % 1) * total;
+  for (let i = 0; i < lens.length; i++) {
+    if (d <= lens[i]! || i === lens.length - 1) {
+      const f = lens[i]! > 0 ? Math.min(1, d / lens[i]!) : 0;
+      const a = drawn[i]!, b = drawn[i + 1]!;
+      return [a[0]! + (b[0]! - a[0]!) * f, 0, a[1]! + (b[1]! - a[1]!) * f];
+    }
+    d -= lens[i]!;
+  }
+  return [0, 0, 0];
+}
+
+export async function mount(ctx: DemoContext): Promise<void> {
+  const m = ctx.math;
+  const s = S(ctx.page.lang);
+  const p = ctx.page.search, inv = ctx.page.invalid;
+  const kindRaw = p.get('path');
+  if (kindRaw !== null && !['circle', 'eight', 'stop', 'drawn'].includes(kindRaw)) inv.push('path');
+  let kind: PathKind = (['circle', 'eight', 'stop', 'drawn'] as const).find((k) => k === kindRaw) ?? 'stop';
+  let alpha = readNumber(p, 'alpha', 0.08, 0.005, 0.95, inv);
+  let fps = readNumber(p, 'fps', 60, 10, 240, inv);
+  let useTau = p.get('tau') === '1';
+  let time = readNumber(p, 'time', 3, 0, DURATION, inv);
+  let drawn: number[][] = [];
+  const rawDrawn = p.get('pts');
+  if (rawDrawn) {
+    const nums = rawDrawn.split(',').map(Number);
+    if (nums.length % 2 === 0 && nums.length <= 400 && nums.every((v) => Number.isFinite(v) && Math.abs(v) <= 10)) {
+      for (let i = 0; i < nums.length; i += 2) drawn.push([nums[i]!, nums[i + 1]!]);
+    } else inv.push('pts');
+  }
+  if (kind === 'drawn' && drawn.length < 2) { kind = 'circle'; }
+
+  const { host, view } = view3d(ctx, s('view'), { camera: { azimuth: 0.3, elevation: 0.9, distance: 12 } });
+  const top = new Plot(plotCanvas(s('top'), true));
+  const dist = new Plot(plotCanvas(s('dist')));
+  const values = h('div');
+  const pad = h('canvas', { class: 'plot draw-pad', 'aria-label': s('draw') });
+
+  const alphaFor = (rate: number) => (useTau ? m.alphaFromTimeConstant(0.25, 1 / rate) : alpha);
+
+  function simulate(rate: number) {
+    const n = Math.round(DURATION * rate);
+    const targets = new Float64Array(3 * n);
+    for (let i = 0; i < n; i++) targets.set(targetAt(kind, (i + 1) / rate, drawn), 3 * i);
+    const start = targetAt(kind, 0, drawn);
+    const a = alphaFor(rate);
+    return {
+      n, targets, start,
+      simple: m.followSimulate(start, targets, a, false),
+      predictive: m.followSimulate(start, targets, a, true),
+    };
+  }
+
+  const distances = (sim: ReturnType<typeof simulate>, cams: Float64Array) =>
+    Array.from({ length: sim.n }, (_, i) => Math.hypot(cams[3 * (i + 1)]! - sim.targets[3 * i]!, cams[3 * (i + 1) + 2]! - sim.targets[3 * i + 2]!, cams[3 * (i + 1) + 1]! - sim.targets[3 * i + 1]!));
+  const mean = (v: number[]) => v.reduce((x, y) => x + y, 0) / Math.max(1, v.length);
+
+  function update(): void {
+    const sim = simulate(fps);
+    const i = Math.min(sim.n - 1, Math.max(0, Math.round(time * fps) - 1));
+    const T = sim.targets.subarray(3 * i, 3 * i + 3);
+    const Tnext = sim.targets.subarray(3 * Math.min(sim.n - 1, i + 1), 3 * Math.min(sim.n - 1, i + 1) + 3);
+    const vel = [Tnext[0]! - T[0]!, Tnext[1]! - T[1]!, Tnext[2]! - T[2]!];
+    const heading = Math.hypot(...vel) > 1e-9 ? m.quatFromTwoVectors([0, 0, 1], vel) : [1, 0, 0, 0];
+    const cam = (c: Float64Array) => c.subarray(3 * (i + 1), 3 * (i + 1) + 3);
+    const lift = (c: ArrayLike<number>, y: number) => [c[0]!, c[1]! + y, c[2]!];
+    const scene = new SceneBuilder().body({ position: T, rotation: heading, scale: 0.45, axes: 1.3 });
+    for (const [c, color, y] of [[sim.simple, Colors.blue, 1.0], [sim.predictive, Colors.purple, 1.6]] as const) {
+      const pos = lift(cam(c), y);
+      const look = T.map((v, k) => v - pos[k]!);
+      scene.body({ kind: 'camera', position: pos, rotation: m.lookRotation(look, [0, 1, 0]), scale: 0.4, tint: color, tintAmount: 0.5 });
+      const trail: number[][] = [];
+      for (let k = 0; k <= i + 1; k += Math.max(1, Math.round(fps / 30))) trail.push(lift(c.subarray(3 * k, 3 * k + 3), y));
+      scene.polyline(trail, color);
+    }
+    const tpath: number[][] = [];
+    for (let k = 0; k < sim.n; k += Math.max(1, Math.round(fps / 30))) tpath.push(Array.from(sim.targets.subarray(3 * k, 3 * k + 3)));
+    scene.polyline(tpath, Colors.orange);
+    void view.then((v) => v.setScene(scene.build()));
+
+    const xsOf = (arr: Float64Array, off: number) => Array.from({ length: arr.length / 3 }, (_, k) => arr[3 * k + off]!);
+    top.draw({
+      x: [-4.5, 4.5], y: [-4.5, 4.5], xLabel: 'x', yLabel: 'z',
+      series: [
+        { xs: xsOf(sim.targets, 0), ys: xsOf(sim.targets, 2), color: '#f08c1a' },
+        { xs: xsOf(sim.simple, 0), ys: xsOf(sim.simple, 2), color: '#4a8cff', width: 1.5 },
+        { xs: xsOf(sim.predictive, 0), ys: xsOf(sim.predictive, 2), color: '#a060f0', width: 1.5 },
+      ],
+      markers: [{ x: T[0]!, y: T[2]!, color: '#f08c1a' }, { x: cam(sim.simple)[0]!, y: cam(sim.simple)[2]!, color: '#4a8cff' }, { x: cam(sim.predictive)[0]!, y: cam(sim.predictive)[2]!, color: '#a060f0' }],
+    });
+    const ds = distances(sim, sim.simple), dp = distances(sim, sim.predictive);
+    const ts = Array.from({ length: sim.n }, (_, k) => (k + 1) / fps);
+    dist.draw({
+      x: [0, DURATION], y: [0, Math.max(1, ...ds, ...dp) * 1.1], xLabel: 's', yLabel: 'd',
+      series: [{ xs: ts, ys: ds, color: '#4a8cff', label: s('simple') }, { xs: ts, ys: dp, color: '#a060f0', label: s('predictive') }],
+      cursor: time,
+    });
+    const table = [30, 60, 120].map((r) => { const x = simulate(r); return `${fmt(mean(distances(x, x.simple)), 3)} / ${fmt(mean(distances(x, x.predictive)), 3)}`; });
+    replaceChildren(values, readout([
+      ['α', 'alpha', fmt(alphaFor(fps), 4)],
+      [`${s('lag')}: ${s('simple')}`, 'lag-simple', fmt(mean(ds), 3)],
+      [`${s('lag')}: ${s('predictive')}`, 'lag-predictive', fmt(mean(dp), 3)],
+      [s('fpsTable'), 'fps-table', table.join('  |  ')],
+    ]));
+    drawPad();
+    ctx.setUrlState({
+      path: kind, alpha: formatParam(alpha, 4), fps: String(fps), tau: useTau ? '1' : '0', time: formatParam(time, 3),
+      ...(kind === 'drawn' ? { pts: drawn.map((q) => `${formatParam(q[0]!, 2)},${formatParam(q[1]!, 2)}`).join(',') } : {}),
+    });
+  }
+
+  function drawPad(): void {
+    const dpr = window.devicePixelRatio || 1;
+    const w = pad.clientWidth, hh = pad.clientHeight;
+    if (!w || !hh) return;
+    pad.width = w * dpr; pad.height = hh * dpr;
+    const g = pad.getContext('2d');
+    if (!g) return;
+    g.setTransform(dpr, 0, 0, dpr, 0, 0);
+    g.clearRect(0, 0, w, hh);
+    g.strokeStyle = '#2a313c'; g.strokeRect(0.5, 0.5, w - 1, hh - 1);
+    g.strokeStyle = '#f08c1a'; g.lineWidth = 2; g.beginPath();
+    drawn.forEach((q, k) => { const X = ((q[0]! + 4.5) / 9) * w, Y = ((q[1]! + 4.5) / 9) * hh; if (k) g.lineTo(X, Y); else g.moveTo(X, Y); });
+    g.stroke();
+  }
+  let drawing = false;
+  pad.style.touchAction = 'none';
+  const padPoint = (e: PointerEvent) => { const r = pad.getBoundingClientRect(); return [((e.clientX - r.left) / r.width) * 9 - 4.5, ((e.clientY - r.top) / r.height) * 9 - 4.5]; };
+  pad.addEventListener('pointerdown', (e) => { drawing = true; pad.setPointerCapture(e.pointerId); drawn = [padPoint(e)]; });
+  pad.addEventListener('pointermove', (e) => {
+    if (!drawing) return;
+    const q = padPoint(e), last = drawn[drawn.length - 1]!;
+    if (Math.hypot(q[0]! - last[0]!, q[1]! - last[1]!) > 0.15 && drawn.length < 200) { drawn.push(q); drawPad(); }
+  });
+  pad.addEventListener('pointerup', () => {
+    drawing = false;
+    if (drawn.length >= 2) { kind = 'drawn'; pathSel.value = 'drawn'; update(); }
+  });
+
+  const pathSel = h('select', { name: 'path', 'aria-label': s('path') },
+    ...(['circle', 'eight', 'stop', 'drawn'] as PathKind[]).map((k) => h('option', { value: k, selected: kind === k }, s(k))));
+  pathSel.addEventListener('change', () => {
+    const v = pathSel.value as PathKind;
+    if (v === 'drawn' && drawn.length < 2) { pathSel.value = kind; return; }
+    kind = v; update();
+  });
+  const fpsSel = h('select', { name: 'fps', 'aria-label': s('fps') }, ...[15, 30, 60, 120].map((r) => h('option', { value: String(r), selected: fps === r }, String(r))));
+  fpsSel.addEventListener('change', () => { fps = Number(fpsSel.value); update(); });
+  const tauBox = h('input', { type: 'checkbox', name: 'tau', checked: useTau });
+  tauBox.addEventListener('change', () => { useTau = tauBox.checked; update(); });
+  const timeSlider = slider({ label: s('time'), name: 'time', min: 0, max: DURATION, step: 0.01, value: time, unit: 's', onInput: (v) => { time = v; update(); } });
+  const play = player(ctx, DURATION, () => time / DURATION, (t) => { time = t * DURATION; timeSlider.set(Number(time.toFixed(2))); update(); });
+
+  layout(ctx, s('title'), s('lead'), [
+    fieldset(s('path'), pathSel, h('p', { class: 'caption' }, s('draw')), pad),
+    fieldset(s('alpha'),
+      slider({ label: 'α', name: 'alpha', min: 0.005, max: 0.5, step: 0.005, value: alpha, onInput: (v) => { alpha = v; update(); } }).element,
+      h('label', {}, s('fps'), ' ', fpsSel), h('label', { class: 'check' }, tauBox, ' ', s('tau'))),
+    fieldset(s('time'), timeSlider.element, play, values),
+  ], [host, h('p', { class: 'note' }, s('note')), h('div', { class: 'plots' },
+    h('figure', {}, top.canvas, h('figcaption', {}, s('top'))),
+    h('figure', {}, dist.canvas, h('figcaption', {}, s('dist'))))]);
+  update();
+  await view;
+}

@@ -1,0 +1,161 @@
+// Hermite curves and ease-in (slides 4–5): the four basis functions with the slide's table; the ease-in
+// motion with p0, v0, p1, u0, u1 under the student's hands (drag the points and the velocity arrow, or type
+// numbers); a body moving along it and its speed stopping at u1; the same curve as a Bézier curve.
+
+import { formatParam, readNumbers } from '../../app/params';
+import { strings } from '../../app/strings';
+import { Colors, SceneBuilder } from '../../gpu/scene';
+import { slider, type Slider } from '../../ui/controls';
+import { h, replaceChildren } from '../../ui/dom';
+import { math, mo, row, sub, mi } from '../../ui/mathml';
+import { Plot } from '../../ui/plot';
+import { fieldset, fmt, layout, player, plotCanvas, readout, view3d } from '../kit';
+import type { DemoContext } from '../types';
+
+const S = strings(
+  {
+    title: 'Krzywe Hermite’a i ease-in',
+    lead: 'W chwili u₀ obiekt jest w p₀ z prędkością v₀, w chwili u₁ zatrzymuje się w p₁: q(u) = p₀J₀(u) + (u₁ − u₀)v₀J₁(u) + p₁J₃(u), gdzie Jᵢ(u) = Hᵢ((u − u₀)/(u₁ − u₀)).',
+    basis: 'Wielomiany Hermite’a H₀…H₃ na [0, 1]',
+    table: 'Wartości i pochodne na końcach (tabela ze slajdu 5)',
+    motion: 'Ruch ease-in',
+    u: 'czas u',
+    curve: 'q(u): przeciągnij p₀, p₁ i grot strzałki v₀',
+    speed: 'Prędkość q′(u): spada do zera w u₁',
+    bezier: 'Ta sama krzywa jako krzywa Béziera: punkty kontrolne p₀, p₀ + (u₁ − u₀)v₀/3, p₁, p₁',
+    diff: 'największa różnica Hermite − Bézier',
+    view: 'Samolot przesuwa się wzdłuż x o q(u); duchy co 0,1 czasu',
+    position: 'położenie q(u)',
+    velocity: 'prędkość q′(u)',
+  },
+  {
+    title: 'Hermite curves and ease-in',
+    lead: 'At time u₀ the object is at p₀ with velocity v₀; at u₁ it stops at p₁: q(u) = p₀J₀(u) + (u₁ − u₀)v₀J₁(u) + p₁J₃(u), with Jᵢ(u) = Hᵢ((u − u₀)/(u₁ − u₀)).',
+    basis: 'The Hermite polynomials H₀…H₃ on [0, 1]',
+    table: 'Values and slopes at the ends (the table of slide 5)',
+    motion: 'The ease-in motion',
+    u: 'time u',
+    curve: 'q(u): drag p₀, p₁ and the tip of the v₀ arrow',
+    speed: 'The speed q′(u): it falls to zero at u₁',
+    bezier: 'The same curve as a Bézier curve: control points p₀, p₀ + (u₁ − u₀)v₀/3, p₁, p₁',
+    diff: 'largest difference Hermite − Bézier',
+    view: 'The airplane moves along x by q(u); ghosts every 0.1 of time',
+    position: 'position q(u)',
+    velocity: 'velocity q′(u)',
+  },
+);
+
+const COLORS = ['#e5534b', '#46b45a', '#4a7bff', '#f0c419'];
+const U_RANGE: [number, number] = [0, 4];
+
+export async function mount(ctx: DemoContext): Promise<void> {
+  const m = ctx.math;
+  const s = S(ctx.page.lang);
+  const inv = ctx.page.invalid;
+  // p0, v0, p1, u0, u1, u
+  const st = readNumbers(ctx.page.search, 'ease', [-2, 3, 2, 0.5, 3, 1.5], -10, 10, inv);
+  if (!(st[4]! > st[3]!)) { inv.push('ease'); st.splice(0, 6, -2, 3, 2, 0.5, 3, 1.5); }
+
+  const { host, view } = view3d(ctx, s('view'), { camera: { azimuth: 0.2, elevation: 0.5, distance: 9 }, tall: false });
+  const basisPlot = new Plot(plotCanvas(s('basis')));
+  const curvePlot = new Plot(plotCanvas(s('curve')), (id, x, y) => {
+    const [, , , u0, u1] = st;
+    if (id === 'p0') { st[0] = clamp(y, -8, 8); st[3] = clamp(x, U_RANGE[0], u1! - 0.1); }
+    if (id === 'p1') { st[2] = clamp(y, -8, 8); st[4] = clamp(x, u0! + 0.1, U_RANGE[1]); }
+    if (id === 'v0') { const dx = x - st[3]!; if (dx > 0.05) st[1] = clamp((y - st[0]!) / dx, -20, 20); }
+    syncSliders();
+    update();
+  });
+  const speedPlot = new Plot(plotCanvas(s('speed')));
+  const tableBox = h('div');
+  const values = h('div');
+  const clamp = (v: number, lo: number, hi: number) => Math.min(hi, Math.max(lo, v));
+
+  function update(): void {
+    const [p0, v0, p1, u0, u1, u] = st as [number, number, number, number, number, number];
+    const us = Array.from({ length: 161 }, (_, i) => U_RANGE[0] + (i / 160) * (U_RANGE[1] - U_RANGE[0]));
+    const qs = us.map((x) => m.easeIn(p0, v0, p1, u0, u1, x) as number);
+    const vs = us.map((x) => m.easeInVelocity(p0, v0, p1, u0, u1, x) as number);
+    // As a Bézier curve in the (u, q) plane: u is linear, so its control points are evenly spaced in u.
+    const d = u1 - u0;
+    const ctrl = m.hermiteToBezier(p0, d * v0, 0, p1) as number[];
+    const bezU = Array.from({ length: 41 }, (_, i) => i / 40);
+    const bez = bezU.map((w) => m.bezierPoint(ctrl[0]!, ctrl[1]!, ctrl[2]!, ctrl[3]!, w) as number);
+    const herm = bezU.map((w) => m.easeIn(p0, v0, p1, u0, u1, u0 + w * d) as number);
+    const maxDiff = Math.max(...bez.map((b, i) => Math.abs(b - herm[i]!)));
+    const arrowLen = Math.min(0.8, d / 2);
+    curvePlot.draw({
+      x: U_RANGE, y: [-8, 8], xLabel: 'u', yLabel: 'q',
+      series: [
+        { xs: us, ys: qs, color: '#f08c1a', label: 'Hermite' },
+        { xs: bezU.map((w) => u0 + w * d), ys: bez, color: '#9cc0ff', dash: [5, 4], label: 'Bézier', width: 1.5 },
+        { xs: [u0, u0 + d / 3, u0 + (2 * d) / 3, u1], ys: ctrl, color: '#5b6472', width: 1, dash: [2, 3] },
+      ],
+      markers: [
+        { x: u0, y: p0, color: '#e6e9ee', label: 'p₀', handle: 'p0' },
+        { x: u1, y: p1, color: '#e6e9ee', label: 'p₁', handle: 'p1' },
+        { x: u0 + d / 3, y: ctrl[1]!, color: '#9cc0ff' },
+        { x: u0 + (2 * d) / 3, y: ctrl[2]!, color: '#9cc0ff' },
+        { x: u, y: m.easeIn(p0, v0, p1, u0, u1, u) as number, color: '#ffd27a' },
+      ],
+      arrows: [{ x: u0, y: p0, dx: arrowLen, dy: v0 * arrowLen, color: '#46b45a', handle: 'v0' }],
+      cursor: u,
+    });
+    speedPlot.draw({ x: U_RANGE, y: [Math.min(-1, ...vs) * 1.1, Math.max(1, ...vs) * 1.1], xLabel: 'u', yLabel: "q'", series: [{ xs: us, ys: vs, color: '#46b45a' }], cursor: u });
+
+    const scene = new SceneBuilder();
+    const yaw90 = m.yprToQuat(Math.PI / 2, 0, 0); // nose along +x: the direction of motion
+    for (let g = u0; g <= u1 + 1e-9; g += 0.1 * d) {
+      scene.body({ position: [m.easeIn(p0, v0, p1, u0, u1, g) as number, 0, 0], rotation: yaw90, scale: 0.35, opacity: 0.2 });
+    }
+    scene.body({ position: [m.easeIn(p0, v0, p1, u0, u1, u) as number, 0, 0], rotation: yaw90, scale: 0.5, axes: 1.4 })
+      .segment([p0, -0.4, 0], [p1, -0.4, 0], Colors.grey).point([p0, -0.4, 0], Colors.white).point([p1, -0.4, 0], Colors.orange);
+    void view.then((v) => v.setScene(scene.build()));
+    replaceChildren(values, readout([
+      [s('position'), 'q', fmt(m.easeIn(p0, v0, p1, u0, u1, u) as number)],
+      [s('velocity'), 'v', fmt(m.easeInVelocity(p0, v0, p1, u0, u1, u) as number)],
+      ["q'(u₀)", 'v-start', fmt(m.easeInVelocity(p0, v0, p1, u0, u1, u0) as number)],
+      ["q'(u₁)", 'v-end', fmt(m.easeInVelocity(p0, v0, p1, u0, u1, u1) as number)],
+      [s('diff'), 'bezier-diff', maxDiff.toExponential(2)],
+    ]));
+    ctx.setUrlState({ ease: st.map((v) => formatParam(v, 3)).join(',') });
+  }
+
+  // The basis and its table do not depend on the state: draw once.
+  const xs = Array.from({ length: 101 }, (_, i) => i / 100);
+  const hs = xs.map((x) => m.hermiteBasis(x));
+  basisPlot.draw({ x: [0, 1], y: [-0.25, 1.05], xLabel: 'u', series: [0, 1, 2, 3].map((k) => ({ xs, ys: hs.map((v) => v[k]!), color: COLORS[k]!, label: `H${'₀₁₂₃'[k]}` })) });
+  const ends = [m.hermiteBasis(0), m.hermiteBasisDerivative(0), m.hermiteBasisDerivative(1), m.hermiteBasis(1)];
+  const rowsLabel = ['Hᵢ(0)', "Hᵢ'(0)", "Hᵢ'(1)", 'Hᵢ(1)'];
+  replaceChildren(tableBox, h('table', { class: 'grid-table', 'data-value': 'hermite-table' },
+    h('tr', {}, h('th', {}, ''), ...['H₀', 'H₁', 'H₂', 'H₃'].map((x) => h('th', {}, x))),
+    ...ends.map((r, i) => h('tr', {}, h('th', {}, rowsLabel[i]!), ...Array.from(r, (v) => h('td', {}, fmt(v, 0)))))),
+    math(row(sub('H', '0'), mo('='), mo('('), mi('1'), mo('+'), mi('2u'), mo(')'), mo('('), mi('1'), mo('−'), mi('u'), mo(')²'), mo(','), sub('H', '3'), mo('='), mi('u²'), mo('('), mi('3'), mo('−'), mi('2u'), mo(')'))));
+
+  const defs: [string, number, number, number, number][] = [['p₀', 0, -8, 8, 0.1], ['v₀', 1, -20, 20, 0.1], ['p₁', 2, -8, 8, 0.1], ['u₀', 3, 0, 4, 0.05], ['u₁', 4, 0, 4, 0.05]];
+  const sliders: Slider[] = defs.map(([label, i, lo, hi, step]) => slider({
+    label, name: ['p0', 'v0', 'p1', 'u0', 'u1'][i]!, min: lo, max: hi, step, value: st[i]!,
+    onInput: (v) => {
+      if (i === 3 && v >= st[4]! - 0.05) return;
+      if (i === 4 && v <= st[3]! + 0.05) return;
+      st[i] = v;
+      update();
+    },
+  }));
+  const uSlider = slider({ label: s('u'), name: 'u', min: 0, max: 4, step: 0.01, value: st[5]!, onInput: (v) => { st[5] = v; update(); } });
+  function syncSliders(): void { sliders.forEach((sl, i) => sl.set(Number(st[i]!.toFixed(2)))); }
+  const play = player(ctx, 4, () => (st[5]! - U_RANGE[0]) / (U_RANGE[1] - U_RANGE[0]), (t) => { st[5] = U_RANGE[0] + t * (U_RANGE[1] - U_RANGE[0]); uSlider.set(Number(st[5]!.toFixed(2))); update(); });
+
+  layout(ctx, s('title'), s('lead'), [
+    fieldset(s('motion'), ...sliders.map((x) => x.element), uSlider.element, play, values),
+    fieldset(s('table'), tableBox),
+  ], [
+    h('div', { class: 'plots' },
+      h('figure', {}, curvePlot.canvas, h('figcaption', {}, s('curve'), ' — ', s('bezier'))),
+      h('figure', {}, speedPlot.canvas, h('figcaption', {}, s('speed')))),
+    host,
+    h('figure', {}, basisPlot.canvas, h('figcaption', {}, s('basis'))),
+  ]);
+  update();
+  await view;
+}

@@ -1,0 +1,239 @@
+// Keyframes: a timeline of keys for position and orientation; add, move, delete keys; Hermite, Catmull-Rom,
+// ease in/out or linear for position, slerp or squad for orientation, Euler angles for comparison; play,
+// pause, scrub; export and import as JSON. The model lives in model.ts; sampling is anim-core's.
+
+import { formatParam, readNumber } from '../../app/params';
+import { strings } from '../../app/strings';
+import { Colors, SceneBuilder } from '../../gpu/scene';
+import { button, slider } from '../../ui/controls';
+import { h, replaceChildren } from '../../ui/dom';
+import { DEG, fieldset, fmt, fmtList, layout, player, readout, view3d, yprSliders } from '../kit';
+import type { DemoContext } from '../types';
+import { DEFAULT_ANIMATION, ORIENTATION_MODES, POSITION_MODES, fromJson, sortKeys, timesDistinct, toJson, type Animation } from './model';
+
+const S = strings(
+  {
+    title: 'Klatki kluczowe',
+    lead: 'Animacja z klatek kluczowych: w wybranych chwilach zadajemy położenie i orientację, a program wylicza wszystko pomiędzy — krzywymi Hermite’a dla położenia, slerp lub squad dla orientacji.',
+    timeline: 'Oś czasu (kliknij klucz, aby go wybrać; przeciągnij, aby przesunąć)',
+    time: 'czas',
+    add: 'Dodaj klucz w bieżącej chwili',
+    remove: 'Usuń wybrany klucz',
+    key: 'Wybrany klucz',
+    position: 'położenie',
+    orientation: 'orientacja',
+    tangent: 'styczna (Hermite)',
+    posMode: 'interpolacja położenia',
+    oriMode: 'interpolacja orientacji',
+    exportJson: 'Eksport JSON',
+    importJson: 'Import JSON',
+    load: 'Wczytaj',
+    imported: 'Wczytano.',
+    importError: 'Nie wczytano: ',
+    sameTime: 'W tej chwili jest już klucz.',
+    needOne: 'Animacja potrzebuje co najmniej jednego klucza.',
+    view: 'Samolot na torze animacji; duchy w kluczach',
+    now: 'teraz',
+  },
+  {
+    title: 'Keyframes',
+    lead: 'Keyframe animation: at chosen times we set the position and the orientation, and the program computes everything in between — Hermite curves for the position, slerp or squad for the orientation.',
+    timeline: 'Timeline (click a key to select it; drag it to move it)',
+    time: 'time',
+    add: 'Add a key at the current time',
+    remove: 'Delete the selected key',
+    key: 'Selected key',
+    position: 'position',
+    orientation: 'orientation',
+    tangent: 'tangent (Hermite)',
+    posMode: 'position interpolation',
+    oriMode: 'orientation interpolation',
+    exportJson: 'Export JSON',
+    importJson: 'Import JSON',
+    load: 'Load',
+    imported: 'Loaded.',
+    importError: 'Not loaded: ',
+    sameTime: 'There is a key at this time already.',
+    needOne: 'An animation needs at least one key.',
+    view: 'The airplane on the animation’s path; ghosts at the keys',
+    now: 'now',
+  },
+);
+
+export async function mount(ctx: DemoContext): Promise<void> {
+  const m = ctx.math;
+  const s = S(ctx.page.lang);
+  const inv = ctx.page.invalid;
+  let anim: Animation = structuredClone(DEFAULT_ANIMATION);
+  const rawAnim = ctx.page.search.get('anim');
+  if (rawAnim) {
+    try { anim = fromJson(rawAnim); } catch { inv.push('anim'); }
+  }
+  let t = readNumber(ctx.page.search, 'time', 1, 0, anim.duration, inv);
+  let selected = 0;
+
+  const { host, view } = view3d(ctx, s('view'), { camera: { azimuth: 0.5, elevation: 0.55, distance: 11 } });
+  const timeline = h('canvas', { class: 'plot timeline', 'aria-label': s('timeline') });
+  const keyBox = h('div');
+  const values = h('div');
+  const message = h('p', { class: 'note', role: 'status' });
+  const jsonOut = h('textarea', { rows: 8, readonly: true, 'aria-label': s('exportJson'), class: 'json' });
+  const jsonIn = h('textarea', { rows: 6, 'aria-label': s('importJson'), class: 'json' });
+
+  const track = () => {
+    const keys = sortKeys(anim.keys);
+    return {
+      times: keys.map((k) => k.time),
+      values: keys.flatMap((k) => k.position),
+      tangents: keys.flatMap((k) => k.tangent),
+      rotations: keys.flatMap((k) => Array.from(m.yprToQuat(k.ypr[0] * DEG, k.ypr[1] * DEG, k.ypr[2] * DEG))),
+    };
+  };
+
+  /** Everything but the key editor (whose sliders may be in a drag). */
+  function redraw(): void {
+    const current = anim.keys[selected];
+    anim.keys = sortKeys(anim.keys);
+    // The selection follows its key when sorting moves it.
+    selected = current ? Math.max(0, anim.keys.indexOf(current)) : Math.min(selected, anim.keys.length - 1);
+    const tr = track();
+    const samples = Array.from({ length: 121 }, (_, i) => (i / 120) * anim.duration);
+    const path = m.samplePositionTrack(tr.times, tr.values, tr.tangents, anim.position, samples);
+    const oris = m.sampleOrientationTrack(tr.times, tr.rotations, anim.orientation, samples);
+    const pos = m.samplePositionTrack(tr.times, tr.values, tr.tangents, anim.position, [t]);
+    const ori = m.sampleOrientationTrack(tr.times, tr.rotations, anim.orientation, [t]);
+    const scene = new SceneBuilder().polyline(path, Colors.orange);
+    const nose: number[][] = [];
+    for (let i = 0; i < samples.length; i++) {
+      const r = m.quatRotate(oris.subarray(4 * i, 4 * i + 4), [0, 0, 0.6]);
+      nose.push([path[3 * i]! + r[0]!, path[3 * i + 1]! + r[1]!, path[3 * i + 2]! + r[2]!]);
+    }
+    scene.polyline(nose, Colors.yellow);
+    anim.keys.forEach((k, i) => {
+      scene.body({ position: k.position, rotation: tr.rotations.slice(4 * i, 4 * i + 4), scale: 0.45, opacity: i === selected ? 0.5 : 0.22 });
+    });
+    scene.body({ position: pos, rotation: ori, scale: 0.55, axes: 1.4 });
+    void view.then((v) => v.setScene(scene.build()));
+    drawTimeline();
+    replaceChildren(values, readout([
+      [`${s('position')} (${fmt(t, 2)} s)`, 'position', fmtList(pos, 3)],
+      [s('orientation'), 'orientation', fmtList(ori)],
+    ]));
+    jsonOut.value = toJson(anim);
+    ctx.setUrlState({ time: formatParam(t, 3), anim: JSON.stringify({ format: 'animation-basics-keyframes', version: 1, ...anim }) });
+  }
+
+  function update(): void {
+    redraw();
+    renderKeyEditor();
+  }
+
+  function renderKeyEditor(): void {
+    const k = anim.keys[selected];
+    if (!k) { replaceChildren(keyBox); return; }
+    const vec = (name: string, v: number[], lo: number, hi: number) => h('div', { class: 'triple' }, ...['x', 'y', 'z'].map((c, i) =>
+      slider({ label: `${name} ${c}`, name: `${name}-${c}`, min: lo, max: hi, step: 0.1, value: v[i]!, onInput: (x) => { v[i] = x; updateKeepEditor(); } }).element));
+    const timeS = slider({ label: s('time'), name: 'key-time', min: 0, max: anim.duration, step: 0.05, value: k.time, unit: 's', onInput: (x) => {
+      const old = k.time;
+      k.time = x;
+      if (!timesDistinct(anim.keys)) { k.time = old; message.textContent = s('sameTime'); return; }
+      updateKeepEditor();
+    } });
+    replaceChildren(keyBox,
+      h('p', { 'data-value': 'selected' }, `#${selected + 1} / ${anim.keys.length}`),
+      timeS.element, vec(s('position'), k.position, -5, 5),
+      h('p', { class: 'caption' }, s('orientation')), yprSliders(ctx, 'key', k.ypr, updateKeepEditor).element,
+      anim.position === 'hermite' ? vec(s('tangent'), k.tangent, -6, 6) : null);
+  }
+  const updateKeepEditor = (): void => redraw();
+
+  function drawTimeline(): void {
+    const dpr = window.devicePixelRatio || 1;
+    const w = timeline.clientWidth, hh = timeline.clientHeight;
+    if (!w || !hh) return;
+    timeline.width = w * dpr; timeline.height = hh * dpr;
+    const g = timeline.getContext('2d');
+    if (!g) return;
+    g.setTransform(dpr, 0, 0, dpr, 0, 0);
+    g.clearRect(0, 0, w, hh);
+    const x = (time: number) => 12 + (time / anim.duration) * (w - 24);
+    g.strokeStyle = '#5b6472'; g.beginPath(); g.moveTo(x(0), hh / 2); g.lineTo(x(anim.duration), hh / 2); g.stroke();
+    g.fillStyle = '#9aa4b2'; g.font = '11px system-ui'; g.textAlign = 'center';
+    for (let s2 = 0; s2 <= anim.duration; s2++) g.fillText(`${s2}s`, x(s2), hh - 4);
+    anim.keys.forEach((k, i) => {
+      g.fillStyle = i === selected ? '#f08c1a' : '#e6e9ee';
+      g.beginPath(); g.moveTo(x(k.time), hh / 2 - 9); g.lineTo(x(k.time) + 7, hh / 2); g.lineTo(x(k.time), hh / 2 + 9); g.lineTo(x(k.time) - 7, hh / 2); g.fill();
+    });
+    g.strokeStyle = '#f08c1a'; g.beginPath(); g.moveTo(x(t), 4); g.lineTo(x(t), hh - 16); g.stroke();
+  }
+  let dragKey: number | null = null;
+  const timeAt = (e: PointerEvent) => { const r = timeline.getBoundingClientRect(); return Math.min(anim.duration, Math.max(0, ((e.clientX - r.left - 12) / (r.width - 24)) * anim.duration)); };
+  timeline.addEventListener('pointerdown', (e) => {
+    const time = timeAt(e);
+    const near = anim.keys.findIndex((k) => Math.abs(k.time - time) < anim.duration * 0.03);
+    if (near >= 0) { selected = near; dragKey = near; timeline.setPointerCapture(e.pointerId); update(); }
+    else { t = time; tSlider.set(Number(t.toFixed(2))); update(); }
+  });
+  timeline.addEventListener('pointermove', (e) => {
+    if (dragKey === null) return;
+    const k = anim.keys[dragKey]!;
+    const old = k.time;
+    k.time = Math.round(timeAt(e) * 20) / 20;
+    if (!timesDistinct(anim.keys)) k.time = old;
+    update();
+    dragKey = anim.keys.indexOf(k);
+  });
+  timeline.addEventListener('pointerup', () => (dragKey = null));
+
+  const posSel = h('select', { name: 'position-mode', 'aria-label': s('posMode') }, ...POSITION_MODES.map((x) => h('option', { value: x, selected: anim.position === x }, x)));
+  posSel.addEventListener('change', () => { anim.position = posSel.value as Animation['position']; update(); });
+  const oriSel = h('select', { name: 'orientation-mode', 'aria-label': s('oriMode') }, ...ORIENTATION_MODES.map((x) => h('option', { value: x, selected: anim.orientation === x }, x)));
+  oriSel.addEventListener('change', () => { anim.orientation = oriSel.value as Animation['orientation']; update(); });
+  const tSlider = slider({ label: s('time'), name: 'time', min: 0, max: anim.duration, step: 0.01, value: t, unit: 's', onInput: (v) => { t = v; update(); } });
+  const play = player(ctx, anim.duration, () => t / anim.duration, (x) => { t = x * anim.duration; tSlider.set(Number(t.toFixed(2))); update(); });
+  const addB = button(s('add'), () => {
+    if (anim.keys.some((k) => Math.abs(k.time - t) < 1e-9)) { message.textContent = s('sameTime'); return; }
+    const tr = track();
+    const p = m.samplePositionTrack(tr.times, tr.values, tr.tangents, anim.position, [t]);
+    const q = m.sampleOrientationTrack(tr.times, tr.rotations, anim.orientation, [t]);
+    const a = m.quatToYpr(q);
+    const key = { time: t, position: [p[0]!, p[1]!, p[2]!] as [number, number, number], ypr: [a[0]! / DEG, a[1]! / DEG, a[2]! / DEG].map((v) => Math.round(v)) as [number, number, number], tangent: [0, 0, 0] as [number, number, number] };
+    anim.keys.push(key);
+    anim.keys = sortKeys(anim.keys);
+    selected = anim.keys.indexOf(key);
+    message.textContent = '';
+    update();
+  }, { 'data-action': 'add-key' });
+  const removeB = button(s('remove'), () => {
+    if (anim.keys.length <= 1) { message.textContent = s('needOne'); return; }
+    anim.keys.splice(selected, 1);
+    selected = Math.max(0, selected - 1);
+    update();
+  }, { 'data-action': 'remove-key' });
+  const loadB = button(s('load'), () => {
+    try {
+      anim = fromJson(jsonIn.value);
+      selected = 0;
+      t = Math.min(t, anim.duration);
+      posSel.value = anim.position;
+      oriSel.value = anim.orientation;
+      message.textContent = s('imported');
+      update();
+    } catch (e) {
+      message.textContent = `${s('importError')}${(e as Error).message}`;
+    }
+  }, { 'data-action': 'import' });
+
+  layout(ctx, s('title'), s('lead'), [
+    fieldset(s('time'), tSlider.element, play, h('label', {}, s('posMode'), ' ', posSel), h('label', {}, s('oriMode'), ' ', oriSel), values),
+    fieldset(s('key'), h('div', { class: 'row' }, addB, removeB), message, keyBox),
+  ], [
+    host,
+    h('figure', {}, timeline, h('figcaption', {}, s('timeline'))),
+    h('div', { class: 'plots' },
+      h('figure', {}, h('h2', {}, s('exportJson')), jsonOut),
+      h('figure', {}, h('h2', {}, s('importJson')), jsonIn, loadB)),
+  ]);
+  update();
+  await view;
+}

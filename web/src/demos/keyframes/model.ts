@@ -1,0 +1,82 @@
+// The keyframe demo's state: keys for position and orientation, the interpolation modes, and their JSON
+// form (export and import, with clear errors for bad input).
+
+export type PositionMode = 'linear' | 'hermite' | 'catmull-rom' | 'ease-in-out';
+export type OrientationMode = 'slerp' | 'squad' | 'euler';
+
+export interface Key {
+  time: number;
+  position: [number, number, number];
+  /** Yaw, pitch, roll in degrees. */
+  ypr: [number, number, number];
+  /** Velocity at the key (units per second), used by Hermite. */
+  tangent: [number, number, number];
+}
+
+export interface Animation {
+  keys: Key[];
+  position: PositionMode;
+  orientation: OrientationMode;
+  duration: number;
+}
+
+export const POSITION_MODES: PositionMode[] = ['linear', 'hermite', 'catmull-rom', 'ease-in-out'];
+export const ORIENTATION_MODES: OrientationMode[] = ['slerp', 'squad', 'euler'];
+
+export const DEFAULT_ANIMATION: Animation = {
+  duration: 6,
+  position: 'catmull-rom',
+  orientation: 'squad',
+  keys: [
+    { time: 0, position: [-3, 0, 0], ypr: [90, 0, 0], tangent: [2, 0, 0] },
+    { time: 2, position: [0, 1, -2], ypr: [30, -30, 40], tangent: [1, 0, -1] },
+    { time: 4, position: [3, 0.5, 0], ypr: [-60, 20, -30], tangent: [0, 0, 2] },
+    { time: 6, position: [0, 0, 2.5], ypr: [-170, 0, 0], tangent: [-2, 0, 0] },
+  ],
+};
+
+/** Keys sorted by time (the track needs strictly increasing times). */
+export function sortKeys(keys: Key[]): Key[] {
+  return [...keys].sort((a, b) => a.time - b.time);
+}
+
+/** Whether the key times are strictly increasing (moving a key onto another's time is refused). */
+export function timesDistinct(keys: Key[]): boolean {
+  return sortKeys(keys).every((k, i, a) => i === 0 || k.time > a[i - 1]!.time);
+}
+
+export function toJson(a: Animation): string {
+  return JSON.stringify({ format: 'animation-basics-keyframes', version: 1, ...a }, null, 2);
+}
+
+const triple = (v: unknown, what: string): [number, number, number] => {
+  if (!Array.isArray(v) || v.length !== 3 || !v.every((x) => typeof x === 'number' && Number.isFinite(x))) {
+    throw new Error(`${what} must be an array of 3 finite numbers`);
+  }
+  return [v[0], v[1], v[2]];
+};
+
+/** Parses exported JSON; throws an Error saying what is wrong (the current animation stays as it was). */
+export function fromJson(text: string): Animation {
+  let d: unknown;
+  try {
+    d = JSON.parse(text);
+  } catch (e) {
+    throw new Error(`not JSON: ${(e as Error).message}`);
+  }
+  if (typeof d !== 'object' || d === null) throw new Error('expected an object');
+  const o = d as Record<string, unknown>;
+  if (o.format !== 'animation-basics-keyframes') throw new Error('format must be "animation-basics-keyframes"');
+  if (!POSITION_MODES.includes(o.position as PositionMode)) throw new Error(`position must be one of ${POSITION_MODES.join(', ')}`);
+  if (!ORIENTATION_MODES.includes(o.orientation as OrientationMode)) throw new Error(`orientation must be one of ${ORIENTATION_MODES.join(', ')}`);
+  if (typeof o.duration !== 'number' || !(o.duration > 0 && o.duration <= 600)) throw new Error('duration must be a number in (0, 600]');
+  if (!Array.isArray(o.keys) || o.keys.length < 1 || o.keys.length > 100) throw new Error('keys must be an array of 1 to 100 keys');
+  const keys = o.keys.map((k: unknown, i: number) => {
+    if (typeof k !== 'object' || k === null) throw new Error(`keys[${i}] must be an object`);
+    const r = k as Record<string, unknown>;
+    if (typeof r.time !== 'number' || !Number.isFinite(r.time)) throw new Error(`keys[${i}].time must be a finite number`);
+    return { time: r.time, position: triple(r.position, `keys[${i}].position`), ypr: triple(r.ypr, `keys[${i}].ypr`), tangent: triple(r.tangent, `keys[${i}].tangent`) };
+  });
+  if (!timesDistinct(keys)) throw new Error('key times must all differ');
+  return { keys: sortKeys(keys), position: o.position as PositionMode, orientation: o.orientation as OrientationMode, duration: o.duration };
+}

@@ -1,0 +1,234 @@
+// Quaternions (slides 13–16): a calculator with the exercises' q_α, q_β, q_γ as presets, an exercise mode
+// that checks a typed answer, the i, j, k table, v ↦ q·v·q⁻¹ in 3D, axis–angle ↔ quaternion, q and −q.
+
+import { formatParam, readNumber, readNumbers } from '../../app/params';
+import { strings } from '../../app/strings';
+import { Colors, SceneBuilder } from '../../gpu/scene';
+import { button, slider } from '../../ui/controls';
+import { h, replaceChildren } from '../../ui/dom';
+import { parseExpression } from '../../ui/expr';
+import { math, mathInline, mi, mo, quaternion, row, sup } from '../../ui/mathml';
+import { DEG, fieldset, fmt, fmtList, layout, readout, view3d } from '../kit';
+import type { DemoContext } from '../types';
+
+const S = strings(
+  {
+    title: 'Kwaterniony',
+    lead: 'q = q₀ + q₁i + q₂j + q₃k. Obrót o kąt θ wokół osi u to q = (cos θ/2, sin θ/2·u), a obrócony wektor to q·v·q⁻¹ (twierdzenie ze slajdu 16). q i −q to ten sam obrót.',
+    calc: 'Kalkulator',
+    presets: 'przykłady ze slajdu 15',
+    results: 'Wyniki',
+    exercise: 'Ćwiczenie',
+    newExercise: 'Nowe zadanie',
+    check: 'Sprawdź',
+    answerHelp: 'Wpisz 4 liczby (w, x, y, z) lub jedną dla normy; można pisać sqrt(2)/2 lub √2/2.',
+    correct: 'Dobrze!',
+    wrong: 'Jeszcze nie. Poprawna odpowiedź: ',
+    unreadable: 'Nie rozumiem: ',
+    table: 'Tabliczka mnożenia i, j, k (wiersz · kolumna)',
+    rotate: 'Obrót wektora v ↦ q·v·q⁻¹',
+    axis: 'oś u',
+    angle: 'kąt θ',
+    negate: 'użyj −q zamiast q',
+    negNote: '−q obraca wektor tak samo: q·v·q⁻¹ = (−q)·v·(−q)⁻¹. Z −q odczytamy kąt 360° − θ wokół osi −u, czyli ten sam obrót.',
+    fromAA: 'q z osi i kąta',
+    toAA: 'z q z powrotem: oś i kąt (θ = 2·arccos q₀)',
+    view: 'Wektor v (biały), jego obraz q·v·q⁻¹ (pomarańczowy) i oś obrotu (żółta)',
+    zero: 'Kwaternion zerowy nie ma odwrotności.',
+  },
+  {
+    title: 'Quaternions',
+    lead: 'q = q₀ + q₁i + q₂j + q₃k. The rotation by θ about the axis u is q = (cos θ/2, sin θ/2·u), and the rotated vector is q·v·q⁻¹ (the theorem of slide 16). q and −q are the same rotation.',
+    calc: 'Calculator',
+    presets: 'examples of slide 15',
+    results: 'Results',
+    exercise: 'Exercise',
+    newExercise: 'New exercise',
+    check: 'Check',
+    answerHelp: 'Type 4 numbers (w, x, y, z), or one for a norm; sqrt(2)/2 or √2/2 are fine.',
+    correct: 'Correct!',
+    wrong: 'Not yet. The answer: ',
+    unreadable: 'Cannot read: ',
+    table: 'The multiplication table of i, j, k (row · column)',
+    rotate: 'Rotating a vector v ↦ q·v·q⁻¹',
+    axis: 'axis u',
+    angle: 'angle θ',
+    negate: 'use −q instead of q',
+    negNote: '−q rotates the vector alike: q·v·q⁻¹ = (−q)·v·(−q)⁻¹. From −q one reads the angle 360° − θ about −u: the same rotation.',
+    fromAA: 'q from axis and angle',
+    toAA: 'back from q: axis and angle (θ = 2·arccos q₀)',
+    view: 'The vector v (white), its image q·v·q⁻¹ (orange) and the rotation axis (yellow)',
+    zero: 'The zero quaternion has no inverse.',
+  },
+);
+
+const R = Math.SQRT1_2;
+const PRESETS: Record<string, number[]> = {
+  'q_α': [R, 0, R, 0], 'q_β': [R, 0, 0, R], 'q_γ': [2, 0, 0, 0], '1': [1, 0, 0, 0], i: [0, 1, 0, 0], j: [0, 0, 1, 0], k: [0, 0, 0, 1],
+};
+
+type Op = 'add' | 'sub' | 'mul' | 'conj' | 'norm' | 'inv';
+/** The exercises of slide 15, in its order. */
+const EXERCISES: [Op, string, string?][] = [
+  ['add', 'q_α', 'q_β'], ['sub', 'q_α', 'q_β'], ['add', 'q_α', 'q_γ'], ['sub', 'q_α', 'q_γ'],
+  ['mul', 'q_α', 'q_β'], ['mul', 'q_β', 'q_α'], ['mul', 'q_α', 'q_γ'], ['mul', 'q_γ', 'q_α'],
+  ['conj', 'q_α'], ['conj', 'q_β'], ['conj', 'q_γ'], ['norm', 'q_α'], ['norm', 'q_β'], ['norm', 'q_γ'],
+  ['inv', 'q_α'], ['inv', 'q_β'], ['inv', 'q_γ'],
+];
+
+export async function mount(ctx: DemoContext): Promise<void> {
+  const m = ctx.math;
+  const s = S(ctx.page.lang);
+  const p = ctx.page.search, inv = ctx.page.invalid;
+  const a = readNumbers(p, 'a', PRESETS['q_α']!, -1e6, 1e6, inv);
+  const b = readNumbers(p, 'b', PRESETS['q_β']!, -1e6, 1e6, inv);
+  const axis = readNumbers(p, 'axis', [0, 1, 0], -1e3, 1e3, inv);
+  let angle = readNumber(p, 'angle', 90, -360, 360, inv);
+  let negate = p.get('neg') === '1';
+  let exercise = Math.round(readNumber(p, 'ex', 4, 0, EXERCISES.length - 1, inv));
+
+  const { host, view } = view3d(ctx, s('view'), { camera: { azimuth: 0.7, elevation: 0.4, distance: 6 } });
+  const results = h('div');
+  const rotation = h('div');
+  const exerciseBox = h('div');
+  const inputsA: HTMLInputElement[] = [], inputsB: HTMLInputElement[] = [];
+
+  function op(o: Op, x: number[], y?: number[]): Float64Array | number {
+    switch (o) {
+      case 'add': return m.quatAdd(x, y!);
+      case 'sub': return m.quatSub(x, y!);
+      case 'mul': return m.quatMul(x, y!);
+      case 'conj': return m.quatConj(x);
+      case 'norm': return m.quatNorm(x);
+      case 'inv': return m.quatInv(x);
+    }
+  }
+  const opText = (o: Op, x: string, y?: string) =>
+    ({ add: `${x} + ${y}`, sub: `${x} − ${y}`, mul: `${x} · ${y}`, conj: `${x}*`, norm: `‖${x}‖`, inv: `${x}⁻¹` })[o];
+
+  function updateCalc(): void {
+    const rows: [string, string, Node][] = [];
+    const show = (v: Float64Array | number) => (typeof v === 'number' ? mathInline(mi(fmt(v))) : mathInline(quaternion(v)));
+    for (const [label, key, f] of [
+      ['a + b', 'sum', () => op('add', a, b)], ['a − b', 'diff', () => op('sub', a, b)],
+      ['a · b', 'ab', () => op('mul', a, b)], ['b · a', 'ba', () => op('mul', b, a)],
+      ['a*', 'conj-a', () => op('conj', a)], ['b*', 'conj-b', () => op('conj', b)],
+      ['‖a‖', 'norm-a', () => op('norm', a)], ['‖b‖', 'norm-b', () => op('norm', b)],
+      ['a⁻¹', 'inv-a', () => op('inv', a)], ['b⁻¹', 'inv-b', () => op('inv', b)],
+    ] as [string, string, () => Float64Array | number][]) {
+      let v: Node;
+      try { v = show(f()); } catch { v = document.createTextNode(s('zero')); }
+      rows.push([label, key, v]);
+    }
+    replaceChildren(results, readout(rows.map(([l, k, v]) => [l, k, v])));
+  }
+
+  function updateRotation(): void {
+    let q: Float64Array;
+    try {
+      q = m.quatFromAxisAngle(axis, angle * DEG);
+    } catch (e) {
+      replaceChildren(rotation, h('p', { class: 'bad' }, (e as Error).message));
+      return;
+    }
+    const qq = negate ? q.map((v) => -v) : q;
+    const v = [1.4, 0.2, 0.4];
+    const rv = m.quatRotate(qq, v);
+    const aa = m.quatToAxisAngle(qq);
+    const u = aa.axis;
+    const scene = new SceneBuilder()
+      .body({ rotation: qq, scale: 0.6, opacity: 0.35 })
+      .segment(Array.from(u, (c) => -2.4 * c), Array.from(u, (c) => 2.4 * c), Colors.yellow)
+      .segment([0, 0, 0], v, Colors.white).point(v, Colors.white)
+      .segment([0, 0, 0], rv, Colors.orange).point(rv, Colors.orange);
+    // The arc v swept: q(t)·v·q(t)⁻¹ for t from 0 to 1.
+    const arc = Array.from({ length: 41 }, (_, i) => m.quatRotate(m.slerp([1, 0, 0, 0], qq, i / 40), v));
+    scene.polyline(arc.map((x) => Array.from(x)), Colors.orange);
+    void view.then((vw) => vw.setScene(scene.build()));
+    replaceChildren(rotation, readout([
+      [s('fromAA'), 'q', fmtList(qq)],
+      ['v', 'v', fmtList(v)],
+      ['q·v·q⁻¹', 'rotated', fmtList(rv)],
+      [s('toAA'), 'axis-angle', `${fmtList(u)}, ${fmt(aa.angle / DEG, 2)}°`],
+    ]), negate ? h('p', { class: 'note' }, s('negNote')) : null);
+  }
+
+  function updateExercise(): void {
+    const [o, x, y] = EXERCISES[exercise]!;
+    const expected = op(o, PRESETS[x]!, y ? PRESETS[y] : undefined);
+    const input = h('input', { type: 'text', name: 'answer', 'aria-label': s('answerHelp'), size: 36, placeholder: typeof expected === 'number' ? '1' : '0.5, 0.5, 0.5, 0.5' });
+    const verdict = h('p', { 'data-value': 'verdict' });
+    const checkB = button(s('check'), () => {
+      try {
+        const got = input.value.trim().split(/;|,\s+|\s+/).filter((t) => t.trim() !== '').map(parseExpression);
+        const want = typeof expected === 'number' ? [expected] : Array.from(expected);
+        const ok = got.length === want.length && got.every((g, i) => Math.abs(g - want[i]!) < 1e-3);
+        verdict.className = ok ? 'ok' : 'bad';
+        verdict.textContent = ok ? s('correct') : `${s('wrong')}${typeof expected === 'number' ? fmt(expected) : fmtList(expected)}`;
+      } catch (e) {
+        verdict.className = 'bad';
+        verdict.textContent = `${s('unreadable')}${(e as Error).message}`;
+      }
+    }, { 'data-action': 'check' });
+    input.addEventListener('keydown', (e) => { if (e.key === 'Enter') checkB.click(); });
+    replaceChildren(exerciseBox,
+      h('p', {}, 'q_α = √2/2 + √2/2·j, q_β = √2/2 + √2/2·k, q_γ = 2'),
+      h('p', { class: 'task', 'data-value': 'task' }, `${exercise + 1}/${EXERCISES.length}: ${opText(o, x, y)} = ?`),
+      h('p', { class: 'caption' }, s('answerHelp')), input, ' ', checkB, verdict,
+      button(s('newExercise'), () => { exercise = (exercise + 1) % EXERCISES.length; update(); }, { class: 'small' }));
+  }
+
+  function update(): void {
+    updateCalc();
+    updateRotation();
+    updateExercise();
+    ctx.setUrlState({
+      a: a.map((v) => formatParam(v, 6)).join(','), b: b.map((v) => formatParam(v, 6)).join(','),
+      axis: axis.map((v) => formatParam(v, 4)).join(','), angle: formatParam(angle, 2), neg: negate ? '1' : '0', ex: String(exercise),
+    });
+  }
+
+  const quatInputs = (name: string, q: number[], list: HTMLInputElement[]) => h('div', { class: 'row quat-in' },
+    ...['w', 'x', 'y', 'z'].map((c, i) => {
+      const inp = h('input', { type: 'number', step: 'any', value: formatParam(q[i]!, 6), name: `${name}-${c}`, 'aria-label': `${name} ${c}` });
+      inp.addEventListener('input', () => { const v = Number(inp.value); if (inp.value !== '' && Number.isFinite(v)) { q[i] = v; update(); } });
+      list.push(inp);
+      return h('label', {}, c, ' ', inp);
+    }));
+  const presetButtons = (q: number[], list: HTMLInputElement[]) => h('div', { class: 'row presets' },
+    ...Object.entries(PRESETS).map(([name, v]) => button(name, () => {
+      v.forEach((x, i) => { q[i] = x; list[i]!.value = formatParam(x, 6); });
+      update();
+    }, { class: 'small' })));
+  const tableEl = h('table', { class: 'grid-table', 'data-value': 'ijk' },
+    h('tr', {}, h('th', {}, '·'), ...['1', 'i', 'j', 'k'].map((c) => h('th', {}, c))),
+    ...['1', 'i', 'j', 'k'].map((r) => h('tr', {}, h('th', {}, r), ...['1', 'i', 'j', 'k'].map((c) => {
+      const v = m.quatMul(PRESETS[r]!, PRESETS[c]!);
+      const idx = Array.from(v).findIndex((x) => x !== 0);
+      return h('td', {}, `${(v[idx] ?? 0) < 0 ? '−' : ''}${['1', 'i', 'j', 'k'][idx] ?? '0'}`);
+    }))));
+  const axisInputs = h('div', { class: 'row quat-in' }, ...['x', 'y', 'z'].map((c, i) => {
+    const inp = h('input', { type: 'number', step: 'any', value: formatParam(axis[i]!, 4), name: `axis-${c}`, 'aria-label': `${s('axis')} ${c}` });
+    inp.addEventListener('input', () => { const v = Number(inp.value); if (inp.value !== '' && Number.isFinite(v)) { axis[i] = v; update(); } });
+    return h('label', {}, c, ' ', inp);
+  }));
+  const angleSlider = slider({ label: s('angle'), name: 'angle', min: -360, max: 360, step: 1, value: angle, unit: '°', onInput: (v) => { angle = v; update(); } });
+  const neg = h('input', { type: 'checkbox', name: 'neg', checked: negate });
+  neg.addEventListener('change', () => { negate = neg.checked; update(); });
+
+  layout(ctx, s('title'), s('lead'), [
+    fieldset(s('calc'), h('p', { class: 'caption' }, s('presets')),
+      h('p', {}, 'a ='), quatInputs('a', a, inputsA), presetButtons(a, inputsA),
+      h('p', {}, 'b ='), quatInputs('b', b, inputsB), presetButtons(b, inputsB)),
+    fieldset(s('results'), results),
+    fieldset(s('exercise'), exerciseBox),
+  ], [
+    host,
+    h('figure', {}, h('h2', {}, s('rotate')), h('p', {}, s('axis')), axisInputs, angleSlider.element,
+      h('label', { class: 'check' }, neg, ' ', s('negate')), rotation),
+    h('figure', {}, h('h2', {}, s('table')), tableEl,
+      math(row(sup('i', 2), mo('='), sup('j', 2), mo('='), sup('k', 2), mo('='), mi('ijk'), mo('='), mo('−'), mi('1')))),
+  ]);
+  update();
+  await view;
+}
