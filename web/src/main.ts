@@ -2,7 +2,7 @@
 // mode), then mounts the index or one demo.
 
 import { t, type Lang, type StringKey } from './app/i18n';
-import { loadMath } from './app/math';
+import { loadRuntime } from './app/runtime';
 import { readPageParams, writePageParams, type PageParams } from './app/params';
 import { DEMOS, findDemo } from './demos/registry';
 import { button } from './ui/controls';
@@ -91,8 +91,8 @@ async function start(): Promise<void> {
   const root = h('main', { class: `demo demo-${info.id}`, 'data-demo': info.id });
   shell(root);
   replaceChildren(root, h('p', { class: 'view-status' }, L('loading')));
-  const [math, module] = await Promise.all([loadMath(), info.load()]);
-  await module.mount({ root, page, math, setUrlState, markReady: () => (root.dataset.ready = 'true') });
+  const [{ math, order }, module] = await Promise.all([loadRuntime(page.backend), info.load()]);
+  await module.mount({ root, page, math, backends: order, setUrlState, markReady: () => (root.dataset.ready = 'true') });
   showNotices();
 }
 

@@ -10,6 +10,8 @@
 //! row-major (`m[3*row + col]`), angles in radians; arrays or typed arrays in, `Float64Array`s out.
 
 pub mod args;
+// In every build: the page loads one module (math and its renderer, sharing one runtime); the math-only
+// build is for course authors and for pages without any GPU.
 pub mod math;
 #[cfg(feature = "render")]
 pub mod render;

@@ -36,7 +36,7 @@ export function fieldset(legend: string, ...children: (HTMLElement | null)[]): H
 export function view3d(ctx: DemoContext, label: string, opts: { camera?: CameraPose; grid?: boolean; tall?: boolean } = {}) {
   const host = h('div', { class: opts.tall === false ? 'view-host short' : 'view-host' });
   const view = View3D.mount(host, {
-    backend: ctx.page.backend,
+    backends: ctx.backends,
     lang: ctx.page.lang,
     label,
     onFirstFrame: () => ctx.markReady(),

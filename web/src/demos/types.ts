@@ -1,6 +1,6 @@
 // What a demo module gets from the page and gives back.
 
-import type { MathApi } from '../app/math';
+import type { Backend, MathApi } from '../app/runtime';
 import type { PageParams } from '../app/params';
 import type { StringKey } from '../app/i18n';
 
@@ -9,6 +9,8 @@ export interface DemoContext {
   root: HTMLElement;
   page: PageParams;
   math: MathApi;
+  /** The backends the 3D views try, in order. */
+  backends: readonly Backend[];
   /** Writes the demo's state into the URL (replacing the history entry). */
   setUrlState(state: Record<string, string>): void;
   /** Tells the page (and tests) that the first frame is on screen. */

@@ -3,43 +3,12 @@
 // blank canvas when there is no GPU access.
 
 import type { CanvasRenderer } from '../wasm/webgpu/anim_render_webgpu.js';
-import type { BackendChoice } from '../app/params';
+import { loadRenderModule, type Backend } from '../app/runtime';
 import { t, type Lang } from '../app/i18n';
 import { h, replaceChildren } from '../ui/dom';
 import { button } from '../ui/controls';
 
-export type Backend = 'webgpu' | 'webgl2';
-
-interface GpuNavigator {
-  gpu?: { requestAdapter(): Promise<unknown> };
-}
-
-/** Loads the renderer build of `backend` (each is its own wasm; only the one used is downloaded). */
-async function loadRenderer(backend: Backend): Promise<typeof CanvasRenderer> {
-  if (backend === 'webgpu') {
-    const m = await import('../wasm/webgpu/anim_render_webgpu.js');
-    await m.default();
-    return m.CanvasRenderer;
-  }
-  const m = await import('../wasm/webgl/anim_render_webgl.js');
-  await m.default();
-  return m.CanvasRenderer as unknown as typeof CanvasRenderer;
-}
-
-/** The backends to try, in order, for a choice: WebGPU first only when the browser has an adapter. */
-export async function backendOrder(choice: BackendChoice): Promise<Backend[]> {
-  if (choice === 'webgpu') return ['webgpu'];
-  if (choice === 'webgl2') return ['webgl2'];
-  const gpu = (navigator as Navigator & GpuNavigator).gpu;
-  if (gpu) {
-    try {
-      if (await gpu.requestAdapter()) return ['webgpu', 'webgl2'];
-    } catch {
-      // An adapter request that throws means no WebGPU here; WebGL2 may still work.
-    }
-  }
-  return ['webgl2'];
-}
+export type { Backend };
 
 /** Where the orbit camera starts and returns on reset. */
 export interface CameraPose {
@@ -50,7 +19,8 @@ export interface CameraPose {
 }
 
 export interface View3DOptions {
-  backend: BackendChoice;
+  /** The backends to try, in order (from the runtime); empty when the browser has none. */
+  backends: readonly Backend[];
   lang: Lang;
   camera?: CameraPose;
   /** Ground grid and world axes (default shown). */
@@ -123,15 +93,15 @@ export class View3D {
 
   private async start(): Promise<void> {
     replaceChildren(this.host, h('div', { class: 'view-status' }, t(this.opts.lang, 'loading')));
-    const order = await backendOrder(this.opts.backend);
     const failures: string[] = [];
-    for (const backend of order) {
+    if (this.opts.backends.length === 0) failures.push('neither WebGPU nor WebGL2 is available');
+    for (const backend of this.opts.backends) {
       // A canvas keeps the first context it gives out, so each attempt gets a fresh one.
       const canvas = h('canvas', { class: 'view3d', tabindex: 0, role: 'img', 'aria-label': this.opts.label });
       replaceChildren(this.host, canvas);
       this.sizeCanvas(canvas);
       try {
-        const Renderer = await loadRenderer(backend);
+        const { CanvasRenderer: Renderer } = await loadRenderModule(backend);
         this.renderer = await Renderer.create(canvas);
         this.canvas = canvas;
         break;

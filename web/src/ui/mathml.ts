@@ -38,7 +38,10 @@ export const paren = (...c: Arg[]) => row(mo('('), ...c, mo(')'));
 /** A matrix in parentheses from rows of cells. */
 export function matrix(rows: readonly (readonly Arg[])[]): M {
   const t = el('mtable', ...rows.map((r) => el('mtr', ...r.map((c) => el('mtd', c)))));
-  return row(mo('('), t, mo(')'));
+  // Brackets drawn by CSS (styles.css, mtable.matrix): stretchy parentheses need a math font that not
+  // every system has, and a bracket that stays small beside a 3-row table misleads.
+  t.setAttribute('class', 'matrix');
+  return t;
 }
 
 /** A numeric 3×3 matrix from 9 numbers, row-major. */

@@ -213,7 +213,11 @@ pub fn mat3_to_quat_detailed(
     js_sys::Reflect::set(&obj, &"q".into(), &js_sys::Float64Array::from(out_quat(q).as_slice()))?;
     js_sys::Reflect::set(&obj, &"branch".into(), &name.into())?;
     js_sys::Reflect::set(&obj, &"trace".into(), &(m.x_axis.x + m.y_axis.y + m.z_axis.z).into())?;
-    js_sys::Reflect::set(&obj, &"candidates".into(), &js_sys::Float64Array::from(matrix::branch_candidates(&m).as_slice()))?;
+    js_sys::Reflect::set(
+        &obj,
+        &"candidates".into(),
+        &js_sys::Float64Array::from(matrix::branch_candidates(&m).as_slice()),
+    )?;
     Ok(obj.into())
 }
 

@@ -14,7 +14,7 @@ import type { DemoContext } from '../types';
 const S = strings(
   {
     title: 'Kamera podążająca za celem',
-    lead: 'Kamera w c_i podąża za obiektem w T_i: c_{i+1} = (1 − α)c_i + αT_{i+1} (slajd 6). Z regulacją prędkości kamera przewiduje c′ = 2c_i − c_{i−1}: c_{i+1} = (1 − α)(2c_i − c_{i−1}) + αT_{i+1} (slajd 7).',
+    lead: 'Kamera w cᵢ podąża za obiektem w Tᵢ: cᵢ₊₁ = (1 − α)cᵢ + αTᵢ₊₁ (slajd 6). Z regulacją prędkości kamera przewiduje c′ᵢ₊₁ = 2cᵢ − cᵢ₋₁: cᵢ₊₁ = (1 − α)(2cᵢ − cᵢ₋₁) + αTᵢ₊₁ (slajd 7).',
     path: 'Tor celu',
     circle: 'okrąg',
     eight: 'ósemka',
@@ -38,7 +38,7 @@ const S = strings(
   },
   {
     title: 'A camera following a target',
-    lead: 'The camera at c_i follows the object at T_i: c_{i+1} = (1 − α)c_i + αT_{i+1} (slide 6). With speed regulation the camera predicts c′ = 2c_i − c_{i−1}: c_{i+1} = (1 − α)(2c_i − c_{i−1}) + αT_{i+1} (slide 7).',
+    lead: 'The camera at cᵢ follows the object at Tᵢ: cᵢ₊₁ = (1 − α)cᵢ + αTᵢ₊₁ (slide 6). With speed regulation the camera predicts c′ᵢ₊₁ = 2cᵢ − cᵢ₋₁: cᵢ₊₁ = (1 − α)(2cᵢ − cᵢ₋₁) + αTᵢ₊₁ (slide 7).',
     path: 'The target’s path',
     circle: 'circle',
     eight: 'figure eight',

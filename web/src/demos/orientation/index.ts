@@ -24,6 +24,7 @@ const S = strings(
     roll: 'obrót „up” wokół kierunku patrzenia',
     upNote: 'Kamera patrzy na samolot (oś z kamery), a jej oś y jest jak najbliżej wybranego kierunku „up”. Bez „up” obrót wokół kierunku patrzenia byłby nieokreślony.',
     avg: 'Średnia macierzy',
+    numbers: 'Liczby',
     det: 'wyznacznik',
     lengths: 'długości kolumn',
     orth: 'max |MᵀM − I|',
@@ -47,6 +48,7 @@ const S = strings(
     roll: 'turn “up” about the view direction',
     upNote: 'The camera looks at the airplane (its z axis), and its y axis is as close to the chosen “up” as possible. Without “up”, the turn about the view direction would be undetermined.',
     avg: 'The average matrix',
+    numbers: 'Numbers',
     det: 'determinant',
     lengths: 'column lengths',
     orth: 'max |MᵀM − I|',
@@ -145,7 +147,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
   );
   layout(ctx, s('title'), s('lead'), [
     fieldset(s('part'), partSel, upBox, avgBox),
-    fieldset(s('avg'), values),
+    fieldset(s('numbers'), values),
   ], [host, note, h('figure', {}, formula)]);
   update();
   await view;

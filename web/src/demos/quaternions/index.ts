@@ -227,7 +227,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
     h('figure', {}, h('h2', {}, s('rotate')), h('p', {}, s('axis')), axisInputs, angleSlider.element,
       h('label', { class: 'check' }, neg, ' ', s('negate')), rotation),
     h('figure', {}, h('h2', {}, s('table')), tableEl,
-      math(row(sup('i', 2), mo('='), sup('j', 2), mo('='), sup('k', 2), mo('='), mi('ijk'), mo('='), mo('−'), mi('1')))),
+      math(row(sup('i', '2'), mo('='), sup('j', '2'), mo('='), sup('k', '2'), mo('='), mi('ijk'), mo('='), mo('−'), mi('1')))),
   ]);
   update();
   await view;
