@@ -19,7 +19,7 @@ export async function serve(root, prefix = '/') {
   const requests = [];
   const server = createServer(async (req, res) => {
     const url = new URL(req.url ?? '/', 'http://x');
-    requests.push(url.pathname);
+    requests.push({ path: url.pathname, at: Date.now() });
     if (!url.pathname.startsWith(prefix)) {
       res.writeHead(404).end();
       return;
@@ -34,7 +34,8 @@ export async function serve(root, prefix = '/') {
       const s = await stat(file);
       const path = s.isDirectory() ? join(file, 'index.html') : file;
       const body = await readFile(path);
-      res.writeHead(200, { 'content-type': TYPES[extname(path)] ?? 'application/octet-stream', 'content-length': body.length });
+      // no-store: every page load fetches everything, as a first visit does (tests and benchmarks alike).
+      res.writeHead(200, { 'content-type': TYPES[extname(path)] ?? 'application/octet-stream', 'content-length': body.length, 'cache-control': 'no-store' });
       res.end(body);
     } catch {
       res.writeHead(404).end();

@@ -182,6 +182,8 @@ export class View3D {
     this.retries = 0;
     if (!this.firstFrameDone) {
       this.firstFrameDone = true;
+      // For the benchmarks: navigation start to the first presented frame.
+      performance.mark('first-frame');
       this.canvas.dataset.backend = r.backend;
       this.opts.onFirstFrame?.(r.backend as Backend);
     }

@@ -1,0 +1,47 @@
+// Frame time inside wasm (setBodies + render, CPU side; the GPU works asynchronously) for 1, 100 and
+// 10,000 bodies, and wasm memory after 100 and after 10,000 animated frames (it must not grow).
+const backend = new URLSearchParams(location.search).get('backend') === 'webgl2' ? 'webgl2' : 'webgpu';
+const mod = backend === 'webgpu' ? await import('../../web/src/wasm/webgpu/anim_render_webgpu.js') : await import('../../web/src/wasm/webgl/anim_render_webgl.js');
+const wasm = await mod.default();
+const renderer = await mod.CanvasRenderer.create(document.getElementById('c'));
+
+function bodies(n, t) {
+  const d = new Float32Array(16 * n);
+  for (let i = 0; i < n; i++) {
+    const a = 0.5 * (t * 0.01 + i * 0.37);
+    d.set([(i % 100) * 0.12 - 6, 0, Math.floor(i / 100) * 0.12 - 6, n > 1 ? 0.05 : 1, Math.cos(a), 0, Math.sin(a), 0, 0, 0, 0, 0, 0, 1, 1.5, 0], 16 * i);
+  }
+  return d;
+}
+
+function median(xs) {
+  const s = [...xs].sort((a, b) => a - b);
+  return s[s.length >> 1];
+}
+
+const frame = {};
+for (const n of [1, 100, 10_000]) {
+  const data = [bodies(n, 0), bodies(n, 1)];
+  for (let i = 0; i < 10; i++) { renderer.setBodies(data[i & 1]); renderer.render(); }
+  const ts = [];
+  for (let i = 0; i < 60; i++) {
+    const t0 = performance.now();
+    renderer.setBodies(data[i & 1]);
+    renderer.render();
+    ts.push(performance.now() - t0);
+    await new Promise(requestAnimationFrame);
+  }
+  frame[n] = median(ts);
+}
+const anim = [];
+for (let i = 0; i < 200; i++) anim.push(bodies(100, i));
+const memory = {};
+for (let f = 1; f <= 10_000; f++) {
+  renderer.setBodies(anim[f % 200]);
+  renderer.render();
+  if (f % 500 === 0) await new Promise((r) => setTimeout(r, 0));
+  if (f === 100 || f === 10_000) memory[f] = wasm.memory.buffer.byteLength;
+}
+window.__results = { backend, frameMs: frame, memoryBytes: memory };
+document.getElementById('out').textContent = JSON.stringify(window.__results, null, 1);
+document.body.dataset.ready = 'true';

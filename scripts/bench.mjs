@@ -1,0 +1,133 @@
+// npm run bench: ours against the peers, in one run on this machine, as ratios (> 1: we are better).
+//   - math throughput in headless Chromium: the JS API's batch and single calls vs gl-matrix and three.js;
+//   - native: criterion, anim-core's batch paths vs glam's per-element calls; and wasm vs native;
+//   - page weight (gzip -9 of every file the browser fetched) of ?demo=slerp on WebGPU and WebGL2 vs a
+//     three.js page with one lit airplane and axes; time to the first drawn frame, same pages;
+//   - frame time inside wasm for 1, 100, 10,000 bodies; wasm memory after 100 and 10,000 frames.
+// Writes target/bench/results.json and the table between the bench markers in README.md.
+import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { gzipSync } from 'node:zlib';
+import { setupTest } from './lib/setup.mjs';
+import { buildSite } from './build.mjs';
+import { BIN, ROOT, log, main, run } from './lib/run.mjs';
+import { serve } from '../tests/e2e/lib/server.mjs';
+import { GPU_FLAGS, launch } from '../tests/e2e/lib/browser.mjs';
+
+const FIRST_FRAME_RUNS = 7;
+
+function median(xs) {
+  const s = [...xs].sort((a, b) => a - b);
+  return s[s.length >> 1];
+}
+
+/** criterion's median estimate, ns per element (the group measures 100,000 elements per iteration). */
+function criterion(bench, id) {
+  const f = join(ROOT, 'target', 'criterion', 'batch', bench, id, 'new', 'estimates.json');
+  if (!existsSync(f)) throw new Error(`criterion wrote no ${f}`);
+  return JSON.parse(readFileSync(f, 'utf8')).median.point_estimate / 100_000;
+}
+
+async function pageLoad(context, url, distRoot, server, readySelector) {
+  const page = await context.newPage();
+  const start = server.requests.length;
+  await page.goto(url);
+  await page.waitForSelector(readySelector, { timeout: 60_000 });
+  await page.waitForTimeout(300);
+  const firstFrame = await page.evaluate(() => performance.getEntriesByName('first-frame')[0]?.startTime ?? NaN);
+  const files = [...new Set(server.requests.slice(start).map((r) => r.path))];
+  let bytes = 0;
+  for (const p of files) {
+    const rel = decodeURIComponent(p.replace(/^\//, '')) || 'index.html';
+    const file = join(distRoot, rel.endsWith('/') ? `${rel}index.html` : rel);
+    if (existsSync(file)) bytes += gzipSync(readFileSync(file), { level: 9 }).length;
+  }
+  await page.close();
+  return { firstFrame, bytes, files };
+}
+
+main(async () => {
+  await setupTest();
+  await buildSite();
+  await run('Building the benchmark pages (bench/)', join(BIN, 'vite'), ['build', '--config', 'bench/vite.config.ts', '--logLevel', 'warn']);
+  await run('Running the native benchmarks (criterion)', 'cargo', ['bench', '-p', 'anim-core', '--bench', 'batch', '--', '--warm-up-time', '1', '--measurement-time', '3']);
+  const native = {
+    slerp: criterion('slerp', 'anim-core batch'), glamSlerp: criterion('slerp', 'glam Quat__slerp'),
+    nlerp: criterion('nlerp', 'anim-core batch'), glamNlerp: criterion('nlerp', 'glam Quat__lerp'),
+    mul: criterion('mul', 'anim-core batch'), glamMul: criterion('mul', 'glam Quat _ Quat'),
+    mat: criterion('to_mat3', 'anim-core batch'), glamMat: criterion('to_mat3', 'glam Mat3__from_quat'),
+  };
+
+  const site = await serve(join(ROOT, 'web', 'dist'));
+  const benchSite = await serve(join(ROOT, 'bench', 'dist'));
+  const context = await launch(GPU_FLAGS);
+  const rows = [];
+  const add = (name, ours, peer, oursValue, peerValue, unit, higherIsBetter) =>
+    rows.push({ name, ours, peer, peer_value: peerValue, ours_value: oursValue, unit, ratio: higherIsBetter ? oursValue / peerValue : peerValue / oursValue });
+  try {
+    log('Measuring math throughput in Chromium (1,000,000 elements)…');
+    const mp = await context.newPage();
+    await mp.goto(`${benchSite.url}math/index.html`);
+    await mp.waitForSelector('body[data-ready="true"]', { timeout: 600_000 });
+    const math = await mp.evaluate(() => window.__results);
+    await mp.close();
+    const m = (op, lib) => math.rows.find((r) => r.op === op && r.lib.startsWith(lib));
+    for (const op of ['slerp', 'nlerp', 'mul', 'to_mat3', 'slerp single', 'mul single']) {
+      const o = math.rows.find((r) => r.op === op && r.lib.startsWith('ours'));
+      for (const p of math.rows.filter((r) => r.op === op && !r.lib.startsWith('ours'))) {
+        add(`${op} (wasm in Chromium${op.includes('single') ? `, ${math.singleN.toLocaleString('en')} calls` : `, ${math.n.toLocaleString('en')} elements`})`, o.lib, p.lib, o.melemPerS, p.melemPerS, 'Melem/s', true);
+      }
+    }
+    const wasmSlerpNs = 1000 / m('slerp', 'ours').melemPerS;
+    add('batch slerp, wasm vs native', 'anim-core batch in wasm', 'anim-core batch native', wasmSlerpNs, native.slerp, 'ns/elem', false);
+    for (const [op, a, b] of [['slerp', 'slerp', 'glamSlerp'], ['nlerp', 'nlerp', 'glamNlerp'], ['mul', 'mul', 'glamMul'], ['to_mat3', 'mat', 'glamMat']]) {
+      add(`${op} (native, criterion)`, 'anim-core batch', `glam per element`, native[a], native[b], 'ns/elem', false);
+    }
+
+    log('Measuring page weight and first frame…');
+    const three = [], ours = { webgpu: [], webgl2: [] };
+    for (let i = 0; i < FIRST_FRAME_RUNS; i++) {
+      three.push(await pageLoad(context, `${benchSite.url}three/index.html`, join(ROOT, 'bench', 'dist'), benchSite, 'body[data-ready="true"]'));
+      for (const b of ['webgpu', 'webgl2']) {
+        ours[b].push(await pageLoad(context, `${site.url}?demo=slerp&backend=${b}&lang=en`, join(ROOT, 'web', 'dist'), site, 'main.demo[data-ready="true"]'));
+      }
+    }
+    const threeBytes = three[0].bytes, threeMs = median(three.map((r) => r.firstFrame));
+    for (const b of ['webgpu', 'webgl2']) {
+      add(`page weight, ?demo=slerp on ${b} (gzip -9)`, `playground ${b}`, 'three.js page', ours[b][0].bytes / 1000, threeBytes / 1000, 'kB', false);
+    }
+    for (const b of ['webgpu', 'webgl2']) {
+      add(`first frame, ?demo=slerp on ${b} (median of ${FIRST_FRAME_RUNS})`, `playground ${b}`, 'three.js page', median(ours[b].map((r) => r.firstFrame)), threeMs, 'ms', false);
+    }
+
+    log('Measuring frame time and memory inside wasm…');
+    for (const b of ['webgpu', 'webgl2']) {
+      const fp = await context.newPage();
+      await fp.goto(`${benchSite.url}frame/index.html?backend=${b}`);
+      await fp.waitForSelector('body[data-ready="true"]', { timeout: 600_000 });
+      const f = await fp.evaluate(() => window.__results);
+      await fp.close();
+      for (const n of ['1', '100', '10000']) add(`frame time in wasm, ${Number(n).toLocaleString('en')} bodies (${b}, median of 60)`, `setBodies + render`, 'one 60 Hz frame', f.frameMs[n], 1000 / 60, 'ms', false);
+      add(`wasm memory after 10,000 frames (${b})`, 'after 10,000 frames', 'after 100 frames', f.memoryBytes['10000'] / 1e6, f.memoryBytes['100'] / 1e6, 'MB', false);
+    }
+  } finally {
+    await context.close();
+    await site.close();
+    await benchSite.close();
+  }
+
+  const fmt = (v) => (Math.abs(v) >= 100 ? v.toFixed(0) : Math.abs(v) >= 1 ? v.toFixed(2) : v.toPrecision(3));
+  const table = [
+    '| measurement | ours | peer | ours | peer | unit | ratio (> 1: ours better) |',
+    '|---|---|---|---:|---:|---|---:|',
+    ...rows.map((r) => `| ${r.name} | ${r.ours} | ${r.peer} | ${fmt(r.ours_value)} | ${fmt(r.peer_value)} | ${r.unit} | ${r.ratio.toFixed(2)} |`),
+  ].join('\n');
+  const header = `Measured ${new Date().toISOString().slice(0, 10)} by \`npm run bench\` on this machine (${process.arch}, headless Chromium on SwiftShader/lavapipe, no GPU): browser math rows are medians of 7 timed runs after 2 warm-ups; criterion medians natively.`;
+  mkdirSync(join(ROOT, 'target', 'bench'), { recursive: true });
+  writeFileSync(join(ROOT, 'target', 'bench', 'results.json'), JSON.stringify(rows, null, 2));
+  const readme = readFileSync(join(ROOT, 'README.md'), 'utf8');
+  const marked = /<!-- bench:start -->[\s\S]*<!-- bench:end -->/;
+  if (marked.test(readme)) writeFileSync(join(ROOT, 'README.md'), readme.replace(marked, `<!-- bench:start -->\n${header}\n\n${table}\n<!-- bench:end -->`));
+  process.stdout.write(`\n${header}\n\n${table}\n\n`);
+  log('wrote target/bench/results.json and the table in README.md');
+});
