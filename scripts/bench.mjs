@@ -108,7 +108,7 @@ main(async () => {
       const f = await fp.evaluate(() => window.__results);
       await fp.close();
       for (const n of ['1', '100', '10000']) add(`frame time in wasm, ${Number(n).toLocaleString('en')} bodies (${b}, median of 60)`, `setBodies + render`, 'one 60 Hz frame', f.frameMs[n], 1000 / 60, 'ms', false);
-      add(`wasm memory after 10,000 frames (${b})`, 'after 10,000 frames', 'after 100 frames', f.memoryBytes['10000'] / 1e6, f.memoryBytes['100'] / 1e6, 'MB', false);
+      add(`wasm memory after ${f.frames.toLocaleString('en')} frames of 100 moving bodies (${b})`, `after ${f.frames.toLocaleString('en')} frames`, 'after 100 frames', f.memoryBytes.last / 1e6, f.memoryBytes.first / 1e6, 'MB', false);
     }
   } finally {
     await context.close();

@@ -1,6 +1,8 @@
 // Frame time inside wasm (setBodies + render, CPU side; the GPU works asynchronously) for 1, 100 and
 // 10,000 bodies, and wasm memory after 100 and after 10,000 animated frames (it must not grow).
-const backend = new URLSearchParams(location.search).get('backend') === 'webgl2' ? 'webgl2' : 'webgpu';
+const params = new URLSearchParams(location.search);
+const backend = params.get('backend') === 'webgl2' ? 'webgl2' : 'webgpu';
+const FRAMES = Number(params.get('frames') ?? 10_000);
 const mod = backend === 'webgpu' ? await import('../../web/src/wasm/webgpu/anim_render_webgpu.js') : await import('../../web/src/wasm/webgl/anim_render_webgl.js');
 const wasm = await mod.default();
 const renderer = await mod.CanvasRenderer.create(document.getElementById('c'));
@@ -29,19 +31,20 @@ for (const n of [1, 100, 10_000]) {
     renderer.setBodies(data[i & 1]);
     renderer.render();
     ts.push(performance.now() - t0);
-    await new Promise(requestAnimationFrame);
+    await new Promise((r) => setTimeout(r, 0));
   }
   frame[n] = median(ts);
 }
 const anim = [];
 for (let i = 0; i < 200; i++) anim.push(bodies(100, i));
 const memory = {};
-for (let f = 1; f <= 10_000; f++) {
+const t0 = performance.now();
+for (let f = 1; f <= FRAMES; f++) {
   renderer.setBodies(anim[f % 200]);
   renderer.render();
   if (f % 500 === 0) await new Promise((r) => setTimeout(r, 0));
-  if (f === 100 || f === 10_000) memory[f] = wasm.memory.buffer.byteLength;
+  if (f === 100 || f === FRAMES) memory[f === 100 ? 'first' : 'last'] = wasm.memory.buffer.byteLength;
 }
-window.__results = { backend, frameMs: frame, memoryBytes: memory };
+window.__results = { backend, frameMs: frame, memoryBytes: memory, frames: FRAMES, loopMs: performance.now() - t0 };
 document.getElementById('out').textContent = JSON.stringify(window.__results, null, 1);
 document.body.dataset.ready = 'true';

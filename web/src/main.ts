@@ -6,6 +6,7 @@ import { loadRuntime } from './app/runtime';
 import { readPageParams, writePageParams, type PageParams } from './app/params';
 import { DEMOS, findDemo } from './demos/registry';
 import { button } from './ui/controls';
+import { demoPicture } from './ui/pictures';
 import { h, replaceChildren } from './ui/dom';
 
 const app = document.getElementById('app') as HTMLElement;
@@ -73,7 +74,8 @@ function index(): HTMLElement {
     h('h1', {}, L('siteTitle')),
     h('p', { class: 'lead' }, L('siteSubtitle')),
     h('ul', { class: 'cards' }, ...DEMOS.map((d) =>
-      h('li', {}, h('a', { href: href({ demo: d.id }), 'data-demo': d.id }, h('strong', {}, L(d.title)), h('span', {}, L(d.card)))))),
+      h('li', {}, h('a', { href: href({ demo: d.id }), 'data-demo': d.id },
+        demoPicture(d.id), h('strong', {}, L(d.title)), h('span', {}, L(d.card)), h('small', {}, `${L('slides')} ${d.slides}`))))),
   );
 }
 

@@ -1,0 +1,69 @@
+// A small picture for each demo on the index page: SVG built with DOM calls, drawn in the scene's colours.
+
+const NS = 'http://www.w3.org/2000/svg';
+
+function svg(...children: SVGElement[]): SVGSVGElement {
+  const s = document.createElementNS(NS, 'svg');
+  s.setAttribute('viewBox', '0 0 120 72');
+  s.setAttribute('class', 'picture');
+  s.setAttribute('aria-hidden', 'true');
+  s.append(...children);
+  return s;
+}
+
+function el(tag: string, attrs: Record<string, string | number>): SVGElement {
+  const e = document.createElementNS(NS, tag);
+  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, String(v));
+  return e;
+}
+
+const line = (d: string, stroke: string, width = 2.5, dash = '') => el('path', { d, stroke, 'stroke-width': width, fill: 'none', 'stroke-linecap': 'round', 'stroke-dasharray': dash });
+const dot = (cx: number, cy: number, fill: string, r = 4) => el('circle', { cx, cy, r, fill });
+
+/** A plane seen from above, nose to the right, turned by `deg`. */
+function plane(x: number, y: number, deg: number, opacity = 1): SVGElement {
+  const g = el('g', { transform: `translate(${x} ${y}) rotate(${deg})`, opacity });
+  g.append(
+    line('M -14 0 L 12 0', '#c8ccd6', 5),
+    line('M 12 0 L 18 0', '#f26605', 5),
+    line('M -2 -16 L -2 16', '#8c99ad', 4),
+    line('M -2 -16 L -2 -19', '#e5534b', 4), line('M -2 16 L -2 19', '#46b45a', 4),
+    line('M -13 -6 L -13 6', '#8c99ad', 3),
+  );
+  return g;
+}
+
+const ORANGE = '#f08c1a', BLUE = '#4a8cff', PURPLE = '#a060f0', GREY = '#5b6472', RED = '#e5534b', GREEN = '#46b45a', ZBLUE = '#4a7bff';
+
+export function demoPicture(id: string): SVGSVGElement {
+  switch (id) {
+    case 'hermite':
+      return svg(line('M 8 62 L 112 62', GREY, 1), line('M 10 60 C 40 10, 70 12, 110 12', ORANGE), dot(10, 60, '#e6e9ee'), dot(110, 12, '#e6e9ee'), line('M 10 60 L 30 32', GREEN, 2));
+    case 'follow':
+      return svg(line('M 10 60 Q 60 -10 110 40', ORANGE), line('M 10 64 Q 55 10 96 44', BLUE, 2), line('M 10 58 Q 62 -4 104 38', PURPLE, 2), plane(108, 40, 40));
+    case 'orientation':
+      return svg(plane(60, 44, -20), line('M 60 44 L 60 8', '#f0c419', 3), line('M 54 14 L 60 6 L 66 14', '#f0c419', 3));
+    case 'ypr':
+      return svg(plane(60, 36, -30), line('M 26 54 A 36 20 0 0 0 94 54', GREEN), line('M 100 14 A 14 30 0 0 1 100 58', RED), line('M 30 10 A 30 10 0 0 0 90 10', ZBLUE));
+    case 'euler-troubles':
+      return svg(el('ellipse', { cx: 60, cy: 36, rx: 44, ry: 14, stroke: GREEN, 'stroke-width': 3, fill: 'none' }), el('ellipse', { cx: 60, cy: 36, rx: 36, ry: 11, stroke: ZBLUE, 'stroke-width': 3, fill: 'none' }), el('ellipse', { cx: 60, cy: 36, rx: 10, ry: 32, stroke: RED, 'stroke-width': 3, fill: 'none' }));
+    case 'quaternions': {
+      const t = el('text', { x: 60, y: 48, 'text-anchor': 'middle', 'font-size': 30, fill: '#e6e9ee', 'font-family': 'serif', 'font-style': 'italic' });
+      t.textContent = 'q v q⁻¹';
+      return svg(t);
+    }
+    case 'quat-matrix': {
+      const cells: SVGElement[] = [];
+      for (let r = 0; r < 3; r++) for (let c = 0; c < 3; c++) cells.push(el('rect', { x: 62 + 16 * c, y: 12 + 16 * r, width: 12, height: 12, fill: r === c ? ORANGE : GREY }));
+      const t = el('text', { x: 30, y: 44, 'text-anchor': 'middle', 'font-size': 24, fill: '#e6e9ee', 'font-family': 'serif', 'font-style': 'italic' });
+      t.textContent = 'q ⇄';
+      return svg(t, ...cells);
+    }
+    case 'slerp':
+      return svg(line('M 14 64 L 14 8', GREY, 1), line('M 14 64 L 112 64', GREY, 1), line('M 14 12 A 52 52 0 0 1 66 64', ORANGE), line('M 14 12 L 66 64', BLUE, 2), dot(40, 20, ORANGE), dot(31, 29, BLUE));
+    case 'keyframes':
+      return svg(line('M 8 56 L 112 56', GREY, 1.5), ...[16, 48, 80, 106].map((x) => el('path', { d: `M ${x} 48 L ${x + 6} 56 L ${x} 64 L ${x - 6} 56 Z`, fill: '#e6e9ee' })), line('M 16 36 C 30 6, 60 40, 80 18 S 100 30, 106 26', ORANGE), plane(62, 26, 10, 0.9));
+    default:
+      return svg();
+  }
+}
