@@ -14,7 +14,7 @@ import { BIN, ROOT, log, main, run } from './lib/run.mjs';
 import { serve } from '../tests/e2e/lib/server.mjs';
 import { GPU_FLAGS, launch } from '../tests/e2e/lib/browser.mjs';
 
-const FIRST_FRAME_RUNS = 7;
+const FIRST_FRAME_RUNS = 5;
 
 function median(xs) {
   const s = [...xs].sort((a, b) => a - b);
@@ -103,7 +103,9 @@ main(async () => {
     log('Measuring frame time and memory inside wasm…');
     for (const b of ['webgpu', 'webgl2']) {
       const fp = await context.newPage();
-      await fp.goto(`${benchSite.url}frame/index.html?backend=${b}`);
+      // 10,000 frames on WebGPU (about 2 minutes on the software adapter); WebGL2 through ANGLE on SwiftShader
+      // is several times slower per frame, so its memory run is 1,000 frames.
+      await fp.goto(`${benchSite.url}frame/index.html?backend=${b}&frames=${b === 'webgpu' ? 10_000 : 1_000}`);
       await fp.waitForSelector('body[data-ready="true"]', { timeout: 600_000 });
       const f = await fp.evaluate(() => window.__results);
       await fp.close();

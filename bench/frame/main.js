@@ -16,6 +16,10 @@ function bodies(n, t) {
   return d;
 }
 
+/** Yields to the browser without timers, which background throttling may stretch to seconds. */
+const channel = new MessageChannel();
+const yieldNow = () => new Promise((r) => { channel.port1.onmessage = () => r(); channel.port2.postMessage(0); });
+
 function median(xs) {
   const s = [...xs].sort((a, b) => a - b);
   return s[s.length >> 1];
@@ -31,18 +35,24 @@ for (const n of [1, 100, 10_000]) {
     renderer.setBodies(data[i & 1]);
     renderer.render();
     ts.push(performance.now() - t0);
-    await new Promise((r) => setTimeout(r, 0));
+    await yieldNow();
   }
   frame[n] = median(ts);
 }
 const anim = [];
 for (let i = 0; i < 200; i++) anim.push(bodies(100, i));
 const memory = {};
+// A small canvas for the long run: the software GPU must draw every frame, and memory does not depend
+// on the picture's size.
+const canvas = document.getElementById('c');
+canvas.width = 64;
+canvas.height = 64;
+renderer.resize(64, 64);
 const t0 = performance.now();
 for (let f = 1; f <= FRAMES; f++) {
   renderer.setBodies(anim[f % 200]);
   renderer.render();
-  if (f % 500 === 0) await new Promise((r) => setTimeout(r, 0));
+  if (f % 500 === 0) await yieldNow();
   if (f === 100 || f === FRAMES) memory[f === 100 ? 'first' : 'last'] = wasm.memory.buffer.byteLength;
 }
 window.__results = { backend, frameMs: frame, memoryBytes: memory, frames: FRAMES, loopMs: performance.now() - t0 };

@@ -99,6 +99,20 @@ describe('the page around the demos', () => {
     await again.page.close();
   });
 
+  test('phone width: every demo fits 390 px without sideways scrolling', async () => {
+    for (const demo of Object.keys(DEMOS)) {
+      const { page, problems } = await openPage(context);
+      await page.setViewportSize({ width: 390, height: 844 });
+      await page.goto(`${server.url}?demo=${demo}&lang=pl&backend=webgl2`);
+      await page.waitForSelector('main.demo[data-ready="true"]', { timeout: 30_000 });
+      const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
+      await page.screenshot({ path: screenshotPath(`phone-${demo}`), fullPage: true });
+      assert.ok(overflow <= 1, `${demo}: ${overflow} px wider than the phone`);
+      assert.deepEqual(problems, []);
+      await page.close();
+    }
+  });
+
   test('embed=1 shows only the demo', async () => {
     const { page, problems } = await open('demo=slerp&embed=1&lang=en&backend=webgl2');
     assert.equal(await page.locator('header.site').count(), 0);

@@ -49,6 +49,30 @@ for (const backend of ['webgpu', 'webgl2']) {
       await page.close();
     });
 
+    test('dragging orbits the camera, the wheel zooms, double-click resets', async () => {
+      const { page, problems } = await openDemo(`demo=slerp&backend=${backend}&lang=en`);
+      const canvas = page.locator('canvas.view3d');
+      const start = await canvasShot(page, `orbit-${backend}-start`);
+      const box = await canvas.boundingBox();
+      await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+      await page.mouse.down();
+      await page.mouse.move(box.x + box.width / 2 + 160, box.y + box.height / 2 + 40, { steps: 8 });
+      await page.mouse.up();
+      await page.waitForTimeout(250);
+      const orbited = await canvasShot(page, `orbit-${backend}-orbited`);
+      assert.ok(differentFraction(start, orbited) > 0.02, 'dragging did not change the picture');
+      await page.mouse.wheel(0, 400);
+      await page.waitForTimeout(250);
+      const zoomed = await canvasShot(page, `orbit-${backend}-zoomed`);
+      assert.ok(differentFraction(orbited, zoomed) > 0.02, 'the wheel did not change the picture');
+      await canvas.dblclick();
+      await page.waitForTimeout(250);
+      const reset = await canvasShot(page, `orbit-${backend}-reset`);
+      assert.ok(differentFraction(start, reset) < 0.01, 'double-click did not return to the start view');
+      assert.deepEqual(problems, []);
+      await page.close();
+    });
+
     test('numbers at t=1 equal q1 (the shortest-arc end), shown as a rotation of q1', async () => {
       const { page, problems } = await openDemo(`demo=slerp&backend=${backend}&lang=en&t=1`);
       const q1 = await page.locator('[data-value="q1"]').textContent();
