@@ -42,6 +42,19 @@ fn same_len(name: &str, d: &[f32], len: usize) -> Result<(), JsValue> {
     }
 }
 
+/// Two input arrays, the caller's output array, and a zeroed buffer for the result.
+type Pair = (Vec<f32>, Vec<f32>, js_sys::Float32Array, Vec<f32>);
+
+/// The quaternion arrays `a`, `b` (4n floats each), the output array (4n), and a zeroed result buffer.
+fn pair(a: &JsValue, b: &JsValue, out: &JsValue) -> Result<Pair, JsValue> {
+    let a = quats("a", a)?;
+    let b = read("b", b)?;
+    same_len("b", &b, a.len())?;
+    let out = out_array("out", out, a.len())?;
+    let result = vec![0.0f32; a.len()];
+    Ok((a, b, out, result))
+}
+
 /// `n` slerps by the shortest arc into `out`: `t` one number for all, or a `Float32Array` of `n`.
 #[wasm_bindgen(js_name = slerpBatch)]
 pub fn slerp_batch(
@@ -50,11 +63,7 @@ pub fn slerp_batch(
     #[wasm_bindgen(unchecked_param_type = "number | Float32Array")] t: JsValue,
     #[wasm_bindgen(unchecked_param_type = "Float32Array")] out: JsValue,
 ) -> Result<(), JsValue> {
-    let a = quats("a", &a)?;
-    let b = read("b", &b)?;
-    same_len("b", &b, a.len())?;
-    let out = out_array("out", &out, a.len())?;
-    let mut result = vec![0.0f32; a.len()];
+    let (a, b, out, mut result) = pair(&a, &b, &out)?;
     if let Some(t) = t.as_f64() {
         let t = args::number("t", t)? as f32;
         batch::slerp(&a, &b, t, &mut result).map_err(|e| args::error(e.to_string()))?;
@@ -84,11 +93,7 @@ pub fn nlerp_batch(
     t: f64,
     #[wasm_bindgen(unchecked_param_type = "Float32Array")] out: JsValue,
 ) -> Result<(), JsValue> {
-    let a = quats("a", &a)?;
-    let b = read("b", &b)?;
-    same_len("b", &b, a.len())?;
-    let out = out_array("out", &out, a.len())?;
-    let mut result = vec![0.0f32; a.len()];
+    let (a, b, out, mut result) = pair(&a, &b, &out)?;
     batch::nlerp(&a, &b, args::number("t", t)? as f32, &mut result).map_err(|e| args::error(e.to_string()))?;
     write(&out, &result);
     Ok(())
@@ -101,11 +106,7 @@ pub fn quat_mul_batch(
     #[wasm_bindgen(unchecked_param_type = "Float32Array")] b: JsValue,
     #[wasm_bindgen(unchecked_param_type = "Float32Array")] out: JsValue,
 ) -> Result<(), JsValue> {
-    let a = quats("a", &a)?;
-    let b = read("b", &b)?;
-    same_len("b", &b, a.len())?;
-    let out = out_array("out", &out, a.len())?;
-    let mut result = vec![0.0f32; a.len()];
+    let (a, b, out, mut result) = pair(&a, &b, &out)?;
     batch::mul(&a, &b, &mut result).map_err(|e| args::error(e.to_string()))?;
     write(&out, &result);
     Ok(())

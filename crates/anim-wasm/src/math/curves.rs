@@ -41,14 +41,25 @@ pub fn ease_in(
     u1: f64,
     u: f64,
 ) -> Result<JsValue, JsValue> {
+    ease(&p0, &v0, &p1, u0, u1, u, hermite::ease_in)
+}
+
+/// Checks the ease-in arguments of [`ease_in`] and [`ease_in_velocity`] and applies `f` per component.
+fn ease(
+    p0: &JsValue,
+    v0: &JsValue,
+    p1: &JsValue,
+    u0: f64,
+    u1: f64,
+    u: f64,
+    f: fn(f64, f64, f64, f64, f64, f64) -> Result<f64, anim_core::AnimError>,
+) -> Result<JsValue, JsValue> {
     let (u0, u1, u) = (args::number("u0", u0)?, args::number("u1", u1)?, args::number("u", u)?);
     if u1 <= u0 {
         return Err(args::error(format!("u1 must be greater than u0, got u0 = {u0}, u1 = {u1}")));
     }
-    let (p, scalar) = args::points(&[("p0", &p0), ("v0", &v0), ("p1", &p1)])?;
-    args::map_components(&p, scalar, |c| {
-        hermite::ease_in(c[0], c[1], c[2], u0, u1, u).map_err(|e| args::core_error("u1", e))
-    })
+    let (p, scalar) = args::points(&[("p0", p0), ("v0", v0), ("p1", p1)])?;
+    args::map_components(&p, scalar, |c| f(c[0], c[1], c[2], u0, u1, u).map_err(|e| args::core_error("u1", e)))
 }
 
 /// The velocity of [`ease_in`] at `u` (per unit of `u`).
@@ -61,14 +72,7 @@ pub fn ease_in_velocity(
     u1: f64,
     u: f64,
 ) -> Result<JsValue, JsValue> {
-    let (u0, u1, u) = (args::number("u0", u0)?, args::number("u1", u1)?, args::number("u", u)?);
-    if u1 <= u0 {
-        return Err(args::error(format!("u1 must be greater than u0, got u0 = {u0}, u1 = {u1}")));
-    }
-    let (p, scalar) = args::points(&[("p0", &p0), ("v0", &v0), ("p1", &p1)])?;
-    args::map_components(&p, scalar, |c| {
-        hermite::ease_in_velocity(c[0], c[1], c[2], u0, u1, u).map_err(|e| args::core_error("u1", e))
-    })
+    ease(&p0, &v0, &p1, u0, u1, u, hermite::ease_in_velocity)
 }
 
 /// The cubic Bézier point with control points `p0 … p3`, computed through the Hermite form of slide 5.
