@@ -68,6 +68,10 @@ function hasWebGl2(): boolean {
 
 /** The backends to try in order (forced ones alone), and the math API from the first one's module. */
 export async function loadRuntime(choice: BackendChoice): Promise<{ order: Backend[]; math: MathApi }> {
+  // Where the browser has WebGPU at all, fetch and compile its module while the adapter is asked for:
+  // the two round trips overlap instead of adding up (the first frame's largest cost). Should there be
+  // no adapter after all, that download was in vain and WebGL2 follows.
+  if (choice !== 'webgl2' && (navigator as Navigator & GpuNavigator).gpu) void loadRenderModule('webgpu').catch(() => undefined);
   let order: Backend[];
   if (choice === 'webgpu') order = ['webgpu'];
   else if (choice === 'webgl2') order = ['webgl2'];
