@@ -75,7 +75,7 @@ function index(): HTMLElement {
     h('p', { class: 'lead' }, L('siteSubtitle')),
     h('ul', { class: 'cards' }, ...DEMOS.map((d) =>
       h('li', {}, h('a', { href: href({ demo: d.id }), 'data-demo': d.id },
-        demoPicture(d.id), h('strong', {}, L(d.title)), h('span', {}, L(d.card)), h('small', {}, `${L('slides')} ${d.slides}`))))),
+        demoPicture(d.id), h('strong', {}, L(d.title)), h('span', {}, L(d.card)), h('small', {}, `${L(/^\d+$/.test(d.slides) ? 'slide' : 'slides')} ${d.slides}`))))),
   );
 }
 

@@ -53,6 +53,7 @@ const pl = {
   demoKeyframes: 'Klatki kluczowe',
   demoKeyframesCard: 'Oś czasu z kluczami położenia i orientacji; Hermite, Catmull-Rom, ease in/out; slerp, squad, kąty Eulera; eksport i import JSON.',
   slides: 'slajdy',
+  slide: 'slajd',
 } as const;
 
 export type StringKey = keyof typeof pl;
@@ -108,6 +109,7 @@ const en: Record<StringKey, string> = {
   demoKeyframes: 'Keyframes',
   demoKeyframesCard: 'A timeline with position and orientation keys; Hermite, Catmull-Rom, ease in/out; slerp, squad, Euler angles; JSON export and import.',
   slides: 'slides',
+  slide: 'slide',
 };
 
 const TABLES: Record<Lang, Record<StringKey, string>> = { pl, en };
