@@ -1,6 +1,8 @@
 // Line plots on a 2D canvas: axes with ticks, several series, markers, a cursor, draggable handles.
 // Drawing only: the numbers come from the demo (and through it from anim-core).
 
+import { prepare2d } from './canvas2d';
+
 export interface Series {
   xs: ArrayLike<number>;
   ys: ArrayLike<number>;
@@ -68,16 +70,9 @@ export class Plot {
 
   draw(spec: PlotSpec): void {
     this.spec = spec;
-    const c = this.canvas;
-    const dpr = window.devicePixelRatio || 1;
-    const w = c.clientWidth, h = c.clientHeight;
-    if (w === 0 || h === 0) return;
-    c.width = Math.round(w * dpr);
-    c.height = Math.round(h * dpr);
-    const g = c.getContext('2d');
-    if (!g) return;
-    g.setTransform(dpr, 0, 0, dpr, 0, 0);
-    g.clearRect(0, 0, w, h);
+    const canvas = prepare2d(this.canvas);
+    if (!canvas) return;
+    const { g, w, h } = canvas;
     const { sx, sy } = this.toPx(spec, w, h);
     g.font = '11px system-ui, sans-serif';
     g.strokeStyle = '#2a313c';

@@ -7,6 +7,7 @@ import { strings } from '../../app/strings';
 import { Colors, SceneBuilder } from '../../gpu/scene';
 import { slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
+import { prepare2d } from '../../ui/canvas2d';
 import { Plot } from '../../ui/plot';
 import { fieldset, fmt, layout, player, plotCanvas, readout, view3d } from '../kit';
 import type { DemoContext } from '../types';
@@ -195,14 +196,9 @@ export async function mount(ctx: DemoContext): Promise<void> {
   }
 
   function drawPad(): void {
-    const dpr = window.devicePixelRatio || 1;
-    const w = pad.clientWidth, hh = pad.clientHeight;
-    if (!w || !hh) return;
-    pad.width = w * dpr; pad.height = hh * dpr;
-    const g = pad.getContext('2d');
-    if (!g) return;
-    g.setTransform(dpr, 0, 0, dpr, 0, 0);
-    g.clearRect(0, 0, w, hh);
+    const canvas = prepare2d(pad);
+    if (!canvas) return;
+    const { g, w, h: hh } = canvas;
     g.strokeStyle = '#2a313c'; g.strokeRect(0.5, 0.5, w - 1, hh - 1);
     g.strokeStyle = '#f08c1a'; g.lineWidth = 2; g.beginPath();
     drawn.forEach((q, k) => { const X = ((q[0]! + 4.5) / 9) * w, Y = ((q[1]! + 4.5) / 9) * hh; if (k) g.lineTo(X, Y); else g.moveTo(X, Y); });

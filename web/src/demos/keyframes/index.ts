@@ -5,6 +5,7 @@
 import { formatParam, readNumber } from '../../app/params';
 import { strings } from '../../app/strings';
 import { Colors, SceneBuilder } from '../../gpu/scene';
+import { prepare2d } from '../../ui/canvas2d';
 import { button, slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
 import { DEG, fieldset, fmt, fmtList, layout, player, readout, view3d, yprSliders } from '../kit';
@@ -148,14 +149,9 @@ export async function mount(ctx: DemoContext): Promise<void> {
   const updateKeepEditor = (): void => redraw();
 
   function drawTimeline(): void {
-    const dpr = window.devicePixelRatio || 1;
-    const w = timeline.clientWidth, hh = timeline.clientHeight;
-    if (!w || !hh) return;
-    timeline.width = w * dpr; timeline.height = hh * dpr;
-    const g = timeline.getContext('2d');
-    if (!g) return;
-    g.setTransform(dpr, 0, 0, dpr, 0, 0);
-    g.clearRect(0, 0, w, hh);
+    const canvas = prepare2d(timeline);
+    if (!canvas) return;
+    const { g, w, h: hh } = canvas;
     const x = (time: number) => 12 + (time / anim.duration) * (w - 24);
     g.strokeStyle = '#5b6472'; g.beginPath(); g.moveTo(x(0), hh / 2); g.lineTo(x(anim.duration), hh / 2); g.stroke();
     g.fillStyle = '#9aa4b2'; g.font = '11px system-ui'; g.textAlign = 'center';
