@@ -133,20 +133,19 @@ export async function mount(ctx: DemoContext): Promise<void> {
     const k = anim.keys[selected];
     if (!k) { replaceChildren(keyBox); return; }
     const vec = (name: string, v: number[], lo: number, hi: number) => h('div', { class: 'triple' }, ...['x', 'y', 'z'].map((c, i) =>
-      slider({ label: `${name} ${c}`, name: `${name}-${c}`, min: lo, max: hi, step: 0.1, value: v[i]!, onInput: (x) => { v[i] = x; updateKeepEditor(); } }).element));
+      slider({ label: `${name} ${c}`, name: `${name}-${c}`, min: lo, max: hi, step: 0.1, value: v[i]!, onInput: (x) => { v[i] = x; redraw(); } }).element));
     const timeS = slider({ label: s('time'), name: 'key-time', min: 0, max: anim.duration, step: 0.05, value: k.time, unit: 's', onInput: (x) => {
       const old = k.time;
       k.time = x;
       if (!timesDistinct(anim.keys)) { k.time = old; message.textContent = s('sameTime'); return; }
-      updateKeepEditor();
+      redraw();
     } });
     replaceChildren(keyBox,
       h('p', { 'data-value': 'selected' }, `#${selected + 1} / ${anim.keys.length}`),
       timeS.element, vec(s('position'), k.position, -5, 5),
-      h('p', { class: 'caption' }, s('orientation')), yprSliders(ctx, 'key', k.ypr, updateKeepEditor).element,
+      h('p', { class: 'caption' }, s('orientation')), yprSliders(ctx, 'key', k.ypr, redraw).element,
       anim.position === 'hermite' ? vec(s('tangent'), k.tangent, -6, 6) : null);
   }
-  const updateKeepEditor = (): void => redraw();
 
   function drawTimeline(): void {
     const canvas = prepare2d(timeline);
