@@ -1,13 +1,10 @@
 // Every demo on WebGPU and on WebGL2: it becomes ready, draws a non-blank canvas, a control changes the
 // picture and the numbers, and nothing is logged as an error. Then the URL round trip, embed=1, the
 // language switch, hostile URLs, and the lecture's numbers where the lecture puts them.
-import { after, before, describe, test } from 'node:test';
+import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { join } from 'node:path';
-import { serve } from './lib/server.mjs';
-import { GPU_FLAGS, colourCount, decodePng, differentFraction, launch, openPage, screenshotPath } from './lib/browser.mjs';
-
-const DIST = join(import.meta.dirname, '..', '..', 'web', 'dist');
+import { canvasShot, usePlayground } from './lib/app.mjs';
+import { colourCount, differentFraction, openPage, screenshotPath } from './lib/browser.mjs';
 
 /** Each demo's control to move: a range input's name and the value to set. */
 const DEMOS = {
@@ -22,27 +19,10 @@ const DEMOS = {
   keyframes: ['time', '4.5'],
 };
 
-let server;
-let context;
-before(async () => {
-  server = await serve(DIST);
-  context = await launch(GPU_FLAGS);
-});
-after(async () => {
-  await context?.close();
-  await server?.close();
-});
-
-async function open(query) {
-  const { page, problems } = await openPage(context);
-  await page.goto(`${server.url}?${query}`);
-  await page.waitForSelector('main.demo[data-ready="true"]', { timeout: 30_000 });
-  await page.waitForTimeout(150);
-  return { page, problems };
-}
+const app = usePlayground();
+const open = (query) => app.open(query, 150);
 
 const readouts = (page) => page.$$eval('.readout', (els) => els.map((e) => e.textContent).join('|'));
-const shot = async (page, name) => decodePng(await page.locator('canvas.view3d').screenshot({ path: screenshotPath(name) }));
 
 async function move(page, name, value) {
   const el = page.locator(`[name="${name}"]`).first();
@@ -56,13 +36,13 @@ for (const backend of ['webgpu', 'webgl2']) {
       test(`${demo}: ready, drawn, and ${control} changes the picture and the numbers`, async () => {
         const { page, problems } = await open(`demo=${demo}&backend=${backend}&lang=en`);
         assert.equal(await page.locator('canvas.view3d').getAttribute('data-backend'), backend);
-        const before = await shot(page, `${demo}-${backend}-before`);
+        const before = await canvasShot(page, `${demo}-${backend}-before`);
         assert.ok(colourCount(before) > 20, `${demo}: the canvas looks blank`);
         const numbers = await readouts(page);
         await move(page, control, value);
         await page.waitForFunction((b) => [...document.querySelectorAll('.readout')].map((e) => e.textContent).join('|') !== b, numbers, { timeout: 5000 });
         await page.waitForTimeout(250);
-        const afterShot = await shot(page, `${demo}-${backend}-after`);
+        const afterShot = await canvasShot(page, `${demo}-${backend}-after`);
         const changed = differentFraction(before, afterShot);
         assert.ok(changed > 0.003, `${demo}: moving ${control} changed only ${(changed * 100).toFixed(2)}% of the pixels`);
         await page.screenshot({ path: screenshotPath(`page-${demo}-${backend}`), fullPage: true });
@@ -75,8 +55,8 @@ for (const backend of ['webgpu', 'webgl2']) {
 
 describe('the page around the demos', () => {
   test('the index lists every demo', async () => {
-    const { page, problems } = await openPage(context);
-    await page.goto(`${server.url}?lang=en`);
+    const { page, problems } = await openPage(app.context);
+    await page.goto(`${app.url}?lang=en`);
     const ids = await page.$$eval('.cards a[data-demo]', (as) => as.map((a) => a.dataset.demo));
     assert.deepEqual(ids.sort(), Object.keys(DEMOS).sort());
     await page.screenshot({ path: screenshotPath('index'), fullPage: true });
@@ -101,9 +81,9 @@ describe('the page around the demos', () => {
 
   test('phone width: every demo fits 390 px without sideways scrolling', async () => {
     for (const demo of Object.keys(DEMOS)) {
-      const { page, problems } = await openPage(context);
+      const { page, problems } = await openPage(app.context);
       await page.setViewportSize({ width: 390, height: 844 });
-      await page.goto(`${server.url}?demo=${demo}&lang=pl&backend=webgl2`);
+      await page.goto(`${app.url}?demo=${demo}&lang=pl&backend=webgl2`);
       await page.waitForSelector('main.demo[data-ready="true"]', { timeout: 30_000 });
       const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
       await page.screenshot({ path: screenshotPath(`phone-${demo}`), fullPage: true });
@@ -135,13 +115,13 @@ describe('the page around the demos', () => {
   });
 
   test('a hostile or malformed URL falls back to defaults with a notice and injects nothing', async () => {
-    const { page, problems } = await openPage(context);
-    await page.goto(`${server.url}?demo=slerp&lang=xx&q0=1,2,x&t=<img src=x onerror=alert(1)>&backend=webgl2`);
+    const { page, problems } = await openPage(app.context);
+    await page.goto(`${app.url}?demo=slerp&lang=xx&q0=1,2,x&t=<img src=x onerror=alert(1)>&backend=webgl2`);
     await page.waitForSelector('main.demo[data-ready="true"]');
     assert.match(await page.locator('.notice').textContent(), /q0/);
     assert.equal(await page.locator('img').count(), 0);
     assert.equal(await page.inputValue('input[name="a-yaw"]'), '-30');
-    await page.goto(`${server.url}?demo=%3Cscript%3Ealert(1)%3C/script%3E`);
+    await page.goto(`${app.url}?demo=%3Cscript%3Ealert(1)%3C/script%3E`);
     await page.waitForSelector('.notice');
     assert.equal(await page.locator('script:not([type])').count(), 0);
     assert.deepEqual(problems.filter((p) => p.startsWith('uncaught')), []);

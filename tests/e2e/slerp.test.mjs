@@ -1,34 +1,11 @@
 // The slerp demo in headless Chromium, on WebGPU and on WebGL2, against the production build.
 import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { join } from 'node:path';
-import { serve } from './lib/server.mjs';
-import { GPU_FLAGS, NO_GPU_FLAGS, colourCount, decodePng, differentFraction, launch, openPage, screenshotPath } from './lib/browser.mjs';
+import { canvasShot, usePlayground } from './lib/app.mjs';
+import { NO_GPU_FLAGS, colourCount, differentFraction, launch, openPage, screenshotPath } from './lib/browser.mjs';
 
-const DIST = join(import.meta.dirname, '..', '..', 'web', 'dist');
-let server;
-let context;
-
-before(async () => {
-  server = await serve(DIST);
-  context = await launch(GPU_FLAGS);
-});
-after(async () => {
-  await context?.close();
-  await server?.close();
-});
-
-async function openDemo(query) {
-  const { page, problems } = await openPage(context);
-  await page.goto(`${server.url}?${query}`);
-  await page.waitForSelector('main.demo[data-ready="true"]', { timeout: 30_000 });
-  return { page, problems };
-}
-
-async function canvasShot(page, name) {
-  const buf = await page.locator('canvas.view3d').screenshot({ path: screenshotPath(name) });
-  return decodePng(buf);
-}
+const app = usePlayground();
+const openDemo = (query) => app.open(query);
 
 for (const backend of ['webgpu', 'webgl2']) {
   describe(`slerp demo on ${backend}`, () => {
@@ -92,7 +69,7 @@ describe('slerp demo without any GPU access', () => {
     const noGpu = await launch(NO_GPU_FLAGS);
     try {
       const { page, problems } = await openPage(noGpu);
-      await page.goto(`${server.url}?demo=slerp&lang=en`);
+      await page.goto(`${app.url}?demo=slerp&lang=en`);
       const msg = page.locator('.gpu-message');
       await msg.waitFor({ timeout: 30_000 });
       assert.match(await msg.textContent(), /No access to 3D graphics/);
