@@ -13,6 +13,8 @@ export function toolPath() {
   return [BIN, join(home, 'bin'), process.env.PATH].join(':');
 }
 
+// NODEVICE_SELECT=1 turns off Mesa's device-select layer, which otherwise prints "XDG_RUNTIME_DIR is
+// invalid" for every Vulkan instance that native wgpu (cargo test) creates on a machine without a session.
 export const env = () => ({ ...process.env, PATH: toolPath(), NODEVICE_SELECT: '1' });
 
 export function log(msg) {
@@ -26,24 +28,39 @@ export function capture(cmd, args, opts = {}) {
 }
 
 /**
+ * Calls `say(seconds)` once `first` ms after it starts and then every `every` ms, until the returned
+ * `stop()` is called. Nothing is left pending after `stop()`, so a finished step never keeps the
+ * process alive.
+ */
+export function heartbeat(say, { first = 20_000, every = 30_000 } = {}) {
+  const started = Date.now();
+  let timer = null;
+  const beat = (delay) => {
+    timer = setTimeout(() => {
+      say(Math.round((Date.now() - started) / 1000));
+      beat(every);
+    }, delay);
+  };
+  beat(first);
+  return () => clearTimeout(timer);
+}
+
+/**
  * Runs a command with inherited output. `what` names the step; when it runs longer than 20 s a line
- * says it is still going, every 30 s. Rejects with the step's name on a non-zero exit.
+ * says it is still going, then every 30 s. Rejects with the step's name on a non-zero exit.
  */
 export function run(what, cmd, args, opts = {}) {
   const started = Date.now();
   log(`${what}…`);
   return new Promise((resolve, reject) => {
     const child = spawn(cmd, args, { stdio: 'inherit', env: env(), cwd: ROOT, ...opts });
-    const beat = setInterval(() => {
-      log(`  still ${what.charAt(0).toLowerCase() + what.slice(1)} (${Math.round((Date.now() - started) / 1000)} s)`);
-    }, 30_000);
-    setTimeout(() => beat.refresh(), 20_000);
+    const stop = heartbeat((secs) => log(`  still ${what.charAt(0).toLowerCase() + what.slice(1)} (${secs} s)`));
     child.on('error', (e) => {
-      clearInterval(beat);
+      stop();
       reject(new Error(`${what}: cannot run ${cmd}: ${e.message}`));
     });
     child.on('exit', (code, signal) => {
-      clearInterval(beat);
+      stop();
       const secs = ((Date.now() - started) / 1000).toFixed(1);
       if (code === 0) {
         log(`  ${what}: done in ${secs} s`);

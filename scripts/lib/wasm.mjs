@@ -1,9 +1,9 @@
 // Builds the three wasm modules with wasm-pack into web/src/wasm/, skipping a module whose inputs
-// (the crates' sources, Cargo.toml, Cargo.lock) have not changed since it was built.
+// (see inputsHash) have not changed since it was built.
 import { createHash } from 'node:crypto';
 import { existsSync, readFileSync, readdirSync, statSync, writeFileSync } from 'node:fs';
 import { join, relative } from 'node:path';
-import { ROOT, log, run } from './run.mjs';
+import { ROOT, capture, log, run } from './run.mjs';
 
 /** The modules: the math API, and the renderer once per wgpu backend. */
 export const MODULES = [
@@ -14,7 +14,13 @@ export const MODULES = [
 
 export const WASM_DIR = join(ROOT, 'web', 'src', 'wasm');
 
-function inputsHash() {
+/**
+ * A hash of everything a wasm build's output depends on: the crates' sources, the workspace's
+ * Cargo.toml and Cargo.lock, `.cargo/config.toml` (the simd128 flags), and the versions of the tools
+ * (`rustc -vV`, `wasm-bindgen --version`, `wasm-pack --version`, the npm binaryen that supplies wasm-opt).
+ * `tools` is for tests; by default the versions are asked of the installed tools.
+ */
+export function inputsHash(root = ROOT, tools = toolVersions()) {
   const h = createHash('sha256');
   const walk = (dir) => {
     for (const e of readdirSync(dir, { withFileTypes: true }).sort((a, b) => a.name.localeCompare(b.name))) {
@@ -22,14 +28,30 @@ function inputsHash() {
       if (e.isDirectory()) {
         if (!['target', 'tests', 'benches'].includes(e.name)) walk(p);
       } else if (/\.(rs|wgsl|toml)$/.test(e.name)) {
-        h.update(relative(ROOT, p));
+        h.update(relative(root, p));
         h.update(readFileSync(p));
       }
     }
   };
-  walk(join(ROOT, 'crates'));
-  for (const f of ['Cargo.toml', 'Cargo.lock']) h.update(readFileSync(join(ROOT, f)));
+  walk(join(root, 'crates'));
+  for (const f of ['Cargo.toml', 'Cargo.lock', join('.cargo', 'config.toml')]) {
+    const p = join(root, f);
+    h.update(f);
+    h.update(existsSync(p) ? readFileSync(p) : 'absent');
+  }
+  for (const [tool, version] of Object.entries(tools)) h.update(`${tool}=${version}`);
   return h.digest('hex');
+}
+
+/** The versions of the tools that make the wasm (null for one that does not run). */
+export function toolVersions() {
+  const binaryen = join(ROOT, 'node_modules', 'binaryen', 'package.json');
+  return {
+    rustc: capture('rustc', ['-vV']),
+    'wasm-bindgen': capture('wasm-bindgen', ['--version']),
+    'wasm-pack': capture('wasm-pack', ['--version']),
+    binaryen: existsSync(binaryen) ? JSON.parse(readFileSync(binaryen, 'utf8')).version : null,
+  };
 }
 
 /** Builds every module whose inputs changed; `profile` is `release` (optimised, wasm-opt) or `dev`. */
