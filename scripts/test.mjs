@@ -1,39 +1,49 @@
 // npm test: installs what the tests need, then runs every part and reports each; exits non-zero when any
 // part fails or could not run.
-//   1. cargo test --workspace                    (native; anim-render draws on Mesa's software adapter)
-//   2. anim-core's tests as wasm in headless Chromium (wasm-bindgen-test through wasm-pack)
-//   3. the production build (npm run build)
-//   4. TypeScript unit tests (vitest, under Node)
-//   5. browser end-to-end tests against web/dist served on a free loopback port (playwright-core)
+//   1. lint and format: cargo fmt --check, cargo clippy -D warnings (native, and wasm32 for anim-wasm),
+//      biome lint over the TypeScript and JavaScript
+//   2. cargo test --workspace                    (native; anim-render draws on Mesa's software adapter)
+//   3. anim-core's tests as wasm in headless Chromium (wasm-bindgen-test through wasm-pack)
+//   4. the production build (npm run build)
+//   5. unit tests: TypeScript (vitest, under Node) and the scripts' own (node:test)
+//   6. browser end-to-end tests against web/dist served on a free loopback port (playwright-core)
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { setupTest } from './lib/setup.mjs';
 import { buildSite } from './build.mjs';
 import { BIN, ROOT, log, main, run } from './lib/run.mjs';
+import { HEADLESS_GPU_ARGS } from '../tests/e2e/lib/chrome-flags.mjs';
 
-const CHROME_ARGS = [
-  '--headless',
-  '--no-sandbox',
-  '--disable-quic',
-  '--no-first-run',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-  '--enable-unsafe-webgpu',
-  '--enable-features=Vulkan',
-  '--use-vulkan=swiftshader',
-  '--use-angle=swiftshader',
-];
+
+/** Every finding of rustfmt, clippy and biome fails; each tool runs even when an earlier one found something. */
+async function lint() {
+  const steps = [
+    ['Checking Rust formatting (cargo fmt --check)', 'cargo', ['fmt', '--all', '--check']],
+    ['Linting Rust (cargo clippy, native)', 'cargo', ['clippy', '--workspace', '--all-targets', '--', '-D', 'warnings']],
+    [
+      'Linting anim-wasm for wasm32 (cargo clippy, both renderer builds)',
+      'cargo',
+      ['clippy', '-p', 'anim-wasm', '--target', 'wasm32-unknown-unknown', '--features', 'render-webgpu,render-webgl', '--', '-D', 'warnings'],
+    ],
+    ['Linting TypeScript and JavaScript (biome lint)', join(BIN, 'biome'), ['lint', '--error-on-warnings']],
+  ];
+  const failed = [];
+  for (const [what, cmd, args] of steps) {
+    await run(what, cmd, args).catch((e) => failed.push(e.message));
+  }
+  if (failed.length) throw new Error(failed.join('; '));
+}
 
 main(async () => {
   const started = Date.now();
   const { chrome, driver } = await setupTest();
   const webdriverJson = join(ROOT, 'target', 'webdriver.json');
   mkdirSync(join(ROOT, 'target'), { recursive: true });
-  writeFileSync(webdriverJson, JSON.stringify({ 'goog:chromeOptions': { binary: chrome, args: CHROME_ARGS } }, null, 2));
+  writeFileSync(webdriverJson, JSON.stringify({ 'goog:chromeOptions': { binary: chrome, args: HEADLESS_GPU_ARGS } }, null, 2));
   const testEnv = { ...process.env, CHROME_PATH: chrome, CHROMEDRIVER: driver, WASM_BINDGEN_TEST_WEBDRIVER_JSON: webdriverJson };
 
   const parts = [
+    ['lint and format', () => lint()],
     ['cargo test --workspace (native)', () => run('Running cargo test --workspace', 'cargo', ['test', '--workspace'])],
     [
       'anim-core as wasm in headless Chromium',
@@ -41,6 +51,7 @@ main(async () => {
     ],
     ['production build', () => buildSite()],
     ['TypeScript unit tests', () => run('Running TypeScript unit tests', join(BIN, 'vitest'), ['run', '--config', 'web/vitest.config.ts'])],
+    ['script tests', () => run('Running the scripts\' tests', process.execPath, ['--test', '--test-reporter=spec', 'scripts/'])],
     [
       'browser end-to-end tests',
       () => run('Running browser end-to-end tests', process.execPath, ['--test', '--test-concurrency=1', '--test-reporter=spec', 'tests/e2e/'], { env: { ...testEnv, PATH: `${BIN}:${process.env.PATH}` } }),

@@ -24,9 +24,16 @@ async function rustTarget() {
   }
 }
 
+/** rustfmt and clippy, for the lint part of `npm test` (rustup's minimal profile leaves them out). */
+async function rustLintComponents() {
+  const installed = (capture('rustup', ['component', 'list', '--installed']) ?? '').split('\n');
+  const missing = ['rustfmt', 'clippy'].filter((c) => !installed.some((line) => line.startsWith(`${c}-`)));
+  if (missing.length) await run(`Adding the Rust components ${missing.join(', ')}`, 'rustup', ['component', 'add', ...missing]);
+}
+
 async function cargoTool(bin, crate, version, extra) {
   const out = capture(bin, ['--version']);
-  if (out && out.includes(version)) return;
+  if (out?.includes(version)) return;
   await run(
     `Installing ${crate} ${version} with cargo (once; several minutes)`,
     'cargo',
@@ -60,32 +67,36 @@ const DEBIAN_TEST_PACKAGES = [
   'libgl1-mesa-dri',
 ];
 
+/** On Debian: installs the missing test packages as root, or says how to. Elsewhere: nothing. */
+async function debianTestPackages() {
+  const isDebian = existsSync('/etc/debian_version') && capture('dpkg', ['--version']) !== null;
+  if (!isDebian) return;
+  const missing = DEBIAN_TEST_PACKAGES.filter((p) => {
+    // biome-ignore lint/suspicious/noTemplateCurlyInString: dpkg-query expands ${Status} itself
+    const s = capture('dpkg-query', ['-W', '-f=${Status}', p]);
+    return !s?.includes('install ok installed');
+  });
+  if (missing.length && process.getuid?.() === 0) {
+    const env = { ...process.env, DEBIAN_FRONTEND: 'noninteractive' };
+    await run('Updating the apt package lists', 'apt-get', ['update'], { env });
+    await run(`Installing ${missing.join(', ')} with apt`, 'apt-get', ['install', '-y', '--no-install-recommends', ...missing], { env });
+  } else if (missing.length && !process.env.CHROME_PATH) {
+    throw new Error(
+      `the tests need these Debian packages: ${missing.join(' ')}\n` +
+        `  install them with: sudo apt-get install -y ${missing.join(' ')}\n` +
+        '  (or set CHROME_PATH and CHROMEDRIVER to a Chromium and its chromedriver)',
+    );
+  }
+}
+
 /**
  * What the tests need beyond the build: a Chromium with its driver, and Mesa's software Vulkan/GL for
  * native wgpu. On Debian as root they are installed with apt; elsewhere CHROME_PATH (and CHROMEDRIVER)
  * must point at them. Returns the paths to use.
  */
 export async function setupTest() {
-  await setupBuild();
-  const isDebian = existsSync('/etc/debian_version') && capture('dpkg', ['--version']) !== null;
-  const isRoot = process.getuid?.() === 0;
-  if (isDebian) {
-    const missing = DEBIAN_TEST_PACKAGES.filter((p) => {
-      const s = capture('dpkg-query', ['-W', '-f=${Status}', p]);
-      return !(s && s.includes('install ok installed'));
-    });
-    if (missing.length && isRoot) {
-      const env = { ...process.env, DEBIAN_FRONTEND: 'noninteractive' };
-      await run('Updating the apt package lists', 'apt-get', ['update'], { env });
-      await run(`Installing ${missing.join(', ')} with apt`, 'apt-get', ['install', '-y', '--no-install-recommends', ...missing], { env });
-    } else if (missing.length && !process.env.CHROME_PATH) {
-      throw new Error(
-        `the tests need these Debian packages: ${missing.join(' ')}\n` +
-          `  install them with: sudo apt-get install -y ${missing.join(' ')}\n` +
-          '  (or set CHROME_PATH and CHROMEDRIVER to a Chromium and its chromedriver)',
-      );
-    }
-  }
+  // apt waits on the network and the disk, the cargo installs on the CPU: run them side by side.
+  await Promise.all([setupBuild().then(rustLintComponents), debianTestPackages()]);
   const chrome = process.env.CHROME_PATH || (existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : null);
   const driver = process.env.CHROMEDRIVER || (existsSync('/usr/bin/chromedriver') ? '/usr/bin/chromedriver' : null);
   if (!chrome || !driver) {
