@@ -11,11 +11,6 @@ const W: u32 = 320;
 const H: u32 = 240;
 const D: f64 = std::f64::consts::PI / 180.0;
 
-// Tolerance, set on lavapipe (Mesa 22, Vulkan): runs there are byte-identical; another Mesa version or
-// llvmpipe moves antialiased edge pixels and thin lines by a little. 0.6% of pixels off by more than 24
-// allows that and still fails for a body turned by one degree or a missing element.
-const TOL: Tolerance = Tolerance { channel: 24, max_fraction: 0.006 };
-
 fn ypr(y: f64, p: f64, r: f64) -> DQuat {
     euler::ypr_to_quat(y * D, p * D, r * D)
 }
@@ -31,7 +26,7 @@ fn render(name: &str, data: &[f32], lines: &[f32], camera: Option<OrbitCamera>, 
     }
     let px = render_rgba(&gpu, &mut r, W, H);
     assert!(non_background_fraction(&px) > 0.02, "{name}: the picture is nearly empty");
-    assert_matches_reference(name, &px, W, H, TOL);
+    assert_matches_reference(&gpu, name, &px, W, H, TOL);
     px
 }
 

@@ -5,7 +5,7 @@ mod common;
 use anim_core::{euler, interp};
 use common::*;
 
-/// The demo's default orientations (yaw, pitch, roll in degrees), as in web/src/demos/slerp.ts.
+/// The demo's default orientations (yaw, pitch, roll in degrees), as in web/src/demos/slerp/state.ts.
 const Q0_YPR: [f64; 3] = [-30.0, 0.0, 0.0];
 const Q1_YPR: [f64; 3] = [120.0, -35.0, 60.0];
 
@@ -15,18 +15,13 @@ fn scene_bodies(t: f64) -> Vec<f32> {
     bodies(&[Body::new(anim_render::KIND_AIRPLANE, q).axes(1.7).up(1.3)])
 }
 
-// Tolerance: lavapipe is deterministic run to run, but llvmpipe (GL) and other Mesa versions move
-// antialiased edge pixels; 0.5% of pixels off by more than 24 covers that and still catches a body
-// turned by one degree (which changes about 2% of this picture).
-const TOL: Tolerance = Tolerance { channel: 24, max_fraction: 0.005 };
-
 #[test]
 fn slerp_scene_matches_reference() {
     let gpu = gpu();
     let mut r = new_renderer(&gpu, 320, 240);
     r.set_bodies(&scene_bodies(0.5)).unwrap();
     let px = render_rgba(&gpu, &mut r, 320, 240);
-    assert_matches_reference("slerp-scene-t0.5", &px, 320, 240, TOL);
+    assert_matches_reference(&gpu, "slerp-scene-t0.5", &px, 320, 240, TOL);
 }
 
 #[test]

@@ -11,9 +11,27 @@ pub struct Gpu {
     pub adapter: wgpu::Adapter,
     pub device: wgpu::Device,
     pub queue: wgpu::Queue,
+    /// `<backend>-<adapter>`, e.g. `vulkan-llvmpipe`: in every output file name and failure message.
+    pub tag: String,
+    /// Whether this is the adapter the reference images and [`TOL`] were set on ([`REFERENCE_ADAPTER`]).
+    pub is_reference_adapter: bool,
 }
 
-/// A device on Vulkan or GL, preferring a software adapter so that images are the same on every machine.
+/// The adapter every reference image in `tests/reference/` was drawn on and [`TOL`] was set on:
+/// Mesa's lavapipe (the Vulkan driver on llvmpipe, device type Cpu), as Debian's `mesa-vulkan-drivers`
+/// installs it. Runs there are byte-identical.
+pub const REFERENCE_ADAPTER: &str = "lavapipe: Vulkan on llvmpipe (Mesa 22, Debian 12), device type Cpu";
+
+/// How far a picture may stray from its reference, for every reference test: set on
+/// [`REFERENCE_ADAPTER`], where it is exact run to run. Another Mesa version, or llvmpipe through GL,
+/// moves antialiased edge pixels and thin lines by a little; 0.5 % of pixels off by more than 24 allows
+/// that, and still fails for a body turned by one degree (about 2 % of a 320×240 picture) or a missing
+/// element.
+pub const TOL: Tolerance = Tolerance { channel: 24, max_fraction: 0.005 };
+
+/// A device on Vulkan or GL, preferring lavapipe ([`REFERENCE_ADAPTER`]) so that images are the same on
+/// every machine. Another software adapter is used only with a line on stderr that says so, and every
+/// file and message names the adapter that drew.
 ///
 /// # Panics
 /// With the packages to install when there is no adapter: a missing driver must fail the test, not skip it.
@@ -22,9 +40,12 @@ pub fn gpu() -> Gpu {
     desc.backends = wgpu::Backends::VULKAN | wgpu::Backends::GL;
     let instance = wgpu::Instance::new(desc);
     let adapters = pollster::block_on(instance.enumerate_adapters(wgpu::Backends::VULKAN | wgpu::Backends::GL));
+    let is_lavapipe = |i: &wgpu::AdapterInfo| {
+        i.device_type == wgpu::DeviceType::Cpu && i.backend == wgpu::Backend::Vulkan && i.name.contains("llvmpipe")
+    };
     let adapter = adapters
         .iter()
-        .find(|a| a.get_info().device_type == wgpu::DeviceType::Cpu && a.get_info().backend == wgpu::Backend::Vulkan)
+        .find(|a| is_lavapipe(&a.get_info()))
         .or_else(|| adapters.iter().find(|a| a.get_info().device_type == wgpu::DeviceType::Cpu))
         .cloned()
         .unwrap_or_else(|| {
@@ -35,13 +56,23 @@ pub fn gpu() -> Gpu {
                 adapters.iter().map(|a| a.get_info().name).collect::<Vec<_>>()
             )
         });
+    let info = adapter.get_info();
+    let is_reference_adapter = is_lavapipe(&info);
+    let first_word = info.name.split_whitespace().next().unwrap_or("unknown").to_lowercase();
+    let tag = format!("{:?}-{first_word}", info.backend).to_lowercase();
+    if !is_reference_adapter {
+        eprintln!(
+            "note: drawing on {} ({:?}), not on the adapter the references and tolerances were set on ({REFERENCE_ADAPTER})",
+            info.name, info.backend
+        );
+    }
     let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
         label: Some("anim-render test device"),
         required_limits: wgpu::Limits::downlevel_webgl2_defaults().using_resolution(adapter.limits()),
         ..Default::default()
     }))
     .expect("the software adapter refused a device with WebGL2 limits");
-    Gpu { adapter, device, queue }
+    Gpu { adapter, device, queue, tag, is_reference_adapter }
 }
 
 /// Renders one frame of `renderer` into a fresh `width × height` texture and returns its RGBA8 pixels.
@@ -109,11 +140,11 @@ pub fn write_png(path: &std::path::Path, rgba: &[u8], width: u32, height: u32) {
     enc.write_header().and_then(|mut w| w.write_image_data(rgba)).expect("write png");
 }
 
-fn read_png(path: &std::path::Path) -> (Vec<u8>, u32, u32) {
+fn read_png(path: &std::path::Path, stem: &str) -> (Vec<u8>, u32, u32) {
     let file = std::fs::File::open(path).unwrap_or_else(|e| {
         panic!(
-            "missing reference image {} ({e}). Look at target/render-test-output/ and, if the picture is right, \
-             copy its -actual.png there (UPDATE_REFERENCES=1 writes it for you).",
+            "missing reference image {} ({e}). Look at target/render-test-output/{stem}-actual.png and, if the \
+             picture is right, copy it there (UPDATE_REFERENCES=1 writes it for you, on {REFERENCE_ADAPTER}).",
             path.display()
         )
     });
@@ -136,22 +167,30 @@ pub struct Tolerance {
     pub max_fraction: f64,
 }
 
-/// Compares `rgba` with `tests/reference/<name>.png`. Always writes `<name>-actual.png` to
-/// `target/render-test-output/`; on failure also `<name>-difference.png`. With `UPDATE_REFERENCES=1`
-/// it overwrites the reference instead (for a deliberate change, to be looked at before committing).
+/// Compares `rgba`, drawn on `gpu`, with `tests/reference/<name>.png`. Always writes
+/// `<name>-<adapter tag>-actual.png` to `target/render-test-output/`; on failure also
+/// `<name>-<adapter tag>-difference.png`. With `UPDATE_REFERENCES=1` it overwrites the reference instead
+/// (for a deliberate change, to be looked at before committing, and only on [`REFERENCE_ADAPTER`]).
 ///
 /// # Panics
-/// When the reference is missing (it is never created silently) or the images differ beyond `tol`.
-pub fn assert_matches_reference(name: &str, rgba: &[u8], width: u32, height: u32, tol: Tolerance) {
+/// When the reference is missing (it is never created silently) or the images differ beyond `tol`;
+/// the message names the adapter that drew and the one the tolerance was set on.
+pub fn assert_matches_reference(gpu: &Gpu, name: &str, rgba: &[u8], width: u32, height: u32, tol: Tolerance) {
     let out = output_dir();
-    write_png(&out.join(format!("{name}-actual.png")), rgba, width, height);
+    let stem = format!("{name}-{}", gpu.tag);
+    write_png(&out.join(format!("{stem}-actual.png")), rgba, width, height);
     let reference = reference_dir().join(format!("{name}.png"));
     if std::env::var_os("UPDATE_REFERENCES").is_some() {
+        assert!(
+            gpu.is_reference_adapter,
+            "UPDATE_REFERENCES=1 on {}: references are drawn on {REFERENCE_ADAPTER} only",
+            gpu.tag
+        );
         write_png(&reference, rgba, width, height);
         return;
     }
-    let (expected, w, h) = read_png(&reference);
-    assert_eq!((w, h), (width, height), "{name}: reference is {w}×{h}, rendered {width}×{height}");
+    let (expected, w, h) = read_png(&reference, &stem);
+    assert_eq!((w, h), (width, height), "{name}: reference is {w}×{h}, rendered {width}×{height} on {}", gpu.tag);
     let mut diff = vec![0u8; rgba.len()];
     let mut different = 0usize;
     let mut max_delta = 0u8;
@@ -166,13 +205,16 @@ pub fn assert_matches_reference(name: &str, rgba: &[u8], width: u32, height: u32
     }
     let fraction = different as f64 / (width * height) as f64;
     if fraction > tol.max_fraction {
-        write_png(&out.join(format!("{name}-difference.png")), &diff, width, height);
+        write_png(&out.join(format!("{stem}-difference.png")), &diff, width, height);
         panic!(
-            "{name}: {different} pixels ({:.3}%) differ by more than {} (largest difference {max_delta}); allowed {:.3}%. \
-             See target/render-test-output/{name}-actual.png and -difference.png",
+            "{name}: drawn on {}: {different} pixels ({:.3}%) differ by more than {} (largest difference {max_delta}); \
+             allowed {:.3}%, a tolerance set on {REFERENCE_ADAPTER}{}. \
+             See target/render-test-output/{stem}-actual.png and -difference.png",
+            gpu.tag,
             100.0 * fraction,
             tol.channel,
-            100.0 * tol.max_fraction
+            100.0 * tol.max_fraction,
+            if gpu.is_reference_adapter { "" } else { " (not the adapter that drew this)" },
         );
     }
 }
