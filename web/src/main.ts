@@ -2,7 +2,8 @@
 // mode), then mounts the index or one demo.
 
 import { t, type Lang, type StringKey } from './app/i18n';
-import { loadRuntime } from './app/runtime';
+import { describeError } from './app/errors';
+import { lastPanic, loadRuntime, type MathApi } from './app/runtime';
 import { readPageParams, writePageParams, type PageParams } from './app/params';
 import { DEMOS, findDemo } from './demos/registry';
 import { button } from './ui/controls';
@@ -94,13 +95,37 @@ async function start(): Promise<void> {
   shell(root);
   replaceChildren(root, h('p', { class: 'view-status' }, L('loading')));
   const [{ math, order }, module] = await Promise.all([loadRuntime(page.backend), info.load()]);
+  exposeForConsole(math);
   await module.mount({ root, page, math, backends: order, setUrlState, markReady: () => (root.dataset.ready = 'true') });
   showNotices();
 }
 
-function showFatal(e: unknown): void {
-  const msg = e instanceof Error ? e.message : String(e);
-  app.append(h('div', { class: 'gpu-message', role: 'alert' }, h('strong', {}, L('gpuErrorTitle')), h('pre', {}, msg)));
+/**
+ * The math API in the browser's console, for students who want to try a formula by hand:
+ * `playground.math.slerp([1, 0, 0, 0], [0, 1, 0, 0], 1 / 3)`.
+ */
+function exposeForConsole(math: MathApi): void {
+  (globalThis as { playground?: { math: MathApi } }).playground = { math };
 }
+
+let fatalShown = false;
+
+/** Shows an error that stopped the page (once), with a Rust panic's own message where there was one. */
+function showFatal(e: unknown): void {
+  if (fatalShown) return;
+  fatalShown = true;
+  const msg = describeError(e, page.lang, lastPanic());
+  app.prepend(h('div', { class: 'gpu-message fatal', role: 'alert' },
+    h('strong', {}, L('errorTitle')), h('pre', {}, msg), button(L('reload'), () => location.reload())));
+}
+
+// What the demos' own event handlers throw from inside wasm lands here: a trap (a Rust panic) is shown
+// in the page, as is anything thrown while the page was starting.
+window.addEventListener('error', (ev) => {
+  if (ev.error instanceof WebAssembly.RuntimeError || lastPanic()) showFatal(ev.error);
+});
+window.addEventListener('unhandledrejection', (ev) => {
+  if (ev.reason instanceof WebAssembly.RuntimeError || lastPanic()) showFatal(ev.reason);
+});
 
 start().catch(showFatal);

@@ -37,3 +37,11 @@ pub fn start() {
 pub fn last_panic() -> Option<String> {
     LAST_PANIC.with(|p| p.borrow().clone())
 }
+
+/// Panics on purpose, for the tests that check a panic reaches the page as its message instead of
+/// "RuntimeError: unreachable" (`tests/e2e`, `web/src/app/math-api.test.ts`). Not part of the API.
+#[doc(hidden)]
+#[wasm_bindgen(js_name = __panicForTests)]
+pub fn panic_for_tests(message: &str) {
+    panic!("{message}");
+}

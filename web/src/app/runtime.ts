@@ -12,6 +12,8 @@ export type MathApi = Omit<MathModule, 'default' | 'initSync'>;
 export type CanvasRendererClass = RenderModule['CanvasRenderer'];
 
 const modules = new Map<string, Promise<unknown>>();
+/** Every module instantiated so far (a page has one; the set is small either way). */
+const instantiated: MathApi[] = [];
 
 function once<T>(key: string, load: () => Promise<T>): Promise<T> {
   let p = modules.get(key) as Promise<T> | undefined;
@@ -28,10 +30,12 @@ export function loadRenderModule(backend: Backend): Promise<RenderModule> {
     if (backend === 'webgpu') {
       const m = await import('../wasm/webgpu/anim_render_webgpu.js');
       await m.default();
+      instantiated.push(m);
       return m;
     }
     const m = (await import('../wasm/webgl/anim_render_webgl.js')) as unknown as RenderModule;
     await m.default();
+    instantiated.push(m);
     return m;
   });
 }
@@ -40,6 +44,7 @@ function loadMathOnly(): Promise<MathApi> {
   return once('math', async () => {
     const m = await import('../wasm/math/anim_math.js');
     await m.default();
+    instantiated.push(m);
     return m;
   });
 }
@@ -81,4 +86,13 @@ export async function loadRuntime(choice: BackendChoice): Promise<{ order: Backe
   const first = order[0];
   const math = first ? await loadRenderModule(first) : await loadMathOnly();
   return { order, math };
+}
+
+/** The message of a Rust panic in any module this page instantiated, if one happened. */
+export function lastPanic(): string | undefined {
+  for (const m of instantiated) {
+    const p = m.lastPanic();
+    if (p) return p;
+  }
+  return undefined;
 }

@@ -3,7 +3,8 @@
 // blank canvas when there is no GPU access.
 
 import type { CanvasRenderer } from '../wasm/webgpu/anim_render_webgpu.js';
-import { loadRenderModule, type Backend } from '../app/runtime';
+import { describeError } from '../app/errors';
+import { lastPanic, loadRenderModule, type Backend } from '../app/runtime';
 import { t, type Lang } from '../app/i18n';
 import { h, replaceChildren } from '../ui/dom';
 import { button } from '../ui/controls';
@@ -39,6 +40,8 @@ export class View3D {
   private lines: Float32Array = new Float32Array(0);
   private frameRequested = false;
   private firstFrameDone = false;
+  /** Frames presented so far, mirrored in the canvas's `data-frames` (tests wait on it, not on time). */
+  private framesPresented = 0;
   private retries = 0;
   private readonly resizeObserver = new ResizeObserver(() => this.fitCanvas());
   private readonly pointers = new Map<number, { x: number; y: number }>();
@@ -140,7 +143,7 @@ export class View3D {
         { class: 'gpu-message', role: 'alert' },
         h('strong', {}, t(this.opts.lang, titleKey)),
         h('p', {}, body),
-        details.length ? h('details', {}, h('summary', {}, 'Details'), h('pre', {}, details.join('\n'))) : null,
+        details.length ? h('details', {}, h('summary', {}, t(this.opts.lang, 'details')), h('pre', {}, details.join('\n'))) : null,
         titleKey === 'gpuErrorTitle' ? button(t(this.opts.lang, 'retry'), () => void this.start()) : null,
       ),
     );
@@ -171,7 +174,7 @@ export class View3D {
     try {
       presented = r.render();
     } catch (e) {
-      this.showMessage('gpuErrorTitle', e instanceof Error ? e.message : String(e), []);
+      this.showMessage('gpuErrorTitle', describeError(e, this.opts.lang, lastPanic()), []);
       return;
     }
     if (!presented) {
@@ -180,6 +183,7 @@ export class View3D {
       return;
     }
     this.retries = 0;
+    this.canvas.dataset.frames = String(++this.framesPresented);
     if (!this.firstFrameDone) {
       this.firstFrameDone = true;
       // For the benchmarks: navigation start to the first presented frame.
