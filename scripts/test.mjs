@@ -7,24 +7,33 @@
 //   4. the production build (npm run build)
 //   5. unit tests: TypeScript (vitest, under Node) and the scripts' own (node:test)
 //   6. browser end-to-end tests against web/dist served on a free loopback port (playwright-core)
-import { mkdirSync, writeFileSync } from 'node:fs';
+import { mkdirSync, readdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { setupTest } from './lib/setup.mjs';
 import { buildSite } from './build.mjs';
+import { MODULES } from './lib/wasm.mjs';
 import { BIN, ROOT, log, main, run } from './lib/run.mjs';
 import { HEADLESS_GPU_ARGS } from '../tests/e2e/lib/chrome-flags.mjs';
 
+
+/** The scripts' own tests: every `*.test.mjs` under scripts/. */
+function scriptTests() {
+  return readdirSync(join(ROOT, 'scripts'), { recursive: true })
+    .filter((f) => f.endsWith('.test.mjs'))
+    .map((f) => join('scripts', f));
+}
 
 /** Every finding of rustfmt, clippy and biome fails; each tool runs even when an earlier one found something. */
 async function lint() {
   const steps = [
     ['Checking Rust formatting (cargo fmt --check)', 'cargo', ['fmt', '--all', '--check']],
     ['Linting Rust (cargo clippy, native)', 'cargo', ['clippy', '--workspace', '--all-targets', '--', '-D', 'warnings']],
-    [
-      'Linting anim-wasm for wasm32 (cargo clippy, both renderer builds)',
+    // The three wasm builds (math only, WebGPU, WebGL2) compile different code: lint each.
+    ...MODULES.map((m) => [
+      `Linting the ${m.name} wasm module for wasm32 (cargo clippy)`,
       'cargo',
-      ['clippy', '-p', 'anim-wasm', '--target', 'wasm32-unknown-unknown', '--features', 'render-webgpu,render-webgl', '--', '-D', 'warnings'],
-    ],
+      ['clippy', '-p', 'anim-wasm', '--target', 'wasm32-unknown-unknown', ...(m.features.length ? ['--features', m.features.join(',')] : []), '--', '-D', 'warnings'],
+    ]),
     ['Linting TypeScript and JavaScript (biome lint)', join(BIN, 'biome'), ['lint', '--error-on-warnings']],
   ];
   const failed = [];
@@ -51,7 +60,8 @@ main(async () => {
     ],
     ['production build', () => buildSite()],
     ['TypeScript unit tests', () => run('Running TypeScript unit tests', join(BIN, 'vitest'), ['run', '--config', 'web/vitest.config.ts'])],
-    ['script tests', () => run('Running the scripts\' tests', process.execPath, ['--test', '--test-reporter=spec', 'scripts/'])],
+    // The files by name: given the folder, node --test would also run scripts/test.mjs (this file) itself.
+    ['script tests', () => run('Running the scripts\' tests', process.execPath, ['--test', '--test-reporter=spec', ...scriptTests()])],
     [
       'browser end-to-end tests',
       () => run('Running browser end-to-end tests', process.execPath, ['--test', '--test-concurrency=1', '--test-reporter=spec', 'tests/e2e/'], { env: { ...testEnv, PATH: `${BIN}:${process.env.PATH}` } }),

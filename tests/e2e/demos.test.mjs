@@ -3,51 +3,29 @@
 // language switch, hostile URLs, and the lecture's numbers where the lecture puts them.
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { canvasShot, usePlayground } from './lib/app.mjs';
-import { colourCount, differentFraction, openPage, screenshotPath } from './lib/browser.mjs';
-
-/** Each demo's control to move: a range input's name and the value to set. */
-const DEMOS = {
-  hermite: ['u', '3.6'],
-  follow: ['alpha', '0.3'],
-  orientation: ['part', 'up'],
-  ypr: ['ypr-yaw', '120'],
-  'euler-troubles': ['t', '0.9'],
-  quaternions: ['angle', '160'],
-  'quat-matrix': ['angle', '120'],
-  slerp: ['t', '1'],
-  keyframes: ['time', '4.5'],
-};
+import { canvasShot, framesDrawn, nextFrame, usePlayground } from './lib/app.mjs';
+import { colourCount, differentFraction, screenshotPath } from './lib/browser.mjs';
+import { DEMOS, move, readouts } from './lib/demos.mjs';
 
 const app = usePlayground();
-const open = (query) => app.open(query, 150);
-
-const readouts = (page) => page.$$eval('.readout', (els) => els.map((e) => e.textContent).join('|'));
-
-async function move(page, name, value) {
-  const el = page.locator(`[name="${name}"]`).first();
-  if ((await el.evaluate((e) => e.tagName)) === 'SELECT') await el.selectOption(value);
-  else await el.fill(value);
-}
 
 for (const backend of ['webgpu', 'webgl2']) {
   describe(`every demo on ${backend}`, () => {
     for (const [demo, [control, value]] of Object.entries(DEMOS)) {
       test(`${demo}: ready, drawn, and ${control} changes the picture and the numbers`, async () => {
-        const { page, problems } = await open(`demo=${demo}&backend=${backend}&lang=en`);
+        const { page } = await app.open(`demo=${demo}&backend=${backend}&lang=en`);
         assert.equal(await page.locator('canvas.view3d').getAttribute('data-backend'), backend);
         const before = await canvasShot(page, `${demo}-${backend}-before`);
         assert.ok(colourCount(before) > 20, `${demo}: the canvas looks blank`);
         const numbers = await readouts(page);
+        const frames = await framesDrawn(page);
         await move(page, control, value);
         await page.waitForFunction((b) => [...document.querySelectorAll('.readout')].map((e) => e.textContent).join('|') !== b, numbers, { timeout: 5000 });
-        await page.waitForTimeout(250);
+        await nextFrame(page, frames);
         const afterShot = await canvasShot(page, `${demo}-${backend}-after`);
-        const changed = differentFraction(before, afterShot);
+        const changed = differentFraction(before, afterShot, `${demo}-${backend}`);
         assert.ok(changed > 0.003, `${demo}: moving ${control} changed only ${(changed * 100).toFixed(2)}% of the pixels`);
         await page.screenshot({ path: screenshotPath(`page-${demo}-${backend}`), fullPage: true });
-        assert.deepEqual(problems, []);
-        await page.close();
       });
     }
   });
@@ -55,67 +33,42 @@ for (const backend of ['webgpu', 'webgl2']) {
 
 describe('the page around the demos', () => {
   test('the index lists every demo', async () => {
-    const { page, problems } = await openPage(app.context);
+    const { page } = await app.page();
     await page.goto(`${app.url}?lang=en`);
     const ids = await page.$$eval('.cards a[data-demo]', (as) => as.map((a) => a.dataset.demo));
     assert.deepEqual(ids.sort(), Object.keys(DEMOS).sort());
     await page.screenshot({ path: screenshotPath('index'), fullPage: true });
-    assert.deepEqual(problems, []);
-    await page.close();
   });
 
   test('URL round trip: the link reproduces the state', async () => {
-    const { page } = await open('demo=ypr&lang=en&backend=webgl2');
+    const { page } = await app.open('demo=ypr&lang=en&backend=webgl2');
     await move(page, 'ypr-pitch', '-33');
     await move(page, 'ypr-roll', '71');
-    await page.waitForTimeout(200);
-    const href = page.url();
+    await page.waitForFunction(() => /ypr=40,-33,71/.test(location.search));
     const numbers = await readouts(page);
-    assert.match(href, /ypr=40,-33,71/);
-    const again = await open(href.split('?')[1]);
+    const again = await app.open(page.url().split('?')[1]);
     assert.equal(await readouts(again.page), numbers);
-    assert.deepEqual(again.problems, []);
-    await page.close();
-    await again.page.close();
-  });
-
-  test('phone width: every demo fits 390 px without sideways scrolling', async () => {
-    for (const demo of Object.keys(DEMOS)) {
-      const { page, problems } = await openPage(app.context);
-      await page.setViewportSize({ width: 390, height: 844 });
-      await page.goto(`${app.url}?demo=${demo}&lang=pl&backend=webgl2`);
-      await page.waitForSelector('main.demo[data-ready="true"]', { timeout: 30_000 });
-      const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
-      await page.screenshot({ path: screenshotPath(`phone-${demo}`), fullPage: true });
-      assert.ok(overflow <= 1, `${demo}: ${overflow} px wider than the phone`);
-      assert.deepEqual(problems, []);
-      await page.close();
-    }
   });
 
   test('embed=1 shows only the demo', async () => {
-    const { page, problems } = await open('demo=slerp&embed=1&lang=en&backend=webgl2');
+    const { page } = await app.open('demo=slerp&embed=1&lang=en&backend=webgl2');
     assert.equal(await page.locator('header.site').count(), 0);
     assert.equal(await page.locator('body.embed').count(), 1);
     await page.screenshot({ path: screenshotPath('embed-slerp'), fullPage: true });
-    assert.deepEqual(problems, []);
-    await page.close();
   });
 
   test('the language switch changes the words, <html lang> and keeps the state', async () => {
-    const { page } = await open('demo=slerp&lang=pl&backend=webgl2&t=0.25');
+    const { page } = await app.open('demo=slerp&lang=pl&backend=webgl2&t=0.25');
     assert.equal(await page.getAttribute('html', 'lang'), 'pl');
     assert.match(await page.locator('h1').textContent(), /interpolacja orientacji/);
     await page.locator('a.lang').click();
-    await page.waitForSelector('main.demo[data-ready="true"]');
-    assert.equal(await page.getAttribute('html', 'lang'), 'en');
+    await page.waitForSelector('html[lang="en"] main.demo[data-ready="true"]');
     assert.match(await page.locator('h1').textContent(), /interpolating orientations/);
     assert.match(page.url(), /t=0\.25/);
-    await page.close();
   });
 
   test('a hostile or malformed URL falls back to defaults with a notice and injects nothing', async () => {
-    const { page, problems } = await openPage(app.context);
+    const { page } = await app.page();
     await page.goto(`${app.url}?demo=slerp&lang=xx&q0=1,2,x&t=<img src=x onerror=alert(1)>&backend=webgl2`);
     await page.waitForSelector('main.demo[data-ready="true"]');
     assert.match(await page.locator('.notice').textContent(), /q0/);
@@ -124,20 +77,29 @@ describe('the page around the demos', () => {
     await page.goto(`${app.url}?demo=%3Cscript%3Ealert(1)%3C/script%3E`);
     await page.waitForSelector('.notice');
     assert.equal(await page.locator('script:not([type])').count(), 0);
-    assert.deepEqual(problems.filter((p) => p.startsWith('uncaught')), []);
-    await page.close();
+  });
+
+  test('a Rust panic inside a demo shows its message in the page, not "unreachable"', async () => {
+    // The trap is thrown from an event handler, as a demo's would be; the page reports it itself.
+    const { page } = await app.open('demo=slerp&lang=en&backend=webgl2', { allow: [/uncaught: unreachable/] });
+    await page.evaluate(() => setTimeout(() => globalThis.playground.math.__panicForTests('deliberate panic for the test')));
+    const box = page.locator('.gpu-message.fatal[role="alert"]');
+    await box.waitFor({ timeout: 5000 });
+    const text = await box.textContent();
+    assert.match(text, /internal error/);
+    assert.match(text, /deliberate panic for the test/);
+    assert.doesNotMatch(text, /unreachable/);
   });
 
   test('slide 9: the averaged matrix shows determinant 1/4 and is not a rotation', async () => {
-    const { page } = await open('demo=orientation&part=avg&lang=en&backend=webgl2');
+    const { page } = await app.open('demo=orientation&part=avg&lang=en&backend=webgl2');
     assert.equal(await page.locator('[data-value="det"]').textContent(), '0.250000');
     assert.equal(await page.locator('[data-value="lengths"]').textContent(), '[0.7071, 0.7071, 0.7071]');
     assert.equal(await page.locator('[data-value="is-rotation"]').textContent(), 'no');
-    await page.close();
   });
 
   test('slide 15: the exercise q_α·q_β checks a typed answer', async () => {
-    const { page } = await open('demo=quaternions&ex=4&lang=en&backend=webgl2');
+    const { page } = await app.open('demo=quaternions&ex=4&lang=en&backend=webgl2');
     assert.match(await page.locator('[data-value="task"]').textContent(), /q_α · q_β/);
     await page.fill('input[name="answer"]', '1/2, 1/2, 1/2, 1/2');
     await page.click('[data-action="check"]');
@@ -146,18 +108,16 @@ describe('the page around the demos', () => {
     await page.click('[data-action="check"]');
     assert.match(await page.locator('[data-value="verdict"]').textContent(), /Not yet/);
     assert.equal(await page.locator('[data-value="ba"]').textContent().then((t) => t.replace(/\s/g, '')), '0.5000−0.5000i+0.5000j+0.5000k');
-    await page.close();
   });
 
   test('slide 12: the gimbal-lock midpoints are 33.68° apart', async () => {
-    const { page } = await open('demo=euler-troubles&part=lock&lang=en&backend=webgl2');
+    const { page } = await app.open('demo=euler-troubles&part=lock&lang=en&backend=webgl2');
     assert.equal(await page.locator('[data-value="euler-mid"]').textContent(), '45.00°, -45.00°, -45.00°');
     assert.equal(await page.locator('[data-value="between"]').textContent(), '33.6842°');
-    await page.close();
   });
 
   test('keyframes: add and delete keys, export and import JSON', async () => {
-    const { page, problems } = await open('demo=keyframes&lang=en&backend=webgl2&time=1');
+    const { page } = await app.open('demo=keyframes&lang=en&backend=webgl2&time=1');
     const count = async () => (await page.locator('[data-value="selected"]').textContent()).split('/ ')[1];
     assert.equal(await count(), '4');
     await page.click('[data-action="add-key"]');
@@ -172,7 +132,5 @@ describe('the page around the demos', () => {
     await page.click('[data-action="import"]');
     assert.match(await page.locator('p.note[role="status"]').textContent(), /Not loaded: format/);
     assert.equal(await count(), '5');
-    assert.deepEqual(problems, []);
-    await page.close();
   });
 });

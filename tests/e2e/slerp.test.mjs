@@ -1,8 +1,8 @@
 // The slerp demo in headless Chromium, on WebGPU and on WebGL2, against the production build.
-import { after, before, describe, test } from 'node:test';
+import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { canvasShot, usePlayground } from './lib/app.mjs';
-import { NO_GPU_FLAGS, colourCount, differentFraction, launch, openPage, screenshotPath } from './lib/browser.mjs';
+import { canvasShot, framesDrawn, nextFrame, usePlayground } from './lib/app.mjs';
+import { NO_GPU_FLAGS, colourCount, differentFraction, launch, screenshotPath } from './lib/browser.mjs';
 
 const app = usePlayground();
 const openDemo = (query) => app.open(query);
@@ -10,56 +10,54 @@ const openDemo = (query) => app.open(query);
 for (const backend of ['webgpu', 'webgl2']) {
   describe(`slerp demo on ${backend}`, () => {
     test('draws with the backend asked for, not blank, and t moves the body', async () => {
-      const { page, problems } = await openDemo(`demo=slerp&backend=${backend}&lang=en&t=0`);
+      const { page } = await openDemo(`demo=slerp&backend=${backend}&lang=en&t=0`);
       assert.equal(await page.locator('canvas.view3d').getAttribute('data-backend'), backend);
       const at0 = await canvasShot(page, `slerp-${backend}-t0`);
       assert.ok(colourCount(at0) > 20, `canvas looks blank (${colourCount(at0)} colours)`);
       const before = await page.locator('[data-value="qt"]').textContent();
+      const frames = await framesDrawn(page);
       await page.locator('input[type="range"][name="t"]').fill('1');
       await page.waitForFunction((b) => document.querySelector('[data-value="qt"]')?.textContent !== b, before);
-      await page.waitForTimeout(300);
+      await nextFrame(page, frames);
       const at1 = await canvasShot(page, `slerp-${backend}-t1`);
-      const changed = differentFraction(at0, at1);
+      const changed = differentFraction(at0, at1, `slerp-${backend}-t0-t1`);
       assert.ok(changed > 0.01, `pixels at t=0 and t=1 differ in only ${(changed * 100).toFixed(2)}%`);
       await page.screenshot({ path: screenshotPath(`slerp-${backend}-page`), fullPage: true });
-      assert.deepEqual(problems, []);
-      await page.close();
     });
 
     test('dragging orbits the camera, the wheel zooms, double-click resets', async () => {
-      const { page, problems } = await openDemo(`demo=slerp&backend=${backend}&lang=en`);
+      const { page } = await openDemo(`demo=slerp&backend=${backend}&lang=en`);
       const canvas = page.locator('canvas.view3d');
       const start = await canvasShot(page, `orbit-${backend}-start`);
       const box = await canvas.boundingBox();
+      let frames = await framesDrawn(page);
       await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
       await page.mouse.down();
       await page.mouse.move(box.x + box.width / 2 + 160, box.y + box.height / 2 + 40, { steps: 8 });
       await page.mouse.up();
-      await page.waitForTimeout(250);
+      await nextFrame(page, frames);
       const orbited = await canvasShot(page, `orbit-${backend}-orbited`);
-      assert.ok(differentFraction(start, orbited) > 0.02, 'dragging did not change the picture');
+      assert.ok(differentFraction(start, orbited, `orbit-${backend}-drag`) > 0.02, 'dragging did not change the picture');
+      frames = await framesDrawn(page);
       await page.mouse.wheel(0, 400);
-      await page.waitForTimeout(250);
+      await nextFrame(page, frames);
       const zoomed = await canvasShot(page, `orbit-${backend}-zoomed`);
-      assert.ok(differentFraction(orbited, zoomed) > 0.02, 'the wheel did not change the picture');
+      assert.ok(differentFraction(orbited, zoomed, `orbit-${backend}-wheel`) > 0.02, 'the wheel did not change the picture');
+      frames = await framesDrawn(page);
       await canvas.dblclick();
-      await page.waitForTimeout(250);
+      await nextFrame(page, frames);
       const reset = await canvasShot(page, `orbit-${backend}-reset`);
-      assert.ok(differentFraction(start, reset) < 0.01, 'double-click did not return to the start view');
-      assert.deepEqual(problems, []);
-      await page.close();
+      assert.ok(differentFraction(start, reset, `orbit-${backend}-reset`) < 0.01, 'double-click did not return to the start view');
     });
 
     test('numbers at t=1 equal q1 (the shortest-arc end), shown as a rotation of q1', async () => {
-      const { page, problems } = await openDemo(`demo=slerp&backend=${backend}&lang=en&t=1`);
+      const { page } = await openDemo(`demo=slerp&backend=${backend}&lang=en&t=1`);
       const q1 = await page.locator('[data-value="q1"]').textContent();
       const qt = await page.locator('[data-value="qt"]').textContent();
       const parse = (s) => JSON.parse(s);
       const a = parse(q1), b = parse(qt);
       const dot = a.reduce((s, v, i) => s + v * b[i], 0);
       assert.ok(Math.abs(Math.abs(dot) - 1) < 1e-3, `q(1) = ${qt} is not the rotation q1 = ${q1}`);
-      assert.deepEqual(problems, []);
-      await page.close();
     });
   });
 }
@@ -68,7 +66,7 @@ describe('slerp demo without any GPU access', () => {
   test('shows a readable message instead of a blank canvas, with no uncaught exception', async () => {
     const noGpu = await launch(NO_GPU_FLAGS);
     try {
-      const { page, problems } = await openPage(noGpu);
+      const { page } = await app.page({ context: noGpu });
       await page.goto(`${app.url}?demo=slerp&lang=en`);
       const msg = page.locator('.gpu-message');
       await msg.waitFor({ timeout: 30_000 });
@@ -77,8 +75,6 @@ describe('slerp demo without any GPU access', () => {
       // The numbers still work without a GPU.
       assert.match(await page.locator('[data-value="qt"]').textContent(), /^\[/);
       await page.screenshot({ path: screenshotPath('slerp-no-gpu-page'), fullPage: true });
-      assert.deepEqual(problems.filter((p) => p.startsWith('uncaught')), []);
-      await page.close();
     } finally {
       await noGpu.close();
     }

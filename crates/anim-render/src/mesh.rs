@@ -142,11 +142,14 @@ fn push_stroke(out: &mut Vec<MeshVertex>, a: Vec3, b: Vec3, w: f32, color: [f32;
     }
 }
 
+/// A straight stroke of a glyph, from one point to another, in glyph units (the glyph spans [−1, 1]).
+type Stroke = ((f32, f32), (f32, f32));
+
 /// The letter `x`, `y` or `z` of height `2s` centred at `c`, in the plane of `right` and `up`.
 fn push_glyph(out: &mut Vec<MeshVertex>, letter: char, c: Vec3, right: Vec3, up: Vec3, s: f32, color: [f32; 3]) {
     let p = |x: f32, y: f32| c + s * (x * right + y * up);
     let w = 0.12 * s;
-    let strokes: &[((f32, f32), (f32, f32))] = match letter {
+    let strokes: &[Stroke] = match letter {
         'x' => &[((-0.7, -1.0), (0.7, 1.0)), ((-0.7, 1.0), (0.7, -1.0))],
         'y' => &[((-0.7, 1.0), (0.0, 0.0)), ((0.7, 1.0), (0.0, 0.0)), ((0.0, 0.0), (0.0, -1.0))],
         _ => &[((-0.7, 1.0), (0.7, 1.0)), ((0.7, 1.0), (-0.7, -1.0)), ((-0.7, -1.0), (0.7, -1.0))],

@@ -1,24 +1,17 @@
 // Headless Chromium for the end-to-end tests, with the flags that make WebGPU and WebGL2 draw
-// (see ../shared/TOOLCHAIN.md), and a page that fails the test on any console error or page error.
+// (chrome-flags.mjs), pages that collect every console error and uncaught exception, and screenshots
+// decoded and compared with pngjs and pixelmatch.
 import { chromium } from 'playwright-core';
-import { existsSync, mkdirSync, mkdtempSync } from 'node:fs';
+import { existsSync, mkdirSync, mkdtempSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { inflateSync } from 'node:zlib';
+import pixelmatch from 'pixelmatch';
+import { PNG } from 'pngjs';
+import { BASE_FLAGS, GPU_FLAGS } from './chrome-flags.mjs';
 
 export const OUTPUT = join(import.meta.dirname, '..', '..', '..', 'test-output', 'e2e');
 
-const BASE_FLAGS = [
-  '--no-sandbox',
-  '--disable-quic',
-  '--no-first-run',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-];
-export const GPU_FLAGS = ['--enable-unsafe-webgpu', '--enable-features=Vulkan', '--use-vulkan=swiftshader', '--use-angle=swiftshader'];
-/** No WebGPU adapter, no WebGL: what a browser without GPU access looks like. */
-export const NO_GPU_FLAGS = ['--disable-gpu', '--disable-3d-apis', '--disable-features=WebGPU'];
+export { GPU_FLAGS, NO_GPU_FLAGS } from './chrome-flags.mjs';
 
 export function chromePath() {
   const p = process.env.CHROME_PATH || '/usr/bin/chromium';
@@ -55,55 +48,9 @@ export function screenshotPath(name) {
   return join(OUTPUT, `${name}.png`);
 }
 
-/** Decodes an 8-bit RGB or RGBA, non-interlaced PNG (what Chromium's screenshots are) to RGBA. */
+/** A Chromium screenshot (PNG bytes) as `{ width, height, data }` with RGBA `data`. */
 export function decodePng(buf) {
-  let pos = 8;
-  let width = 0, height = 0, colorType = 0;
-  const idat = [];
-  while (pos < buf.length) {
-    const len = buf.readUInt32BE(pos);
-    const type = buf.toString('ascii', pos + 4, pos + 8);
-    const data = buf.subarray(pos + 8, pos + 8 + len);
-    if (type === 'IHDR') {
-      width = data.readUInt32BE(0);
-      height = data.readUInt32BE(4);
-      if (data[8] !== 8 || data[12] !== 0) throw new Error('decodePng: only 8-bit non-interlaced PNGs');
-      colorType = data[9];
-    } else if (type === 'IDAT') idat.push(data);
-    pos += 12 + len;
-  }
-  const bpp = colorType === 6 ? 4 : colorType === 2 ? 3 : 0;
-  if (!bpp) throw new Error(`decodePng: colour type ${colorType} not supported`);
-  const raw = inflateSync(Buffer.concat(idat));
-  const stride = width * bpp;
-  const out = new Uint8Array(width * height * 4);
-  let prev = new Uint8Array(stride);
-  for (let y = 0; y < height; y++) {
-    const filter = raw[y * (stride + 1)];
-    const line = raw.subarray(y * (stride + 1) + 1, (y + 1) * (stride + 1));
-    const cur = new Uint8Array(stride);
-    for (let i = 0; i < stride; i++) {
-      const a = i >= bpp ? cur[i - bpp] : 0;
-      const b = prev[i];
-      const c = i >= bpp ? prev[i - bpp] : 0;
-      let v = line[i];
-      if (filter === 1) v += a;
-      else if (filter === 2) v += b;
-      else if (filter === 3) v += (a + b) >> 1;
-      else if (filter === 4) {
-        const p = a + b - c;
-        const pa = Math.abs(p - a), pb = Math.abs(p - b), pc = Math.abs(p - c);
-        v += pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
-      }
-      cur[i] = v & 255;
-    }
-    for (let x = 0; x < width; x++) {
-      for (let k = 0; k < 3; k++) out[4 * (y * width + x) + k] = cur[x * bpp + k];
-      out[4 * (y * width + x) + 3] = bpp === 4 ? cur[x * bpp + 3] : 255;
-    }
-    prev = cur;
-  }
-  return { width, height, data: out };
+  return PNG.sync.read(buf);
 }
 
 /** How many distinct colours (quantised to 4 bits a channel) an image has: 1–2 means blank. */
@@ -115,12 +62,15 @@ export function colourCount(img) {
   return seen.size;
 }
 
-/** Fraction of pixels that differ by more than 16 in some channel. */
-export function differentFraction(a, b) {
+/**
+ * The fraction of pixels that differ between two images of one size, by pixelmatch (perceptual YIQ
+ * distance over `threshold`, anti-aliased edge pixels not counted). With `name`, writes
+ * `test-output/e2e/<name>-difference.png` (differences red, the rest faded).
+ */
+export function differentFraction(a, b, name = null) {
   if (a.width !== b.width || a.height !== b.height) return 1;
-  let n = 0;
-  for (let i = 0; i < a.data.length; i += 4) {
-    if (Math.abs(a.data[i] - b.data[i]) > 16 || Math.abs(a.data[i + 1] - b.data[i + 1]) > 16 || Math.abs(a.data[i + 2] - b.data[i + 2]) > 16) n++;
-  }
+  const diff = name ? new PNG({ width: a.width, height: a.height }) : null;
+  const n = pixelmatch(a.data, b.data, diff?.data ?? null, a.width, a.height, { threshold: 0.1 });
+  if (diff) writeFileSync(screenshotPath(`${name}-difference`), PNG.sync.write(diff));
   return n / (a.width * a.height);
 }

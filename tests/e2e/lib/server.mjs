@@ -24,7 +24,7 @@ export async function serve(root, prefix = '/') {
       res.writeHead(404).end();
       return;
     }
-    let rel = decodeURIComponent(url.pathname.slice(prefix.length)) || 'index.html';
+    const rel = decodeURIComponent(url.pathname.slice(prefix.length)) || 'index.html';
     const file = normalize(join(root, rel));
     if (!file.startsWith(normalize(root) + sep) && file !== normalize(root)) {
       res.writeHead(403).end();

@@ -49,27 +49,58 @@ export function matrix3(m: ArrayLike<number>, digits = 4): M {
   return matrix([0, 1, 2].map((r) => [0, 1, 2].map((c) => mn(num(m[3 * r + c] ?? NaN, digits)))));
 }
 
-/** A quaternion w + x·i + y·j + z·k, terms with zero omitted. */
-export function quaternion(q: ArrayLike<number>, digits = 4): M {
-  const parts: Arg[] = [];
+/** The terms of w + x·i + y·j + z·k, each with its sign; terms with zero omitted (all zero: `0k`). */
+function quaternionTerms(q: ArrayLike<number>, digits: number): M[][] {
+  const terms: M[][] = [];
   const units = ['', 'i', 'j', 'k'];
   for (let k = 0; k < 4; k++) {
     const v = q[k] ?? 0;
-    if (Math.abs(v) < 0.5 * 10 ** -digits && !(k === 3 && parts.length === 0)) continue;
-    const sign = v < 0 ? '−' : '+';
-    if (parts.length) parts.push(mo(sign));
-    else if (v < 0) parts.push(mo('−'));
-    parts.push(mn(num(Math.abs(v), digits)));
-    if (units[k]) parts.push(mi(units[k]!));
+    if (Math.abs(v) < 0.5 * 10 ** -digits && !(k === 3 && terms.length === 0)) continue;
+    const term: M[] = [];
+    if (terms.length) term.push(mo(v < 0 ? '−' : '+'));
+    else if (v < 0) term.push(mo('−'));
+    term.push(mn(num(Math.abs(v), digits)));
+    if (units[k]) term.push(mi(units[k]!));
+    terms.push(term);
   }
-  return row(...parts);
+  return terms;
 }
 
-/** `<math display="block">`. */
-export function math(...c: Arg[]): M {
+/** A quaternion w + x·i + y·j + z·k as one MathML row, terms with zero omitted. */
+export function quaternion(q: ArrayLike<number>, digits = 4): M {
+  return row(...quaternionTerms(q, digits).flat());
+}
+
+/**
+ * A quaternion for running text and readouts: one inline `<math>` per term in a `span.terms`, so that
+ * a narrow box wraps it between terms (`0.5000 + 0.5000i` / `+ 0.5000j + 0.5000k`).
+ */
+export function quaternionInline(q: ArrayLike<number>, digits = 4): HTMLElement {
+  const span = document.createElement('span');
+  span.className = 'terms';
+  quaternionTerms(q, digits).forEach((term, i) => {
+    if (i) {
+      // The space before is the text's (a place to wrap); the sign keeps its binary-operator space after.
+      term[0]?.setAttribute('lspace', '0');
+      term[0]?.setAttribute('rspace', '0.2222em');
+      span.append(' ');
+    }
+    span.append(el('math', ...term));
+  });
+  return span;
+}
+
+/**
+ * `<math display="block">` in a `div.formula` of its own, which scrolls sideways when the formula is
+ * wider than the space it has (MathML does not wrap lines).
+ */
+export function math(...c: Arg[]): HTMLElement {
   const m = el('math', ...c);
   m.setAttribute('display', 'block');
-  return m;
+  const box = document.createElement('div');
+  box.className = 'formula';
+  box.append(m);
+  return box;
 }
 
 /** Inline `<math>`. */

@@ -67,7 +67,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
     update();
   });
   const speedPlot = new Plot(plotCanvas(s('speed')));
-  const tableBox = h('div');
+  const tableBox = h('div', { class: 'table-box' });
   const values = h('div');
   const clamp = (v: number, lo: number, hi: number) => Math.min(hi, Math.max(lo, v));
 
@@ -143,7 +143,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
     },
   }));
   const uSlider = slider({ label: s('u'), name: 'u', min: 0, max: 4, step: 0.01, value: st[5]!, onInput: (v) => { st[5] = v; update(); } });
-  function syncSliders(): void { sliders.forEach((sl, i) => sl.set(Number(st[i]!.toFixed(2)))); }
+  function syncSliders(): void { sliders.forEach((sl, i) => { sl.set(Number(st[i]!.toFixed(2))); }); }
   const play = player(ctx, 4, () => (st[5]! - U_RANGE[0]) / (U_RANGE[1] - U_RANGE[0]), (t) => { st[5] = U_RANGE[0] + t * (U_RANGE[1] - U_RANGE[0]); uSlider.set(Number(st[5]!.toFixed(2))); update(); });
 
   layout(ctx, s('title'), s('lead'), [

@@ -7,7 +7,7 @@ import { Colors, SceneBuilder } from '../../gpu/scene';
 import { button, slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
 import { parseExpression } from '../../ui/expr';
-import { math, mathInline, mi, mo, quaternion, row, sup } from '../../ui/mathml';
+import { math, mathInline, mi, mo, quaternionInline, row, sup } from '../../ui/mathml';
 import { DEG, fieldset, fmt, fmtList, layout, readout, view3d } from '../kit';
 import type { DemoContext } from '../types';
 
@@ -80,8 +80,8 @@ export async function mount(ctx: DemoContext): Promise<void> {
   const m = ctx.math;
   const s = S(ctx.page.lang);
   const p = ctx.page.search, inv = ctx.page.invalid;
-  const a = readNumbers(p, 'a', PRESETS['q_α']!, -1e6, 1e6, inv);
-  const b = readNumbers(p, 'b', PRESETS['q_β']!, -1e6, 1e6, inv);
+  const a = readNumbers(p, 'a', PRESETS.q_α!, -1e6, 1e6, inv);
+  const b = readNumbers(p, 'b', PRESETS.q_β!, -1e6, 1e6, inv);
   const axis = readNumbers(p, 'axis', [0, 1, 0], -1e3, 1e3, inv);
   let angle = readNumber(p, 'angle', 90, -360, 360, inv);
   let negate = p.get('neg') === '1';
@@ -108,7 +108,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
 
   function updateCalc(): void {
     const rows: [string, string, Node][] = [];
-    const show = (v: Float64Array | number) => (typeof v === 'number' ? mathInline(mi(fmt(v))) : mathInline(quaternion(v)));
+    const show = (v: Float64Array | number) => (typeof v === 'number' ? mathInline(mi(fmt(v))) : quaternionInline(v));
     for (const [label, key, f] of [
       ['a + b', 'sum', () => op('add', a, b)], ['a − b', 'diff', () => op('sub', a, b)],
       ['a · b', 'ab', () => op('mul', a, b)], ['b · a', 'ba', () => op('mul', b, a)],
@@ -226,7 +226,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
     host,
     h('figure', {}, h('h2', {}, s('rotate')), h('p', {}, s('axis')), axisInputs, angleSlider.element,
       h('label', { class: 'check' }, neg, ' ', s('negate')), rotation),
-    h('figure', {}, h('h2', {}, s('table')), tableEl,
+    h('figure', {}, h('h2', {}, s('table')), h('div', { class: 'table-box' }, tableEl),
       math(row(sup('i', '2'), mo('='), sup('j', '2'), mo('='), sup('k', '2'), mo('='), mi('ijk'), mo('='), mo('−'), mi('1')))),
   ]);
   update();

@@ -38,7 +38,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
     const ts = Array.from({ length: SAMPLES + 1 }, (_, i) => i / SAMPLES);
     const pathS = ts.map((t) => interp(q0, q1, t));
     const pathN = ts.map((t) => m.nlerp(q0, q1used, t));
-    const flat = (p: Float64Array[]) => { const f = new Float64Array(4 * p.length); p.forEach((v, i) => f.set(v, 4 * i)); return f; };
+    const flat = (p: Float64Array[]) => { const f = new Float64Array(4 * p.length); p.forEach((v, i) => { f.set(v, 4 * i); }); return f; };
     const wS = m.angularSpeed(flat(pathS), 1 / SAMPLES);
     const wN = m.angularSpeed(flat(pathN), 1 / SAMPLES);
 

@@ -1,0 +1,64 @@
+// Layouts that do not depend on font metrics: every demo, in both languages, fits a 390 px phone and a
+// 640 px embed frame without sideways scrolling — with the fonts the machine has (a fresh Debian machine
+// has DejaVu only, wider than most) and again with a much wider stand-in font forced on every element.
+import { describe, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { ready, settled, usePlayground } from './lib/app.mjs';
+import { screenshotPath } from './lib/browser.mjs';
+import { DEMOS } from './lib/demos.mjs';
+
+const app = usePlayground();
+
+/**
+ * A font wider than any a student's machine will pick: DejaVu Sans Mono (on every machine that has
+ * DejaVu, monospace elsewhere) with extra letter spacing, on every element, MathML included.
+ */
+const WIDE_FONT_CSS = `*, *::before, *::after { font-family: 'DejaVu Sans Mono', monospace !important; letter-spacing: 0.08em !important; }`;
+
+/** How far the page is wider than its viewport, and the widest elements that stick out (for the message). */
+function overflow(page) {
+  return page.evaluate(() => {
+    const width = document.documentElement.clientWidth;
+    const over = document.documentElement.scrollWidth - width;
+    const culprits = [];
+    if (over > 1) {
+      for (const el of document.body.querySelectorAll('*')) {
+        const r = el.getBoundingClientRect();
+        if (r.right > width + 1 && r.width > 0) {
+          // Report the innermost element that sticks out, not each of its ancestors.
+          const inner = [...el.children].some((c) => c.getBoundingClientRect().right > width + 1);
+          if (!inner) culprits.push(`<${el.tagName.toLowerCase()} class="${el.getAttribute('class') ?? ''}">${(el.textContent ?? '').trim().slice(0, 40)} (${Math.round(r.right - width)} px)`);
+        }
+      }
+    }
+    return { over, culprits: culprits.slice(0, 5) };
+  });
+}
+
+const FRAMES = [
+  { name: 'phone', width: 390, height: 844, query: '' },
+  { name: 'embed', width: 640, height: 480, query: '&embed=1' },
+];
+
+for (const frame of FRAMES) {
+  describe(`${frame.name} (${frame.width} px)`, () => {
+    for (const lang of ['pl', 'en']) {
+      for (const demo of Object.keys(DEMOS)) {
+        test(`${demo} (${lang}) fits ${frame.width} px with the machine's fonts and with a wide font`, async () => {
+          const { page } = await app.page();
+          await page.setViewportSize({ width: frame.width, height: frame.height });
+          await page.goto(`${app.url}?demo=${demo}&lang=${lang}&backend=webgl2${frame.query}`);
+          await ready(page);
+          const plain = await overflow(page);
+          await page.screenshot({ path: screenshotPath(`${frame.name}-${demo}-${lang}`), fullPage: true });
+          assert.ok(plain.over <= 1, `${demo} (${lang}): ${plain.over} px wider than ${frame.width} px: ${plain.culprits.join('; ')}`);
+          await page.addStyleTag({ content: WIDE_FONT_CSS });
+          await settled(page);
+          const wide = await overflow(page);
+          if (wide.over > 1) await page.screenshot({ path: screenshotPath(`${frame.name}-${demo}-${lang}-wide-font`), fullPage: true });
+          assert.ok(wide.over <= 1, `${demo} (${lang}), wide font: ${wide.over} px wider than ${frame.width} px: ${wide.culprits.join('; ')}`);
+        });
+      }
+    }
+  });
+}
