@@ -7,11 +7,21 @@ const mod = backend === 'webgpu' ? await import('../../web/src/wasm/webgpu/anim_
 const wasm = await mod.default();
 const renderer = await mod.CanvasRenderer.create(document.getElementById('c'));
 
+// The record as the renderer defines it (anim-render's Body), not written out here.
+const L = mod.bodyLayout();
+
+/** `n` airplanes on a grid, each turned about y by an angle that moves with `t`, with body axes. */
 function bodies(n, t) {
-  const d = new Float32Array(16 * n);
+  const d = new Float32Array(L.floats * n);
   for (let i = 0; i < n; i++) {
     const a = 0.5 * (t * 0.01 + i * 0.37);
-    d.set([(i % 100) * 0.12 - 6, 0, Math.floor(i / 100) * 0.12 - 6, n > 1 ? 0.05 : 1, Math.cos(a), 0, Math.sin(a), 0, 0, 0, 0, 0, 0, 1, 1.5, 0], 16 * i);
+    const o = L.floats * i;
+    d.set([(i % 100) * 0.12 - 6, 0, Math.floor(i / 100) * 0.12 - 6], o + L.position);
+    d[o + L.scale] = n > 1 ? 0.05 : 1;
+    d.set([Math.cos(a), 0, Math.sin(a), 0], o + L.rotation);
+    d[o + L.kind] = mod.BodyKind.Airplane;
+    d[o + L.opacity] = 1;
+    d[o + L.axes] = 1.5;
   }
   return d;
 }

@@ -11,6 +11,8 @@ pub enum AnimError {
     ZeroQuaternion,
     /// A vector of (numerically) zero length was given where a direction is needed.
     ZeroVector,
+    /// Two directions that must span a plane are parallel (or one of them is zero).
+    ParallelVectors,
     /// A matrix that is not a rotation (not orthonormal, or determinant not +1) within the given tolerance.
     NotARotation {
         /// `‖MᵀM − I‖_max`, how far the columns are from orthonormal.
@@ -54,6 +56,7 @@ impl fmt::Display for AnimError {
                 write!(f, "the quaternion is zero (norm below {:e})", crate::quat::ZERO_NORM_EPSILON)
             }
             Self::ZeroVector => write!(f, "the vector has zero length"),
+            Self::ParallelVectors => write!(f, "the two directions are parallel, so they fix no plane"),
             Self::NotARotation { orthogonality_error, determinant } => write!(
                 f,
                 "the matrix is not a rotation (max |MᵀM − I| = {orthogonality_error:.3e}, det = {determinant:.6})"
@@ -73,3 +76,53 @@ impl fmt::Display for AnimError {
 }
 
 impl std::error::Error for AnimError {}
+
+/// A value that an error's message quotes, so that a binding can say the same in another language.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ErrorParam {
+    /// A number (a value, a bound, a determinant).
+    Number(f64),
+    /// A count or a length.
+    Count(usize),
+    /// A name or a range written as text.
+    Text(&'static str),
+}
+
+impl AnimError {
+    /// A stable, kebab-case name of the kind of error (`"zero-quaternion"`, `"not-a-rotation"`, …), for a
+    /// page that shows errors in its own language; it never changes with the English wording.
+    #[must_use]
+    pub fn code(&self) -> &'static str {
+        match self {
+            Self::ZeroQuaternion => "zero-quaternion",
+            Self::ZeroVector => "zero-vector",
+            Self::ParallelVectors => "parallel-vectors",
+            Self::NotARotation { .. } => "not-a-rotation",
+            Self::EmptyInterval { .. } => "empty-interval",
+            Self::OutOfRange { .. } => "out-of-range",
+            Self::LengthMismatch { .. } => "length-mismatch",
+            Self::BadKeys(_) => "bad-keys",
+        }
+    }
+
+    /// The values the message quotes, by name (the names of the variant's fields).
+    #[must_use]
+    pub fn params(&self) -> Vec<(&'static str, ErrorParam)> {
+        use ErrorParam::{Count, Number, Text};
+        match *self {
+            Self::ZeroQuaternion => vec![("epsilon", Number(crate::quat::ZERO_NORM_EPSILON))],
+            Self::ZeroVector | Self::ParallelVectors => vec![],
+            Self::NotARotation { orthogonality_error, determinant } => {
+                vec![("orthogonalityError", Number(orthogonality_error)), ("determinant", Number(determinant))]
+            }
+            Self::EmptyInterval { u0, u1 } => vec![("u0", Number(u0)), ("u1", Number(u1))],
+            Self::OutOfRange { name, value, range } => {
+                vec![("name", Text(name)), ("value", Number(value)), ("range", Text(range))]
+            }
+            Self::LengthMismatch { name, expected, actual } => {
+                vec![("name", Text(name)), ("expected", Count(expected)), ("actual", Count(actual))]
+            }
+            Self::BadKeys(why) => vec![("why", Text(why))],
+        }
+    }
+}

@@ -239,3 +239,22 @@ pub fn ypr_from_aviation(yaw_right: f64, pitch_up: f64, roll_right_down: f64) ->
 pub fn ypr_to_aviation(a: Ypr) -> (f64, f64, f64) {
     (-a.yaw, -a.pitch, a.roll)
 }
+
+/// The orientations of the three gimbal rings that realise a yaw/pitch/roll triple, outermost first
+/// (slide 12): the yaw ring turns about the world's y, the pitch ring inside it about the yaw ring's x, the
+/// roll ring inside that about the pitch ring's z (which is the body's z).
+///
+/// Each is the rotation of a ring drawn in its own xy-plane about its own z axis, turned so that its z is
+/// the ring's axis: `yaw ring = R_yaw · R_x(−90°)`, `pitch ring = R_yaw · R_pitch · R_y(90°)`,
+/// `roll ring = R_yaw · R_pitch · R_roll`. At the gimbal lock (`cos pitch = 0`) the roll ring's axis lies
+/// along the yaw ring's axis: two rings turn about one axis and a degree of freedom is lost.
+#[must_use]
+pub fn gimbal_rings(a: Ypr) -> [DQuat; 3] {
+    let to_y = DQuat::from_rotation_x(-core::f64::consts::FRAC_PI_2);
+    let to_x = DQuat::from_rotation_y(core::f64::consts::FRAC_PI_2);
+    [
+        crate::quat::mul(ypr_to_quat(a.yaw, 0.0, 0.0), to_y),
+        crate::quat::mul(ypr_to_quat(a.yaw, a.pitch, 0.0), to_x),
+        ypr_to_quat(a.yaw, a.pitch, a.roll),
+    ]
+}

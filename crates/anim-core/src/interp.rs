@@ -48,9 +48,8 @@ pub fn nlerp(a: DQuat, b: DQuat, t: f64) -> DQuat {
 /// `φ` is computed as `2·atan2(‖a − b‖, ‖a + b‖)`, accurate to the last digit at both ends, where
 /// `arccos(a·b)` loses half of them.
 pub fn slerp(a: DQuat, b: DQuat, t: f64) -> DQuat {
-    let d = (a - b).length();
     let s = (a + b).length();
-    let phi = 2.0 * d.atan2(s);
+    let phi = angle_4d(a, b);
     if phi < SLERP_PARALLEL_EPSILON {
         return lerp(a, b, t);
     }
@@ -62,14 +61,31 @@ pub fn slerp(a: DQuat, b: DQuat, t: f64) -> DQuat {
     slerp_arc(a, b, phi, t)
 }
 
+/// `φ`, the angle between `a` and `b` on the unit sphere of ℝ⁴, in `[0, π]` (slide 18: `cos φ = a·b`), for
+/// unit quaternions. It is not the rotation angle from `a` to `b`: that is `2φ` when `a·b ≥ 0`
+/// ([`crate::quat::rotation_angle_between`] takes `q ≡ −q` into account).
+///
+/// Computed as `2·atan2(‖a − b‖, ‖a + b‖)`, accurate to the last digit near 0 and π, where `arccos(a·b)`
+/// loses half of the digits.
+#[must_use]
+pub fn angle_4d(a: DQuat, b: DQuat) -> f64 {
+    2.0 * (a - b).length().atan2((a + b).length())
+}
+
+/// The end that slerp by the shortest arc goes to: `b` when `a·b ≥ 0`, else `−b` (the same rotation, in
+/// `a`'s hemisphere). lerp, nlerp and slerp between `a` and this end all take the short way.
+#[must_use]
+pub fn shortest_end(a: DQuat, b: DQuat) -> DQuat {
+    // The q/−q flip: of the two quaternions of b's rotation, the one nearer a.
+    if a.dot(b) < 0.0 { -b } else { b }
+}
+
 /// Slerp by the shortest arc: `b` is replaced by `−b` when `a·b < 0`, so the body turns by at most 180°.
 ///
 /// This is what animation wants (q and −q are one orientation); glam's `DQuat::slerp` does the same.
 /// With the flip, antipodal inputs become parallel ones, and the result is `a` for every `t`.
 pub fn slerp_shortest(a: DQuat, b: DQuat, t: f64) -> DQuat {
-    // The q/−q flip: the two hemispheres' representatives of b, take the one nearer a.
-    let b = if a.dot(b) < 0.0 { -b } else { b };
-    slerp(a, b, t)
+    slerp(a, shortest_end(a, b), t)
 }
 
 /// `sin((1−t)φ)/sin φ · a + sin(tφ)/sin φ · b` for a known `φ` that is not near 0 or π.

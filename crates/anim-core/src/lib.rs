@@ -26,5 +26,5 @@ pub mod matrix;
 pub mod quat;
 pub mod track;
 
-pub use error::AnimError;
+pub use error::{AnimError, ErrorParam};
 pub use glam::{DMat3, DQuat, DVec3};

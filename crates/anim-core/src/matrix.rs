@@ -45,9 +45,24 @@ pub fn rotation_defect(m: &DMat3) -> (f64, f64) {
 }
 
 /// Whether `m` is a rotation: orthonormal and `det M = +1`, each within `tolerance`.
+#[must_use]
 pub fn is_rotation(m: &DMat3, tolerance: f64) -> bool {
     let (e, det) = rotation_defect(m);
     e <= tolerance && (det - 1.0).abs() <= tolerance
+}
+
+/// `Ok` when `m` is a rotation within [`ROTATION_TOLERANCE`]: the one check that every function taking a
+/// rotation matrix applies (here and in the bindings).
+///
+/// # Errors
+/// [`AnimError::NotARotation`] with how far `m` is from one.
+pub fn ensure_rotation(m: &DMat3) -> Result<(), AnimError> {
+    let (orthogonality_error, determinant) = rotation_defect(m);
+    if is_rotation(m, ROTATION_TOLERANCE) {
+        Ok(())
+    } else {
+        Err(AnimError::NotARotation { orthogonality_error, determinant })
+    }
 }
 
 /// The unit quaternion (with `w ≥ 0`) of a rotation matrix, and which branch computed it.
@@ -62,10 +77,7 @@ pub fn is_rotation(m: &DMat3, tolerance: f64) -> bool {
 /// # Errors
 /// [`AnimError::NotARotation`] unless `is_rotation(m, ROTATION_TOLERANCE)`.
 pub fn mat3_to_quat(m: &DMat3) -> Result<(DQuat, QuatBranch), AnimError> {
-    let (orthogonality_error, determinant) = rotation_defect(m);
-    if !(orthogonality_error <= ROTATION_TOLERANCE && (determinant - 1.0).abs() <= ROTATION_TOLERANCE) {
-        return Err(AnimError::NotARotation { orthogonality_error, determinant });
-    }
+    ensure_rotation(m)?;
     Ok(mat3_to_quat_unchecked(m))
 }
 
@@ -176,4 +188,12 @@ fn jacobi_eigen4(mut a: [[f64; 4]; 4]) -> ([f64; 4], [[f64; 4]; 4]) {
         }
     }
     ([a[0][0], a[1][1], a[2][2], a[3][3]], v)
+}
+
+/// The entry-by-entry mean `(A + B)/2` of two matrices: slide 9's naive "average of two orientations",
+/// which in general is not a rotation (for `R_y(90°)` and `R_z(90°)` its determinant is 1/4 and its columns
+/// have length √2/2). [`nearest_rotation`] turns it into one; slerp gives the true midpoint.
+#[must_use]
+pub fn average(a: &DMat3, b: &DMat3) -> DMat3 {
+    (*a + *b) * 0.5
 }

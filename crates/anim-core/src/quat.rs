@@ -173,6 +173,7 @@ pub fn rotation_angle_between(a: DQuat, b: DQuat) -> f64 {
 
 /// The shortest rotation taking the direction of `from` to the direction of `to`, as a unit quaternion:
 /// `rotate(from_rotation_arc(a, b), a)` is parallel to `b`.
+/// Within [`ANTIPARALLEL_EPSILON`] of opposite (`1 + cos` below it) the directions count as opposite.
 ///
 /// Opposite directions (180°): every axis perpendicular to `from` works; the one from
 /// `DVec3::any_orthonormal_vector` is used.
@@ -183,7 +184,7 @@ pub fn from_rotation_arc(from: DVec3, to: DVec3) -> Result<DQuat, AnimError> {
     let (a, b) = (from.try_normalize().ok_or(AnimError::ZeroVector)?, to.try_normalize().ok_or(AnimError::ZeroVector)?);
     let d = a.dot(b);
     // Antiparallel: 1 + d = 0, the half-way vector is undefined; turn 180° about any perpendicular axis.
-    if d < -1.0 + 1e-12 {
+    if d < -1.0 + ANTIPARALLEL_EPSILON {
         let axis = a.any_orthonormal_vector();
         return Ok(DQuat::from_xyzw(axis.x, axis.y, axis.z, 0.0));
     }
@@ -191,16 +192,30 @@ pub fn from_rotation_arc(from: DVec3, to: DVec3) -> Result<DQuat, AnimError> {
     Ok(DQuat::from_xyzw(c.x, c.y, c.z, 1.0 + d).normalize())
 }
 
+/// How close to −1 the cosine of two unit directions must come for [`from_rotation_arc`] to treat them as
+/// opposite: there the half-way vector `a + b` has lost its digits (its length is about `√(2(1 + cos))`, so
+/// below 1e-12 fewer than 6 of 16 digits are left) and any perpendicular axis is as right as another.
+pub const ANTIPARALLEL_EPSILON: f64 = 1e-12;
+
 /// The orientation whose +z axis points along `forward` and whose +y axis is as close to `up` as a right
 /// angle to `forward` allows (a camera or spaceship "looking at" something with a given "up", slide 8).
 ///
 /// # Errors
-/// [`AnimError::ZeroVector`] when `forward` is zero, or `up` is zero or parallel to `forward` (no unique
-/// roll then).
+/// [`AnimError::ZeroVector`] when `forward` or `up` is zero; [`AnimError::ParallelVectors`] when `up` is
+/// parallel to `forward` (no unique roll then).
 pub fn look_rotation(forward: DVec3, up: DVec3) -> Result<DQuat, AnimError> {
     let f = forward.try_normalize().ok_or(AnimError::ZeroVector)?;
+    up.try_normalize().ok_or(AnimError::ZeroVector)?;
     // The body's x axis (its left, for the lecture's bodies) is up × forward; zero when they are parallel.
-    let x = up.cross(f).try_normalize().ok_or(AnimError::ZeroVector)?;
+    let x = up.cross(f).try_normalize().ok_or(AnimError::ParallelVectors)?;
     let y = f.cross(x);
     Ok(DQuat::from_mat3(&glam::DMat3::from_cols(x, y, f)))
+}
+
+/// The 4D dot product `a·b = a0b0 + a1b1 + a2b2 + a3b3`: for unit quaternions `cos φ`, with `φ` the angle
+/// between them on the unit sphere of ℝ⁴ (slide 18). Its sign says which of `b` and `−b` is nearer `a`.
+#[must_use]
+#[inline]
+pub fn dot(a: DQuat, b: DQuat) -> f64 {
+    a.dot(b)
 }

@@ -28,6 +28,22 @@ impl Default for OrbitCamera {
 impl OrbitCamera {
     /// Largest |elevation|: just short of the poles, where the view's up vector would be undefined.
     pub const MAX_ELEVATION: f32 = 1.55;
+    /// Nearest the camera comes to its target (closer, bodies of size 1 fill more than the view).
+    pub const MIN_DISTANCE: f32 = 1.0;
+    /// Farthest the camera goes (farther, the largest scene is a few pixels).
+    pub const MAX_DISTANCE: f32 = 60.0;
+
+    /// The same camera with elevation and distance brought within their limits (the only camera the
+    /// renderer uses: [`OrbitCamera::orbit`] and [`OrbitCamera::zoom`] keep to them, and a camera set
+    /// from outside is clamped through this).
+    #[must_use]
+    pub fn clamped(self) -> Self {
+        Self {
+            elevation: self.elevation.clamp(-Self::MAX_ELEVATION, Self::MAX_ELEVATION),
+            distance: self.distance.clamp(Self::MIN_DISTANCE, Self::MAX_DISTANCE),
+            ..self
+        }
+    }
 
     /// The eye position in world coordinates.
     pub fn eye(&self) -> Vec3 {
@@ -50,10 +66,11 @@ impl OrbitCamera {
         self.elevation = (self.elevation + dy).clamp(-Self::MAX_ELEVATION, Self::MAX_ELEVATION);
     }
 
-    /// Zooms by a factor (> 1 moves away), keeping the distance within [1, 60].
+    /// Zooms by a factor (> 1 moves away), keeping the distance within
+    /// [[`MIN_DISTANCE`](Self::MIN_DISTANCE), [`MAX_DISTANCE`](Self::MAX_DISTANCE)].
     pub fn zoom(&mut self, factor: f32) {
         if factor.is_finite() && factor > 0.0 {
-            self.distance = (self.distance * factor).clamp(1.0, 60.0);
+            self.distance = (self.distance * factor).clamp(Self::MIN_DISTANCE, Self::MAX_DISTANCE);
         }
     }
 }

@@ -12,13 +12,17 @@
 //! and its left wing along +x, so that positive yaw (about y) steers left, positive pitch (about x) dips the
 //! nose and positive roll (about z) dips the right wing, as in the caption of Figure XII.1 (slide 10).
 
+pub mod body;
+mod buffer;
 mod camera;
 mod mesh;
+mod pipelines;
 mod renderer;
+mod targets;
 
+pub use body::{BODY_FLOATS, Body, Kind, LINE_VERTEX_FLOATS, SceneDataError};
 pub use camera::OrbitCamera;
-pub use mesh::{MeshVertex, airplane_mesh, axes_mesh, camera_mesh, grid_lines, ring_mesh, sphere_mesh, up_arrow_mesh};
-pub use renderer::{
-    BODY_FLOATS, BodyDataError, KIND_AIRPLANE, KIND_ARROW, KIND_CAMERA, KIND_RING, KIND_SPHERE, LINE_VERTEX_FLOATS,
-    Renderer, RendererOptions,
+pub use mesh::{
+    MeshVertex, airplane_mesh, axes_mesh, camera_mesh, grid_lines, palette, ring_mesh, sphere_mesh, up_arrow_mesh,
 };
+pub use renderer::{Renderer, RendererOptions};

@@ -18,9 +18,12 @@ pub struct MeshVertex {
 
 /// Colours of the scene, linear RGB; axes follow the usual x red, y green, z blue.
 pub mod palette {
+    #![allow(missing_docs)]
     pub const X_AXIS: [f32; 3] = [0.85, 0.08, 0.06];
     pub const Y_AXIS: [f32; 3] = [0.10, 0.62, 0.10];
     pub const Z_AXIS: [f32; 3] = [0.06, 0.22, 0.90];
+    /// The three axis colours, x first: the one list the page's drawings take them from too.
+    pub const AXES: [[f32; 3]; 3] = [X_AXIS, Y_AXIS, Z_AXIS];
     pub const FUSELAGE: [f32; 3] = [0.78, 0.80, 0.84];
     pub const NOSE: [f32; 3] = [0.95, 0.40, 0.02];
     pub const WING: [f32; 3] = [0.55, 0.60, 0.68];

@@ -4,7 +4,7 @@
 mod common;
 
 use anim_core::{DQuat, DVec3, euler, interp, quat};
-use anim_render::{KIND_AIRPLANE, KIND_ARROW, KIND_CAMERA, KIND_RING, KIND_SPHERE, OrbitCamera};
+use anim_render::{Kind, OrbitCamera};
 use common::*;
 
 const W: u32 = 320;
@@ -35,7 +35,7 @@ fn render(name: &str, data: &[f32], lines: &[f32], camera: Option<OrbitCamera>, 
 fn element_airplane() {
     render(
         "element-airplane",
-        &bodies(&[Body::new(KIND_AIRPLANE, ypr(20.0, -15.0, 25.0)).axes(1.7).up(1.3)]),
+        &bodies(&[body(Kind::Airplane, ypr(20.0, -15.0, 25.0)).with_axes(1.7).with_up(1.3)]),
         &[],
         None,
         true,
@@ -47,7 +47,7 @@ fn element_airplane() {
 fn element_camera() {
     render(
         "element-camera",
-        &bodies(&[Body::new(KIND_CAMERA, ypr(-35.0, 10.0, 0.0)).scale(1.6).axes(1.1).up(0.9)]),
+        &bodies(&[body(Kind::Camera, ypr(-35.0, 10.0, 0.0)).scaled(1.6).with_axes(1.1).with_up(0.9)]),
         &[],
         None,
         true,
@@ -59,17 +59,12 @@ fn element_camera() {
 #[test]
 fn element_gimbal_rings_locked() {
     let (y, p, r) = (30.0, -90.0, 0.0);
-    // A ring is drawn about its local z; turn z onto the ring's axis first.
-    let to_y = quat::from_axis_angle(DVec3::X, -90.0 * D).unwrap();
-    let to_x = quat::from_axis_angle(DVec3::Y, 90.0 * D).unwrap();
-    let yaw_ring = quat::mul(ypr(y, 0.0, 0.0), to_y);
-    let pitch_ring = quat::mul(ypr(y, p, 0.0), to_x);
-    let roll_ring = ypr(y, p, r);
+    let [yaw_ring, pitch_ring, roll_ring] = euler::gimbal_rings(euler::Ypr::new(y * D, p * D, r * D));
     let data = bodies(&[
-        Body::new(KIND_RING, yaw_ring).scale(2.0).tint([0.10, 0.62, 0.10], 1.0),
-        Body::new(KIND_RING, pitch_ring).scale(1.75).tint([0.85, 0.08, 0.06], 1.0),
-        Body::new(KIND_RING, roll_ring).scale(1.5).tint([0.06, 0.22, 0.90], 1.0),
-        Body::new(KIND_AIRPLANE, ypr(y, p, r)).scale(0.55),
+        body(Kind::Ring, yaw_ring).scaled(2.0).tinted([0.10, 0.62, 0.10], 1.0),
+        body(Kind::Ring, pitch_ring).scaled(1.75).tinted([0.85, 0.08, 0.06], 1.0),
+        body(Kind::Ring, roll_ring).scaled(1.5).tinted([0.06, 0.22, 0.90], 1.0),
+        body(Kind::Airplane, ypr(y, p, r)).scaled(0.55),
     ]);
     render("element-gimbal-locked", &data, &[], None, true);
 }
@@ -87,10 +82,10 @@ fn element_sphere_arc_chord() {
     let third = interp::slerp(qa, qb, 1.0 / 3.0);
     let lerp_third = interp::lerp(qa, qb, 1.0 / 3.0);
     let data = bodies(&[
-        Body::new(KIND_SPHERE, DQuat::IDENTITY).scale(2.0).tint([0.5, 0.55, 0.65], 1.0).opacity(0.18),
-        Body::new(KIND_SPHERE, DQuat::IDENTITY).at(pt(third)).scale(0.07).tint([0.95, 0.5, 0.05], 1.0),
-        Body::new(KIND_SPHERE, DQuat::IDENTITY).at(pt(lerp_third)).scale(0.07).tint([0.3, 0.6, 1.0], 1.0),
-        Body::new(KIND_ARROW, DQuat::IDENTITY).scale(2.0).tint([0.9, 0.9, 0.9], 1.0),
+        body(Kind::Sphere, DQuat::IDENTITY).scaled(2.0).tinted([0.5, 0.55, 0.65], 1.0).with_opacity(0.18),
+        body(Kind::Sphere, DQuat::IDENTITY).at(pt(third)).scaled(0.07).tinted([0.95, 0.5, 0.05], 1.0),
+        body(Kind::Sphere, DQuat::IDENTITY).at(pt(lerp_third)).scaled(0.07).tinted([0.3, 0.6, 1.0], 1.0),
+        body(Kind::Arrow, DQuat::IDENTITY).scaled(2.0).tinted([0.9, 0.9, 0.9], 1.0),
     ]);
     render("element-sphere", &data, &lines, None, false);
 }
@@ -102,7 +97,7 @@ fn element_ghosts_and_trail() {
     let mut list = Vec::new();
     for i in 0..=4 {
         let q = interp::slerp_shortest(q0, q1, i as f64 / 4.0);
-        list.push(Body::new(KIND_AIRPLANE, q).opacity(if i == 4 { 1.0 } else { 0.25 }).axes(if i == 4 {
+        list.push(body(Kind::Airplane, q).with_opacity(if i == 4 { 1.0 } else { 0.25 }).with_axes(if i == 4 {
             1.6
         } else {
             0.0
@@ -129,8 +124,8 @@ fn composed_follow_scene() {
     let cam_path: Vec<[f32; 3]> = path.iter().map(|p| [p[0] * 0.8, p[1] + 0.8, p[2] * 0.8]).collect();
     let lines = polylines(&[(path, [0.95, 0.5, 0.05]), (cam_path, [0.3, 0.6, 1.0])]);
     let data = bodies(&[
-        Body::new(KIND_AIRPLANE, ypr(180.0, 0.0, -20.0)).at([2.2, 0.0, 0.0]).scale(0.45).axes(1.6),
-        Body::new(KIND_CAMERA, ypr(150.0, 15.0, 0.0)).at([1.6, 0.8, -0.9]).scale(0.5).up(1.2),
+        body(Kind::Airplane, ypr(180.0, 0.0, -20.0)).at([2.2, 0.0, 0.0]).scaled(0.45).with_axes(1.6),
+        body(Kind::Camera, ypr(150.0, 15.0, 0.0)).at([1.6, 0.8, -0.9]).scaled(0.5).with_up(1.2),
     ]);
     let camera = OrbitCamera { distance: 8.0, elevation: 0.7, ..OrbitCamera::default() };
     render("composed-follow", &data, &lines, Some(camera), true);
@@ -152,7 +147,7 @@ fn ten_thousand_bodies() {
     let mut list = Vec::with_capacity(10_000);
     for i in 0..10_000 {
         let (x, z) = ((i % 100) as f32 * 0.12 - 6.0, (i / 100) as f32 * 0.12 - 6.0);
-        list.push(Body::new(KIND_AIRPLANE, ypr(i as f64 * 7.0, 0.0, 0.0)).at([x, 0.0, z]).scale(0.05).axes(1.5));
+        list.push(body(Kind::Airplane, ypr(i as f64 * 7.0, 0.0, 0.0)).at([x, 0.0, z]).scaled(0.05).with_axes(1.5));
     }
     let data = bodies(&list);
     r.set_bodies(&data).unwrap();
@@ -169,7 +164,7 @@ fn orbiting_the_camera_changes_the_picture() {
     let gpu = gpu();
     let mut r = new_renderer(&gpu, 128, 96);
     r.set_show_grid(false);
-    r.set_bodies(&bodies(&[Body::new(KIND_AIRPLANE, DQuat::IDENTITY).axes(1.7)])).unwrap();
+    r.set_bodies(&bodies(&[body(Kind::Airplane, DQuat::IDENTITY).with_axes(1.7)])).unwrap();
     let a = render_rgba(&gpu, &mut r, 128, 96);
     let mut c = r.camera();
     c.orbit(0.8, 0.2);

@@ -3,6 +3,7 @@
 mod common;
 
 use anim_core::{euler, interp};
+use anim_render::Kind;
 use common::*;
 
 /// The demo's default orientations (yaw, pitch, roll in degrees), as in web/src/demos/slerp/state.ts.
@@ -12,7 +13,7 @@ const Q1_YPR: [f64; 3] = [120.0, -35.0, 60.0];
 fn scene_bodies(t: f64) -> Vec<f32> {
     let q = |ypr: [f64; 3]| euler::ypr_to_quat(ypr[0].to_radians(), ypr[1].to_radians(), ypr[2].to_radians());
     let q = interp::slerp_shortest(q(Q0_YPR), q(Q1_YPR), t);
-    bodies(&[Body::new(anim_render::KIND_AIRPLANE, q).axes(1.7).up(1.3)])
+    bodies(&[body(Kind::Airplane, q).with_axes(1.7).with_up(1.3)])
 }
 
 #[test]

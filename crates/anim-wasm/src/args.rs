@@ -1,30 +1,79 @@
 //! Reading JS arguments: arrays or typed arrays of finite numbers of a fixed length, each failure a
-//! JS `Error` whose message names the argument and what is wrong with it.
+//! JS `Error` that names the argument and what is wrong with it.
+//!
+//! Every error crosses the boundary through [`fail`] (or [`core_error`] for anim-core's own errors): a JS
+//! `Error` whose `message` is the English text, with `argument` (the parameter's name), `code` (stable,
+//! kebab-case, e.g. `"not-finite"` or anim-core's `"zero-quaternion"`) and `params` (the values the message
+//! quotes), so that a page can say the same in its own language.
 
-use anim_core::{AnimError, DMat3, DQuat, DVec3, quat};
+use anim_core::{AnimError, DMat3, DQuat, DVec3, ErrorParam, matrix, quat};
 use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
 
-/// A JS `Error` with `message`.
-pub fn error(message: impl AsRef<str>) -> JsValue {
-    js_sys::Error::new(message.as_ref()).into()
+#[wasm_bindgen]
+extern "C" {
+    /// An `Array` of numbers, a `Float64Array` or a `Float32Array`; checked when read ([`numbers`]).
+    #[wasm_bindgen(typescript_type = "ArrayLike<number>")]
+    pub type NumberArray;
+
+    /// A number or an [`NumberArray`]: a curve point of any dimension ([`point`]).
+    #[wasm_bindgen(typescript_type = "number | ArrayLike<number>")]
+    pub type NumberOrArray;
+
+    /// A `Float32Array` (the batch paths); checked when read ([`f32_array`]).
+    #[wasm_bindgen(typescript_type = "Float32Array")]
+    pub type F32Array;
+
+    /// A number or a `Float32Array` (a batch's `t`: one for all, or one per element).
+    #[wasm_bindgen(typescript_type = "number | Float32Array")]
+    pub type NumberOrF32Array;
 }
 
-/// A JS `Error` for an anim-core error about argument `name`.
+/// The JS `Error` for a refused argument: `message` in English, and `argument`, `code` and `params` as
+/// properties (see the module's doc).
+pub fn fail(argument: &str, code: &str, message: impl AsRef<str>, params: &[(&str, ErrorParam)]) -> JsValue {
+    let e = js_sys::Error::new(message.as_ref());
+    let p = js_sys::Object::new();
+    for (name, value) in params {
+        let v = match *value {
+            ErrorParam::Number(x) => JsValue::from_f64(x),
+            ErrorParam::Count(n) => JsValue::from_f64(n as f64),
+            ErrorParam::Text(t) => JsValue::from_str(t),
+        };
+        // Setting a property on a fresh plain object cannot fail.
+        let _ = js_sys::Reflect::set(&p, &JsValue::from_str(name), &v);
+    }
+    let _ = js_sys::Reflect::set(&e, &JsValue::from_str("argument"), &JsValue::from_str(argument));
+    let _ = js_sys::Reflect::set(&e, &JsValue::from_str("code"), &JsValue::from_str(code));
+    let _ = js_sys::Reflect::set(&e, &JsValue::from_str("params"), &p);
+    e.into()
+}
+
+/// The JS `Error` for anim-core's error `e` about argument `name`: `"<name>: <e>"`, with `e`'s code and
+/// parameters.
 pub fn core_error(name: &str, e: AnimError) -> JsValue {
-    error(format!("{name}: {e}"))
+    fail(name, e.code(), format!("{name}: {e}"), &e.params())
 }
 
 /// A finite number.
 pub fn number(name: &str, v: f64) -> Result<f64, JsValue> {
-    if v.is_finite() { Ok(v) } else { Err(error(format!("{name} must be a finite number, got {v}"))) }
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(fail(
+            name,
+            "not-finite",
+            format!("{name} must be a finite number, got {v}"),
+            &[("value", ErrorParam::Number(v))],
+        ))
+    }
 }
 
 /// The numbers of an `Array`, `Float64Array` or `Float32Array`, all finite, exactly `len` of them.
 pub fn numbers(name: &str, v: &JsValue, len: usize) -> Result<Vec<f64>, JsValue> {
     let values = any_numbers(name, v)?;
     if values.len() != len {
-        return Err(error(format!("{name} must have {len} numbers, got {}", values.len())));
+        return Err(wrong_length(name, len, values.len(), "numbers"));
     }
     Ok(values)
 }
@@ -42,16 +91,27 @@ pub fn any_numbers(name: &str, v: &JsValue) -> Result<Vec<f64>, JsValue> {
             match item.as_f64() {
                 Some(x) => out.push(x),
                 None => {
-                    return Err(error(format!("{name}[{i}] must be a number, got {}", type_name(&item))));
+                    let got = type_name(&item);
+                    return Err(fail(
+                        &format!("{name}[{i}]"),
+                        "not-a-number",
+                        format!("{name}[{i}] must be a number, got {got}"),
+                        &[("index", ErrorParam::Count(i))],
+                    ));
                 }
             }
         }
         out
     } else {
-        return Err(error(format!("{name} must be an array of numbers, got {}", type_name(v))));
+        return Err(fail(
+            name,
+            "not-an-array",
+            format!("{name} must be an array of numbers, got {}", type_name(v)),
+            &[],
+        ));
     };
     if let Some(i) = values.iter().position(|x| !x.is_finite()) {
-        return Err(error(format!("{name}[{i}] must be a finite number, got {}", values[i])));
+        return Err(not_finite_at(name, i, values[i]));
     }
     Ok(values)
 }
@@ -69,10 +129,19 @@ pub fn quaternion(name: &str, v: &JsValue) -> Result<DQuat, JsValue> {
 /// A non-zero quaternion `[w, x, y, z]`.
 pub fn nonzero_quaternion(name: &str, v: &JsValue) -> Result<DQuat, JsValue> {
     let q = quaternion(name, v)?;
-    if quat::normalize(q).is_err() {
-        return Err(error(format!("{name} must be a non-zero quaternion, got [0, 0, 0, 0]")));
+    match quat::normalize(q) {
+        Ok(_) => Ok(q),
+        Err(e) => Err(fail(
+            name,
+            e.code(),
+            format!(
+                "{name} must be a non-zero quaternion, got {:?} (norm below {:e})",
+                quat::to_wxyz(q),
+                quat::ZERO_NORM_EPSILON
+            ),
+            &e.params(),
+        )),
     }
-    Ok(q)
 }
 
 /// A vector `[x, y, z]`.
@@ -125,10 +194,11 @@ pub fn point(name: &str, v: &JsValue) -> Result<Point, JsValue> {
     if let Some(x) = v.as_f64() {
         return Ok(Point::Scalar(number(name, x)?));
     }
-    let values = any_numbers(name, v)
-        .map_err(|_| error(format!("{name} must be a number or an array of numbers, got {}", type_name(v))))?;
+    let values = any_numbers(name, v).map_err(|_| {
+        fail(name, "not-a-point", format!("{name} must be a number or an array of numbers, got {}", type_name(v)), &[])
+    })?;
     if values.is_empty() {
-        return Err(error(format!("{name} must not be empty")));
+        return Err(fail(name, "empty", format!("{name} must not be empty"), &[]));
     }
     Ok(Point::Vector(values))
 }
@@ -147,11 +217,16 @@ pub fn points(named: &[(&str, &JsValue)]) -> Result<(Vec<Vec<f64>>, bool), JsVal
                 let describe = |s: bool, n: usize| {
                     if s { "a number".to_string() } else { format!("an array of {n}") }
                 };
-                return Err(error(format!(
-                    "{name} must have the shape of {first} ({}), got {}",
-                    describe(s, n),
-                    describe(this.0, this.1)
-                )));
+                return Err(fail(
+                    name,
+                    "shape-mismatch",
+                    format!(
+                        "{name} must have the shape of {first} ({}), got {}",
+                        describe(s, n),
+                        describe(this.0, this.1)
+                    ),
+                    &[("expected", ErrorParam::Count(n)), ("actual", ErrorParam::Count(this.1))],
+                ));
             }
             _ => {}
         }
@@ -181,22 +256,58 @@ pub fn map_components(
 /// A parameter that must lie in `[lo, hi]`.
 pub fn in_range(name: &str, v: f64, lo: f64, hi: f64) -> Result<f64, JsValue> {
     let v = number(name, v)?;
-    if (lo..=hi).contains(&v) { Ok(v) } else { Err(error(format!("{name} must lie in [{lo}, {hi}], got {v}"))) }
+    if (lo..=hi).contains(&v) {
+        return Ok(v);
+    }
+    Err(fail(
+        name,
+        "out-of-range",
+        format!("{name} must lie in [{lo}, {hi}], got {v}"),
+        &[("value", ErrorParam::Number(v)), ("min", ErrorParam::Number(lo)), ("max", ErrorParam::Number(hi))],
+    ))
 }
 
 /// A `Float32Array`.
 pub fn f32_array(name: &str, v: &JsValue) -> Result<js_sys::Float32Array, JsValue> {
-    v.dyn_ref::<js_sys::Float32Array>()
-        .cloned()
-        .ok_or_else(|| error(format!("{name} must be a Float32Array, got {}", type_name(v))))
+    v.dyn_ref::<js_sys::Float32Array>().cloned().ok_or_else(|| {
+        fail(name, "not-a-float32array", format!("{name} must be a Float32Array, got {}", type_name(v)), &[])
+    })
 }
 
-/// A rotation matrix: 9 numbers row-major, orthonormal with determinant +1 within `ROTATION_TOLERANCE`.
+/// A rotation matrix: 9 numbers row-major, a rotation by anim-core's one test ([`matrix::ensure_rotation`]).
 pub fn rotation_matrix(name: &str, v: &JsValue) -> Result<DMat3, JsValue> {
     let m = matrix(name, v)?;
-    let (e, det) = anim_core::matrix::rotation_defect(&m);
-    if e > anim_core::matrix::ROTATION_TOLERANCE || (det - 1.0).abs() > anim_core::matrix::ROTATION_TOLERANCE {
-        return Err(core_error(name, AnimError::NotARotation { orthogonality_error: e, determinant: det }));
-    }
+    matrix::ensure_rotation(&m).map_err(|e| core_error(name, e))?;
     Ok(m)
+}
+
+/// `name` must have `expected` items (`what`: "numbers", "floats"), got `actual`.
+pub fn wrong_length(name: &str, expected: usize, actual: usize, what: &str) -> JsValue {
+    fail(
+        name,
+        "wrong-length",
+        format!("{name} must have {expected} {what}, got {actual}"),
+        &[("expected", ErrorParam::Count(expected)), ("actual", ErrorParam::Count(actual))],
+    )
+}
+
+/// `name[i]` must be a finite number, got `v`.
+pub fn not_finite_at(name: &str, i: usize, v: f64) -> JsValue {
+    fail(
+        &format!("{name}[{i}]"),
+        "not-finite",
+        format!("{name}[{i}] must be a finite number, got {v}"),
+        &[("index", ErrorParam::Count(i)), ("value", ErrorParam::Number(v))],
+    )
+}
+
+/// A string that must be one of `allowed` (a non-string is refused too, never read as one).
+pub fn choice(name: &str, v: &JsValue, allowed: &[&'static str]) -> Result<&'static str, JsValue> {
+    let got = v.as_string();
+    if let Some(hit) = got.as_deref().and_then(|g| allowed.iter().find(|a| **a == g)) {
+        return Ok(hit);
+    }
+    let list = allowed.iter().map(|a| format!("{a:?}")).collect::<Vec<_>>().join(", ");
+    let shown = got.map_or_else(|| type_name(v), |g| format!("{g:?}"));
+    Err(fail(name, "not-a-choice", format!("{name} must be one of {list}, got {shown}"), &[]))
 }

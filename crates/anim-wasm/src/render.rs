@@ -46,7 +46,7 @@ impl CanvasRenderer {
         let instance = wgpu::Instance::new(desc);
         let surface = instance
             .create_surface(wgpu::SurfaceTarget::Canvas(canvas))
-            .map_err(|e| args::error(format!("{BACKEND_NAME}: cannot draw on the canvas: {e}")))?;
+            .map_err(|e| fail_gpu("canvas", format!("{BACKEND_NAME}: cannot draw on the canvas: {e}")))?;
         let adapter = instance
             .request_adapter(&wgpu::RequestAdapterOptions {
                 power_preference: wgpu::PowerPreference::LowPower,
@@ -55,7 +55,7 @@ impl CanvasRenderer {
                 apply_limit_buckets: false,
             })
             .await
-            .map_err(|e| args::error(format!("{BACKEND_NAME}: no graphics adapter: {e}")))?;
+            .map_err(|e| fail_gpu("no-adapter", format!("{BACKEND_NAME}: no graphics adapter: {e}")))?;
         let (device, queue) = adapter
             .request_device(&wgpu::DeviceDescriptor {
                 label: Some("anim-wasm device"),
@@ -63,7 +63,7 @@ impl CanvasRenderer {
                 ..Default::default()
             })
             .await
-            .map_err(|e| args::error(format!("{BACKEND_NAME}: the adapter refused a device: {e}")))?;
+            .map_err(|e| fail_gpu("no-device", format!("{BACKEND_NAME}: the adapter refused a device: {e}")))?;
         let lost = Arc::new(AtomicBool::new(false));
         let lost_flag = lost.clone();
         device.set_device_lost_callback(move |_, _| lost_flag.store(true, Ordering::Relaxed));
@@ -74,9 +74,9 @@ impl CanvasRenderer {
                 slot.get_or_insert_with(|| e.to_string());
             }
         }));
-        let mut config = surface
-            .get_default_config(&adapter, width, height)
-            .ok_or_else(|| args::error(format!("{BACKEND_NAME}: the canvas cannot be configured for this adapter")))?;
+        let mut config = surface.get_default_config(&adapter, width, height).ok_or_else(|| {
+            fail_gpu("canvas", format!("{BACKEND_NAME}: the canvas cannot be configured for this adapter"))
+        })?;
         config.alpha_mode = wgpu::CompositeAlphaMode::Opaque;
         config.present_mode = wgpu::PresentMode::Fifo;
         surface.configure(&device, &config);
@@ -116,20 +116,19 @@ impl CanvasRenderer {
         self.renderer.resize(width, height);
     }
 
-    /// Replaces the bodies: 16 floats each — position x, y, z; scale; quaternion w, x, y, z; tint r, g, b;
-    /// tint amount; kind (0 airplane, 1 camera, 2 ring, 3 sphere, 4 arrow); opacity; axes length; up-arrow
-    /// length (see anim-render's `BODY_FLOATS`). Throws (and keeps the previous bodies) on a wrong length,
-    /// a non-finite number or an unknown kind.
+    /// Replaces the bodies: records of `bodyLayout().floats` floats each, laid out as `bodyLayout()` says
+    /// (anim-render's `Body`), kinds from `BodyKind`. Throws (and keeps the previous bodies) on a wrong
+    /// length, a non-finite number or an unknown kind.
     #[wasm_bindgen(js_name = setBodies)]
     pub fn set_bodies(&mut self, data: &[f32]) -> Result<(), JsValue> {
-        self.renderer.set_bodies(data).map_err(|e| args::error(format!("bodies: {e}")))
+        self.renderer.set_bodies(data).map_err(|e| args::fail("bodies", "bad-scene-data", format!("bodies: {e}"), &[]))
     }
 
-    /// Replaces the world-space lines: a line list, 6 floats per vertex (x, y, z, r, g, b), two vertices
-    /// per segment. Throws (and keeps the previous lines) on a wrong length or a non-finite number.
+    /// Replaces the world-space lines: a line list, `bodyLayout().lineVertexFloats` floats per vertex
+    /// (x, y, z, r, g, b), two vertices per segment. Throws (and keeps the previous lines) on a wrong length or a non-finite number.
     #[wasm_bindgen(js_name = setLines)]
     pub fn set_lines(&mut self, data: &[f32]) -> Result<(), JsValue> {
-        self.renderer.set_lines(data).map_err(|e| args::error(format!("lines: {e}")))
+        self.renderer.set_lines(data).map_err(|e| args::fail("lines", "bad-scene-data", format!("lines: {e}"), &[]))
     }
 
     /// Shows or hides the ground grid and world axes.
@@ -138,28 +137,29 @@ impl CanvasRenderer {
         self.renderer.set_show_grid(show);
     }
 
-    /// Sets the orbit camera: target point, azimuth and elevation (radians), distance.
+    /// Sets the orbit camera: target point, azimuth and elevation (radians), distance; each of the last
+    /// three left out (`undefined`) takes the default camera's value. Elevation and distance are kept
+    /// within the camera's limits (anim-render's `OrbitCamera`).
     #[wasm_bindgen(js_name = setCamera)]
     pub fn set_camera(
         &mut self,
         tx: f32,
         ty: f32,
         tz: f32,
-        azimuth: f32,
-        elevation: f32,
-        distance: f32,
+        azimuth: Option<f32>,
+        elevation: Option<f32>,
+        distance: Option<f32>,
     ) -> Result<(), JsValue> {
+        let d = OrbitCamera::default();
+        let (azimuth, elevation, distance) =
+            (azimuth.unwrap_or(d.azimuth), elevation.unwrap_or(d.elevation), distance.unwrap_or(d.distance));
         for (n, v) in
             [("tx", tx), ("ty", ty), ("tz", tz), ("azimuth", azimuth), ("elevation", elevation), ("distance", distance)]
         {
             args::number(n, v as f64)?;
         }
-        let mut c = self.renderer.camera();
-        c.target = glam::Vec3::new(tx, ty, tz);
-        c.azimuth = azimuth;
-        c.elevation = elevation.clamp(-OrbitCamera::MAX_ELEVATION, OrbitCamera::MAX_ELEVATION);
-        c.distance = distance.clamp(1.0, 60.0);
-        self.renderer.set_camera(c);
+        let c = OrbitCamera { target: glam::Vec3::new(tx, ty, tz), azimuth, elevation, distance, ..d };
+        self.renderer.set_camera(c.clamped());
         Ok(())
     }
 
@@ -176,7 +176,12 @@ impl CanvasRenderer {
     /// Multiplies the camera distance by `factor` (> 1 zooms out), within the camera's range.
     pub fn zoom(&mut self, factor: f32) -> Result<(), JsValue> {
         if !(factor.is_finite() && factor > 0.0) {
-            return Err(args::error(format!("factor must be a positive finite number, got {factor}")));
+            return Err(args::fail(
+                "factor",
+                "not-positive",
+                format!("factor must be a positive finite number, got {factor}"),
+                &[("value", anim_core::ErrorParam::Number(f64::from(factor)))],
+            ));
         }
         let mut c = self.renderer.camera();
         c.zoom(factor);
@@ -194,10 +199,10 @@ impl CanvasRenderer {
     /// canvas, surface busy or being reconfigured); throws when the device is lost or a GPU error occurred.
     pub fn render(&mut self) -> Result<bool, JsValue> {
         if self.lost.load(Ordering::Relaxed) {
-            return Err(args::error(format!("{BACKEND_NAME}: the GPU device was lost")));
+            return Err(fail_gpu("device-lost", format!("{BACKEND_NAME}: the GPU device was lost")));
         }
         if let Some(e) = self.gpu_error.lock().ok().and_then(|mut s| s.take()) {
-            return Err(args::error(format!("{BACKEND_NAME}: GPU error: {e}")));
+            return Err(fail_gpu("gpu-error", format!("{BACKEND_NAME}: GPU error: {e}")));
         }
         if self.config.width == 0 {
             return Ok(false);
@@ -212,7 +217,10 @@ impl CanvasRenderer {
                 return Ok(false);
             }
             wgpu::CurrentSurfaceTexture::Validation => {
-                return Err(args::error(format!("{BACKEND_NAME}: the canvas texture could not be acquired")));
+                return Err(fail_gpu(
+                    "no-texture",
+                    format!("{BACKEND_NAME}: the canvas texture could not be acquired"),
+                ));
             }
         };
         let view = frame.texture.create_view(&Default::default());
@@ -220,4 +228,94 @@ impl CanvasRenderer {
         self.queue.present(frame);
         Ok(true)
     }
+}
+
+/// A GPU failure as a JS `Error` with a code (`"no-adapter"`, `"device-lost"`, …) for the page's message.
+fn fail_gpu(code: &str, message: String) -> JsValue {
+    args::fail("gpu", code, message, &[])
+}
+
+/// The kinds of body in a body record (anim-render's `Kind`, same numbers).
+#[wasm_bindgen]
+#[derive(Clone, Copy, Debug)]
+pub enum BodyKind {
+    /// The airplane: nose +z, top +y, left wing +x.
+    Airplane = 0,
+    /// The spaceship-like camera: lens +z, fin on top +y.
+    Camera = 1,
+    /// A gimbal ring of radius 1 about its local z axis.
+    Ring = 2,
+    /// A sphere of radius 1.
+    Sphere = 3,
+    /// An arrow of length 1 along local +y.
+    Arrow = 4,
+}
+
+// BodyKind must stay anim-render's Kind: a change to either fails to compile here.
+const _: () = {
+    use anim_render::Kind;
+    assert!(BodyKind::Airplane as u32 == Kind::Airplane as u32);
+    assert!(BodyKind::Camera as u32 == Kind::Camera as u32);
+    assert!(BodyKind::Ring as u32 == Kind::Ring as u32);
+    assert!(BodyKind::Sphere as u32 == Kind::Sphere as u32);
+    assert!(BodyKind::Arrow as u32 == Kind::Arrow as u32);
+    assert!(Kind::ALL.len() == 5);
+};
+
+/// Where each field of a body record is: offsets in floats, taken from anim-render's `Body` itself.
+#[wasm_bindgen]
+#[derive(Clone, Copy, Debug)]
+pub struct BodyLayout {
+    /// Floats per body record.
+    pub floats: u32,
+    /// Floats per line vertex (`setLines`).
+    #[wasm_bindgen(js_name = lineVertexFloats)]
+    pub line_vertex_floats: u32,
+    /// Position x, y, z.
+    pub position: u32,
+    /// Scale.
+    pub scale: u32,
+    /// Quaternion w, x, y, z.
+    pub rotation: u32,
+    /// Tint r, g, b (linear).
+    pub tint: u32,
+    /// Tint amount, 0–1.
+    #[wasm_bindgen(js_name = tintAmount)]
+    pub tint_amount: u32,
+    /// Kind (a `BodyKind`).
+    pub kind: u32,
+    /// Opacity (below 0.999: translucent).
+    pub opacity: u32,
+    /// Body-axes length.
+    pub axes: u32,
+    /// Up-arrow length.
+    pub up: u32,
+}
+
+/// The body record's layout (see [`BodyLayout`]).
+#[wasm_bindgen(js_name = bodyLayout)]
+pub fn body_layout() -> BodyLayout {
+    use anim_render::Body;
+    let at = |bytes: usize| (bytes / size_of::<f32>()) as u32;
+    BodyLayout {
+        floats: anim_render::BODY_FLOATS as u32,
+        line_vertex_floats: anim_render::LINE_VERTEX_FLOATS as u32,
+        position: at(core::mem::offset_of!(Body, position)),
+        scale: at(core::mem::offset_of!(Body, scale)),
+        rotation: at(core::mem::offset_of!(Body, rotation)),
+        tint: at(core::mem::offset_of!(Body, tint)),
+        tint_amount: at(core::mem::offset_of!(Body, tint_amount)),
+        kind: at(core::mem::offset_of!(Body, kind)),
+        opacity: at(core::mem::offset_of!(Body, opacity)),
+        axes: at(core::mem::offset_of!(Body, axes)),
+        up: at(core::mem::offset_of!(Body, up)),
+    }
+}
+
+/// The colours of the x, y and z axes (linear RGB, 9 numbers), as the renderer draws them; the page's
+/// own drawings of axes use the same.
+#[wasm_bindgen(js_name = axisColors)]
+pub fn axis_colors() -> Vec<f32> {
+    let p = anim_render::palette::AXES;
+    p.iter().flatten().copied().collect()
 }

@@ -138,6 +138,49 @@ describe('the lecture through the JS API', () => {
   });
 });
 
+/** What `f` threw, as the JS API's errors look (an Error with argument, code and params). */
+function thrown(f: () => unknown): Error & { argument: string; code: string; params: Record<string, number | string> } {
+  try {
+    f();
+  } catch (e) {
+    return e as Error & { argument: string; code: string; params: Record<string, number | string> };
+  }
+  throw new Error('expected an error, none was thrown');
+}
+
+describe('what the demos compute, through the API', () => {
+  test('slide 18: φ between 1 and i is 90°, their dot 0; the shortest end flips only for a negative dot', () => {
+    expect(m.quatAngle4d([1, 0, 0, 0], [0, 1, 0, 0])).toBeCloseTo(Math.PI / 2, 15);
+    expect(m.quatDot([1, 2, 3, 4], [5, 6, 7, 8])).toBe(70);
+    close(m.shortestEnd([1, 0, 0, 0], [-0.6, 0.8, 0, 0]), [0.6, -0.8, 0, 0], 0);
+    close(m.shortestEnd([1, 0, 0, 0], [0.6, 0.8, 0, 0]), [0.6, 0.8, 0, 0], 0);
+  });
+
+  test('slide 12: Euler interpolation and the gimbal rings', () => {
+    close(m.lerpYpr([0, 0, 0], [90, -90, -90], 0.5), [45, -45, -45], 0);
+    const r = m.gimbalRings(0, 0, 0);
+    expect(r.length).toBe(12);
+    // The yaw ring turns its z onto the world's y.
+    close(m.quatRotate(r.subarray(0, 4), [0, 0, 1]), [0, 1, 0], 1e-15);
+    close(r.subarray(8, 12), [1, 0, 0, 0], 0);
+  });
+
+  test('slide 9: the average of R_y(90°) and R_z(90°)', () => {
+    const avg = m.mat3Average(m.yprToMat3(Math.PI / 2, 0, 0), m.yprToMat3(0, 0, Math.PI / 2));
+    expect(m.mat3Determinant(avg)).toBeCloseTo(0.25, 15);
+  });
+
+  test('slides 6–7: target paths, lags and headings', () => {
+    close(m.followTarget('circle', 0, 8), [3, 0, 0], 0);
+    close(m.followTarget('drawn', 2, 4, [0, 0, 2, 0]), [1, 0, 0], 1e-15);
+    const targets = [1, 0, 0, 2, 0, 0];
+    const cams = m.followSimulate([0, 0, 0], targets, 0.5, false);
+    close(m.followLagDistances(cams, targets), [0.5, 0.75], 1e-15);
+    close(m.followHeading([0, 0, 0]), [1, 0, 0, 0], 0);
+    close(m.quatRotate(m.followHeading([2, 0, 0]), [0, 0, 1]), [1, 0, 0], 1e-15);
+  });
+});
+
 describe('bad input: an Error naming the argument, never a NaN or a panic', () => {
   const cases: [string, () => unknown, RegExp][] = [
     ['wrong length', () => m.quatMul([1, 0, 0], [1, 0, 0, 0]), /^a must have 4 numbers, got 3$/],
@@ -150,7 +193,7 @@ describe('bad input: an Error naming the argument, never a NaN or a panic', () =
     ['zero axis', () => m.quatFromAxisAngle([0, 0, 0], 1), /^axis: the vector has zero length/],
     ['matrix not a rotation', () => m.mat3ToQuat([0, -0.5, 0.5, 0.5, 0.5, 0, -0.5, 0, 0.5]), /^m: the matrix is not a rotation.*det = 0\.25/],
     ['matrix wrong length', () => m.mat3ToYpr([1, 0, 0, 0, 1, 0]), /^m must have 9 numbers, got 6$/],
-    ['empty interval', () => m.easeIn(0, 1, 2, 3, 3, 3), /^u1 must be greater than u0/],
+    ['empty interval', () => m.easeIn(0, 1, 2, 3, 3, 3), /^u1: the interval \[3, 3\] is empty: u1 must be greater than u0/],
     ['mismatched shapes', () => m.hermite([0, 0], 1, [0, 0], [1, 1], 0.5), /^v0 must have the shape of x0/],
     ['alpha out of range', () => m.followStep(0, 1, 1.5), /^alpha must lie in \[0, 1\], got 1\.5$/],
     ['bad Euler axes', () => m.eulerToQuat('XXY', true, 0, 0, 0), /^axes must be three of X, Y, Z/],
@@ -162,14 +205,35 @@ describe('bad input: an Error naming the argument, never a NaN or a panic', () =
   ];
   for (const [name, f, message] of cases) {
     test(name, () => {
-      let thrown: unknown;
-      try {
-        f();
-      } catch (e) {
-        thrown = e;
-      }
-      expect(thrown).toBeInstanceOf(Error);
-      expect((thrown as Error).message).toMatch(message);
+      const e = thrown(f);
+      expect(e).toBeInstanceOf(Error);
+      expect(e.message).toMatch(message);
+      // Every error also carries what a page needs to say it in its own language.
+      expect(typeof e.code).toBe('string');
+      expect(typeof e.argument).toBe('string');
+      expect(typeof e.params).toBe('object');
+    });
+  }
+
+  const coded: [string, () => unknown, { argument: string; code: string; params?: Record<string, unknown> }][] = [
+    ['wrong length', () => m.quatMul([1, 0, 0], [1, 0, 0, 0]), { argument: 'a', code: 'wrong-length', params: { expected: 4, actual: 3 } }],
+    ['non-finite', () => m.slerp([1, 0, 0, 0], [NaN, 0, 0, 1], 0.5), { argument: 'b[0]', code: 'not-finite', params: { index: 0 } }],
+    ['zero quaternion', () => m.quatInv([0, 0, 0, 0]), { argument: 'q', code: 'zero-quaternion' }],
+    ['not a rotation', () => m.mat3ToQuat([0, -0.5, 0.5, 0.5, 0.5, 0, -0.5, 0, 0.5]), { argument: 'm', code: 'not-a-rotation', params: { determinant: 0.25 } }],
+    ['empty interval', () => m.easeIn(0, 1, 2, 3, 3, 3), { argument: 'u1', code: 'empty-interval', params: { u0: 3, u1: 3 } }],
+    ['alpha of simulate', () => m.followSimulate([0], [1], 1, false), { argument: 'alpha', code: 'out-of-range', params: { value: 1 } }],
+    ['look along up', () => m.lookRotation([0, 1, 0], [0, 2, 0]), { argument: 'up', code: 'parallel-vectors' }],
+    ['axes not a string', () => m.eulerToQuat(5 as unknown as string, true, 0, 0, 0), { argument: 'axes', code: 'bad-euler-axes' }],
+    ['intrinsic not a boolean', () => m.eulerToQuat('YXZ', 'yes' as unknown as boolean, 0, 0, 0), { argument: 'intrinsic', code: 'not-a-boolean' }],
+    ['mode not a string', () => m.sampleOrientationTrack([0, 1], [1, 0, 0, 0, 1, 0, 0, 0], 7 as unknown as 'slerp', [0.5]), { argument: 'mode', code: 'not-a-choice' }],
+    ['unknown path', () => m.followTarget('square' as 'circle', 0, 8), { argument: 'path', code: 'not-a-choice' }],
+  ];
+  for (const [name, f, want] of coded) {
+    test(`code and parameters: ${name}`, () => {
+      const e = thrown(f);
+      expect(e.argument).toBe(want.argument);
+      expect(e.code).toBe(want.code);
+      for (const [k, v] of Object.entries(want.params ?? {})) expect(e.params[k]).toBeCloseTo(v as number, 12);
     });
   }
 

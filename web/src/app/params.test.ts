@@ -1,7 +1,6 @@
 import { describe, expect, test } from 'vitest';
-import { formatParam, readNumbers, readPageParams, writePageParams } from './params';
+import { formatParam, readNumbers, readPageParams } from './params';
 import { browserLang } from './i18n';
-import { readState, writeState, DEFAULT_STATE } from '../demos/slerp/state';
 
 describe('page parameters', () => {
   test('language follows the browser, lang= overrides it', () => {
@@ -35,22 +34,5 @@ describe('page parameters', () => {
     expect(formatParam(0.5)).toBe('0.5');
     expect(formatParam(120)).toBe('120');
     expect(formatParam(-0.33333333, 4)).toBe('-0.3333');
-  });
-});
-
-describe('slerp demo state', () => {
-  test('round trip through the URL', () => {
-    const s = { a: [10, -20.5, 30] as [number, number, number], b: [-170, 89, 0] as [number, number, number], t: 0.125, way: 'slide' as const };
-    const query = writePageParams({ demo: 'slerp', lang: 'en', backend: 'auto', embed: false }, writeState(s));
-    const page = readPageParams(query, []);
-    expect(page.demo).toBe('slerp');
-    expect(readState(page.search, page.invalid)).toEqual(s);
-    expect(page.invalid).toEqual([]);
-  });
-
-  test('no parameters: the defaults', () => {
-    const invalid: string[] = [];
-    expect(readState(new URLSearchParams(''), invalid)).toEqual(DEFAULT_STATE);
-    expect(invalid).toEqual([]);
   });
 });

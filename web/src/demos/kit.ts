@@ -46,18 +46,24 @@ export function view3d(ctx: DemoContext, label: string, opts: { camera?: CameraP
   return { host, view };
 }
 
-/** Three sliders for yaw, pitch, roll in degrees, bound to `triple`; `onChange` after each move. */
-export function yprSliders(ctx: DemoContext, name: string, triple: number[], onChange: () => void): { element: HTMLElement; set(v: number[]): void } {
+export type Triple = [number, number, number];
+
+/**
+ * Three sliders for yaw, pitch, roll in degrees, starting at `initial`; after each move `onChange` gets
+ * a new triple (the caller's arrays are never written to).
+ */
+export function yprSliders(ctx: DemoContext, name: string, initial: readonly number[], onChange: (v: Triple) => void): { element: HTMLElement; set(v: readonly number[]): void } {
   const keys: StringKey[] = ['yaw', 'pitch', 'roll'];
+  const current: Triple = [initial[0] ?? 0, initial[1] ?? 0, initial[2] ?? 0];
   const sliders: Slider[] = keys.map((k, i) =>
     slider({
-      label: tr(ctx.page.lang, k), name: `${name}-${k}`, min: -180, max: 180, step: 1, value: triple[i] ?? 0, unit: '°',
-      onInput: (v) => { triple[i] = v; onChange(); },
+      label: tr(ctx.page.lang, k), name: `${name}-${k}`, min: -180, max: 180, step: 1, value: current[i]!, unit: '°',
+      onInput: (v) => { current[i] = v; onChange([...current]); },
     }),
   );
   return {
     element: h('div', { class: 'triple' }, ...sliders.map((s) => s.element)),
-    set(v) { v.forEach((x, i) => { triple[i] = x; sliders[i]?.set(x); }); },
+    set(v) { v.forEach((x, i) => { if (i < 3) { current[i] = x; sliders[i]?.set(x); } }); },
   };
 }
 

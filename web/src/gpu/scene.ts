@@ -1,9 +1,18 @@
-// The scene a demo hands to View3D, in the renderer's layout (anim-render's BODY_FLOATS and
-// LINE_VERTEX_FLOATS, documented there): 16 floats per body, 6 per line vertex.
+// The scene a demo hands to View3D, in the renderer's record: anim-render's `Body` (crates/anim-render/src/
+// body.rs) is the one definition. The page needs the layout before any wasm has loaded (a page without a
+// GPU builds scenes too), so it is written here once more, and scene.test.ts checks it against the render
+// module's own `bodyLayout()`, `BodyKind` and `axisColors()`: a change on either side fails the test.
 
-export const BODY_FLOATS = 16;
-export const LINE_VERTEX_FLOATS = 6;
+/** Offsets (in floats) of a body record's fields, and the record sizes. */
+export const BODY_LAYOUT = {
+  floats: 16, lineVertexFloats: 6,
+  position: 0, scale: 3, rotation: 4, tint: 8, tintAmount: 11, kind: 12, opacity: 13, axes: 14, up: 15,
+} as const;
 
+export const BODY_FLOATS = BODY_LAYOUT.floats;
+export const LINE_VERTEX_FLOATS = BODY_LAYOUT.lineVertexFloats;
+
+/** The kinds of body, as the render module's `BodyKind`. */
 export const Kind = { airplane: 0, camera: 1, ring: 2, sphere: 3, arrow: 4 } as const;
 export type KindName = keyof typeof Kind;
 
@@ -27,7 +36,7 @@ export interface BodyOptions {
   up?: number;
 }
 
-/** Colours of the page's scene, linear RGB (the renderer encodes sRGB). */
+/** Colours of the page's scene, linear RGB (the renderer encodes sRGB); x, y, z are the renderer's axis colours. */
 export const Colors = {
   x: [0.85, 0.08, 0.06],
   y: [0.1, 0.62, 0.1],
@@ -46,15 +55,21 @@ export class SceneBuilder {
   private readonly l: number[] = [];
 
   body(o: BodyOptions): this {
+    const L = BODY_LAYOUT;
+    const r = new Array<number>(L.floats).fill(0);
     const p = o.position ?? [0, 0, 0];
     const q = o.rotation;
     const tint = o.tint ?? [0, 0, 0];
-    this.b.push(
-      p[0] ?? 0, p[1] ?? 0, p[2] ?? 0, o.scale ?? 1,
-      q[0] ?? 1, q[1] ?? 0, q[2] ?? 0, q[3] ?? 0,
-      tint[0], tint[1], tint[2], o.tint ? (o.tintAmount ?? 1) : 0,
-      Kind[o.kind ?? 'airplane'], o.opacity ?? 1, o.axes ?? 0, o.up ?? 0,
-    );
+    for (let k = 0; k < 3; k++) r[L.position + k] = p[k] ?? 0;
+    r[L.scale] = o.scale ?? 1;
+    for (let k = 0; k < 4; k++) r[L.rotation + k] = q[k] ?? (k === 0 ? 1 : 0);
+    for (let k = 0; k < 3; k++) r[L.tint + k] = tint[k]!;
+    r[L.tintAmount] = o.tint ? (o.tintAmount ?? 1) : 0;
+    r[L.kind] = Kind[o.kind ?? 'airplane'];
+    r[L.opacity] = o.opacity ?? 1;
+    r[L.axes] = o.axes ?? 0;
+    r[L.up] = o.up ?? 0;
+    this.b.push(...r);
     return this;
   }
 

@@ -84,7 +84,8 @@ export class View3D {
     r.resetCamera();
     if (!c) return;
     const t = c.target ?? [0, 0, 0];
-    r.setCamera(t[0], t[1], t[2], c.azimuth ?? 0.65, c.elevation ?? 0.38, c.distance ?? 6);
+    // What the pose leaves out, the renderer's default camera fills in (anim-render's OrbitCamera).
+    r.setCamera(t[0], t[1], t[2], c.azimuth, c.elevation, c.distance);
   }
 
   /** Schedules one frame on the next animation frame (several requests in one frame draw once). */

@@ -1,8 +1,8 @@
 // The scene shader: lit instanced meshes (bodies, axes) and unlit world-space lines (grid).
 //
-// Instance layout (matches BODY_FLOATS in renderer.rs): position.xyz, scale; the orientation quaternion as
-// w, x, y, z (scalar first, as on the slides and in the JS API); tint rgb and amount; kind, opacity, axes
-// length, up-arrow length (the last two are used on the CPU).
+// Instance layout: anim-render's `Body` (body.rs), read as four vec4s: position.xyz, scale; the orientation
+// quaternion as w, x, y, z (scalar first, as on the slides and in the JS API); tint rgb and amount; kind,
+// opacity, axes length, up-arrow length (kind and the lengths are used on the CPU).
 
 struct Globals {
     view_proj: mat4x4<f32>,

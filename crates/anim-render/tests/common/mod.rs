@@ -1,7 +1,7 @@
 //! Offscreen rendering on the software adapter and comparison with reference images.
 #![allow(dead_code)]
 
-use anim_render::{Renderer, RendererOptions};
+use anim_render::{Body, Kind, Renderer, RendererOptions};
 use std::path::PathBuf;
 
 /// The format of the offscreen target; the page's canvas may differ (the shader encodes sRGB itself then).
@@ -226,62 +226,15 @@ pub fn non_background_fraction(rgba: &[u8]) -> f64 {
     n as f64 / (rgba.len() / 4) as f64
 }
 
-/// One body record of [`anim_render::BODY_FLOATS`] floats.
-#[derive(Clone, Copy, Debug)]
-pub struct Body {
-    pub position: [f32; 3],
-    pub scale: f32,
-    pub rotation: anim_core::DQuat,
-    pub tint: [f32; 4],
-    pub kind: u32,
-    pub opacity: f32,
-    pub axes: f32,
-    pub up: f32,
+/// A body of `kind` turned by `rotation` (an `f64` quaternion, as anim-core computes them).
+pub fn body(kind: Kind, rotation: anim_core::DQuat) -> Body {
+    let q = anim_core::quat::to_wxyz(rotation);
+    Body::new(kind).rotated([q[0] as f32, q[1] as f32, q[2] as f32, q[3] as f32])
 }
 
-impl Body {
-    pub fn new(kind: u32, rotation: anim_core::DQuat) -> Self {
-        Self { position: [0.0; 3], scale: 1.0, rotation, tint: [0.0; 4], kind, opacity: 1.0, axes: 0.0, up: 0.0 }
-    }
-    pub fn at(mut self, p: [f32; 3]) -> Self {
-        self.position = p;
-        self
-    }
-    pub fn scale(mut self, s: f32) -> Self {
-        self.scale = s;
-        self
-    }
-    pub fn tint(mut self, rgb: [f32; 3], amount: f32) -> Self {
-        self.tint = [rgb[0], rgb[1], rgb[2], amount];
-        self
-    }
-    pub fn opacity(mut self, o: f32) -> Self {
-        self.opacity = o;
-        self
-    }
-    pub fn axes(mut self, len: f32) -> Self {
-        self.axes = len;
-        self
-    }
-    pub fn up(mut self, len: f32) -> Self {
-        self.up = len;
-        self
-    }
-    pub fn push(&self, out: &mut Vec<f32>) {
-        let q = self.rotation;
-        out.extend_from_slice(&self.position);
-        out.extend_from_slice(&[self.scale, q.w as f32, q.x as f32, q.y as f32, q.z as f32]);
-        out.extend_from_slice(&self.tint);
-        out.extend_from_slice(&[self.kind as f32, self.opacity, self.axes, self.up]);
-    }
-}
-
+/// The flat floats [`anim_render::Renderer::set_bodies`] takes.
 pub fn bodies(list: &[Body]) -> Vec<f32> {
-    let mut v = Vec::new();
-    for b in list {
-        b.push(&mut v);
-    }
-    v
+    bytemuck::cast_slice(list).to_vec()
 }
 
 /// A line list from polylines: each `(points, colour)` becomes consecutive segments.

@@ -1,15 +1,15 @@
 //! Batches over `Float32Array`s: 4 floats per quaternion `w, x, y, z`, 9 per matrix (row-major).
 //! Inputs are copied into wasm memory once per call and the result copied into `out`.
 
-use crate::args;
-use anim_core::batch;
+use crate::args::{self, F32Array, NumberOrF32Array};
+use anim_core::{ErrorParam, batch};
 use wasm_bindgen::prelude::*;
 
 fn read(name: &str, v: &JsValue) -> Result<Vec<f32>, JsValue> {
     let d = args::f32_array(name, v)?.to_vec();
     // One pass to keep the promise of no silent NaN: a non-finite input is named, not propagated.
     if let Some(i) = d.iter().position(|x| !x.is_finite()) {
-        return Err(args::error(format!("{name}[{i}] must be a finite number, got {}", d[i])));
+        return Err(args::not_finite_at(name, i, f64::from(d[i])));
     }
     Ok(d)
 }
@@ -21,7 +21,7 @@ fn write(out: &js_sys::Float32Array, data: &[f32]) {
 fn out_array(name: &str, v: &JsValue, len: usize) -> Result<js_sys::Float32Array, JsValue> {
     let out = args::f32_array(name, v)?;
     if out.length() as usize != len {
-        return Err(args::error(format!("{name} must have {len} floats, got {}", out.length())));
+        return Err(args::wrong_length(name, len, out.length() as usize, "floats"));
     }
     Ok(out)
 }
@@ -29,7 +29,12 @@ fn out_array(name: &str, v: &JsValue, len: usize) -> Result<js_sys::Float32Array
 fn quats(name: &str, v: &JsValue) -> Result<Vec<f32>, JsValue> {
     let d = read(name, v)?;
     if d.len() % 4 != 0 {
-        return Err(args::error(format!("{name} must hold 4 floats per quaternion, got {}", d.len())));
+        return Err(args::fail(
+            name,
+            "not-quaternions",
+            format!("{name} must hold 4 floats per quaternion, got {}", d.len()),
+            &[("actual", ErrorParam::Count(d.len()))],
+        ));
     }
     Ok(d)
 }
@@ -38,7 +43,12 @@ fn same_len(name: &str, d: &[f32], len: usize) -> Result<(), JsValue> {
     if d.len() == len {
         Ok(())
     } else {
-        Err(args::error(format!("{name} must have {len} floats like a, got {}", d.len())))
+        Err(args::fail(
+            name,
+            "wrong-length",
+            format!("{name} must have {len} floats like a, got {}", d.len()),
+            &[("expected", ErrorParam::Count(len)), ("actual", ErrorParam::Count(d.len()))],
+        ))
     }
 }
 
@@ -55,73 +65,60 @@ fn pair(a: &JsValue, b: &JsValue, out: &JsValue) -> Result<Pair, JsValue> {
     Ok((a, b, out, result))
 }
 
-/// `n` slerps by the shortest arc into `out`: `t` one number for all, or a `Float32Array` of `n`.
+/// `n` slerps **by the shortest arc** (each `b[i]` flipped to `−b[i]` when `a[i]·b[i] < 0`, unlike
+/// [`crate::math::interp::slerp`], the slide's formula) into `out`: `t` one number for all, or a
+/// `Float32Array` of `n`.
 #[wasm_bindgen(js_name = slerpBatch)]
-pub fn slerp_batch(
-    #[wasm_bindgen(unchecked_param_type = "Float32Array")] a: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Float32Array")] b: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "number | Float32Array")] t: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Float32Array")] out: JsValue,
-) -> Result<(), JsValue> {
+pub fn slerp_batch(a: F32Array, b: F32Array, t: NumberOrF32Array, out: F32Array) -> Result<(), JsValue> {
     let (a, b, out, mut result) = pair(&a, &b, &out)?;
     if let Some(t) = t.as_f64() {
         let t = args::number("t", t)? as f32;
-        batch::slerp(&a, &b, t, &mut result).map_err(|e| args::error(e.to_string()))?;
+        batch::slerp(&a, &b, t, &mut result).map_err(|e| args::core_error("a", e))?;
     } else {
         if !t.is_instance_of::<js_sys::Float32Array>() {
-            return Err(args::error("t must be a number or a Float32Array"));
+            return Err(args::fail("t", "not-a-number-or-float32array", "t must be a number or a Float32Array", &[]));
         }
         let ts = read("t", &t)?;
         if ts.len() * 4 != a.len() {
-            return Err(args::error(format!(
-                "t must have {} floats (one per quaternion), got {}",
-                a.len() / 4,
-                ts.len()
-            )));
+            return Err(args::fail(
+                "t",
+                "wrong-length",
+                format!("t must have {} floats (one per quaternion), got {}", a.len() / 4, ts.len()),
+                &[("expected", ErrorParam::Count(a.len() / 4)), ("actual", ErrorParam::Count(ts.len()))],
+            ));
         }
-        batch::slerp_each(&a, &b, &ts, &mut result).map_err(|e| args::error(e.to_string()))?;
+        batch::slerp_each(&a, &b, &ts, &mut result).map_err(|e| args::core_error("t", e))?;
     }
     write(&out, &result);
     Ok(())
 }
 
-/// `n` normalised lerps by the shortest arc into `out`.
+/// `n` normalised lerps **by the shortest arc** (with the same flip as [`slerp_batch`], unlike
+/// [`crate::math::interp::nlerp`]) into `out`.
 #[wasm_bindgen(js_name = nlerpBatch)]
-pub fn nlerp_batch(
-    #[wasm_bindgen(unchecked_param_type = "Float32Array")] a: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Float32Array")] b: JsValue,
-    t: f64,
-    #[wasm_bindgen(unchecked_param_type = "Float32Array")] out: JsValue,
-) -> Result<(), JsValue> {
+pub fn nlerp_batch(a: F32Array, b: F32Array, t: f64, out: F32Array) -> Result<(), JsValue> {
     let (a, b, out, mut result) = pair(&a, &b, &out)?;
-    batch::nlerp(&a, &b, args::number("t", t)? as f32, &mut result).map_err(|e| args::error(e.to_string()))?;
+    batch::nlerp(&a, &b, args::number("t", t)? as f32, &mut result).map_err(|e| args::core_error("a", e))?;
     write(&out, &result);
     Ok(())
 }
 
 /// `n` Hamilton products `a[i]·b[i]` into `out`.
 #[wasm_bindgen(js_name = quatMulBatch)]
-pub fn quat_mul_batch(
-    #[wasm_bindgen(unchecked_param_type = "Float32Array")] a: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Float32Array")] b: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Float32Array")] out: JsValue,
-) -> Result<(), JsValue> {
+pub fn quat_mul_batch(a: F32Array, b: F32Array, out: F32Array) -> Result<(), JsValue> {
     let (a, b, out, mut result) = pair(&a, &b, &out)?;
-    batch::mul(&a, &b, &mut result).map_err(|e| args::error(e.to_string()))?;
+    batch::mul(&a, &b, &mut result).map_err(|e| args::core_error("a", e))?;
     write(&out, &result);
     Ok(())
 }
 
 /// `n` rotation matrices (9 floats each, row-major) of unit quaternions into `out` (9n floats).
 #[wasm_bindgen(js_name = quatToMat3Batch)]
-pub fn quat_to_mat3_batch(
-    #[wasm_bindgen(unchecked_param_type = "Float32Array")] q: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Float32Array")] out: JsValue,
-) -> Result<(), JsValue> {
+pub fn quat_to_mat3_batch(q: F32Array, out: F32Array) -> Result<(), JsValue> {
     let q = quats("q", &q)?;
     let out = out_array("out", &out, q.len() / 4 * 9)?;
     let mut result = vec![0.0f32; q.len() / 4 * 9];
-    batch::quat_to_mat3(&q, &mut result).map_err(|e| args::error(e.to_string()))?;
+    batch::quat_to_mat3(&q, &mut result).map_err(|e| args::core_error("q", e))?;
     write(&out, &result);
     Ok(())
 }

@@ -1,7 +1,7 @@
 //! Quaternion interpolation (slide 18).
 
-use crate::args::{self, out_quat};
-use anim_core::interp;
+use crate::args::{self, NumberArray, out_quat};
+use anim_core::{ErrorParam, interp, quat};
 use wasm_bindgen::prelude::*;
 
 macro_rules! interpolation {
@@ -9,8 +9,8 @@ macro_rules! interpolation {
         $(#[$m])*
         #[wasm_bindgen(js_name = $js)]
         pub fn $name(
-            #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] a: JsValue,
-            #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] b: JsValue,
+            a: NumberArray,
+            b: NumberArray,
             t: f64,
         ) -> Result<Vec<f64>, JsValue> {
             let (a, b) = ($check("a", &a)?, $check("b", &b)?);
@@ -30,45 +30,68 @@ interpolation!(/// Slerp by the shortest arc (`b` replaced by `−b` when `a·b 
 
 /// Shoemake's squad between keys `q1`, `q2` with inner controls `s1`, `s2`.
 #[wasm_bindgen]
-pub fn squad(
-    #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q1: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] s1: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] s2: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q2: JsValue,
-    t: f64,
-) -> Result<Vec<f64>, JsValue> {
+pub fn squad(q1: NumberArray, s1: NumberArray, s2: NumberArray, q2: NumberArray, t: f64) -> Result<Vec<f64>, JsValue> {
     let q = |n, v| args::nonzero_quaternion(n, v);
     Ok(out_quat(interp::squad(q("q1", &q1)?, q("s1", &s1)?, q("s2", &s2)?, q("q2", &q2)?, args::number("t", t)?)))
 }
 
 /// Squad's inner control at key `q` between `prev` and `next` (evenly spaced keys).
 #[wasm_bindgen(js_name = squadControl)]
-pub fn squad_control(
-    #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] prev: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] next: JsValue,
-) -> Result<Vec<f64>, JsValue> {
+pub fn squad_control(prev: NumberArray, q: NumberArray, next: NumberArray) -> Result<Vec<f64>, JsValue> {
     let n = |name, v| args::nonzero_quaternion(name, v).map(|q| q.normalize());
     Ok(out_quat(interp::squad_control(n("prev", &prev)?, n("q", &q)?, n("next", &next)?)))
 }
 
 /// Angular speed along samples (4 numbers each, flat) spaced `dt` apart: `n − 1` values for `n` samples.
 #[wasm_bindgen(js_name = angularSpeed)]
-pub fn angular_speed(
-    #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] samples: JsValue,
-    dt: f64,
-) -> Result<Vec<f64>, JsValue> {
+pub fn angular_speed(samples: NumberArray, dt: f64) -> Result<Vec<f64>, JsValue> {
     let v = args::any_numbers("samples", &samples)?;
     if v.len() % 4 != 0 {
-        return Err(args::error(format!("samples must hold 4 numbers per quaternion, got {} numbers", v.len())));
+        return Err(args::fail(
+            "samples",
+            "not-quaternions",
+            format!("samples must hold 4 numbers per quaternion, got {} numbers", v.len()),
+            &[("actual", ErrorParam::Count(v.len()))],
+        ));
     }
     let dt = args::number("dt", dt)?;
     if dt <= 0.0 {
-        return Err(args::error(format!("dt must be positive, got {dt}")));
+        return Err(args::fail(
+            "dt",
+            "not-positive",
+            format!("dt must be positive, got {dt}"),
+            &[("value", ErrorParam::Number(dt))],
+        ));
     }
     let qs: Vec<_> = v.chunks_exact(4).map(|c| anim_core::quat::from_wxyz([c[0], c[1], c[2], c[3]])).collect();
+    // angular_speed divides by the samples' norms: a zero sample has no rotation to measure.
     if let Some(i) = qs.iter().position(|q| anim_core::quat::norm(*q) < anim_core::quat::ZERO_NORM_EPSILON) {
-        return Err(args::error(format!("samples: quaternion {i} is zero")));
+        return Err(args::fail(
+            &format!("samples[{i}]"),
+            "zero-quaternion",
+            format!("samples: quaternion {i} is zero"),
+            &[("index", ErrorParam::Count(i))],
+        ));
     }
     Ok(interp::angular_speed(&qs, dt))
+}
+
+/// `φ` in `[0, π]`, the 4D angle between unit quaternions `a` and `b` (slide 18: `cos φ = a·b`); not the
+/// rotation angle, which [`crate::math::rotations::rotation_angle_between`] gives.
+#[wasm_bindgen(js_name = quatAngle4d)]
+pub fn quat_angle_4d(a: NumberArray, b: NumberArray) -> Result<f64, JsValue> {
+    let unit = |n, v| args::nonzero_quaternion(n, v).map(|q| q.normalize());
+    Ok(interp::angle_4d(unit("a", &a)?, unit("b", &b)?))
+}
+
+/// The 4D dot product `a·b` (slide 18's `cos φ` for unit quaternions).
+#[wasm_bindgen(js_name = quatDot)]
+pub fn quat_dot(a: NumberArray, b: NumberArray) -> Result<f64, JsValue> {
+    Ok(quat::dot(args::quaternion("a", &a)?, args::quaternion("b", &b)?))
+}
+
+/// The end slerp by the shortest arc goes to: `b`, or `−b` when `a·b < 0` (the same rotation).
+#[wasm_bindgen(js_name = shortestEnd)]
+pub fn shortest_end(a: NumberArray, b: NumberArray) -> Result<Vec<f64>, JsValue> {
+    Ok(out_quat(interp::shortest_end(args::quaternion("a", &a)?, args::quaternion("b", &b)?)))
 }

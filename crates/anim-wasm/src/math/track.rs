@@ -1,6 +1,6 @@
 //! Keyframe tracks, sampled at many times in one call.
 
-use crate::args::{self, out_quat};
+use crate::args::{self, NumberArray, out_quat};
 use anim_core::track::{
     OrientationInterp, OrientationKey, OrientationTrack, PositionInterp, PositionKey, PositionTrack,
 };
@@ -16,25 +16,20 @@ fn times(name: &str, v: &JsValue) -> Result<Vec<f64>, JsValue> {
 /// `mode`: `"linear"`, `"hermite"`, `"catmull-rom"` or `"ease-in-out"`. Clamped outside the keys.
 #[wasm_bindgen(js_name = samplePositionTrack)]
 pub fn sample_position_track(
-    #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] key_times: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] values: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] tangents: JsValue,
-    mode: &str,
-    #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] at: JsValue,
+    key_times: NumberArray,
+    values: NumberArray,
+    tangents: NumberArray,
+    #[wasm_bindgen(unchecked_param_type = "'linear' | 'hermite' | 'catmull-rom' | 'ease-in-out'")] mode: JsValue,
+    at: NumberArray,
 ) -> Result<Vec<f64>, JsValue> {
     let t = times("times", &key_times)?;
     let v = args::numbers("values", &values, 3 * t.len())?;
     let g = args::numbers("tangents", &tangents, 3 * t.len())?;
-    let mode = match mode {
+    let mode = match args::choice("mode", &mode, &["linear", "hermite", "catmull-rom", "ease-in-out"])? {
         "linear" => PositionInterp::Linear,
         "hermite" => PositionInterp::Hermite,
         "catmull-rom" => PositionInterp::CatmullRom,
-        "ease-in-out" => PositionInterp::EaseInOut,
-        other => {
-            return Err(args::error(format!(
-                "mode must be \"linear\", \"hermite\", \"catmull-rom\" or \"ease-in-out\", got {other:?}"
-            )));
-        }
+        _ => PositionInterp::EaseInOut,
     };
     let keys = (0..t.len())
         .map(|i| PositionKey {
@@ -53,18 +48,17 @@ pub fn sample_position_track(
 /// `"squad"` or `"euler"` (naive yaw/pitch/roll interpolation, for comparison).
 #[wasm_bindgen(js_name = sampleOrientationTrack)]
 pub fn sample_orientation_track(
-    #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] key_times: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] rotations: JsValue,
-    mode: &str,
-    #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] at: JsValue,
+    key_times: NumberArray,
+    rotations: NumberArray,
+    #[wasm_bindgen(unchecked_param_type = "'slerp' | 'squad' | 'euler'")] mode: JsValue,
+    at: NumberArray,
 ) -> Result<Vec<f64>, JsValue> {
     let t = times("times", &key_times)?;
     let r = args::numbers("rotations", &rotations, 4 * t.len())?;
-    let mode = match mode {
+    let mode = match args::choice("mode", &mode, &["slerp", "squad", "euler"])? {
         "slerp" => OrientationInterp::Slerp,
         "squad" => OrientationInterp::Squad,
-        "euler" => OrientationInterp::Euler,
-        other => return Err(args::error(format!("mode must be \"slerp\", \"squad\" or \"euler\", got {other:?}"))),
+        _ => OrientationInterp::Euler,
     };
     let keys: Vec<OrientationKey> = (0..t.len())
         .map(|i| OrientationKey {

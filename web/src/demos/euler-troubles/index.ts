@@ -1,7 +1,6 @@
 // The troubles of Euler-angle interpolation (slide 12): the 360° period, two triples for one pose, and
 // the gimbal lock of (0°, 0°, 0°) → (90°, −90°, −90°), Euler interpolation against slerp, with gimbal rings.
 
-import { formatParam, readNumber, readNumbers } from '../../app/params';
 import { strings } from '../../app/strings';
 import { Colors, SceneBuilder } from '../../gpu/scene';
 import { slider } from '../../ui/controls';
@@ -9,6 +8,7 @@ import { h, replaceChildren } from '../../ui/dom';
 import { Plot } from '../../ui/plot';
 import { DEG, fieldset, fmt, fmtList, layout, player, plotCanvas, readout, view3d, yprSliders } from '../kit';
 import type { DemoContext } from '../types';
+import { readState, writeState, type Part } from './state';
 
 const S = strings(
   {
@@ -61,36 +61,30 @@ const S = strings(
   },
 );
 
-type Part = 'wrap' | 'twins' | 'lock';
 
 export async function mount(ctx: DemoContext): Promise<void> {
   const m = ctx.math;
   const s = S(ctx.page.lang);
   const p = ctx.page.search, inv = ctx.page.invalid;
-  const partRaw = p.get('part');
-  if (partRaw !== null && !['wrap', 'twins', 'lock'].includes(partRaw)) inv.push('part');
-  let part: Part = partRaw === 'twins' || partRaw === 'lock' ? partRaw : 'wrap';
-  let t = readNumber(p, 't', 0.5, 0, 1, inv);
-  const wrapEnds = readNumbers(p, 'wrap', [170, -170], -180, 180, inv);
-  const twin = readNumbers(p, 'twin', [30, 40, -20], -180, 180, inv);
-  const lockEnd = readNumbers(p, 'end', [90, -90, -90], -180, 180, inv);
+  const initial = readState(p, inv);
+  let { part, t, twin, lockEnd } = initial;
+  const wrapEnds = [...initial.wrap];
 
   const { host, view } = view3d(ctx, s('view'), { camera: { azimuth: 0.6, elevation: 0.35, distance: 9 } });
   const plot = new Plot(plotCanvas(s('plot')));
   const values = h('div');
   const note = h('p', { class: 'note' });
   const q = (a: readonly number[]) => m.yprToQuat((a[0] ?? 0) * DEG, (a[1] ?? 0) * DEG, (a[2] ?? 0) * DEG);
-  const lerp3 = (a: number[], b: number[], u: number) => a.map((v, i) => v + ((b[i] ?? 0) - v) * u);
+  const lerp3 = (a: readonly number[], b: readonly number[], u: number) => Array.from(m.lerpYpr(a, b, u));
   const plotFigure = h('figure', {}, plot.canvas, h('figcaption', {}, s('plot')));
   const partBoxes: Record<Part, HTMLElement> = { wrap: h('div'), twins: h('div'), lock: h('div') };
 
   /** The three gimbal rings of a yaw/pitch/roll triple (degrees) around a body at `x`. */
-  function rings(scene: SceneBuilder, a: number[], x: number): void {
-    const toY = m.quatFromAxisAngle([1, 0, 0], -Math.PI / 2);
-    const toX = m.quatFromAxisAngle([0, 1, 0], Math.PI / 2);
-    scene.body({ kind: 'ring', position: [x, 0, 0], rotation: m.quatMul(q([a[0]!, 0, 0]), toY), scale: 1.9, tint: Colors.y });
-    scene.body({ kind: 'ring', position: [x, 0, 0], rotation: m.quatMul(q([a[0]!, a[1]!, 0]), toX), scale: 1.65, tint: Colors.x });
-    scene.body({ kind: 'ring', position: [x, 0, 0], rotation: q(a), scale: 1.4, tint: Colors.z });
+  function rings(scene: SceneBuilder, a: readonly number[], x: number): void {
+    const r = m.gimbalRings((a[0] ?? 0) * DEG, (a[1] ?? 0) * DEG, (a[2] ?? 0) * DEG);
+    ([[Colors.y, 1.9], [Colors.x, 1.65], [Colors.z, 1.4]] as const).forEach(([tint, scale], k) => {
+      scene.body({ kind: 'ring', position: [x, 0, 0], rotation: r.subarray(4 * k, 4 * k + 4), scale, tint });
+    });
   }
 
   function trail(scene: SceneBuilder, f: (u: number) => ArrayLike<number>, x: number, color: readonly [number, number, number]): void {
@@ -162,12 +156,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
       ]));
     }
     void view.then((v) => v.setScene(scene.build()));
-    ctx.setUrlState({
-      part, t: formatParam(t, 4),
-      wrap: wrapEnds.map((v) => formatParam(v, 2)).join(','),
-      twin: twin.map((v) => formatParam(v, 2)).join(','),
-      end: lockEnd.map((v) => formatParam(v, 2)).join(','),
-    });
+    ctx.setUrlState(writeState({ part, t, wrap: wrapEnds, twin, lockEnd }));
   }
 
   const partSel = h('select', { name: 'part', 'aria-label': s('part') },
@@ -180,8 +169,8 @@ export async function mount(ctx: DemoContext): Promise<void> {
     onInput: (v) => { wrapEnds[i] = v; update(); },
   }).element);
   partBoxes.wrap.append(...wrapSliders);
-  partBoxes.twins.append(yprSliders(ctx, 'twin', twin, update).element);
-  partBoxes.lock.append(h('p', {}, s('end')), yprSliders(ctx, 'end', lockEnd, update).element);
+  partBoxes.twins.append(yprSliders(ctx, 'twin', twin, (v) => { twin = v; update(); }).element);
+  partBoxes.lock.append(h('p', {}, s('end')), yprSliders(ctx, 'end', lockEnd, (v) => { lockEnd = v; update(); }).element);
 
   layout(ctx, s('title'), s('lead'), [
     fieldset(s('part'), partSel, partBoxes.wrap, partBoxes.twins, partBoxes.lock),

@@ -2,7 +2,6 @@
 // side, α under the student's hand, the target's path picked or drawn by hand, both trajectories and the
 // distance to the target over time, and what changes with the frame rate.
 
-import { formatParam, readNumber } from '../../app/params';
 import { strings } from '../../app/strings';
 import { Colors, SceneBuilder } from '../../gpu/scene';
 import { slider } from '../../ui/controls';
@@ -11,6 +10,8 @@ import { prepare2d } from '../../ui/canvas2d';
 import { Plot } from '../../ui/plot';
 import { fieldset, fmt, layout, player, plotCanvas, readout, view3d } from '../kit';
 import type { DemoContext } from '../types';
+import { mean, padDistance, simulateFollow, targetVelocity } from './model';
+import { DURATION, FRAME_RATES, MAX_DRAWN_POINTS, readState, writeState, type PathKind } from './state';
 
 const S = strings(
   {
@@ -63,58 +64,12 @@ const S = strings(
   },
 );
 
-type PathKind = 'circle' | 'eight' | 'stop' | 'drawn';
-const DURATION = 8;
-
-/** The target's position at time `t` (seconds) on a path; drawn paths are polylines walked at constant speed. */
-function targetAt(kind: PathKind, t: number, drawn: number[][]): [number, number, number] {
-  const w = (2 * Math.PI) / DURATION;
-  if (kind === 'circle') return [3 * Math.cos(w * t), 0, 3 * Math.sin(w * t)];
-  if (kind === 'eight') return [3 * Math.sin(w * t), 0.3 * Math.sin(2 * w * t), 2 * Math.sin(2 * w * t)];
-  if (kind === 'stop') {
-    // Moves for 1 s, stops for 1 s, along a square.
-    const phase = t % 2, k = Math.floor(t / 2) % 4;
-    const f = Math.min(1, phase);
-    const s = f * f * (3 - 2 * f);
-    const corners = [[-2.5, -2.5], [2.5, -2.5], [2.5, 2.5], [-2.5, 2.5]];
-    const a = corners[k]!, b = corners[(k + 1) % 4]!;
-    return [a[0]! + (b[0]! - a[0]!) * s, 0, a[1]! + (b[1]! - a[1]!) * s];
-  }
-  if (drawn.length < 2) return [0, 0, 0];
-  const lens = drawn.slice(1).map((p, i) => Math.hypot(p[0]! - drawn[i]![0]!, p[1]! - drawn[i]![1]!));
-  const total = lens.reduce((x, y) => x + y, 0) || 1;
-  let d = ((t / DURATION) % 1) * total;
-  for (let i = 0; i < lens.length; i++) {
-    if (d <= lens[i]! || i === lens.length - 1) {
-      const f = lens[i]! > 0 ? Math.min(1, d / lens[i]!) : 0;
-      const a = drawn[i]!, b = drawn[i + 1]!;
-      return [a[0]! + (b[0]! - a[0]!) * f, 0, a[1]! + (b[1]! - a[1]!) * f];
-    }
-    d -= lens[i]!;
-  }
-  return [0, 0, 0];
-}
-
 export async function mount(ctx: DemoContext): Promise<void> {
   const m = ctx.math;
   const s = S(ctx.page.lang);
-  const p = ctx.page.search, inv = ctx.page.invalid;
-  const kindRaw = p.get('path');
-  if (kindRaw !== null && !['circle', 'eight', 'stop', 'drawn'].includes(kindRaw)) inv.push('path');
-  let kind: PathKind = (['circle', 'eight', 'stop', 'drawn'] as const).find((k) => k === kindRaw) ?? 'stop';
-  let alpha = readNumber(p, 'alpha', 0.08, 0.005, 0.95, inv);
-  let fps = readNumber(p, 'fps', 60, 10, 240, inv);
-  let useTau = p.get('tau') === '1';
-  let time = readNumber(p, 'time', 3, 0, DURATION, inv);
-  let drawn: number[][] = [];
-  const rawDrawn = p.get('pts');
-  if (rawDrawn) {
-    const nums = rawDrawn.split(',').map(Number);
-    if (nums.length % 2 === 0 && nums.length <= 400 && nums.every((v) => Number.isFinite(v) && Math.abs(v) <= 10)) {
-      for (let i = 0; i < nums.length; i += 2) drawn.push([nums[i]!, nums[i + 1]!]);
-    } else inv.push('pts');
-  }
-  if (kind === 'drawn' && drawn.length < 2) { kind = 'circle'; }
+  const initial = readState(ctx.page.search, ctx.page.invalid);
+  let { path: kind, alpha, fps, tau: useTau, time } = initial;
+  let drawn: number[][] = initial.drawn;
 
   const { host, view } = view3d(ctx, s('view'), { camera: { azimuth: 0.3, elevation: 0.9, distance: 12 } });
   const top = new Plot(plotCanvas(s('top'), true));
@@ -123,31 +78,13 @@ export async function mount(ctx: DemoContext): Promise<void> {
   const pad = h('canvas', { class: 'plot draw-pad', 'aria-label': s('draw') });
 
   const alphaFor = (rate: number) => (useTau ? m.alphaFromTimeConstant(0.25, 1 / rate) : alpha);
-
-  function simulate(rate: number) {
-    const n = Math.round(DURATION * rate);
-    const targets = new Float64Array(3 * n);
-    for (let i = 0; i < n; i++) targets.set(targetAt(kind, (i + 1) / rate, drawn), 3 * i);
-    const start = targetAt(kind, 0, drawn);
-    const a = alphaFor(rate);
-    return {
-      n, targets, start,
-      simple: m.followSimulate(start, targets, a, false),
-      predictive: m.followSimulate(start, targets, a, true),
-    };
-  }
-
-  const distances = (sim: ReturnType<typeof simulate>, cams: Float64Array) =>
-    Array.from({ length: sim.n }, (_, i) => Math.hypot(cams[3 * (i + 1)]! - sim.targets[3 * i]!, cams[3 * (i + 1) + 2]! - sim.targets[3 * i + 2]!, cams[3 * (i + 1) + 1]! - sim.targets[3 * i + 1]!));
-  const mean = (v: number[]) => v.reduce((x, y) => x + y, 0) / Math.max(1, v.length);
+  const simulate = (rate: number) => simulateFollow(m, { path: kind, drawn, alpha: alphaFor(rate), rate });
 
   function update(): void {
     const sim = simulate(fps);
     const i = Math.min(sim.n - 1, Math.max(0, Math.round(time * fps) - 1));
     const T = sim.targets.subarray(3 * i, 3 * i + 3);
-    const Tnext = sim.targets.subarray(3 * Math.min(sim.n - 1, i + 1), 3 * Math.min(sim.n - 1, i + 1) + 3);
-    const vel = [Tnext[0]! - T[0]!, Tnext[1]! - T[1]!, Tnext[2]! - T[2]!];
-    const heading = Math.hypot(...vel) > 1e-9 ? m.quatFromTwoVectors([0, 0, 1], vel) : [1, 0, 0, 0];
+    const heading = m.followHeading(targetVelocity(sim, i));
     const cam = (c: Float64Array) => c.subarray(3 * (i + 1), 3 * (i + 1) + 3);
     const lift = (c: ArrayLike<number>, y: number) => [c[0]!, c[1]! + y, c[2]!];
     const scene = new SceneBuilder().body({ position: T, rotation: heading, scale: 0.45, axes: 1.3 });
@@ -174,14 +111,14 @@ export async function mount(ctx: DemoContext): Promise<void> {
       ],
       markers: [{ x: T[0]!, y: T[2]!, color: '#f08c1a' }, { x: cam(sim.simple)[0]!, y: cam(sim.simple)[2]!, color: '#4a8cff' }, { x: cam(sim.predictive)[0]!, y: cam(sim.predictive)[2]!, color: '#a060f0' }],
     });
-    const ds = distances(sim, sim.simple), dp = distances(sim, sim.predictive);
+    const ds = Array.from(sim.lagSimple), dp = Array.from(sim.lagPredictive);
     const ts = Array.from({ length: sim.n }, (_, k) => (k + 1) / fps);
     dist.draw({
       x: [0, DURATION], y: [0, Math.max(1, ...ds, ...dp) * 1.1], xLabel: 's', yLabel: 'd',
       series: [{ xs: ts, ys: ds, color: '#4a8cff', label: s('simple') }, { xs: ts, ys: dp, color: '#a060f0', label: s('predictive') }],
       cursor: time,
     });
-    const table = [30, 60, 120].map((r) => { const x = simulate(r); return `${fmt(mean(distances(x, x.simple)), 3)} / ${fmt(mean(distances(x, x.predictive)), 3)}`; });
+    const table = [30, 60, 120].map((r) => { const x = simulate(r); return `${fmt(mean(x.lagSimple), 3)} / ${fmt(mean(x.lagPredictive), 3)}`; });
     replaceChildren(values, readout([
       ['α', 'alpha', fmt(alphaFor(fps), 4)],
       [`${s('lag')}: ${s('simple')}`, 'lag-simple', fmt(mean(ds), 3)],
@@ -189,10 +126,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
       [s('fpsTable'), 'fps-table', table.join('  |  ')],
     ]));
     drawPad();
-    ctx.setUrlState({
-      path: kind, alpha: formatParam(alpha, 4), fps: String(fps), tau: useTau ? '1' : '0', time: formatParam(time, 3),
-      ...(kind === 'drawn' ? { pts: drawn.map((q) => `${formatParam(q[0]!, 2)},${formatParam(q[1]!, 2)}`).join(',') } : {}),
-    });
+    ctx.setUrlState(writeState({ path: kind, alpha, fps, tau: useTau, time, drawn: drawn.map((q) => [q[0]!, q[1]!]) }));
   }
 
   function drawPad(): void {
@@ -211,7 +145,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
   pad.addEventListener('pointermove', (e) => {
     if (!drawing) return;
     const q = padPoint(e), last = drawn[drawn.length - 1]!;
-    if (Math.hypot(q[0]! - last[0]!, q[1]! - last[1]!) > 0.15 && drawn.length < 200) { drawn.push(q); drawPad(); }
+    if (padDistance(q, last) > 0.15 && drawn.length < MAX_DRAWN_POINTS) { drawn.push(q); drawPad(); }
   });
   pad.addEventListener('pointerup', () => {
     drawing = false;
@@ -225,7 +159,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
     if (v === 'drawn' && drawn.length < 2) { pathSel.value = kind; return; }
     kind = v; update();
   });
-  const fpsSel = h('select', { name: 'fps', 'aria-label': s('fps') }, ...[15, 30, 60, 120].map((r) => h('option', { value: String(r), selected: fps === r }, String(r))));
+  const fpsSel = h('select', { name: 'fps', 'aria-label': s('fps') }, ...FRAME_RATES.map((r) => h('option', { value: String(r), selected: fps === r }, String(r))));
   fpsSel.addEventListener('change', () => { fps = Number(fpsSel.value); update(); });
   const tauBox = h('input', { type: 'checkbox', name: 'tau', checked: useTau });
   tauBox.addEventListener('change', () => { useTau = tauBox.checked; update(); });

@@ -2,7 +2,6 @@
 // motion with p0, v0, p1, u0, u1 under the student's hands (drag the points and the velocity arrow, or type
 // numbers); a body moving along it and its speed stopping at u1; the same curve as a Bézier curve.
 
-import { formatParam, readNumbers } from '../../app/params';
 import { strings } from '../../app/strings';
 import { Colors, SceneBuilder } from '../../gpu/scene';
 import { slider, type Slider } from '../../ui/controls';
@@ -11,6 +10,7 @@ import { math, mo, row, sub, mi } from '../../ui/mathml';
 import { Plot } from '../../ui/plot';
 import { fieldset, fmt, layout, player, plotCanvas, readout, view3d } from '../kit';
 import type { DemoContext } from '../types';
+import { readState, writeState } from './state';
 
 const S = strings(
   {
@@ -52,9 +52,8 @@ export async function mount(ctx: DemoContext): Promise<void> {
   const m = ctx.math;
   const s = S(ctx.page.lang);
   const inv = ctx.page.invalid;
-  // p0, v0, p1, u0, u1, u
-  const st = readNumbers(ctx.page.search, 'ease', [-2, 3, 2, 0.5, 3, 1.5], -10, 10, inv);
-  if (!(st[4]! > st[3]!)) { inv.push('ease'); st.splice(0, 6, -2, 3, 2, 0.5, 3, 1.5); }
+  // p0, v0, p1, u0, u1, u: the demo's own copy, changed by the sliders and by dragging.
+  const st: number[] = [...readState(ctx.page.search, inv).ease];
 
   const { host, view } = view3d(ctx, s('view'), { camera: { azimuth: 0.2, elevation: 0.5, distance: 9 }, tall: false });
   const basisPlot = new Plot(plotCanvas(s('basis')));
@@ -118,7 +117,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
       ["q'(u₁)", 'v-end', fmt(m.easeInVelocity(p0, v0, p1, u0, u1, u1) as number)],
       [s('diff'), 'bezier-diff', maxDiff.toExponential(2)],
     ]));
-    ctx.setUrlState({ ease: st.map((v) => formatParam(v, 3)).join(',') });
+    ctx.setUrlState(writeState({ ease: [st[0]!, st[1]!, st[2]!, st[3]!, st[4]!, st[5]!] }));
   }
 
   // The basis and its table do not depend on the state: draw once.

@@ -2,7 +2,6 @@
 // ease in/out or linear for position, slerp or squad for orientation, Euler angles for comparison; play,
 // pause, scrub; export and import as JSON. The model lives in model.ts; sampling is anim-core's.
 
-import { formatParam, readNumber } from '../../app/params';
 import { strings } from '../../app/strings';
 import { Colors, SceneBuilder } from '../../gpu/scene';
 import { prepare2d } from '../../ui/canvas2d';
@@ -10,7 +9,8 @@ import { button, slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
 import { DEG, fieldset, fmt, fmtList, layout, player, readout, view3d, yprSliders } from '../kit';
 import type { DemoContext } from '../types';
-import { DEFAULT_ANIMATION, ORIENTATION_MODES, POSITION_MODES, fromJson, sortKeys, timesDistinct, toJson, type Animation } from './model';
+import { readState, writeState } from './state';
+import { ORIENTATION_MODES, POSITION_MODES, fromJson, sortKeys, timesDistinct, toJson, type Animation } from './model';
 
 const S = strings(
   {
@@ -65,12 +65,9 @@ export async function mount(ctx: DemoContext): Promise<void> {
   const m = ctx.math;
   const s = S(ctx.page.lang);
   const inv = ctx.page.invalid;
-  let anim: Animation = structuredClone(DEFAULT_ANIMATION);
-  const rawAnim = ctx.page.search.get('anim');
-  if (rawAnim) {
-    try { anim = fromJson(rawAnim); } catch { inv.push('anim'); }
-  }
-  let t = readNumber(ctx.page.search, 'time', 1, 0, anim.duration, inv);
+  const initial = readState(ctx.page.search, inv);
+  let anim: Animation = initial.anim;
+  let t = initial.time;
   let selected = 0;
 
   const { host, view } = view3d(ctx, s('view'), { camera: { azimuth: 0.5, elevation: 0.55, distance: 11 } });
@@ -121,7 +118,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
       [s('orientation'), 'orientation', fmtList(ori)],
     ]));
     jsonOut.value = toJson(anim);
-    ctx.setUrlState({ time: formatParam(t, 3), anim: JSON.stringify({ format: 'animation-basics-keyframes', version: 1, ...anim }) });
+    ctx.setUrlState(writeState({ anim, time: t }));
   }
 
   function update(): void {
@@ -143,7 +140,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
     replaceChildren(keyBox,
       h('p', { 'data-value': 'selected' }, `#${selected + 1} / ${anim.keys.length}`),
       timeS.element, vec(s('position'), k.position, -5, 5),
-      h('p', { class: 'caption' }, s('orientation')), yprSliders(ctx, 'key', k.ypr, redraw).element,
+      h('p', { class: 'caption' }, s('orientation')), yprSliders(ctx, 'key', k.ypr, (v) => { k.ypr = v; redraw(); }).element,
       anim.position === 'hermite' ? vec(s('tangent'), k.tangent, -6, 6) : null);
   }
 

@@ -45,8 +45,17 @@ export function timesDistinct(keys: Key[]): boolean {
   return sortKeys(keys).every((k, i, a) => i === 0 || k.time > a[i - 1]!.time);
 }
 
+/** The exported form, its fields always in one order (so that equal animations give equal text). */
+export function exportable(a: Animation): object {
+  return {
+    format: 'animation-basics-keyframes', version: 1, duration: a.duration, position: a.position, orientation: a.orientation,
+    keys: a.keys.map((k) => ({ time: k.time, position: k.position, ypr: k.ypr, tangent: k.tangent })),
+  };
+}
+
+/** The JSON a student exports (and imports back with [`fromJson`]). */
 export function toJson(a: Animation): string {
-  return JSON.stringify({ format: 'animation-basics-keyframes', version: 1, ...a }, null, 2);
+  return JSON.stringify(exportable(a), null, 2);
 }
 
 const triple = (v: unknown, what: string): [number, number, number] => {

@@ -2,7 +2,6 @@
 // of two rotation matrices is not a rotation — its determinant and column lengths, what it does to the
 // body's axes, next to the nearest true rotation and the slerp midpoint.
 
-import { formatParam, readNumber } from '../../app/params';
 import { strings } from '../../app/strings';
 import { Colors, SceneBuilder } from '../../gpu/scene';
 import { slider } from '../../ui/controls';
@@ -10,6 +9,7 @@ import { h, replaceChildren } from '../../ui/dom';
 import { frac, math, matrix, matrix3, mn, mo } from '../../ui/mathml';
 import { DEG, fieldset, fmt, fmtList, layout, readout, view3d } from '../kit';
 import type { DemoContext } from '../types';
+import { readState, writeState } from './state';
 
 const S = strings(
   {
@@ -66,12 +66,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
   const m = ctx.math;
   const s = S(ctx.page.lang);
   const p = ctx.page.search, inv = ctx.page.invalid;
-  const partRaw = p.get('part');
-  if (partRaw !== null && partRaw !== 'up' && partRaw !== 'avg') inv.push('part');
-  let part: 'up' | 'avg' = partRaw === 'up' ? 'up' : 'avg';
-  let azimuth = readNumber(p, 'az', 40, -180, 180, inv);
-  let height = readNumber(p, 'h', 1.5, -3, 3, inv);
-  let upRoll = readNumber(p, 'roll', 0, -180, 180, inv);
+  let { part, azimuth, height, upRoll } = readState(p, inv);
 
   const { host, view } = view3d(ctx, s('view'), { camera: { azimuth: 0.8, elevation: 0.45, distance: 9 } });
   const values = h('div');
@@ -84,7 +79,9 @@ export async function mount(ctx: DemoContext): Promise<void> {
     avgBox.hidden = part !== 'avg';
     const scene = new SceneBuilder();
     if (part === 'up') {
-      const camPos = [4 * Math.sin(azimuth * DEG), height, 4 * Math.cos(azimuth * DEG)];
+      // On a circle of radius 4 around the target: +z·4 turned by the azimuth, lifted by the height.
+      const around = m.quatRotate(m.yprToQuat(azimuth * DEG, 0, 0), [0, 0, 4]);
+      const camPos = [around[0]!, height, around[2]!];
       const target = [0, 0, 0];
       const forward = target.map((v, i) => v - camPos[i]!);
       // "Up": the world y, turned about the view direction by the slider.
@@ -106,7 +103,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
     } else {
       const ry = m.yprToMat3(90 * DEG, 0, 0);
       const rz = m.yprToMat3(0, 0, 90 * DEG);
-      const avg = ry.map((v, i) => (v + rz[i]!) / 2);
+      const avg = m.mat3Average(ry, rz);
       const d = m.mat3Defect(avg);
       const near = m.nearestRotation(avg);
       const mid = m.slerpShortest(m.mat3ToQuat(ry), m.mat3ToQuat(rz), 0.5);
@@ -116,7 +113,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
       // Where the average sends the body axes: its columns, as arrows from the origin.
       [Colors.x, Colors.y, Colors.z].forEach((c, k) => {
         const col = [avg[k]!, avg[3 + k]!, avg[6 + k]!];
-        scene.body({ kind: 'arrow', rotation: m.quatFromTwoVectors([0, 1, 0], col), scale: 2 * Math.hypot(...col), tint: c });
+        scene.body({ kind: 'arrow', rotation: m.quatFromTwoVectors([0, 1, 0], col), scale: 2 * d.columnLengths[k]!, tint: c });
       });
       note.textContent = s('avgNote');
       replaceChildren(formula, math(
@@ -133,7 +130,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
       ]));
     }
     void view.then((v) => v.setScene(scene.build()));
-    ctx.setUrlState({ part, az: formatParam(azimuth, 2), h: formatParam(height, 2), roll: formatParam(upRoll, 2) });
+    ctx.setUrlState(writeState({ part, azimuth, height, upRoll }));
   }
 
   const partSel = h('select', { name: 'part', 'aria-label': s('part') },

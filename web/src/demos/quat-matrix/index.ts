@@ -1,7 +1,6 @@
 // Quaternion → matrix → quaternion (slide 17): the slide's formulas with the current numbers, which
 // branch the robust conversion took and why, and how the naive trace formula fails near 180°.
 
-import { formatParam, readNumber, readNumbers } from '../../app/params';
 import { strings } from '../../app/strings';
 import { Colors, SceneBuilder } from '../../gpu/scene';
 import { slider } from '../../ui/controls';
@@ -10,6 +9,7 @@ import { math, matrix3, mo, quaternion, sub } from '../../ui/mathml';
 import { Plot } from '../../ui/plot';
 import { DEG, fieldset, fmt, fmtList, layout, plotCanvas, readout, slideNote, view3d } from '../kit';
 import type { DemoContext } from '../types';
+import { readState, writeState } from './state';
 
 const S = strings(
   {
@@ -52,18 +52,17 @@ export async function mount(ctx: DemoContext): Promise<void> {
   const m = ctx.math;
   const s = S(ctx.page.lang);
   const inv = ctx.page.invalid;
-  const dir = readNumbers(ctx.page.search, 'axis', [35, 20], -180, 180, inv);
-  let angle = readNumber(ctx.page.search, 'angle', 179.9999, 0, 360, inv);
+  const { dir, angle: angle0 } = readState(ctx.page.search, inv);
+  let angle = angle0;
 
   const { host, view } = view3d(ctx, s('view'), { camera: { azimuth: 0.7, elevation: 0.35, distance: 6.5 } });
   const formulas = h('div', { class: 'formula' });
   const values = h('div');
   const plot = new Plot(plotCanvas(s('plot')));
 
-  const axisOf = () => {
-    const [az, el] = [dir[0]! * DEG, dir[1]! * DEG];
-    return [Math.cos(el) * Math.sin(az), Math.sin(el), Math.cos(el) * Math.cos(az)];
-  };
+  // The axis from its azimuth and elevation: +z turned by yaw = azimuth, then pitched up by the elevation
+  // (the lecture's pitch turns the nose down, hence −elevation).
+  const axisOf = () => Array.from(m.quatRotate(m.yprToQuat(dir[0]! * DEG, -dir[1]! * DEG, 0), [0, 0, 1]));
 
   function update(): void {
     const axis = axisOf();
@@ -104,7 +103,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
       series: [{ xs, ys, color: '#e5534b', label: 'naive' }, { xs, ys: yr, color: '#46b45a', label: 'robust' }],
       ...(angle < 180 ? { cursor: Math.log10(Math.max(1e-9, 180 - angle)) } : {}),
     });
-    ctx.setUrlState({ axis: dir.map((v) => formatParam(v, 2)).join(','), angle: formatParam(angle, 6) });
+    ctx.setUrlState(writeState({ dir, angle }));
   }
 
   const sliders = [

@@ -1,7 +1,7 @@
 // Quaternions (slides 13–16): a calculator with the exercises' q_α, q_β, q_γ as presets, an exercise mode
 // that checks a typed answer, the i, j, k table, v ↦ q·v·q⁻¹ in 3D, axis–angle ↔ quaternion, q and −q.
 
-import { formatParam, readNumber, readNumbers } from '../../app/params';
+import { formatParam } from '../../app/params';
 import { strings } from '../../app/strings';
 import { Colors, SceneBuilder } from '../../gpu/scene';
 import { button, slider } from '../../ui/controls';
@@ -10,6 +10,8 @@ import { parseExpression } from '../../ui/expr';
 import { math, mathInline, mi, mo, quaternionInline, row, sup } from '../../ui/mathml';
 import { DEG, fieldset, fmt, fmtList, layout, readout, view3d } from '../kit';
 import type { DemoContext } from '../types';
+import { EXERCISES, PRESETS, type Op } from './model';
+import { readState, writeState } from './state';
 
 const S = strings(
   {
@@ -62,30 +64,14 @@ const S = strings(
   },
 );
 
-const R = Math.SQRT1_2;
-const PRESETS: Record<string, number[]> = {
-  'q_α': [R, 0, R, 0], 'q_β': [R, 0, 0, R], 'q_γ': [2, 0, 0, 0], '1': [1, 0, 0, 0], i: [0, 1, 0, 0], j: [0, 0, 1, 0], k: [0, 0, 0, 1],
-};
-
-type Op = 'add' | 'sub' | 'mul' | 'conj' | 'norm' | 'inv';
-/** The exercises of slide 15, in its order. */
-const EXERCISES: [Op, string, string?][] = [
-  ['add', 'q_α', 'q_β'], ['sub', 'q_α', 'q_β'], ['add', 'q_α', 'q_γ'], ['sub', 'q_α', 'q_γ'],
-  ['mul', 'q_α', 'q_β'], ['mul', 'q_β', 'q_α'], ['mul', 'q_α', 'q_γ'], ['mul', 'q_γ', 'q_α'],
-  ['conj', 'q_α'], ['conj', 'q_β'], ['conj', 'q_γ'], ['norm', 'q_α'], ['norm', 'q_β'], ['norm', 'q_γ'],
-  ['inv', 'q_α'], ['inv', 'q_β'], ['inv', 'q_γ'],
-];
-
 export async function mount(ctx: DemoContext): Promise<void> {
   const m = ctx.math;
   const s = S(ctx.page.lang);
   const p = ctx.page.search, inv = ctx.page.invalid;
-  const a = readNumbers(p, 'a', PRESETS.q_α!, -1e6, 1e6, inv);
-  const b = readNumbers(p, 'b', PRESETS.q_β!, -1e6, 1e6, inv);
-  const axis = readNumbers(p, 'axis', [0, 1, 0], -1e3, 1e3, inv);
-  let angle = readNumber(p, 'angle', 90, -360, 360, inv);
-  let negate = p.get('neg') === '1';
-  let exercise = Math.round(readNumber(p, 'ex', 4, 0, EXERCISES.length - 1, inv));
+  // The demo's own copies: the inputs and presets write into a, b and axis.
+  const initial = readState(p, inv);
+  const a = [...initial.a], b = [...initial.b], axis = [...initial.axis];
+  let { angle, negate, exercise } = initial;
 
   const { host, view } = view3d(ctx, s('view'), { camera: { azimuth: 0.7, elevation: 0.4, distance: 6 } });
   const results = h('div');
@@ -182,10 +168,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
     updateCalc();
     updateRotation();
     updateExercise();
-    ctx.setUrlState({
-      a: a.map((v) => formatParam(v, 6)).join(','), b: b.map((v) => formatParam(v, 6)).join(','),
-      axis: axis.map((v) => formatParam(v, 4)).join(','), angle: formatParam(angle, 2), neg: negate ? '1' : '0', ex: String(exercise),
-    });
+    ctx.setUrlState(writeState({ a, b, axis, angle, negate, exercise }));
   }
 
   const quatInputs = (name: string, q: number[], list: HTMLInputElement[]) => h('div', { class: 'row quat-in' },

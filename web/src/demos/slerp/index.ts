@@ -30,8 +30,8 @@ export async function mount(ctx: DemoContext): Promise<void> {
     const q0 = q(state.a);
     const q1 = q(state.b);
     // lerp and nlerp take the same q1 as slerp does, so all three run between the same two quaternions.
-    const dot = q0.reduce((acc, v, i) => acc + v * (q1[i] ?? 0), 0);
-    const q1used = state.way === 'short' && dot < 0 ? q1.map((v) => -v) : q1;
+    const dot = m.quatDot(q0, q1);
+    const q1used = state.way === 'short' ? m.shortestEnd(q0, q1) : q1;
     const ql = m.lerp(q0, q1used, state.t);
     const qn = m.nlerp(q0, q1used, state.t);
     const qs = interp(q0, q1, state.t);
@@ -80,7 +80,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
       ],
       cursor: state.t,
     });
-    const phi = 2 * Math.atan2(Math.hypot(...q0.map((v, i) => v - (q1[i] ?? 0))), Math.hypot(...q0.map((v, i) => v + (q1[i] ?? 0))));
+    const phi = m.quatAngle4d(q0, q1);
     replaceChildren(
       values,
       readout([
@@ -107,8 +107,8 @@ export async function mount(ctx: DemoContext): Promise<void> {
   way.addEventListener('change', () => { state.way = way.value === 'slide' ? 'slide' : 'short'; update(); });
 
   layout(ctx, L('slerpTitle'), L('slerpLead'), [
-    fieldset(L('slerpStart'), yprSliders(ctx, 'a', state.a, update).element),
-    fieldset(L('slerpEnd'), yprSliders(ctx, 'b', state.b, update).element),
+    fieldset(L('slerpStart'), yprSliders(ctx, 'a', state.a, (v) => { state.a = v; update(); }).element),
+    fieldset(L('slerpEnd'), yprSliders(ctx, 'b', state.b, (v) => { state.b = v; update(); }).element),
     fieldset(L('slerpCurrent'), tSlider.element, h('div', { class: 'row' }, play, h('label', {}, s('way'), ' ', way)), values),
   ], [
     host,

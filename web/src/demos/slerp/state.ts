@@ -1,13 +1,13 @@
 // The slerp demo's state: two yaw/pitch/roll triples in degrees, t, and which way slerp goes.
 
-import { formatParam, readNumber, readNumbers } from '../../app/params';
+import { choice, num, readParams, triple, writeParams, type Schema } from '../../app/params';
 
 export type Way = 'short' | 'slide';
 
 export interface SlerpState {
-  /** Start orientation: yaw, pitch, roll in degrees. */
+  /** Start orientation: yaw, pitch, roll in degrees (`q0=` in the URL). */
   a: [number, number, number];
-  /** End orientation: yaw, pitch, roll in degrees. */
+  /** End orientation: yaw, pitch, roll in degrees (`q1=`). */
   b: [number, number, number];
   /** Interpolation parameter in [0, 1]. */
   t: number;
@@ -15,23 +15,14 @@ export interface SlerpState {
   way: Way;
 }
 
-/** The defaults; the renderer's reference image (crates/anim-render/tests/slerp_scene.rs) uses the same. */
-export const DEFAULT_STATE: SlerpState = { a: [-30, 0, 0], b: [120, -35, 60], t: 0.5, way: 'short' };
+/** The URL parameters; the defaults are the renderer's reference image's (crates/anim-render/tests/slerp_scene.rs). */
+export const SCHEMA: Schema<SlerpState> = {
+  a: triple([-30, 0, 0], -180, 180).at('q0'),
+  b: triple([120, -35, 60], -180, 180).at('q1'),
+  t: num(0.5, 0, 1, 4),
+  way: choice<Way>(['short', 'slide'], 'short'),
+};
 
-const triple = (v: number[]): [number, number, number] => [v[0] ?? 0, v[1] ?? 0, v[2] ?? 0];
-
-export function readState(p: URLSearchParams, invalid: string[]): SlerpState {
-  const way = p.get('way');
-  if (way !== null && way !== 'short' && way !== 'slide') invalid.push('way');
-  return {
-    a: triple(readNumbers(p, 'q0', DEFAULT_STATE.a, -180, 180, invalid)),
-    b: triple(readNumbers(p, 'q1', DEFAULT_STATE.b, -180, 180, invalid)),
-    t: readNumber(p, 't', DEFAULT_STATE.t, 0, 1, invalid),
-    way: way === 'slide' ? 'slide' : 'short',
-  };
-}
-
-export function writeState(s: SlerpState): Record<string, string> {
-  const list = (v: readonly number[]) => v.map((x) => formatParam(x, 2)).join(',');
-  return { q0: list(s.a), q1: list(s.b), t: formatParam(s.t, 4), way: s.way };
-}
+export const DEFAULT_STATE: SlerpState = readParams(SCHEMA, new URLSearchParams(), []);
+export const readState = (p: URLSearchParams, invalid: string[]): SlerpState => readParams(SCHEMA, p, invalid);
+export const writeState = (s: SlerpState): Record<string, string> => writeParams(SCHEMA, s);

@@ -2,7 +2,6 @@
 // rotation built one step at a time about the moving axes (yaw, pitch, roll) or the fixed axes (roll,
 // pitch, yaw), arriving at the same pose; the aviation convention as a switch.
 
-import { formatParam, readNumber, readNumbers } from '../../app/params';
 import { strings } from '../../app/strings';
 import { Colors, SceneBuilder } from '../../gpu/scene';
 import { button } from '../../ui/controls';
@@ -10,6 +9,7 @@ import { h, replaceChildren } from '../../ui/dom';
 import { math, matrix, matrix3, mo, row, sub } from '../../ui/mathml';
 import { DEG, fieldset, fmt, fmtList, layout, readout, slideNote, view3d, yprSliders } from '../kit';
 import type { DemoContext } from '../types';
+import { readState, writeState } from './state';
 
 const S = strings(
   {
@@ -46,20 +46,15 @@ const S = strings(
   },
 );
 
-type Order = 'moving' | 'fixed';
 
 export async function mount(ctx: DemoContext): Promise<void> {
   const m = ctx.math;
   const s = S(ctx.page.lang);
   const p = ctx.page.search;
   const inv = ctx.page.invalid;
-  const angles = readNumbers(p, 'ypr', [40, -25, 30], -180, 180, inv);
-  let step = readNumber(p, 'step', 3, 0, 3, inv);
-  step = Math.round(step);
-  const orderRaw = p.get('order');
-  if (orderRaw !== null && orderRaw !== 'moving' && orderRaw !== 'fixed') inv.push('order');
-  let order: Order = orderRaw === 'fixed' ? 'fixed' : 'moving';
-  let aviation = p.get('aviation') === '1';
+  const state = readState(p, inv);
+  let angles = state.ypr;
+  let { step, order, aviation } = state;
 
   const { host, view } = view3d(ctx, s('view'), { camera: { azimuth: 0.75, elevation: 0.35, distance: 7 } });
   const formula = h('div', { class: 'formula' });
@@ -114,7 +109,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
       [s('back'), 'back', Array.from(back, (v) => `${fmt(v / DEG, 2)}°`).join(', ')],
       ['det M_R', 'det', fmt(m.mat3Determinant(M), 6)],
     ]), aviation ? h('p', { class: 'note' }, s('avNote')) : null);
-    ctx.setUrlState({ ypr: angles.map((v) => formatParam(v, 2)).join(','), step: String(step), order, aviation: aviation ? '1' : '0' });
+    ctx.setUrlState(writeState({ ypr: angles, step, order, aviation }));
   }
 
   const av = h('input', { type: 'checkbox', name: 'aviation', checked: aviation });
@@ -126,7 +121,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
   const stepButtons = [0, 1, 2, 3].map((k) => button(String(k), () => { step = k; update(); }, { class: 'small', 'data-step': String(k) }));
 
   layout(ctx, s('title'), s('lead'), [
-    fieldset(s('angles'), yprSliders(ctx, 'ypr', angles, update).element, h('label', { class: 'check' }, av, ' ', s('aviation'))),
+    fieldset(s('angles'), yprSliders(ctx, 'ypr', angles, (v) => { angles = v; update(); }).element, h('label', { class: 'check' }, av, ' ', s('aviation'))),
     fieldset(s('steps'), orderSel, h('div', { class: 'row' }, `${s('step')}: `, ...stepButtons, stepLabel)),
     fieldset(s('matrix'), values),
   ], [host, h('figure', {}, formula, slideNote(s('misprint')))]);

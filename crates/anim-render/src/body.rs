@@ -1,0 +1,416 @@
+//! The scene's data contract: one body record, the kinds of body, and how a frame's bodies become
+//! instanced draws. Everything here is plain data, testable without a GPU.
+
+use bytemuck::{Pod, Zeroable};
+
+/// One body of the scene, exactly as it crosses the JS boundary and sits in the GPU's instance buffer:
+/// [`BODY_FLOATS`] `f32`s, in this order.
+///
+/// | floats | field |
+/// |---|---|
+/// | 0–2 | `position` x, y, z |
+/// | 3 | `scale` |
+/// | 4–7 | `rotation`, a quaternion `w, x, y, z` (scalar first; normalised on the GPU, zero draws unrotated) |
+/// | 8–10 | `tint`, linear RGB |
+/// | 11 | `tint_amount`: 0 keeps the mesh's own colours, 1 paints it flat in the tint |
+/// | 12 | `kind`: a [`Kind`] as a float |
+/// | 13 | `opacity`: 1 opaque; below [`OPAQUE_THRESHOLD`] drawn translucent after everything opaque |
+/// | 14 | `axes`: body-axes length in units of the scale (0: none) |
+/// | 15 | `up`: "up" arrow length in units of the scale (0: none) |
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
+pub struct Body {
+    /// Where the body's origin is, world units.
+    pub position: [f32; 3],
+    /// Uniform scale of the mesh.
+    pub scale: f32,
+    /// Orientation quaternion `w, x, y, z`.
+    pub rotation: [f32; 4],
+    /// Flat colour, linear RGB.
+    pub tint: [f32; 3],
+    /// How much of the tint replaces the mesh's colours, 0–1.
+    pub tint_amount: f32,
+    /// The mesh: a [`Kind`] as a float (the record is all floats, so one buffer carries it).
+    pub kind: f32,
+    /// 1 opaque, less is translucent.
+    pub opacity: f32,
+    /// Body-axes length in units of the scale; 0 draws none.
+    pub axes: f32,
+    /// "Up" arrow length in units of the scale; 0 draws none.
+    pub up: f32,
+}
+
+/// Floats per [`Body`]: the stride of [`crate::Renderer::set_bodies`]'s slice.
+pub const BODY_FLOATS: usize = size_of::<Body>() / size_of::<f32>();
+
+/// Floats per line vertex in [`crate::Renderer::set_lines`]: position x, y, z; colour, linear RGB.
+pub const LINE_VERTEX_FLOATS: usize = 6;
+
+/// Opacity at or above which a body is drawn opaque (writing depth); below it, translucent. Just under 1,
+/// so that an opacity of 1 that went through an `f32` conversion still counts as opaque.
+pub const OPAQUE_THRESHOLD: f32 = 0.999;
+
+/// The meshes a body can be.
+#[repr(u32)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    /// The airplane: nose +z, top +y, left wing +x.
+    Airplane = 0,
+    /// The spaceship-like camera: lens +z, fin on top +y.
+    Camera = 1,
+    /// A gimbal ring of radius 1 about its local z axis.
+    Ring = 2,
+    /// A sphere of radius 1 (points, the unit sphere).
+    Sphere = 3,
+    /// An arrow of length 1 along local +y (a vector, the "up" direction).
+    Arrow = 4,
+}
+
+impl Kind {
+    /// Every kind, in the order of their numbers (the renderer's meshes are in this order too).
+    pub const ALL: [Kind; 5] = [Kind::Airplane, Kind::Camera, Kind::Ring, Kind::Sphere, Kind::Arrow];
+
+    /// The kind with number `v`, or `None` for anything that is not one of them exactly.
+    #[must_use]
+    pub fn from_f32(v: f32) -> Option<Kind> {
+        Self::ALL.into_iter().find(|k| *k as u32 as f32 == v)
+    }
+}
+
+impl Body {
+    /// A body of `kind` at the origin, unrotated, opaque, scale 1, no tint, axes or arrow.
+    #[must_use]
+    pub fn new(kind: Kind) -> Self {
+        Self {
+            position: [0.0; 3],
+            scale: 1.0,
+            rotation: [1.0, 0.0, 0.0, 0.0],
+            tint: [0.0; 3],
+            tint_amount: 0.0,
+            kind: kind as u32 as f32,
+            opacity: 1.0,
+            axes: 0.0,
+            up: 0.0,
+        }
+    }
+
+    /// The same body at `p`.
+    #[must_use]
+    pub fn at(mut self, p: [f32; 3]) -> Self {
+        self.position = p;
+        self
+    }
+
+    /// The same body turned by the quaternion `w, x, y, z`.
+    #[must_use]
+    pub fn rotated(mut self, wxyz: [f32; 4]) -> Self {
+        self.rotation = wxyz;
+        self
+    }
+
+    /// The same body scaled by `s`.
+    #[must_use]
+    pub fn scaled(mut self, s: f32) -> Self {
+        self.scale = s;
+        self
+    }
+
+    /// The same body tinted `rgb` (linear) by `amount`.
+    #[must_use]
+    pub fn tinted(mut self, rgb: [f32; 3], amount: f32) -> Self {
+        self.tint = rgb;
+        self.tint_amount = amount;
+        self
+    }
+
+    /// The same body with opacity `o`.
+    #[must_use]
+    pub fn with_opacity(mut self, o: f32) -> Self {
+        self.opacity = o;
+        self
+    }
+
+    /// The same body with body axes of length `len` (in units of the scale).
+    #[must_use]
+    pub fn with_axes(mut self, len: f32) -> Self {
+        self.axes = len;
+        self
+    }
+
+    /// The same body with an "up" arrow of length `len` (in units of the scale).
+    #[must_use]
+    pub fn with_up(mut self, len: f32) -> Self {
+        self.up = len;
+        self
+    }
+
+    /// Whether it is drawn in the translucent pass (see [`OPAQUE_THRESHOLD`]).
+    #[must_use]
+    pub fn is_translucent(&self) -> bool {
+        self.opacity < OPAQUE_THRESHOLD
+    }
+}
+
+/// Why [`bodies_from_floats`] or [`check_lines`] refused its input; the renderer is left as it was.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SceneDataError {
+    /// The slice's length is not a multiple of the record size.
+    Length {
+        /// How many floats were given.
+        floats: usize,
+        /// The record size they must be a multiple of.
+        record: usize,
+    },
+    /// A value is NaN or infinite: record `record`, float `index` within it.
+    NonFinite {
+        /// Which record.
+        record: usize,
+        /// Which float of it.
+        index: usize,
+    },
+    /// A body's kind is not one of [`Kind::ALL`].
+    Kind {
+        /// Which body.
+        record: usize,
+        /// The number it gave.
+        kind: f32,
+    },
+}
+
+impl core::fmt::Display for SceneDataError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self {
+            Self::Length { floats, record } => write!(f, "{floats} floats is not a multiple of {record}"),
+            Self::NonFinite { record, index } => write!(f, "item {record}, float {index} is not a finite number"),
+            Self::Kind { record, kind } => {
+                write!(f, "body {record} has kind {kind}, not one of 0–{}", Kind::ALL.len() - 1)
+            }
+        }
+    }
+}
+
+impl std::error::Error for SceneDataError {}
+
+fn check_records(data: &[f32], record: usize) -> Result<(), SceneDataError> {
+    if data.len() % record != 0 {
+        return Err(SceneDataError::Length { floats: data.len(), record });
+    }
+    if let Some(i) = data.iter().position(|v| !v.is_finite()) {
+        return Err(SceneDataError::NonFinite { record: i / record, index: i % record });
+    }
+    Ok(())
+}
+
+/// The bodies in a flat slice of [`BODY_FLOATS`] floats each, checked: whole records, finite, known kinds.
+///
+/// # Errors
+/// [`SceneDataError`] for the first thing wrong.
+pub fn bodies_from_floats(data: &[f32]) -> Result<&[Body], SceneDataError> {
+    check_records(data, BODY_FLOATS)?;
+    let bodies: &[Body] = bytemuck::cast_slice(data);
+    if let Some((record, b)) = bodies.iter().enumerate().find(|(_, b)| Kind::from_f32(b.kind).is_none()) {
+        return Err(SceneDataError::Kind { record, kind: b.kind });
+    }
+    Ok(bodies)
+}
+
+/// Checks a line list: whole segments (two vertices of [`LINE_VERTEX_FLOATS`]), finite values.
+///
+/// # Errors
+/// [`SceneDataError`] for the first thing wrong.
+pub fn check_lines(data: &[f32]) -> Result<(), SceneDataError> {
+    check_records(data, 2 * LINE_VERTEX_FLOATS)
+}
+
+/// What an instance is drawn with: a body's own mesh, its axes, or its up arrow (the arrow mesh again).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Mesh {
+    /// The mesh of a [`Kind`].
+    Kind(Kind),
+    /// The body axes (three arrows in the axis colours).
+    Axes,
+}
+
+/// One instanced draw: a mesh and a run of instances in the instance buffer.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Draw {
+    /// What to draw.
+    pub mesh: Mesh,
+    /// First instance.
+    pub first: u32,
+    /// How many.
+    pub count: u32,
+}
+
+/// The instances of one frame and its draws, grouped by pass and mesh: one instanced draw per mesh and
+/// pass. Kept between frames so that steady-state frames allocate nothing.
+#[derive(Clone, Debug, Default)]
+pub struct DrawList {
+    /// Instance records in draw order: bodies, and their axes and up arrows as extra instances (scaled by
+    /// the length, in the mesh's own colours).
+    pub instances: Vec<Body>,
+    /// Draws of the opaque pass.
+    pub opaque: Vec<Draw>,
+    /// Draws of the translucent pass (after the opaque one, without writing depth).
+    pub translucent: Vec<Draw>,
+}
+
+impl DrawList {
+    /// Regroups `bodies` into instances and draws, replacing what was there.
+    pub fn rebuild(&mut self, bodies: &[Body]) {
+        self.instances.clear();
+        self.opaque.clear();
+        self.translucent.clear();
+        for translucent in [false, true] {
+            for set in InstanceSet::IN_DRAW_ORDER {
+                let first = self.instances.len() as u32;
+                for b in bodies.iter().filter(|b| b.is_translucent() == translucent) {
+                    if let Some(instance) = set.instance_of(b) {
+                        self.instances.push(instance);
+                    }
+                }
+                let count = self.instances.len() as u32 - first;
+                if count > 0 {
+                    let draw = Draw { mesh: set.mesh(), first, count };
+                    if translucent { self.translucent.push(draw) } else { self.opaque.push(draw) }
+                }
+            }
+        }
+    }
+}
+
+/// The instances one draw takes from the bodies: those of one kind, or every body's axes or up arrow.
+#[derive(Clone, Copy, Debug)]
+enum InstanceSet {
+    Bodies(Kind),
+    Axes,
+    UpArrows,
+}
+
+impl InstanceSet {
+    /// Every kind's bodies, then the axes, then the up arrows.
+    const IN_DRAW_ORDER: [InstanceSet; 7] = [
+        InstanceSet::Bodies(Kind::Airplane),
+        InstanceSet::Bodies(Kind::Camera),
+        InstanceSet::Bodies(Kind::Ring),
+        InstanceSet::Bodies(Kind::Sphere),
+        InstanceSet::Bodies(Kind::Arrow),
+        InstanceSet::Axes,
+        InstanceSet::UpArrows,
+    ];
+
+    fn mesh(self) -> Mesh {
+        match self {
+            Self::Bodies(k) => Mesh::Kind(k),
+            Self::Axes => Mesh::Axes,
+            // An up arrow is the arrow mesh again.
+            Self::UpArrows => Mesh::Kind(Kind::Arrow),
+        }
+    }
+
+    /// `b`'s instance in this set, if it has one: the body itself, or its axes or up arrow at the body's
+    /// place and turn, scaled by their length, in the mesh's own colours.
+    fn instance_of(self, b: &Body) -> Option<Body> {
+        let extra = |len: f32| (len > 0.0).then_some(Body { scale: b.scale * len, tint_amount: 0.0, ..*b });
+        match self {
+            Self::Bodies(k) => (b.kind == k as u32 as f32).then_some(*b),
+            Self::Axes => extra(b.axes),
+            Self::UpArrows => extra(b.up),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn floats(bodies: &[Body]) -> Vec<f32> {
+        bytemuck::cast_slice(bodies).to_vec()
+    }
+
+    #[test]
+    fn body_is_sixteen_floats_in_the_documented_order() {
+        assert_eq!(BODY_FLOATS, 16);
+        let mut b = Body::new(Kind::Ring);
+        b.position = [1.0, 2.0, 3.0];
+        b.scale = 4.0;
+        b.rotation = [5.0, 6.0, 7.0, 8.0];
+        b.tint = [9.0, 10.0, 11.0];
+        b.tint_amount = 12.0;
+        b.opacity = 13.0;
+        b.axes = 14.0;
+        b.up = 15.0;
+        assert_eq!(floats(&[b]), [1., 2., 3., 4., 5., 6., 7., 8., 9., 10., 11., 12., 2., 13., 14., 15.]);
+    }
+
+    #[test]
+    fn bad_records_are_refused_with_where() {
+        let good = floats(&[Body::new(Kind::Airplane), Body::new(Kind::Arrow)]);
+        assert_eq!(bodies_from_floats(&good).unwrap().len(), 2);
+        assert_eq!(bodies_from_floats(&good[..15]), Err(SceneDataError::Length { floats: 15, record: 16 }));
+        let mut nan = good.clone();
+        nan[16 + 5] = f32::NAN;
+        assert_eq!(bodies_from_floats(&nan), Err(SceneDataError::NonFinite { record: 1, index: 5 }));
+        for kind in [5.0, -1.0, 0.5] {
+            let mut k = good.clone();
+            k[16 + 12] = kind;
+            assert_eq!(bodies_from_floats(&k), Err(SceneDataError::Kind { record: 1, kind }));
+        }
+        assert!(bodies_from_floats(&[]).unwrap().is_empty());
+    }
+
+    #[test]
+    fn lines_must_be_whole_segments() {
+        assert!(check_lines(&[0.0; 12]).is_ok());
+        assert_eq!(check_lines(&[0.0; 6]), Err(SceneDataError::Length { floats: 6, record: 12 }));
+    }
+
+    /// Two airplanes and a ghost with axes: one opaque airplane draw of 2, one translucent of 1, the
+    /// ghost's axes translucent too, scaled by their length and untinted.
+    #[test]
+    fn draws_group_by_pass_and_mesh() {
+        let plane = Body::new(Kind::Airplane);
+        let mut ghost = Body::new(Kind::Airplane);
+        ghost.opacity = 0.3;
+        ghost.axes = 1.5;
+        ghost.scale = 2.0;
+        ghost.tint_amount = 1.0;
+        let mut list = DrawList::default();
+        list.rebuild(&[plane, ghost, plane]);
+        assert_eq!(list.opaque, [Draw { mesh: Mesh::Kind(Kind::Airplane), first: 0, count: 2 }]);
+        assert_eq!(
+            list.translucent,
+            [
+                Draw { mesh: Mesh::Kind(Kind::Airplane), first: 2, count: 1 },
+                Draw { mesh: Mesh::Axes, first: 3, count: 1 }
+            ]
+        );
+        assert_eq!(list.instances[3].scale, 3.0);
+        assert_eq!(list.instances[3].tint_amount, 0.0);
+        // Rebuilding replaces, it does not append.
+        list.rebuild(&[plane]);
+        assert_eq!(list.instances.len(), 1);
+    }
+
+    /// An up arrow is an extra instance of the arrow mesh, drawn after the bodies' own arrows.
+    #[test]
+    fn up_arrows_use_the_arrow_mesh() {
+        let mut cam = Body::new(Kind::Camera);
+        cam.up = 2.0;
+        let mut list = DrawList::default();
+        list.rebuild(&[cam, Body::new(Kind::Arrow)]);
+        let meshes: Vec<Mesh> = list.opaque.iter().map(|d| d.mesh).collect();
+        assert_eq!(meshes, [Mesh::Kind(Kind::Camera), Mesh::Kind(Kind::Arrow), Mesh::Kind(Kind::Arrow)]);
+        assert_eq!(list.instances[2].scale, 2.0);
+    }
+
+    /// Edge: an opacity of 1 that lost a little in f32 is still opaque.
+    #[test]
+    fn opacity_just_below_one_is_opaque() {
+        let mut b = Body::new(Kind::Sphere);
+        b.opacity = 0.9995;
+        assert!(!b.is_translucent());
+        b.opacity = 0.99;
+        assert!(b.is_translucent());
+    }
+}

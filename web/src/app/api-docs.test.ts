@@ -1,0 +1,39 @@
+// The README's table of the JS math API lists every function the module exports, and nothing it does not:
+// the generated .d.ts is the truth, the table is checked against it.
+
+import { readFileSync } from 'node:fs';
+import { expect, test } from 'vitest';
+
+const dts = readFileSync(new URL('../wasm/math/anim_math.d.ts', import.meta.url), 'utf8');
+const readme = readFileSync(new URL('../../../README.md', import.meta.url), 'utf8');
+
+/**
+ * Exported functions of the module, less the loader's own (`initSync`), the start function that installs
+ * the panic hook when the module loads (`start`, run by wasm-bindgen itself) and the test-only hook.
+ */
+const NOT_API = ['initSync', 'start', '__panicForTests'];
+const exported = [...dts.matchAll(/^export function (\w+)\(/gm)].map((m) => m[1]!).filter((n) => !NOT_API.includes(n));
+
+/** Names in backticks at the start of the API table's rows (`name(…)` or `name`). */
+function documented(): Set<string> {
+  const start = readme.indexOf('## The JS math API');
+  const end = readme.indexOf('\n## ', start + 1);
+  const section = readme.slice(start, end);
+  const names = new Set<string>();
+  for (const row of section.split('\n').filter((l) => l.startsWith('| `'))) {
+    const firstCell = row.split('|')[1] ?? '';
+    for (const m of firstCell.matchAll(/`(\w+)/g)) names.add(m[1]!);
+  }
+  return names;
+}
+
+test('every export is in the README table', () => {
+  expect(exported.length).toBeGreaterThan(60);
+  const docs = documented();
+  expect(exported.filter((n) => !docs.has(n))).toEqual([]);
+});
+
+test('the README table lists nothing the module does not export', () => {
+  const all = new Set(exported);
+  expect([...documented()].filter((n) => !all.has(n))).toEqual([]);
+});

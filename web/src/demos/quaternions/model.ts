@@ -1,0 +1,19 @@
+// The quaternion demo's data: the quaternions of slide 15 (q_α, q_β, q_γ and the units) and its
+// exercises, in the slide's order.
+
+const R = Math.SQRT1_2;
+
+/** The presets of the calculator: slide 15's q_α = √2/2 + √2/2·j, q_β = √2/2 + √2/2·k, q_γ = 2, and 1, i, j, k. */
+export const PRESETS: Record<string, number[]> = {
+  'q_α': [R, 0, R, 0], 'q_β': [R, 0, 0, R], 'q_γ': [2, 0, 0, 0], '1': [1, 0, 0, 0], i: [0, 1, 0, 0], j: [0, 0, 1, 0], k: [0, 0, 0, 1],
+};
+
+export type Op = 'add' | 'sub' | 'mul' | 'conj' | 'norm' | 'inv';
+
+/** The exercises of slide 15, in its order: an operation and the preset(s) it takes. */
+export const EXERCISES: [Op, string, string?][] = [
+  ['add', 'q_α', 'q_β'], ['sub', 'q_α', 'q_β'], ['add', 'q_α', 'q_γ'], ['sub', 'q_α', 'q_γ'],
+  ['mul', 'q_α', 'q_β'], ['mul', 'q_β', 'q_α'], ['mul', 'q_α', 'q_γ'], ['mul', 'q_γ', 'q_α'],
+  ['conj', 'q_α'], ['conj', 'q_β'], ['conj', 'q_γ'], ['norm', 'q_α'], ['norm', 'q_β'], ['norm', 'q_γ'],
+  ['inv', 'q_α'], ['inv', 'q_β'], ['inv', 'q_γ'],
+];
