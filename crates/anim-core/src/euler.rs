@@ -31,6 +31,7 @@ pub struct Ypr {
 
 impl Ypr {
     /// The triple `(yaw, pitch, roll)`.
+    #[must_use]
     pub const fn new(yaw: f64, pitch: f64, roll: f64) -> Self {
         Self { yaw, pitch, roll }
     }
@@ -47,6 +48,7 @@ impl Ypr {
 /// The slide prints `s_y s_p c_r − c_y c_p` at (1, 2) and `c_y s_p c_r + s_y c_r` at (3, 2): both are
 /// misprints (they make the matrix non-orthogonal); the product of the three rotations gives `c_y s_r`
 /// and `s_y s_r` there.
+#[must_use]
 pub fn ypr_to_mat3(yaw: f64, pitch: f64, roll: f64) -> DMat3 {
     let (sy, cy) = yaw.sin_cos();
     let (sp, cp) = pitch.sin_cos();
@@ -60,6 +62,7 @@ pub fn ypr_to_mat3(yaw: f64, pitch: f64, roll: f64) -> DMat3 {
 
 /// The unit quaternion of `R_yaw · R_pitch · R_roll`: `q_yaw · q_pitch · q_roll`, with `w ≥ 0` not enforced
 /// (it is the product of the three half-angle quaternions as they come).
+#[must_use]
 pub fn ypr_to_quat(yaw: f64, pitch: f64, roll: f64) -> DQuat {
     let (sy, cy) = (yaw * 0.5).sin_cos();
     let (sp, cp) = (pitch * 0.5).sin_cos();
@@ -83,6 +86,7 @@ pub fn ypr_to_quat(yaw: f64, pitch: f64, roll: f64) -> DQuat {
 /// At the gimbal lock (`|cos θp| < GIMBAL_LOCK_EPSILON`) yaw and roll turn about the same axis and only
 /// `θy + θr` (pitch −90°) or `θy − θr` (pitch +90°) is defined: yaw is that whole turn and roll is 0.
 /// `m` should be a rotation; for others the result has no meaning.
+#[must_use]
 pub fn mat3_to_ypr(m: &DMat3) -> Ypr {
     // glam is column-major: m.col(c)[r] is row r, column c.
     let e = |r: usize, c: usize| m.col(c)[r];
@@ -109,6 +113,7 @@ pub fn quat_to_ypr(q: DQuat) -> Result<Ypr, AnimError> {
 }
 
 /// `|cos θp| < epsilon`: yaw and roll act about the same axis (slide 12's gimbal lock).
+#[must_use]
 pub fn is_gimbal_locked(pitch: f64, epsilon: f64) -> bool {
     pitch.cos().abs() < epsilon
 }
@@ -116,11 +121,13 @@ pub fn is_gimbal_locked(pitch: f64, epsilon: f64) -> bool {
 /// The other triple of the same rotation (slide 12): `(θy + 180°, 180° − θp, θr + 180°)`, wrapped into
 /// `(−π, π]`. The slide writes `θy ± 180°, −θp ± 180°, θr ± 180°`; any choice of the signs gives the
 /// same rotation, this one keeps each angle in range.
+#[must_use]
 pub fn equivalent_ypr(a: Ypr) -> Ypr {
     Ypr::new(wrap_angle(a.yaw + PI), wrap_angle(PI - a.pitch), wrap_angle(a.roll + PI))
 }
 
 /// `a` wrapped into `(−π, π]`.
+#[must_use]
 pub fn wrap_angle(a: f64) -> f64 {
     let w = (a + PI).rem_euclid(TAU) - PI;
     // rem_euclid gives [0, 2π), so w ∈ [−π, π); move −π to π.
@@ -128,6 +135,7 @@ pub fn wrap_angle(a: f64) -> f64 {
 }
 
 /// Naive angle interpolation `(1 − t)·a + t·b`: from 170° to −170° it turns 340° through 0°.
+#[must_use]
 pub fn lerp_angle_naive(a: f64, b: f64, t: f64) -> f64 {
     a + (b - a) * t
 }
@@ -135,11 +143,13 @@ pub fn lerp_angle_naive(a: f64, b: f64, t: f64) -> f64 {
 /// Wrap-aware angle interpolation: the short way, through ±180° when that is shorter
 /// (170° → −170° turns 20°, like 170° → 190°). At exactly 180° apart it turns positively.
 /// The result is not wrapped: it runs continuously from `a` to `a + wrap_angle(b − a)`.
+#[must_use]
 pub fn lerp_angle_shortest(a: f64, b: f64, t: f64) -> f64 {
     a + wrap_angle(b - a) * t
 }
 
 /// Component-wise naive interpolation of two triples (the "Euler interpolation" of slide 12).
+#[must_use]
 pub fn lerp_ypr(a: Ypr, b: Ypr, t: f64) -> Ypr {
     Ypr::new(
         lerp_angle_naive(a.yaw, b.yaw, t),
@@ -166,7 +176,23 @@ impl EulerOrder {
     /// The lecture's yaw, pitch, roll.
     pub const YPR: Self = Self { axes: [1, 0, 2], intrinsic: true };
 
+    /// The order of `axes` (0 = x, 1 = y, 2 = z), or `None` unless they are three valid axes with no two
+    /// consecutive ones equal (the 12 sequences).
+    #[must_use]
+    pub fn new(axes: [u8; 3], intrinsic: bool) -> Option<Self> {
+        let order = Self { axes, intrinsic };
+        order.is_valid().then_some(order)
+    }
+
+    /// Whether the (public) fields name one of the 12 sequences: axes below 3, consecutive ones different.
+    #[must_use]
+    pub fn is_valid(&self) -> bool {
+        let [a, b, c] = self.axes;
+        a < 3 && b < 3 && c < 3 && a != b && b != c
+    }
+
     /// All 24: the 6 Tait–Bryan and 6 proper-Euler sequences, intrinsic and extrinsic.
+    #[must_use]
     pub fn all() -> Vec<Self> {
         let mut v = Vec::with_capacity(24);
         for intrinsic in [true, false] {
@@ -184,6 +210,7 @@ impl EulerOrder {
     }
 
     /// The name, e.g. `"YXZ"` with `" (intrinsic)"` or `" (extrinsic)"`.
+    #[must_use]
     pub fn name(&self) -> String {
         let n: String = self.axes.iter().map(|a| ['X', 'Y', 'Z'][*a as usize]).collect();
         format!("{n} ({})", if self.intrinsic { "intrinsic" } else { "extrinsic" })
@@ -206,12 +233,17 @@ impl EulerOrder {
             ([2, 1, 2], ZYZ, ZYZEx),
         ];
         let (_, i, e) =
-            table.iter().find(|(a, _, _)| *a == self.axes).expect("EulerOrder: consecutive axes must differ");
+            table.iter().find(|(a, _, _)| *a == self.axes).expect("EulerOrder: not one of the 12 sequences");
         if self.intrinsic { *i } else { *e }
     }
 
     /// The rotation of angles `(a, b, c)` (radians) about this order's axes, as a unit quaternion.
+    ///
+    /// # Panics
+    /// When the order is not valid ([`EulerOrder::is_valid`]; build orders with [`EulerOrder::new`]).
+    #[must_use]
     pub fn to_quat(&self, a: f64, b: f64, c: f64) -> DQuat {
+        assert!(self.is_valid(), "EulerOrder::to_quat: axes {:?} are not one of the 12 sequences", self.axes);
         let axis = |i: u8| [DVec3::X, DVec3::Y, DVec3::Z][i as usize];
         let r = |i: usize, angle: f64| DQuat::from_axis_angle(axis(self.axes[i]), angle);
         let (ra, rb, rc) = (r(0, a), r(1, b), r(2, c));
@@ -221,7 +253,12 @@ impl EulerOrder {
     /// Angles `(a, b, c)` of a unit quaternion in this order, such that `to_quat(a, b, c)` is `±q`.
     /// Middle angle in `[−π/2, π/2]` (Tait–Bryan) or `[0, π]` (proper Euler); at its lock, one of the
     /// outer angles is set to 0.
+    ///
+    /// # Panics
+    /// When the order is not valid ([`EulerOrder::is_valid`]; build orders with [`EulerOrder::new`]).
+    #[must_use]
     pub fn from_quat(&self, q: DQuat) -> (f64, f64, f64) {
+        assert!(self.is_valid(), "EulerOrder::from_quat: axes {:?} are not one of the 12 sequences", self.axes);
         q.normalize().to_euler(self.glam())
     }
 }
@@ -231,11 +268,13 @@ impl EulerOrder {
 ///
 /// As a rotation of the same body in the lecture's world this is `R_y(−ψ) · R_x(−θ) · R_z(φ)`:
 /// the lecture's triple is `(−ψ, −θ, φ)`.
+#[must_use]
 pub fn ypr_from_aviation(yaw_right: f64, pitch_up: f64, roll_right_down: f64) -> Ypr {
     Ypr::new(-yaw_right, -pitch_up, roll_right_down)
 }
 
 /// The inverse of [`ypr_from_aviation`]: `(ψ, θ, φ) = (−θy, −θp, θr)`.
+#[must_use]
 pub fn ypr_to_aviation(a: Ypr) -> (f64, f64, f64) {
     (-a.yaw, -a.pitch, a.roll)
 }

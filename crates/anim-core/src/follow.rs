@@ -6,8 +6,9 @@ use glam::{DQuat, DVec3};
 
 /// The simple filter of slide 6: `c_{i+1} = (1 − α)·c_i + α·T_{i+1}`.
 ///
-/// `α ∈ (0, 1)`: near 0 the camera lags far behind, near 1 it jumps onto the target. Behind a target moving at
-/// constant velocity `v` (per step) it settles at a constant lag of `v·(1 − α)/α`.
+/// `α ∈ [0, 1]`: 0 never moves, near 0 the camera lags far behind, 1 jumps onto the target (a run of
+/// [`simulate`] takes the open interval, where the filter smooths). Behind a target moving at constant
+/// velocity `v` (per step) it settles at a constant lag of `v·(1 − α)/α`.
 #[inline]
 pub fn step<P: Point>(c: P, target: P, alpha: f64) -> P {
     c * (1.0 - alpha) + target * alpha

@@ -17,6 +17,7 @@ impl<T: Copy + Add<Output = T> + Sub<Output = T> + Mul<f64, Output = T>> Point f
 /// At the ends: `H0(0) = H3(1) = 1`, `H1'(0) = H2'(1) = 1`, every other value and slope at 0 and 1 is 0
 /// (the slide's table). `H0 + H3 = 1` for every `u`.
 #[inline]
+#[must_use]
 pub fn basis(u: f64) -> [f64; 4] {
     let v = 1.0 - u;
     [(1.0 + 2.0 * u) * v * v, u * v * v, -u * u * v, u * u * (3.0 - 2.0 * u)]
@@ -24,6 +25,7 @@ pub fn basis(u: f64) -> [f64; 4] {
 
 /// `[H0'(u), H1'(u), H2'(u), H3'(u)]`: `6u² − 6u`, `3u² − 4u + 1`, `3u² − 2u`, `6u − 6u²`.
 #[inline]
+#[must_use]
 pub fn basis_derivative(u: f64) -> [f64; 4] {
     [6.0 * u * u - 6.0 * u, 3.0 * u * u - 4.0 * u + 1.0, 3.0 * u * u - 2.0 * u, 6.0 * u - 6.0 * u * u]
 }

@@ -18,6 +18,7 @@ pub const SLERP_PARALLEL_EPSILON: f64 = 1e-8;
 /// Between two unit quaternions the result is shorter than 1 (at `t = 1/2` between `1` and `i`, `‖q‖ = √2/2`);
 /// as a rotation (after normalising) it moves with non-constant speed.
 #[inline]
+#[must_use]
 pub fn lerp(a: DQuat, b: DQuat, t: f64) -> DQuat {
     a * (1.0 - t) + b * t
 }
@@ -27,6 +28,7 @@ pub fn lerp(a: DQuat, b: DQuat, t: f64) -> DQuat {
 /// Takes the chord as given (no sign flip). When the chord passes through zero (`b = −a` at `t = 1/2`),
 /// there is no direction; the chord is returned unnormalised (zero), the one case where the result is
 /// not a unit quaternion.
+#[must_use]
 pub fn nlerp(a: DQuat, b: DQuat, t: f64) -> DQuat {
     let c = lerp(a, b, t);
     quat::normalize(c).unwrap_or(c)
@@ -47,6 +49,7 @@ pub fn nlerp(a: DQuat, b: DQuat, t: f64) -> DQuat {
 ///
 /// `φ` is computed as `2·atan2(‖a − b‖, ‖a + b‖)`, accurate to the last digit at both ends, where
 /// `arccos(a·b)` loses half of them.
+#[must_use]
 pub fn slerp(a: DQuat, b: DQuat, t: f64) -> DQuat {
     let s = (a + b).length();
     let phi = angle_4d(a, b);
@@ -84,6 +87,7 @@ pub fn shortest_end(a: DQuat, b: DQuat) -> DQuat {
 ///
 /// This is what animation wants (q and −q are one orientation); glam's `DQuat::slerp` does the same.
 /// With the flip, antipodal inputs become parallel ones, and the result is `a` for every `t`.
+#[must_use]
 pub fn slerp_shortest(a: DQuat, b: DQuat, t: f64) -> DQuat {
     slerp(a, shortest_end(a, b), t)
 }
@@ -107,12 +111,14 @@ fn orthogonal(a: DQuat) -> DQuat {
 /// Passes through `q1` at `t = 0` and `q2` at `t = 1`; with the controls of [`squad_control`] the angular
 /// velocity is continuous across keys. Uses the slide's slerp without flips: give keys already made
 /// sign-consistent (each `q_{i+1}` on the same side as `q_i`, as [`track`](crate::track) does).
+#[must_use]
 pub fn squad(q1: DQuat, s1: DQuat, s2: DQuat, q2: DQuat, t: f64) -> DQuat {
     slerp(slerp(q1, q2, t), slerp(s1, s2, t), 2.0 * t * (1.0 - t))
 }
 
 /// The inner control point of squad at key `q` between neighbours `prev` and `next` (all unit):
 /// `s = q · exp(−(log(q⁻¹·next) + log(q⁻¹·prev)) / 4)`.
+#[must_use]
 pub fn squad_control(prev: DQuat, q: DQuat, next: DQuat) -> DQuat {
     let qi = quat::conj(q);
     let l = log_unit(quat::mul(qi, next)) + log_unit(quat::mul(qi, prev));
@@ -120,6 +126,7 @@ pub fn squad_control(prev: DQuat, q: DQuat, next: DQuat) -> DQuat {
 }
 
 /// `log q = (0, θ·u)` of a unit quaternion `q = (cos θ, sin θ·u)`, `θ ∈ [0, π]`.
+#[must_use]
 pub fn log_unit(q: DQuat) -> DQuat {
     let v = glam::DVec3::new(q.x, q.y, q.z);
     let s = v.length();
@@ -130,6 +137,7 @@ pub fn log_unit(q: DQuat) -> DQuat {
 }
 
 /// `exp` of a pure quaternion `(0, θ·u)`: `(cos θ, sin θ·u)`. The scalar part of `p` is ignored.
+#[must_use]
 pub fn exp_pure(p: DQuat) -> DQuat {
     let v = glam::DVec3::new(p.x, p.y, p.z);
     let theta = v.length();
@@ -142,6 +150,7 @@ pub fn exp_pure(p: DQuat) -> DQuat {
 /// for samples `q_0 … q_n` at spacing `dt`, entry `i` is `angle(q_i → q_{i+1}) / dt`, `q` and `−q` as one.
 ///
 /// Returns `n` entries for `n + 1` samples (none for fewer than two).
+#[must_use]
 pub fn angular_speed(samples: &[DQuat], dt: f64) -> Vec<f64> {
     samples.windows(2).map(|w| quat::rotation_angle_between(w[0], w[1]) / dt).collect()
 }

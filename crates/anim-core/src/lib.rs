@@ -16,6 +16,9 @@
 //! `x, y, z, w`; the slides and the JS API write `w` first: use [`quat::from_wxyz`] / [`quat::to_wxyz`]);
 //! angles in radians; matrices are column-major [`glam::DMat3`], printed and exchanged row-major.
 
+#![warn(missing_docs)]
+#![warn(clippy::must_use_candidate)]
+
 pub mod batch;
 pub mod error;
 pub mod euler;

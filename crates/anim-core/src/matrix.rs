@@ -7,6 +7,7 @@ use glam::{DMat3, DQuat, DVec3};
 ///
 /// For a unit `q`: `m₀₀ = q0² + q1² − q2² − q3²`, `m₀₁ = 2q1q2 − 2q3q0`, … exactly as printed.
 /// A zero `q` gives the identity (there is no rotation to show); use [`quat::normalize`] to detect it.
+#[must_use]
 pub fn quat_to_mat3(q: DQuat) -> DMat3 {
     let q = quat::normalize(q).unwrap_or(DQuat::IDENTITY);
     let (q0, q1, q2, q3) = (q.w, q.x, q.y, q.z);
@@ -39,6 +40,7 @@ pub enum QuatBranch {
 pub const ROTATION_TOLERANCE: f64 = 1e-6;
 
 /// `(max |MᵀM − I|, det M)`: how far `m` is from orthonormal, and its determinant.
+#[must_use]
 pub fn rotation_defect(m: &DMat3) -> (f64, f64) {
     let e = (m.transpose() * *m - DMat3::IDENTITY).to_cols_array().iter().fold(0.0f64, |a, x| a.max(x.abs()));
     (e, m.determinant())
@@ -82,6 +84,7 @@ pub fn mat3_to_quat(m: &DMat3) -> Result<(DQuat, QuatBranch), AnimError> {
 }
 
 /// [`mat3_to_quat`] without the check: for a non-rotation the result is a unit quaternion of no meaning.
+#[must_use]
 pub fn mat3_to_quat_unchecked(m: &DMat3) -> (DQuat, QuatBranch) {
     let e = |r: usize, c: usize| m.col(c)[r];
     let candidates = branch_candidates(m);
@@ -100,6 +103,7 @@ pub fn mat3_to_quat_unchecked(m: &DMat3) -> (DQuat, QuatBranch) {
 
 /// `[4q0², 4q1², 4q2², 4q3²]` as the diagonal gives them: `1 + Tr M`, `1 + m00 − m11 − m22`,
 /// `1 − m00 + m11 − m22`, `1 − m00 − m11 + m22`. [`mat3_to_quat`] divides by the largest.
+#[must_use]
 pub fn branch_candidates(m: &DMat3) -> [f64; 4] {
     let (m00, m11, m22) = (m.x_axis.x, m.y_axis.y, m.z_axis.z);
     let tr = m00 + m11 + m22;
@@ -109,6 +113,7 @@ pub fn branch_candidates(m: &DMat3) -> [f64; 4] {
 /// The textbook formula only: `q0 = √(1 + Tr M)/2`, then `q1 = (m21 − m12)/(4q0)`, … — the W branch for
 /// every matrix. For the quat-matrix demo, to show why it fails: near 180° `q0 → 0` and the division
 /// amplifies rounding; at exactly 180° it is `0/0` (NaN).
+#[must_use]
 pub fn mat3_to_quat_naive(m: &DMat3) -> DQuat {
     let e = |r: usize, c: usize| m.col(c)[r];
     let q0 = (1.0 + e(0, 0) + e(1, 1) + e(2, 2)).max(0.0).sqrt() / 2.0;
@@ -124,6 +129,7 @@ pub fn mat3_to_quat_naive(m: &DMat3) -> DQuat {
 /// (B. K. P. Horn, 1987), by Jacobi rotations: no SVD, and `det R = +1` by construction, also for a
 /// reflection or a singular `m`. When the largest eigenvalue is repeated (e.g. `m = 0`) every rotation of
 /// the eigenspace is nearest and one of them is returned.
+#[must_use]
 pub fn nearest_rotation(m: &DMat3) -> (DQuat, DMat3) {
     // Horn's S = Σ aᵢbᵢᵀ for pairs aᵢ ↦ bᵢ; maximising tr(Rᵀm) = tr(R mᵀ) means S = mᵀ, S_xy = m_yx.
     let s = |x: usize, y: usize| m.col(x)[y];

@@ -15,36 +15,42 @@ pub const ZERO_AXIS_EPSILON: f64 = 1e-300;
 
 /// The quaternion `w + x·i + y·j + z·k` from its components, scalar first.
 #[inline]
+#[must_use]
 pub fn from_wxyz(q: [f64; 4]) -> DQuat {
     DQuat::from_xyzw(q[1], q[2], q[3], q[0])
 }
 
 /// The components of `q`, scalar first: `[w, x, y, z]`.
 #[inline]
+#[must_use]
 pub fn to_wxyz(q: DQuat) -> [f64; 4] {
     [q.w, q.x, q.y, q.z]
 }
 
 /// The pure quaternion `v1·i + v2·j + v3·k`: ℝ³ inside the quaternions (slide 14).
 #[inline]
+#[must_use]
 pub fn from_vector(v: DVec3) -> DQuat {
     DQuat::from_xyzw(v.x, v.y, v.z, 0.0)
 }
 
 /// `a + b`, component-wise.
 #[inline]
+#[must_use]
 pub fn add(a: DQuat, b: DQuat) -> DQuat {
     a + b
 }
 
 /// `a − b`, component-wise.
 #[inline]
+#[must_use]
 pub fn sub(a: DQuat, b: DQuat) -> DQuat {
     a - b
 }
 
 /// `s·q`: a real number times a quaternion (ℝ inside the quaternions commutes with everything).
 #[inline]
+#[must_use]
 pub fn scale(q: DQuat, s: f64) -> DQuat {
     q * s
 }
@@ -53,6 +59,7 @@ pub fn scale(q: DQuat, s: f64) -> DQuat {
 ///
 /// Not commutative: `ij = k` but `ji = −k`. Exact for any quaternions, unit or not.
 #[inline]
+#[must_use]
 pub fn mul(a: DQuat, b: DQuat) -> DQuat {
     let (a0, a1, a2, a3) = (a.w, a.x, a.y, a.z);
     let (b0, b1, b2, b3) = (b.w, b.x, b.y, b.z);
@@ -66,12 +73,14 @@ pub fn mul(a: DQuat, b: DQuat) -> DQuat {
 
 /// The conjugate `q* = q0 − q1·i − q2·j − q3·k`.
 #[inline]
+#[must_use]
 pub fn conj(q: DQuat) -> DQuat {
     DQuat::from_xyzw(-q.x, -q.y, -q.z, q.w)
 }
 
 /// The norm `‖q‖ = √(q0² + q1² + q2² + q3²)`, computed without overflow or underflow of the squares.
 #[inline]
+#[must_use]
 pub fn norm(q: DQuat) -> f64 {
     q.x.hypot(q.y).hypot(q.z.hypot(q.w))
 }
@@ -155,6 +164,7 @@ pub fn rotate(q: DQuat, v: DVec3) -> Result<DVec3, AnimError> {
 /// `q` or `−q`, whichever has `w ≥ 0` (for `w = 0`: the first non-zero of x, y, z positive).
 ///
 /// Both are the same rotation; this picks one so that rotations can be compared component by component.
+#[must_use]
 pub fn canonical(q: DQuat) -> DQuat {
     let key = [q.w, q.x, q.y, q.z].into_iter().find(|c| *c != 0.0).unwrap_or(0.0);
     if key < 0.0 { -q } else { q }
@@ -162,7 +172,16 @@ pub fn canonical(q: DQuat) -> DQuat {
 
 /// The angle (radians, in `[0, π]`) of the rotation that takes `a` to `b`: the distance between two
 /// orientations, with `q` and `−q` counted as one. Both must be non-zero; they are normalised.
+///
+/// # Panics
+/// In debug builds, when `a` or `b` is zero (norm below [`ZERO_NORM_EPSILON`]): there is no rotation to
+/// measure, and release builds would return NaN.
+#[must_use]
 pub fn rotation_angle_between(a: DQuat, b: DQuat) -> f64 {
+    debug_assert!(
+        norm(a) >= ZERO_NORM_EPSILON && norm(b) >= ZERO_NORM_EPSILON,
+        "rotation_angle_between: a and b must be non-zero quaternions"
+    );
     let (a, b) = (a.normalize(), b.normalize());
     // 2·atan2(‖a − b‖, ‖a + b‖) is the 4D angle accurate at 0 and π; folding picks the shorter of q, −q.
     let d = (a - b).length();

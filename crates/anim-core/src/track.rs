@@ -11,8 +11,11 @@ use glam::{DQuat, DVec3};
 /// [`PositionInterp::Hermite`] only.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PositionKey {
+    /// When, seconds; a track's keys are strictly increasing in time.
     pub time: f64,
+    /// Where the track passes at `time`.
     pub value: DVec3,
+    /// The velocity there (units per second), for Hermite interpolation.
     pub tangent: DVec3,
 }
 
@@ -54,8 +57,8 @@ fn check_times(times: impl Iterator<Item = f64>) -> Result<(), AnimError> {
     if any { Ok(()) } else { Err(AnimError::BadKeys("a track needs at least one key")) }
 }
 
-/// The segment `i` with `times[i] <= t < times[i + 1]` and the local parameter in `[0, 1]`, or `None`
-/// outside the keys (clamped: first or last key).
+/// `Ok((i, s))`: the segment `i` with `times[i] <= t < times[i + 1]` and the local parameter `s` in
+/// `[0, 1]`; `Err(k)` outside the keys, with `k` the key to clamp to (the first or the last).
 fn locate(times: &[f64], t: f64) -> Result<(usize, f64), usize> {
     let n = times.len();
     if n == 1 || t <= times[0] {
@@ -77,11 +80,13 @@ impl PositionTrack {
     }
 
     /// The keys, in time order.
+    #[must_use]
     pub fn keys(&self) -> &[PositionKey] {
         &self.keys
     }
 
     /// The velocity (units per second) the track has at key `i`.
+    #[must_use]
     pub fn key_velocity(&self, i: usize) -> DVec3 {
         let k = &self.keys;
         match self.interp {
@@ -95,6 +100,7 @@ impl PositionTrack {
     }
 
     /// The position at time `t` (clamped to the first and last key).
+    #[must_use]
     pub fn sample(&self, t: f64) -> DVec3 {
         let times: Vec<f64> = self.keys.iter().map(|k| k.time).collect();
         match locate(&times, t) {
@@ -127,7 +133,9 @@ pub enum OrientationInterp {
 /// An orientation key: at `time` the body has orientation `rotation` (any non-zero quaternion; normalised).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct OrientationKey {
+    /// When, seconds; a track's keys are strictly increasing in time.
     pub time: f64,
+    /// The orientation at `time` (any non-zero quaternion; normalised).
     pub rotation: DQuat,
 }
 
@@ -166,6 +174,7 @@ impl OrientationTrack {
     }
 
     /// The orientation at time `t` (clamped to the first and last key), a unit quaternion.
+    #[must_use]
     pub fn sample(&self, t: f64) -> DQuat {
         match locate(&self.times, t) {
             Err(i) => self.keys[i],

@@ -1,8 +1,11 @@
 //! Properties over random inputs (proptest; native only: proptest needs an OS random source).
 #![cfg(not(target_arch = "wasm32"))]
 
+mod common;
+
 use anim_core::euler::{self, GIMBAL_LOCK_EPSILON};
 use anim_core::{DQuat, DVec3, batch, interp, matrix, quat};
+use common::rotation_distance;
 use proptest::prelude::*;
 use std::f64::consts::{FRAC_PI_2, PI};
 
@@ -16,10 +19,6 @@ fn unit_axis() -> impl Strategy<Value = DVec3> {
     (-1.0..1.0f64, -1.0..1.0f64, -1.0..1.0f64)
         .prop_filter("not near zero", |(a, b, c)| a * a + b * b + c * c > 1e-3)
         .prop_map(|(a, b, c)| DVec3::new(a, b, c).normalize())
-}
-
-fn rot_dist(a: DQuat, b: DQuat) -> f64 {
-    (a.normalize() - b.normalize()).length().min((a.normalize() + b.normalize()).length())
 }
 
 proptest! {
@@ -47,13 +46,13 @@ proptest! {
     fn ypr_round_trips(y in -PI..PI, p in -FRAC_PI_2..FRAC_PI_2, r in -PI..PI) {
         let q = euler::ypr_to_quat(y, p, r);
         let a = euler::quat_to_ypr(q).unwrap();
-        prop_assert!(rot_dist(euler::ypr_to_quat(a.yaw, a.pitch, a.roll), q) < 1e-12);
+        prop_assert!(rotation_distance(euler::ypr_to_quat(a.yaw, a.pitch, a.roll), q) < 1e-12);
         // Away from the lock the angles themselves come back.
         if p.cos() > 1e-4 {
             prop_assert!((a.pitch - p).abs() < 1e-9 && (euler::wrap_angle(a.yaw - y)).abs() < 1e-9 && (euler::wrap_angle(a.roll - r)).abs() < 1e-9);
         }
         let m = euler::ypr_to_mat3(y, p, r);
-        prop_assert!(rot_dist(matrix::mat3_to_quat(&m).unwrap().0, q) < 1e-14);
+        prop_assert!(rotation_distance(matrix::mat3_to_quat(&m).unwrap().0, q) < 1e-14);
     }
 
     #[test]
@@ -61,10 +60,10 @@ proptest! {
         let p = if sign { FRAC_PI_2 } else { -FRAC_PI_2 } + off;
         let q = euler::ypr_to_quat(y, p, r);
         let a = euler::quat_to_ypr(q).unwrap();
-        prop_assert!(rot_dist(euler::ypr_to_quat(a.yaw, a.pitch, a.roll), q) < 1e-8, "{:?}", a);
+        prop_assert!(rotation_distance(euler::ypr_to_quat(a.yaw, a.pitch, a.roll), q) < 1e-8, "{:?}", a);
         let exactly = euler::ypr_to_quat(y, if sign { FRAC_PI_2 } else { -FRAC_PI_2 }, r);
         let b = euler::quat_to_ypr(exactly).unwrap();
-        prop_assert!(rot_dist(euler::ypr_to_quat(b.yaw, b.pitch, b.roll), exactly) < 1e-8);
+        prop_assert!(rotation_distance(euler::ypr_to_quat(b.yaw, b.pitch, b.roll), exactly) < 1e-8);
         prop_assert!(euler::is_gimbal_locked(b.pitch, GIMBAL_LOCK_EPSILON) || b.roll != 0.0 || b.pitch.cos() < 1e-6);
     }
 
@@ -73,7 +72,7 @@ proptest! {
         let q = quat::from_axis_angle(axis, PI - eps).unwrap();
         let m = matrix::quat_to_mat3(q);
         let (r, branch) = matrix::mat3_to_quat(&m).unwrap();
-        prop_assert!(rot_dist(r, q) < 1e-14);
+        prop_assert!(rotation_distance(r, q) < 1e-14);
         prop_assert!(branch != matrix::QuatBranch::W);
     }
 

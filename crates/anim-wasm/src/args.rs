@@ -311,3 +311,17 @@ pub fn choice(name: &str, v: &JsValue, allowed: &[&'static str]) -> Result<&'sta
     let shown = got.map_or_else(|| type_name(v), |g| format!("{g:?}"));
     Err(fail(name, "not-a-choice", format!("{name} must be one of {list}, got {shown}"), &[]))
 }
+
+/// `Ok` when `len` values make whole items of `per` (e.g. 4 per quaternion); otherwise the error
+/// `"<name> must hold <per> numbers per <item>, got <len>"` with code `not-whole-items`.
+pub fn whole_items(name: &str, len: usize, per: usize, item: &str) -> Result<(), JsValue> {
+    if len % per == 0 {
+        return Ok(());
+    }
+    Err(fail(
+        name,
+        "not-whole-items",
+        format!("{name} must hold {per} numbers per {item}, got {len}"),
+        &[("per", ErrorParam::Count(per)), ("actual", ErrorParam::Count(len))],
+    ))
+}

@@ -10,7 +10,7 @@ export const DEMOS: readonly DemoInfo[] = [
   { id: 'euler-troubles', title: 'demoEuler', card: 'demoEulerCard', slides: '12', load: () => import('./euler-troubles/index') },
   { id: 'quaternions', title: 'demoQuat', card: 'demoQuatCard', slides: '13–16', load: () => import('./quaternions/index') },
   { id: 'quat-matrix', title: 'demoQuatMatrix', card: 'demoQuatMatrixCard', slides: '17', load: () => import('./quat-matrix/index') },
-  { id: 'slerp', title: 'slerpTitle', card: 'demoSlerpCard', slides: '18', load: () => import('./slerp/index') },
+  { id: 'slerp', title: 'demoSlerp', card: 'demoSlerpCard', slides: '18', load: () => import('./slerp/index') },
   { id: 'keyframes', title: 'demoKeyframes', card: 'demoKeyframesCard', slides: '1, 4–5, 18', load: () => import('./keyframes/index') },
 ];
 

@@ -36,7 +36,8 @@ export interface PlotSpec {
 
 const PAD = { l: 44, r: 12, t: 12, b: 30 };
 
-function ticks(lo: number, hi: number, n = 5): number[] {
+/** "Nice" tick values in [lo, hi]: about `n` of them, at steps of 1, 2, 2.5 or 5 times a power of ten. */
+export function ticks(lo: number, hi: number, n = 5): number[] {
   const span = hi - lo;
   if (!(span > 0)) return [lo];
   const step0 = span / n;

@@ -1,7 +1,7 @@
 //! Shared by anim-core's test files: one macro makes each test a `#[test]` natively and a
 //! `wasm_bindgen_test` in the browser, so both builds run the same tests; approximate comparisons that
 //! print both values and the difference.
-#![allow(dead_code, unused_macros)]
+#![allow(dead_code, unused_macros, unused_imports)]
 
 use anim_core::{DMat3, DQuat, quat};
 
@@ -45,10 +45,15 @@ pub fn close_q(a: DQuat, b: DQuat, tol: f64) {
     );
 }
 
+/// How far apart two rotations are as unit quaternions, with q and −q counted as one.
+pub fn rotation_distance(a: DQuat, b: DQuat) -> f64 {
+    (a.normalize() - b.normalize()).length().min((a.normalize() + b.normalize()).length())
+}
+
 /// As rotations: q and −q count as the same.
 #[track_caller]
 pub fn same_rotation(a: DQuat, b: DQuat, tol: f64) {
-    let d = (a.normalize() - b.normalize()).length().min((a.normalize() + b.normalize()).length());
+    let d = rotation_distance(a, b);
     assert!(
         d <= tol,
         "expected rotation {:?}, got {:?} (distance up to sign {d:e}, tolerance {tol:e})",

@@ -28,14 +28,7 @@ fn out_array(name: &str, v: &JsValue, len: usize) -> Result<js_sys::Float32Array
 
 fn quats(name: &str, v: &JsValue) -> Result<Vec<f32>, JsValue> {
     let d = read(name, v)?;
-    if d.len() % 4 != 0 {
-        return Err(args::fail(
-            name,
-            "not-quaternions",
-            format!("{name} must hold 4 floats per quaternion, got {}", d.len()),
-            &[("actual", ErrorParam::Count(d.len()))],
-        ));
-    }
+    args::whole_items(name, d.len(), 4, "quaternion")?;
     Ok(d)
 }
 

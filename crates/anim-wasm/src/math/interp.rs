@@ -46,14 +46,7 @@ pub fn squad_control(prev: NumberArray, q: NumberArray, next: NumberArray) -> Re
 #[wasm_bindgen(js_name = angularSpeed)]
 pub fn angular_speed(samples: NumberArray, dt: f64) -> Result<Vec<f64>, JsValue> {
     let v = args::any_numbers("samples", &samples)?;
-    if v.len() % 4 != 0 {
-        return Err(args::fail(
-            "samples",
-            "not-quaternions",
-            format!("samples must hold 4 numbers per quaternion, got {} numbers", v.len()),
-            &[("actual", ErrorParam::Count(v.len()))],
-        ));
-    }
+    args::whole_items("samples", v.len(), 4, "quaternion")?;
     let dt = args::number("dt", dt)?;
     if dt <= 0.0 {
         return Err(args::fail(
@@ -77,7 +70,7 @@ pub fn angular_speed(samples: NumberArray, dt: f64) -> Result<Vec<f64>, JsValue>
 }
 
 /// `φ` in `[0, π]`, the 4D angle between unit quaternions `a` and `b` (slide 18: `cos φ = a·b`); not the
-/// rotation angle, which [`crate::math::rotations::rotation_angle_between`] gives.
+/// rotation angle, which [`crate::math::quat::rotation_angle_between`] gives.
 #[wasm_bindgen(js_name = quatAngle4d)]
 pub fn quat_angle_4d(a: NumberArray, b: NumberArray) -> Result<f64, JsValue> {
     let unit = |n, v| args::nonzero_quaternion(n, v).map(|q| q.normalize());

@@ -1,8 +1,11 @@
-//! The JS math API (exported to JavaScript). Each function checks its arguments ([`crate::args`]) and calls
-//! anim-core; nothing is computed here.
+//! The JS math API (exported to JavaScript), one file per anim-core module. Each function checks its
+//! arguments ([`crate::args`]) and calls anim-core; nothing is computed here.
 
 mod batch;
-mod curves;
+mod euler;
+mod follow;
+mod hermite;
 mod interp;
-mod rotations;
+mod matrix;
+mod quat;
 mod track;

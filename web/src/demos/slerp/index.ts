@@ -91,25 +91,25 @@ export async function mount(ctx: DemoContext): Promise<void> {
         [`lerp(${fmt(state.t, 3)})`, 'lerp', fmtList(ql)],
         [`nlerp(${fmt(state.t, 3)})`, 'nlerp', fmtList(qn)],
         [`slerp(${fmt(state.t, 3)})`, 'qt', fmtList(qs)],
-        [L('slerpAngle'), 'angle', `${fmt(m.rotationAngleBetween(q0, q1) / DEG, 2)}°`],
+        [s('angle'), 'angle', `${fmt(m.rotationAngleBetween(q0, q1) / DEG, 2)}°`],
       ]),
       h('p', { class: 'note' }, `${s('lerpNote')}${fmt(m.quatNorm(ql))}`),
-      dot < 0 && state.way === 'short' ? h('p', { class: 'note' }, L('slerpFlip')) : null,
+      dot < 0 && state.way === 'short' ? h('p', { class: 'note' }, s('flip')) : null,
     );
     ctx.setUrlState(writeState(state));
   }
 
-  const tSlider = slider({ label: L('slerpT'), name: 't', min: 0, max: 1, step: 0.001, value: state.t, onInput: (v) => { state.t = v; update(); } });
+  const tSlider = slider({ label: s('t'), name: 't', min: 0, max: 1, step: 0.001, value: state.t, onInput: (v) => { state.t = v; update(); } });
   const play = player(ctx, 3, () => state.t, (t) => { state.t = t; tSlider.set(Number(t.toFixed(3))); update(); });
   const way = h('select', { name: 'way', 'aria-label': s('way') },
     h('option', { value: 'short', selected: state.way === 'short' }, s('wayShort')),
     h('option', { value: 'slide', selected: state.way === 'slide' }, s('waySlide')));
   way.addEventListener('change', () => { state.way = way.value === 'slide' ? 'slide' : 'short'; update(); });
 
-  layout(ctx, L('slerpTitle'), L('slerpLead'), [
-    fieldset(L('slerpStart'), yprSliders(ctx, 'a', state.a, (v) => { state.a = v; update(); }).element),
-    fieldset(L('slerpEnd'), yprSliders(ctx, 'b', state.b, (v) => { state.b = v; update(); }).element),
-    fieldset(L('slerpCurrent'), tSlider.element, h('div', { class: 'row' }, play, h('label', {}, s('way'), ' ', way)), values),
+  layout(ctx, L('demoSlerp'), s('lead'), [
+    fieldset(s('start'), yprSliders(ctx, 'a', state.a, (v) => { state.a = v; update(); }).element),
+    fieldset(s('end'), yprSliders(ctx, 'b', state.b, (v) => { state.b = v; update(); }).element),
+    fieldset(s('current'), tSlider.element, h('div', { class: 'row' }, play, h('label', {}, s('way'), ' ', way)), values),
   ], [
     host,
     h('p', { class: 'caption' }, s('labels')),
