@@ -13,6 +13,18 @@ export const fmt = (v: number, digits = 4) => (Math.abs(v) < 0.5 * 10 ** -digits
 /** `[a, b, c, …]` to 4 decimals. */
 export const fmtList = (q: ArrayLike<number>, digits = 4) => `[${Array.from(q, (v) => fmt(v, digits)).join(', ')}]`;
 
+/**
+ * What every `mount` starts with: the math API, the demo's strings in the page's language, and its state
+ * read from the URL (malformed parameters reported to the page).
+ */
+export function begin<K extends string, S>(
+  ctx: DemoContext,
+  strings: (lang: DemoContext['page']['lang']) => (key: K) => string,
+  readState: (p: URLSearchParams, invalid: string[]) => S,
+): { m: DemoContext['math']; s: (key: K) => string; state: S } {
+  return { m: ctx.math, s: strings(ctx.page.lang), state: readState(ctx.page.search, ctx.page.invalid) };
+}
+
 /** Lays out a demo: title and lead, controls on the left, the 3D view and extras on the right. */
 export function layout(
   ctx: DemoContext,

@@ -26,9 +26,7 @@ pub fn hermite(
     x1: NumberOrArray,
     u: f64,
 ) -> Result<JsValue, JsValue> {
-    let u = args::number("u", u)?;
-    let (p, scalar) = args::points(&[("x0", &x0), ("v0", &v0), ("v1", &v1), ("x1", &x1)])?;
-    args::map_components(&p, scalar, |c| Ok(hermite::curve(c[0], c[1], c[2], c[3], u)))
+    curve_point([("x0", &x0), ("v0", &v0), ("v1", &v1), ("x1", &x1)], u, hermite::curve)
 }
 
 /// Slide 4's ease-in: at `u0` at `p0` with velocity `v0`, stopped at `p1` at `u1`; `u` clamped to `[u0, u1]`.
@@ -82,9 +80,7 @@ pub fn bezier_point(
     p3: NumberOrArray,
     u: f64,
 ) -> Result<JsValue, JsValue> {
-    let u = args::number("u", u)?;
-    let (p, scalar) = args::points(&[("p0", &p0), ("p1", &p1), ("p2", &p2), ("p3", &p3)])?;
-    args::map_components(&p, scalar, |c| Ok(hermite::bezier(c[0], c[1], c[2], c[3], u)))
+    curve_point([("p0", &p0), ("p1", &p1), ("p2", &p2), ("p3", &p3)], u, hermite::bezier)
 }
 
 /// Bézier control points `[p0, p1, p2, p3]` of the Hermite curve `(x0, v0, v1, x1)`: `p1 = x0 + v0/3`,
@@ -96,15 +92,7 @@ pub fn hermite_to_bezier(
     v1: NumberOrArray,
     x1: NumberOrArray,
 ) -> Result<js_sys::Array, JsValue> {
-    let (p, scalar) = args::points(&[("x0", &x0), ("v0", &v0), ("v1", &v1), ("x1", &x1)])?;
-    let out = js_sys::Array::new();
-    for k in 0..4 {
-        out.push(&args::map_components(&p, scalar, |c| {
-            let b = hermite::hermite_to_bezier(c[0], c[1], c[2], c[3]);
-            Ok([b.0, b.1, b.2, b.3][k])
-        })?);
-    }
-    Ok(out)
+    convert([("x0", &x0), ("v0", &v0), ("v1", &v1), ("x1", &x1)], hermite::hermite_to_bezier)
 }
 
 /// Hermite data `[x0, v0, v1, x1]` of the Bézier curve `p0 … p3`: `v0 = 3(p1 − p0)`, `v1 = 3(p3 − p2)`.
@@ -115,12 +103,31 @@ pub fn bezier_to_hermite(
     p2: NumberOrArray,
     p3: NumberOrArray,
 ) -> Result<js_sys::Array, JsValue> {
-    let (p, scalar) = args::points(&[("p0", &p0), ("p1", &p1), ("p2", &p2), ("p3", &p3)])?;
+    convert([("p0", &p0), ("p1", &p1), ("p2", &p2), ("p3", &p3)], hermite::bezier_to_hermite)
+}
+
+/// A curve of four points of one shape at `u`, component by component (a number or a `Float64Array`).
+fn curve_point(
+    points: [(&str, &JsValue); 4],
+    u: f64,
+    f: fn(f64, f64, f64, f64, f64) -> f64,
+) -> Result<JsValue, JsValue> {
+    let u = args::number("u", u)?;
+    let (p, scalar) = args::points(&points)?;
+    args::map_components(&p, scalar, |c| Ok(f(c[0], c[1], c[2], c[3], u)))
+}
+
+/// Four points of one shape turned into four others, component by component (between Hermite data and
+/// Bézier control points).
+type Convert4 = fn(f64, f64, f64, f64) -> (f64, f64, f64, f64);
+
+fn convert(points: [(&str, &JsValue); 4], f: Convert4) -> Result<js_sys::Array, JsValue> {
+    let (p, scalar) = args::points(&points)?;
     let out = js_sys::Array::new();
     for k in 0..4 {
         out.push(&args::map_components(&p, scalar, |c| {
-            let h = hermite::bezier_to_hermite(c[0], c[1], c[2], c[3]);
-            Ok([h.0, h.1, h.2, h.3][k])
+            let r = f(c[0], c[1], c[2], c[3]);
+            Ok([r.0, r.1, r.2, r.3][k])
         })?);
     }
     Ok(out)

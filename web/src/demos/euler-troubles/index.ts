@@ -6,7 +6,7 @@ import { Colors, SceneBuilder } from '../../gpu/scene';
 import { slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
 import { Plot } from '../../ui/plot';
-import { DEG, fieldset, fmt, fmtList, layout, player, plotCanvas, readout, view3d, yprSliders } from '../kit';
+import { DEG, begin, fieldset, fmt, fmtList, layout, player, plotCanvas, readout, view3d, yprSliders } from '../kit';
 import type { DemoContext } from '../types';
 import { readState, writeState, type Part } from './state';
 
@@ -61,12 +61,8 @@ const S = strings(
   },
 );
 
-
 export async function mount(ctx: DemoContext): Promise<void> {
-  const m = ctx.math;
-  const s = S(ctx.page.lang);
-  const p = ctx.page.search, inv = ctx.page.invalid;
-  const initial = readState(p, inv);
+  const { m, s, state: initial } = begin(ctx, S, readState);
   let { part, t, twin, lockEnd } = initial;
   const wrapEnds = [...initial.wrap];
 

@@ -8,7 +8,7 @@ import { slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
 import { prepare2d } from '../../ui/canvas2d';
 import { Plot } from '../../ui/plot';
-import { fieldset, fmt, layout, player, plotCanvas, readout, view3d } from '../kit';
+import { begin, fieldset, fmt, layout, player, plotCanvas, readout, view3d } from '../kit';
 import type { DemoContext } from '../types';
 import { mean, padDistance, simulateFollow, targetVelocity } from './model';
 import { DURATION, FRAME_RATES, MAX_DRAWN_POINTS, readState, writeState, type PathKind } from './state';
@@ -65,9 +65,7 @@ const S = strings(
 );
 
 export async function mount(ctx: DemoContext): Promise<void> {
-  const m = ctx.math;
-  const s = S(ctx.page.lang);
-  const initial = readState(ctx.page.search, ctx.page.invalid);
+  const { m, s, state: initial } = begin(ctx, S, readState);
   let { path: kind, alpha, fps, tau: useTau, time } = initial;
   let drawn: number[][] = initial.drawn;
 

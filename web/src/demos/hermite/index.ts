@@ -8,7 +8,7 @@ import { slider, type Slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
 import { math, mo, row, sub, mi } from '../../ui/mathml';
 import { Plot } from '../../ui/plot';
-import { fieldset, fmt, layout, player, plotCanvas, readout, view3d } from '../kit';
+import { begin, fieldset, fmt, layout, player, plotCanvas, readout, view3d } from '../kit';
 import type { DemoContext } from '../types';
 import { readState, writeState } from './state';
 
@@ -49,11 +49,9 @@ const COLORS = ['#e5534b', '#46b45a', '#4a7bff', '#f0c419'];
 const U_RANGE: [number, number] = [0, 4];
 
 export async function mount(ctx: DemoContext): Promise<void> {
-  const m = ctx.math;
-  const s = S(ctx.page.lang);
-  const inv = ctx.page.invalid;
+  const { m, s, state } = begin(ctx, S, readState);
   // p0, v0, p1, u0, u1, u: the demo's own copy, changed by the sliders and by dragging.
-  const st: number[] = [...readState(ctx.page.search, inv).ease];
+  const st: number[] = [...state.ease];
 
   const { host, view } = view3d(ctx, s('view'), { camera: { azimuth: 0.2, elevation: 0.5, distance: 9 }, tall: false });
   const basisPlot = new Plot(plotCanvas(s('basis')));

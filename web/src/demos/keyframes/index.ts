@@ -7,7 +7,7 @@ import { Colors, SceneBuilder } from '../../gpu/scene';
 import { prepare2d } from '../../ui/canvas2d';
 import { button, slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
-import { DEG, fieldset, fmt, fmtList, layout, player, readout, view3d, yprSliders } from '../kit';
+import { DEG, begin, fieldset, fmt, fmtList, layout, player, readout, view3d, yprSliders } from '../kit';
 import type { DemoContext } from '../types';
 import { readState, writeState } from './state';
 import { ORIENTATION_MODES, POSITION_MODES, fromJson, sortKeys, timesDistinct, toJson, type Animation } from './model';
@@ -62,10 +62,7 @@ const S = strings(
 );
 
 export async function mount(ctx: DemoContext): Promise<void> {
-  const m = ctx.math;
-  const s = S(ctx.page.lang);
-  const inv = ctx.page.invalid;
-  const initial = readState(ctx.page.search, inv);
+  const { m, s, state: initial } = begin(ctx, S, readState);
   let anim: Animation = initial.anim;
   let t = initial.time;
   let selected = 0;

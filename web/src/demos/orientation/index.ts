@@ -7,7 +7,7 @@ import { Colors, SceneBuilder } from '../../gpu/scene';
 import { slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
 import { frac, math, matrix, matrix3, mn, mo } from '../../ui/mathml';
-import { DEG, fieldset, fmt, fmtList, layout, readout, view3d } from '../kit';
+import { DEG, begin, fieldset, fmt, fmtList, layout, readout, view3d } from '../kit';
 import type { DemoContext } from '../types';
 import { readState, writeState } from './state';
 
@@ -63,10 +63,8 @@ const S = strings(
 );
 
 export async function mount(ctx: DemoContext): Promise<void> {
-  const m = ctx.math;
-  const s = S(ctx.page.lang);
-  const p = ctx.page.search, inv = ctx.page.invalid;
-  let { part, azimuth, height, upRoll } = readState(p, inv);
+  const { m, s, state } = begin(ctx, S, readState);
+  let { part, azimuth, height, upRoll } = state;
 
   const { host, view } = view3d(ctx, s('view'), { camera: { azimuth: 0.8, elevation: 0.45, distance: 9 } });
   const values = h('div');

@@ -7,7 +7,7 @@ import { slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
 import { math, matrix3, mo, quaternion, sub } from '../../ui/mathml';
 import { Plot } from '../../ui/plot';
-import { DEG, fieldset, fmt, fmtList, layout, plotCanvas, readout, slideNote, view3d } from '../kit';
+import { DEG, begin, fieldset, fmt, fmtList, layout, plotCanvas, readout, slideNote, view3d } from '../kit';
 import type { DemoContext } from '../types';
 import { readState, writeState } from './state';
 
@@ -49,10 +49,8 @@ const S = strings(
 );
 
 export async function mount(ctx: DemoContext): Promise<void> {
-  const m = ctx.math;
-  const s = S(ctx.page.lang);
-  const inv = ctx.page.invalid;
-  const { dir, angle: angle0 } = readState(ctx.page.search, inv);
+  const { m, s, state } = begin(ctx, S, readState);
+  const { dir, angle: angle0 } = state;
   let angle = angle0;
 
   const { host, view } = view3d(ctx, s('view'), { camera: { azimuth: 0.7, elevation: 0.35, distance: 6.5 } });

@@ -8,7 +8,7 @@ import { button, slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
 import { parseExpression } from '../../ui/expr';
 import { math, mathInline, mi, mo, quaternionInline, row, sup } from '../../ui/mathml';
-import { DEG, fieldset, fmt, fmtList, layout, readout, view3d } from '../kit';
+import { DEG, begin, fieldset, fmt, fmtList, layout, readout, view3d } from '../kit';
 import type { DemoContext } from '../types';
 import { EXERCISES, PRESETS, type Op } from './model';
 import { readState, writeState } from './state';
@@ -65,11 +65,8 @@ const S = strings(
 );
 
 export async function mount(ctx: DemoContext): Promise<void> {
-  const m = ctx.math;
-  const s = S(ctx.page.lang);
-  const p = ctx.page.search, inv = ctx.page.invalid;
+  const { m, s, state: initial } = begin(ctx, S, readState);
   // The demo's own copies: the inputs and presets write into a, b and axis.
-  const initial = readState(p, inv);
   const a = [...initial.a], b = [...initial.b], axis = [...initial.axis];
   let { angle, negate, exercise } = initial;
 

@@ -6,18 +6,16 @@ import { Colors, SceneBuilder } from '../../gpu/scene';
 import { slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
 import { Plot } from '../../ui/plot';
-import { DEG, fieldset, fmt, fmtList, layout, player, plotCanvas, readout, view3d, yprSliders } from '../kit';
+import { DEG, begin, fieldset, fmt, fmtList, layout, player, plotCanvas, readout, view3d, yprSliders } from '../kit';
 import type { DemoContext } from '../types';
-import { readState, writeState, type SlerpState } from './state';
+import { readState, writeState } from './state';
 import { S } from './strings';
 
 const SAMPLES = 64;
 
 export async function mount(ctx: DemoContext): Promise<void> {
-  const m = ctx.math;
   const L = (k: Parameters<typeof tr>[1]) => tr(ctx.page.lang, k);
-  const s = S(ctx.page.lang);
-  const state: SlerpState = readState(ctx.page.search, ctx.page.invalid);
+  const { m, s, state } = begin(ctx, S, readState);
 
   const { host, view } = view3d(ctx, s('threeLabel'), { camera: { azimuth: 0.45, elevation: 0.35, distance: 11 } });
   const values = h('div', { 'data-testid': 'slerp-readout' });

@@ -7,7 +7,7 @@ import { Colors, SceneBuilder } from '../../gpu/scene';
 import { button } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
 import { math, matrix, matrix3, mo, row, sub } from '../../ui/mathml';
-import { DEG, fieldset, fmt, fmtList, layout, readout, slideNote, view3d, yprSliders } from '../kit';
+import { DEG, begin, fieldset, fmt, fmtList, layout, readout, slideNote, view3d, yprSliders } from '../kit';
 import type { DemoContext } from '../types';
 import { readState, writeState } from './state';
 
@@ -46,13 +46,8 @@ const S = strings(
   },
 );
 
-
 export async function mount(ctx: DemoContext): Promise<void> {
-  const m = ctx.math;
-  const s = S(ctx.page.lang);
-  const p = ctx.page.search;
-  const inv = ctx.page.invalid;
-  const state = readState(p, inv);
+  const { m, s, state } = begin(ctx, S, readState);
   let angles = state.ypr;
   let { step, order, aviation } = state;
 
