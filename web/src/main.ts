@@ -9,6 +9,7 @@ import { DEMOS, findDemo } from './demos/registry';
 import { button } from './ui/controls';
 import { demoPicture } from './ui/pictures';
 import { h, replaceChildren } from './ui/dom';
+import { setNumberLanguage } from './ui/numbers';
 
 const app = document.getElementById('app') as HTMLElement;
 const page: PageParams = readPageParams(location.search, navigator.languages ?? [navigator.language]);
@@ -16,6 +17,7 @@ const L = (k: StringKey) => t(page.lang, k);
 let demoState: Record<string, string> = {};
 
 document.documentElement.lang = page.lang;
+setNumberLanguage(page.lang);
 document.body.classList.toggle('embed', page.embed);
 
 function href(changes: Partial<Pick<PageParams, 'demo' | 'lang'>>, state: Record<string, string> = {}): string {

@@ -92,6 +92,23 @@ pub fn slerp_shortest(a: DQuat, b: DQuat, t: f64) -> DQuat {
     slerp(a, shortest_end(a, b), t)
 }
 
+/// The weights of slide 18's formula, `(sin((1−t)φ)/sin φ, sin(tφ)/sin φ)` with `φ = angle_4d(a, b)`, so that
+/// `slerp(a, b, t) = w_a·a + w_b·b`; near-parallel (`φ < SLERP_PARALLEL_EPSILON`) their limits `(1 − t, t)`.
+///
+/// `None` for antipodal `a`, `b` (`b = −a`): there the formula is `0/0` and [`slerp`] takes another way.
+#[must_use]
+pub fn slerp_weights(a: DQuat, b: DQuat, t: f64) -> Option<(f64, f64)> {
+    let phi = angle_4d(a, b);
+    if phi < SLERP_PARALLEL_EPSILON {
+        return Some((1.0 - t, t));
+    }
+    if (a + b).length() == 0.0 {
+        return None;
+    }
+    let inv_sin = 1.0 / phi.sin();
+    Some((((1.0 - t) * phi).sin() * inv_sin, (t * phi).sin() * inv_sin))
+}
+
 /// `sin((1−t)φ)/sin φ · a + sin(tφ)/sin φ · b` for a known `φ` that is not near 0 or π.
 #[inline]
 fn slerp_arc(a: DQuat, b: DQuat, phi: f64, t: f64) -> DQuat {

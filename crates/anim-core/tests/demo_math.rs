@@ -29,6 +29,22 @@ tests! {
         close(interp::angle_4d(a, tiny), 1e-9, 1e-16);
     }
 
+    /// Slide 18's weights put back together give slerp; at the ends 1, 0 and 0, 1; antipodal: none.
+    fn slerp_weights_rebuild_slerp() {
+        let a = euler::ypr_to_quat(0.3, -0.2, 1.1);
+        let b = euler::ypr_to_quat(-1.0, 0.4, 0.2);
+        for t in [0.0, 0.25, 1.0 / 3.0, 0.9, 1.0] {
+            let (wa, wb) = interp::slerp_weights(a, b, t).unwrap();
+            close_q(a * wa + b * wb, interp::slerp(a, b, t), 1e-15);
+        }
+        assert_eq!(interp::slerp_weights(a, b, 0.0), Some((1.0, 0.0)));
+        // Slide 18's α = 1/3 from 1 to i: sin(60°)/sin(90°) and sin(30°)/sin(90°).
+        let (wa, wb) = interp::slerp_weights(DQuat::IDENTITY, quat::from_wxyz([0.0, 1.0, 0.0, 0.0]), 1.0 / 3.0).unwrap();
+        close(wa, 3f64.sqrt() / 2.0, 1e-15);
+        close(wb, 0.5, 1e-15);
+        assert_eq!(interp::slerp_weights(a, -a, 0.5), None);
+    }
+
     /// The q/−q flip: the end in a's hemisphere; the same rotation either way.
     fn shortest_end_flips_only_when_the_dot_is_negative() {
         let a = euler::ypr_to_quat(-30.0 * D, 0.0, 0.0);

@@ -8,10 +8,8 @@ import type { DemoContext } from './types';
 
 export const DEG = Math.PI / 180;
 
-/** A number to 4 decimals, −0 shown as 0. */
-export const fmt = (v: number, digits = 4) => (Math.abs(v) < 0.5 * 10 ** -digits ? 0 : v).toFixed(digits);
-/** `[a, b, c, …]` to 4 decimals. */
-export const fmtList = (q: ArrayLike<number>, digits = 4) => `[${Array.from(q, (v) => fmt(v, digits)).join(', ')}]`;
+/** Numbers as the page's language writes them (decimal comma in Polish): see ui/numbers.ts. */
+export { fmt, fmtList } from '../ui/numbers';
 
 /**
  * What every `mount` starts with: the math API, the demo's strings in the page's language, and its state

@@ -1,6 +1,8 @@
 // MathML built with DOM calls (browsers render MathML Core natively: no font or script to download).
 // Text only ever goes through textContent.
 
+import { fmt } from './numbers';
+
 const NS = 'http://www.w3.org/1998/Math/MathML';
 export type M = Element;
 type Arg = M | string | number;
@@ -17,10 +19,10 @@ function leaf(tag: string, text: string): M {
   return e;
 }
 
-/** A number, with a real minus sign, to `digits` decimals (trailing zeros kept for alignment). */
+/** A number, with a real minus sign, to `digits` decimals (trailing zeros kept for alignment), with the
+ * page's decimal separator. */
 export function num(v: number, digits = 4): string {
-  const s = (Math.abs(v) < 0.5 * 10 ** -digits ? 0 : v).toFixed(digits);
-  return s.replace('-', '−');
+  return fmt(v, digits).replace('-', '−');
 }
 
 export const mi = (t: string) => leaf('mi', t);
@@ -34,6 +36,12 @@ export const sub = (a: Arg, b: Arg) => el('msub', typeof a === 'string' ? mi(a) 
 export const sup = (a: Arg, b: Arg) => el('msup', typeof a === 'string' ? mi(a) : a, typeof b === 'string' ? mn(b) : b);
 export const sqrt = (a: Arg) => el('msqrt', a);
 export const paren = (...c: Arg[]) => row(mo('('), ...c, mo(')'));
+/** A space of `width` (em) between two parts of a formula. */
+export function mspace(width = 0.6): M {
+  const e = document.createElementNS(NS, 'mspace');
+  e.setAttribute('width', `${width}em`);
+  return e;
+}
 
 /** A matrix in parentheses from rows of cells. */
 export function matrix(rows: readonly (readonly Arg[])[]): M {

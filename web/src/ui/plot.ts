@@ -1,6 +1,7 @@
 // Line plots on a 2D canvas: axes with ticks, several series, markers, a cursor, draggable handles.
 // Drawing only: the numbers come from the demo (and through it from anim-core).
 
+import { fmtShort } from './numbers';
 import { prepare2d } from './canvas2d';
 
 export interface Series {
@@ -81,11 +82,11 @@ export class Plot {
     g.lineWidth = 1;
     for (const t of ticks(spec.x[0], spec.x[1])) {
       g.beginPath(); g.moveTo(sx(t), PAD.t); g.lineTo(sx(t), h - PAD.b); g.stroke();
-      g.textAlign = 'center'; g.fillText(String(+t.toFixed(3)), sx(t), h - PAD.b + 14);
+      g.textAlign = 'center'; g.fillText(fmtShort(t), sx(t), h - PAD.b + 14);
     }
     for (const t of ticks(spec.y[0], spec.y[1])) {
       g.beginPath(); g.moveTo(PAD.l, sy(t)); g.lineTo(w - PAD.r, sy(t)); g.stroke();
-      g.textAlign = 'right'; g.fillText(String(+t.toFixed(3)), PAD.l - 5, sy(t) + 4);
+      g.textAlign = 'right'; g.fillText(fmtShort(t), PAD.l - 5, sy(t) + 4);
     }
     g.strokeStyle = '#5b6472';
     if (spec.y[0] < 0 && spec.y[1] > 0) { g.beginPath(); g.moveTo(PAD.l, sy(0)); g.lineTo(w - PAD.r, sy(0)); g.stroke(); }

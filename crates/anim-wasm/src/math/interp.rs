@@ -88,3 +88,20 @@ pub fn quat_dot(a: NumberArray, b: NumberArray) -> Result<f64, JsValue> {
 pub fn shortest_end(a: NumberArray, b: NumberArray) -> Result<Vec<f64>, JsValue> {
     Ok(out_quat(interp::shortest_end(args::quaternion("a", &a)?, args::quaternion("b", &b)?)))
 }
+
+/// Slide 18's weights `[sin((1−t)φ)/sin φ, sin(tφ)/sin φ]` of slerp from `a` to `b` (unit quaternions) at `t`:
+/// `slerp(a, b, t) = w[0]·a + w[1]·b`; near-parallel their limits `[1 − t, t]`. Throws for antipodal `a`, `b`,
+/// where the formula is 0/0.
+#[wasm_bindgen(js_name = slerpWeights)]
+pub fn slerp_weights(a: NumberArray, b: NumberArray, t: f64) -> Result<Vec<f64>, JsValue> {
+    let (a, b) = (args::nonzero_quaternion("a", &a)?.normalize(), args::nonzero_quaternion("b", &b)?.normalize());
+    let (wa, wb) = interp::slerp_weights(a, b, args::number("t", t)?).ok_or_else(|| {
+        args::fail(
+            "b",
+            "antipodal",
+            "b = −a: slide 18's formula is 0/0 there (every great circle is a shortest one)",
+            &[],
+        )
+    })?;
+    Ok(vec![wa, wb])
+}

@@ -7,33 +7,34 @@ import { slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
 import { Plot } from '../../ui/plot';
 import { DEG, begin, fieldset, fmt, fmtList, layout, player, plotCanvas, readout, view3d, yprSliders } from '../kit';
+import { listSeparator } from '../../ui/numbers';
 import type { DemoContext } from '../types';
 import { readState, writeState, type Part } from './state';
 
 const S = strings(
   {
-    title: 'Kłopoty z kątami Eulera',
-    lead: 'Slajd 12: okres 360°, dwie trójki kątów dla jednej orientacji i blokada przegubu (gimbal lock). Porównaj interpolację kątów z interpolacją kwaternionów.',
+    title: 'Ewentualne problemy interpolacji kątów Eulera',
+    lead: 'Slajd 12: okres 360°, niejednoznaczna reprezentacja obrotu (dwie trójki kątów, jedna orientacja) i gimbal lock (blokada zawieszenia kardanowego). Porównaj interpolację kątów z interpolacją kwaternionów.',
     part: 'Przykład',
     wrap: 'okres 360°: od 170° do −170°',
-    twins: 'dwie trójki, jedna orientacja',
+    twins: 'niejednoznaczna reprezentacja obrotu',
     lock: 'gimbal lock: (0°, 0°, 0°) → (90°, −90°, −90°)',
     t: 'parametr t',
-    from: 'yaw początkowy',
-    to: 'yaw końcowy',
+    from: 'odchylenie początkowe',
+    to: 'odchylenie końcowe',
     naive: 'naiwnie (1 − t)·a + t·b',
     short: 'krótszą drogą (przez ±180°)',
     wrapNote: 'Naiwnie samolot obraca się o 340° przez 0°; krótszą drogą o 20° przez 180° (jak od 170° do 190°).',
     twinsNote: 'Trójka (θy + 180°, 180° − θp, θr + 180°) daje tę samą orientację (na slajdzie: θy ± 180°, −θp ± 180°, θr ± 180°). Interpolacja kątów do jednej lub drugiej trójki daje różne ruchy.',
     lockNote: 'Przy pochyleniu −90° oś przechylenia pokrywa się z osią odchylenia (pierścienie leżą w jednej płaszczyźnie): (90°, −90°, −90°) to ten sam obrót co samo pochylenie o −90°. Slerp idzie wprost; interpolacja kątów przechodzi przez (45°, −45°, −45°), okrężną drogą.',
-    end: 'orientacja końcowa (yaw, pitch, roll)',
+    end: 'orientacja końcowa (odchylenie, pochylenie, przechylenie)',
     between: 'kąt między środkami',
-    mid: 'środek (t = 1/2)',
+    mid: 'pozycja pośrednia (t = 1/2)',
     euler: 'interpolacja kątów Eulera',
     slerp: 'slerp kwaternionów',
     same: 'kąt obrotu między nimi',
     view: 'Porównanie dwóch interpolacji',
-    plot: 'Yaw w funkcji t',
+    plot: 'Odchylenie w funkcji t',
   },
   {
     title: 'The troubles of Euler angles',
@@ -124,8 +125,8 @@ export async function mount(ctx: DemoContext): Promise<void> {
       trail(scene, (u) => q(lerp3([0, 0, 0], e, u)), 2.2, Colors.orange);
       note.textContent = s('twinsNote');
       replaceChildren(values, readout([
-        ['(θy, θp, θr)', 'triple-a', twin.map((v) => `${fmt(v, 2)}°`).join(', ')],
-        ["(θy', θp', θr')", 'triple-b', e.map((v) => `${fmt(v, 2)}°`).join(', ')],
+        ['(θy, θp, θr)', 'triple-a', twin.map((v) => `${fmt(v, 2)}°`).join(listSeparator())],
+        ["(θy', θp', θr')", 'triple-b', e.map((v) => `${fmt(v, 2)}°`).join(listSeparator())],
         ['q', 'q-a', fmtList(qa)],
         ["q'", 'q-b', fmtList(qb)],
         [s('same'), 'same', `${fmt(m.rotationAngleBetween(qa, qb) / DEG, 6)}°`],
@@ -144,9 +145,9 @@ export async function mount(ctx: DemoContext): Promise<void> {
       const midSypr = Array.from(m.quatToYpr(midS), (v) => v / DEG);
       note.textContent = s('lockNote');
       replaceChildren(values, readout([
-        [`${s('euler')} (t)`, 'euler-now', eul.map((v) => `${fmt(v, 2)}°`).join(', ')],
-        [`${s('euler')}, ${s('mid')}`, 'euler-mid', lerp3(start, lockEnd, 0.5).map((v) => `${fmt(v, 2)}°`).join(', ')],
-        [`${s('slerp')}, ${s('mid')}`, 'slerp-mid', midSypr.map((v) => `${fmt(v, 2)}°`).join(', ')],
+        [`${s('euler')} (t)`, 'euler-now', eul.map((v) => `${fmt(v, 2)}°`).join(listSeparator())],
+        [`${s('euler')}, ${s('mid')}`, 'euler-mid', lerp3(start, lockEnd, 0.5).map((v) => `${fmt(v, 2)}°`).join(listSeparator())],
+        [`${s('slerp')}, ${s('mid')}`, 'slerp-mid', midSypr.map((v) => `${fmt(v, 2)}°`).join(listSeparator())],
         [s('between'), 'between', `${fmt(m.rotationAngleBetween(midE, midS) / DEG, 4)}°`],
         ['q(1)', 'q-end', fmtList(q(lockEnd))],
       ]));

@@ -16,31 +16,33 @@ import { DURATION, FRAME_RATES, MAX_DRAWN_POINTS, readState, writeState, type Pa
 const S = strings(
   {
     title: 'Kamera podążająca za celem',
-    lead: 'Kamera w cᵢ podąża za obiektem w Tᵢ: cᵢ₊₁ = (1 − α)cᵢ + αTᵢ₊₁ (slajd 6). Z regulacją prędkości kamera przewiduje c′ᵢ₊₁ = 2cᵢ − cᵢ₋₁: cᵢ₊₁ = (1 − α)(2cᵢ − cᵢ₋₁) + αTᵢ₊₁ (slajd 7).',
+    lead: 'Kamera w cᵢ podąża za obiektem w Tᵢ: cᵢ₊₁ = (1 − α)cᵢ + αTᵢ₊₁ (slajd 6). Z regulacją prędkości kamera liczy swoją średnią prędkość vᵢ = (cᵢ − cᵢ₋₁)/Δt i oczekiwaną pozycję c′ᵢ₊₁ = cᵢ + vᵢΔt = 2cᵢ − cᵢ₋₁ (Δt się skraca), a potem cᵢ₊₁ = (1 − α)(2cᵢ − cᵢ₋₁) + αTᵢ₊₁ (slajd 7).',
     path: 'Tor celu',
     circle: 'okrąg',
     eight: 'ósemka',
-    stop: 'ruszanie i zatrzymywanie',
+    stop: 'ruszanie i zatrzymywanie się',
     drawn: 'narysowany ręcznie',
     draw: 'Narysuj tor (przeciągnij po polu)',
     alpha: 'α',
     fps: 'klatki na sekundę',
     mode: 'α przy zmianie liczby klatek',
     fixed: 'stałe α na klatkę (zależy od fps)',
-    tau: 'α = 1 − exp(−Δt/τ), τ = 0,25 s (niezależne od fps)',
+    tau: 'α = 1 − exp(−Δt/τ), τ = 0,25 s (dla prostego filtra niezależne od fps)',
     time: 'czas',
     simple: 'prosty filtr (slajd 6)',
     predictive: 'z regulacją prędkości (slajd 7)',
     top: 'Widok z góry: cel (pomarańczowy), prosty filtr (niebieski), z regulacją (fioletowy)',
     dist: 'Odległość od celu w czasie',
     lag: 'średnia odległość',
-    fpsTable: 'średnia odległość przy 30 / 60 / 120 fps',
+    fpsTable: 'Średnia odległość od celu przy 30, 60 i 120 klatkach na sekundę',
+    fixedShort: 'stałe α',
+    tauShort: 'α z τ',
     view: 'Cel (samolot) i dwie kamery',
-    note: 'Prosty filtr zostaje w tyle o v(1 − α)/α za celem o stałej prędkości v; z regulacją prędkości dogania go, ale przestrzeliwuje, gdy cel staje lub skręca. Przy stałym α na klatkę zachowanie zależy od liczby klatek; α z czasu τ daje to samo wygładzenie przy każdej.',
+    note: 'Prosty filtr zostaje w tyle o v(1 − α)/α za celem o stałej prędkości v; z regulacją prędkości dogania go, ale wybiega za cel, gdy ten staje lub skręca. Przy stałym α na klatkę zachowanie obu filtrów zależy od liczby klatek. α z czasu τ daje to samo wygładzenie przy każdej liczbie klatek tylko prostemu filtrowi: filtr z regulacją przewiduje co klatkę, więc jego drgania są tym szybsze, im więcej klatek (tabela: średnia odległość przy 30 / 60 / 120 fps, z τ i bez).',
   },
   {
     title: 'A camera following a target',
-    lead: 'The camera at cᵢ follows the object at Tᵢ: cᵢ₊₁ = (1 − α)cᵢ + αTᵢ₊₁ (slide 6). With speed regulation the camera predicts c′ᵢ₊₁ = 2cᵢ − cᵢ₋₁: cᵢ₊₁ = (1 − α)(2cᵢ − cᵢ₋₁) + αTᵢ₊₁ (slide 7).',
+    lead: 'The camera at cᵢ follows the object at Tᵢ: cᵢ₊₁ = (1 − α)cᵢ + αTᵢ₊₁ (slide 6). With speed regulation the camera takes its mean velocity vᵢ = (cᵢ − cᵢ₋₁)/Δt and the expected position c′ᵢ₊₁ = cᵢ + vᵢΔt = 2cᵢ − cᵢ₋₁ (Δt cancels), then cᵢ₊₁ = (1 − α)(2cᵢ − cᵢ₋₁) + αTᵢ₊₁ (slide 7).',
     path: 'The target’s path',
     circle: 'circle',
     eight: 'figure eight',
@@ -51,16 +53,18 @@ const S = strings(
     fps: 'frames per second',
     mode: 'α when the frame rate changes',
     fixed: 'fixed α per frame (depends on fps)',
-    tau: 'α = 1 − exp(−Δt/τ), τ = 0.25 s (independent of fps)',
+    tau: 'α = 1 − exp(−Δt/τ), τ = 0.25 s (independent of fps for the simple filter)',
     time: 'time',
     simple: 'simple filter (slide 6)',
     predictive: 'speed-regulated (slide 7)',
     top: 'Top view: target (orange), simple filter (blue), speed-regulated (purple)',
     dist: 'Distance to the target over time',
     lag: 'mean distance',
-    fpsTable: 'mean distance at 30 / 60 / 120 fps',
+    fpsTable: 'Mean distance to the target at 30, 60 and 120 frames per second',
+    fixedShort: 'fixed α',
+    tauShort: 'α from τ',
     view: 'The target (airplane) and two cameras',
-    note: 'The simple filter lags v(1 − α)/α behind a target moving at constant velocity v; the speed-regulated one catches up but overshoots when the target stops or turns. With a fixed α per frame the behaviour depends on the frame rate; α from a time constant τ gives the same smoothing at every rate.',
+    note: 'The simple filter lags v(1 − α)/α behind a target moving at constant velocity v; the speed-regulated one catches up but overshoots when the target stops or turns. With a fixed α per frame both filters depend on the frame rate. α from a time constant τ gives the same smoothing at every frame rate for the simple filter only: the speed-regulated one predicts every frame, so it oscillates the faster the more frames (table: mean distance at 30 / 60 / 120 fps, with τ and without).',
   },
 );
 
@@ -73,6 +77,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
   const top = new Plot(plotCanvas(s('top'), true));
   const dist = new Plot(plotCanvas(s('dist')));
   const values = h('div');
+  const rateTable = h('div');
   const pad = h('canvas', { class: 'plot draw-pad', 'aria-label': s('draw') });
 
   const alphaFor = (rate: number) => (useTau ? m.alphaFromTimeConstant(0.25, 1 / rate) : alpha);
@@ -116,15 +121,37 @@ export async function mount(ctx: DemoContext): Promise<void> {
       series: [{ xs: ts, ys: ds, color: '#4a8cff', label: s('simple') }, { xs: ts, ys: dp, color: '#a060f0', label: s('predictive') }],
       cursor: time,
     });
-    const table = [30, 60, 120].map((r) => { const x = simulate(r); return `${fmt(mean(x.lagSimple), 3)} / ${fmt(mean(x.lagPredictive), 3)}`; });
     replaceChildren(values, readout([
       ['α', 'alpha', fmt(alphaFor(fps), 4)],
       [`${s('lag')}: ${s('simple')}`, 'lag-simple', fmt(mean(ds), 3)],
       [`${s('lag')}: ${s('predictive')}`, 'lag-predictive', fmt(mean(dp), 3)],
-      [s('fpsTable'), 'fps-table', table.join('  |  ')],
     ]));
+    replaceChildren(rateTable, frameRateTable());
     drawPad();
     ctx.setUrlState(writeState({ path: kind, alpha, fps, tau: useTau, time, drawn: drawn.map((q) => [q[0]!, q[1]!]) }));
+  }
+
+  // Mean distance per filter and frame rate, with a fixed α and with α from τ: the table the note refers to.
+  // It does not depend on the time shown, so it is computed only when the path or α change.
+  let tableKey = '';
+  let tableEl: HTMLElement = h('div');
+  function frameRateTable(): HTMLElement {
+    const key = JSON.stringify([kind, alpha, drawn]);
+    if (key === tableKey) return tableEl;
+    tableKey = key;
+    const rows: [string, (r: number) => number, 'lagSimple' | 'lagPredictive'][] = [
+      [`${s('simple')}, ${s('fixedShort')}`, () => alpha, 'lagSimple'],
+      [`${s('simple')}, ${s('tauShort')}`, (r) => m.alphaFromTimeConstant(0.25, 1 / r), 'lagSimple'],
+      [`${s('predictive')}, ${s('fixedShort')}`, () => alpha, 'lagPredictive'],
+      [`${s('predictive')}, ${s('tauShort')}`, (r) => m.alphaFromTimeConstant(0.25, 1 / r), 'lagPredictive'],
+    ];
+    const rates = [30, 60, 120];
+    tableEl = h('div', { class: 'table-box' }, h('table', { class: 'grid-table', 'data-value': 'fps-table' },
+      h('caption', {}, s('fpsTable')),
+      h('tr', {}, h('th', {}, ''), ...rates.map((r) => h('th', {}, `${r} fps`))),
+      ...rows.map(([label, a, which]) => h('tr', {}, h('th', {}, label),
+        ...rates.map((r) => h('td', {}, fmt(mean(simulateFollow(m, { path: kind, drawn, alpha: a(r), rate: r })[which]), 3)))))));
+    return tableEl;
   }
 
   function drawPad(): void {
@@ -170,7 +197,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
       slider({ label: 'α', name: 'alpha', min: 0.005, max: 0.5, step: 0.005, value: alpha, onInput: (v) => { alpha = v; update(); } }).element,
       h('label', {}, s('fps'), ' ', fpsSel), h('label', { class: 'check' }, tauBox, ' ', s('tau'))),
     fieldset(s('time'), timeSlider.element, play, values),
-  ], [host, h('p', { class: 'note' }, s('note')), h('div', { class: 'plots' },
+  ], [host, h('p', { class: 'note' }, s('note')), rateTable, h('div', { class: 'plots' },
     h('figure', {}, top.canvas, h('figcaption', {}, s('top'))),
     h('figure', {}, dist.canvas, h('figcaption', {}, s('dist'))))]);
   update();

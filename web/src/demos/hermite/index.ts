@@ -9,6 +9,7 @@ import { h, replaceChildren } from '../../ui/dom';
 import { math, mo, row, sub, mi } from '../../ui/mathml';
 import { Plot } from '../../ui/plot';
 import { begin, fieldset, fmt, layout, player, plotCanvas, readout, view3d } from '../kit';
+import { fmtExp } from '../../ui/numbers';
 import type { DemoContext } from '../types';
 import { readState, writeState } from './state';
 
@@ -113,7 +114,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
       [s('velocity'), 'v', fmt(m.easeInVelocity(p0, v0, p1, u0, u1, u) as number)],
       ["q'(u₀)", 'v-start', fmt(m.easeInVelocity(p0, v0, p1, u0, u1, u0) as number)],
       ["q'(u₁)", 'v-end', fmt(m.easeInVelocity(p0, v0, p1, u0, u1, u1) as number)],
-      [s('diff'), 'bezier-diff', maxDiff.toExponential(2)],
+      [s('diff'), 'bezier-diff', fmtExp(maxDiff)],
     ]));
     ctx.setUrlState(writeState({ ease: [st[0]!, st[1]!, st[2]!, st[3]!, st[4]!, st[5]!] }));
   }

@@ -27,14 +27,21 @@ const S = strings(
     posMode: 'interpolacja położenia',
     oriMode: 'interpolacja orientacji',
     exportJson: 'Eksport JSON',
-    importJson: 'Import JSON',
+    importJson: 'Wczytanie z JSON',
     load: 'Wczytaj',
     imported: 'Wczytano.',
     importError: 'Nie wczytano: ',
     sameTime: 'W tej chwili jest już klucz.',
     needOne: 'Animacja potrzebuje co najmniej jednego klucza.',
-    view: 'Samolot na torze animacji; duchy w kluczach',
+    view: 'Samolot na torze animacji; półprzezroczyste samoloty w kluczach',
     now: 'teraz',
+    'mode-linear': 'liniowa',
+    'mode-hermite': 'Hermite’a',
+    'mode-catmull-rom': 'Catmull-Rom',
+    'mode-ease-in-out': 'ease in/out (łagodne ruszanie i hamowanie)',
+    'mode-slerp': 'slerp',
+    'mode-squad': 'squad',
+    'mode-euler': 'kąty Eulera',
   },
   {
     title: 'Keyframes',
@@ -58,6 +65,13 @@ const S = strings(
     needOne: 'An animation needs at least one key.',
     view: 'The airplane on the animation’s path; ghosts at the keys',
     now: 'now',
+    'mode-linear': 'linear',
+    'mode-hermite': 'Hermite',
+    'mode-catmull-rom': 'Catmull-Rom',
+    'mode-ease-in-out': 'ease in/out',
+    'mode-slerp': 'slerp',
+    'mode-squad': 'squad',
+    'mode-euler': 'Euler angles',
   },
 );
 
@@ -174,9 +188,9 @@ export async function mount(ctx: DemoContext): Promise<void> {
   });
   timeline.addEventListener('pointerup', () => (dragKey = null));
 
-  const posSel = h('select', { name: 'position-mode', 'aria-label': s('posMode') }, ...POSITION_MODES.map((x) => h('option', { value: x, selected: anim.position === x }, x)));
+  const posSel = h('select', { name: 'position-mode', 'aria-label': s('posMode') }, ...POSITION_MODES.map((x) => h('option', { value: x, selected: anim.position === x }, s(`mode-${x}`))));
   posSel.addEventListener('change', () => { anim.position = posSel.value as Animation['position']; update(); });
-  const oriSel = h('select', { name: 'orientation-mode', 'aria-label': s('oriMode') }, ...ORIENTATION_MODES.map((x) => h('option', { value: x, selected: anim.orientation === x }, x)));
+  const oriSel = h('select', { name: 'orientation-mode', 'aria-label': s('oriMode') }, ...ORIENTATION_MODES.map((x) => h('option', { value: x, selected: anim.orientation === x }, s(`mode-${x}`))));
   oriSel.addEventListener('change', () => { anim.orientation = oriSel.value as Animation['orientation']; update(); });
   const tSlider = slider({ label: s('time'), name: 'time', min: 0, max: anim.duration, step: 0.01, value: t, unit: 's', onInput: (v) => { t = v; update(); } });
   const play = player(ctx, anim.duration, () => t / anim.duration, (x) => { t = x * anim.duration; tSlider.set(Number(t.toFixed(2))); update(); });

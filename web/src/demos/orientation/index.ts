@@ -14,7 +14,7 @@ import { readState, writeState } from './state';
 const S = strings(
   {
     title: 'Modelowanie orientacji',
-    lead: 'Orientację ciała wyznacza kierunek, w którym patrzy, i kierunek „w górę” (slajd 8). Macierze obrotu nie nadają się do uśredniania: średnia dwóch obrotów nie jest obrotem (slajd 9).',
+    lead: 'Orientację bryły wyznacza kierunek, w którym patrzy, i kierunek „w górę” (slajd 8: kierunek „Up”). Macierze obrotu nie nadają się do uśredniania: średnia dwóch obrotów nie jest obrotem (slajd 9).',
     up: 'Kierunek „up”',
     part: 'Przykład',
     partUp: 'kamera i statek z kierunkiem „up”',
@@ -33,8 +33,11 @@ const S = strings(
     no: 'nie',
     nearest: 'najbliższy obrót (Horn)',
     slerpMid: 'środek slerp',
-    avgNote: 'Strzałki pokazują, dokąd średnia macierz przenosi osie x, y, z ciała: skrócone do √2/2 i nieprostopadłe. Najbliższy prawdziwy obrót to dokładnie środek slerp dwóch obrotów (półprzezroczysty samolot).',
+    avgNote: 'Strzałki pokazują, dokąd średnia macierz przenosi osie x, y, z samolotu: skrócone do √2/2 i nieprostopadłe. Najbliższy prawdziwy obrót to dokładnie środek slerp dwóch obrotów (półprzezroczysty samolot).',
     view: 'Scena orientacji',
+    forward: 'kierunek patrzenia',
+    upVec: 'kierunek „up”',
+    qCamera: 'q (kamera)',
   },
   {
     title: 'Modelling orientation',
@@ -59,6 +62,9 @@ const S = strings(
     slerpMid: 'slerp midpoint',
     avgNote: 'The arrows show where the average matrix sends the body’s x, y, z axes: shortened to √2/2 and not perpendicular. The nearest true rotation is exactly the slerp midpoint of the two rotations (translucent airplane).',
     view: 'The orientation scene',
+    forward: 'forward',
+    upVec: 'up',
+    qCamera: 'q (camera)',
   },
 );
 
@@ -93,9 +99,9 @@ export async function mount(ctx: DemoContext): Promise<void> {
         .segment(camPos, target, Colors.grey);
       note.textContent = s('upNote');
       replaceChildren(values, readout([
-        ['forward', 'forward', fmtList(forward, 3)],
-        ['up', 'up', fmtList(up, 3)],
-        ['q (camera)', 'q-camera', fmtList(qc)],
+        [s('forward'), 'forward', fmtList(forward, 3)],
+        [s('upVec'), 'up', fmtList(up, 3)],
+        [s('qCamera'), 'q-camera', fmtList(qc)],
       ]));
       replaceChildren(formula);
     } else {

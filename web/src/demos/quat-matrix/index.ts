@@ -8,6 +8,7 @@ import { h, replaceChildren } from '../../ui/dom';
 import { math, matrix3, mo, quaternion, sub } from '../../ui/mathml';
 import { Plot } from '../../ui/plot';
 import { DEG, begin, fieldset, fmt, fmtList, layout, plotCanvas, readout, slideNote, view3d } from '../kit';
+import { fmtExp, listSeparator } from '../../ui/numbers';
 import type { DemoContext } from '../types';
 import { readState, writeState } from './state';
 
@@ -78,12 +79,13 @@ export async function mount(ctx: DemoContext): Promise<void> {
       math(sub('M', 'R'), mo('='), matrix3(M, 6)));
     replaceChildren(values, readout([
       ['Tr M', 'trace', fmt(tr, 8)],
-      [s('candidates'), 'candidates', Array.from(cand, (c) => fmt(c, 6)).join(', ')],
-      [s('branch'), 'branch', branch],
+      [s('candidates'), 'candidates', Array.from(cand, (c) => fmt(c, 6)).join(listSeparator())],
+      // The branch is named by the component computed first, in the slide's notation q₀ … q₃.
+      [s('branch'), 'branch', `q${'₀₁₂₃'['wxyz'.indexOf(branch)] ?? ''}`],
       [s('robust'), 'robust', fmtList(robust, 8)],
-      [s('err'), 'robust-error', `${m.rotationAngleBetween(robust, q) / DEG}°`],
+      [s('err'), 'robust-error', `${fmtExp(m.rotationAngleBetween(robust, q) / DEG)}°`],
       [s('naive'), 'naive', fmtList(naive, 8)],
-      [s('err'), 'naive-error', naiveOk ? `${m.rotationAngleBetween(naive, q) / DEG}°` : 'NaN'],
+      [s('err'), 'naive-error', naiveOk ? `${fmtExp(m.rotationAngleBetween(naive, q) / DEG)}°` : 'NaN'],
     ]));
     // The naive error near 180°, sampled on a log scale of the distance.
     const xs: number[] = [], ys: number[] = [], yr: number[] = [];

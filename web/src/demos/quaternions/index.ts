@@ -6,11 +6,11 @@ import { strings } from '../../app/strings';
 import { Colors, SceneBuilder } from '../../gpu/scene';
 import { button, slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
-import { parseExpression } from '../../ui/expr';
 import { math, mathInline, mi, mo, quaternionInline, row, sup } from '../../ui/mathml';
 import { DEG, begin, fieldset, fmt, fmtList, layout, readout, view3d } from '../kit';
+import { listSeparator } from '../../ui/numbers';
 import type { DemoContext } from '../types';
-import { EXERCISES, PRESETS, type Op } from './model';
+import { EXERCISES, PRESETS, exactForm, parseAnswer, type Op } from './model';
 import { readState, writeState } from './state';
 
 const S = strings(
@@ -23,7 +23,9 @@ const S = strings(
     exercise: 'Ćwiczenie',
     newExercise: 'Nowe zadanie',
     check: 'Sprawdź',
-    answerHelp: 'Wpisz 4 liczby (w, x, y, z) lub jedną dla normy; można pisać sqrt(2)/2 lub √2/2.',
+    answerHelp: 'Wpisz cztery liczby q₀, q₁, q₂, q₃ rozdzielone średnikami (np. 1/2; 0; √2/2; −1) albo jedną liczbę dla normy. Można pisać z przecinkiem dziesiętnym (0,5) oraz √2/2 lub sqrt(2)/2.',
+    placeholder4: 'np. 1/2; 0; √2/2; −1',
+    placeholder1: 'np. 3/4',
     correct: 'Dobrze!',
     wrong: 'Jeszcze nie. Poprawna odpowiedź: ',
     unreadable: 'Nie rozumiem: ',
@@ -47,7 +49,9 @@ const S = strings(
     exercise: 'Exercise',
     newExercise: 'New exercise',
     check: 'Check',
-    answerHelp: 'Type 4 numbers (w, x, y, z), or one for a norm; sqrt(2)/2 or √2/2 are fine.',
+    answerHelp: 'Type four numbers q₀, q₁, q₂, q₃ separated by commas and spaces or by semicolons (e.g. 1/2, 0, √2/2, −1), or one number for a norm; √2/2 and sqrt(2)/2 are fine.',
+    placeholder4: 'e.g. 1/2, 0, √2/2, −1',
+    placeholder1: 'e.g. 3/4',
     correct: 'Correct!',
     wrong: 'Not yet. The answer: ',
     unreadable: 'Cannot read: ',
@@ -139,15 +143,16 @@ export async function mount(ctx: DemoContext): Promise<void> {
   function updateExercise(): void {
     const [o, x, y] = EXERCISES[exercise]!;
     const expected = op(o, PRESETS[x]!, y ? PRESETS[y] : undefined);
-    const input = h('input', { type: 'text', name: 'answer', 'aria-label': s('answerHelp'), size: 36, placeholder: typeof expected === 'number' ? '1' : '0.5, 0.5, 0.5, 0.5' });
+    const input = h('input', { type: 'text', name: 'answer', 'aria-label': s('answerHelp'), size: 36, placeholder: s(typeof expected === 'number' ? 'placeholder1' : 'placeholder4') });
     const verdict = h('p', { 'data-value': 'verdict' });
     const checkB = button(s('check'), () => {
       try {
-        const got = input.value.trim().split(/;|,\s+|\s+/).filter((t) => t.trim() !== '').map(parseExpression);
+        const got = parseAnswer(input.value);
         const want = typeof expected === 'number' ? [expected] : Array.from(expected);
         const ok = got.length === want.length && got.every((g, i) => Math.abs(g - want[i]!) < 1e-3);
         verdict.className = ok ? 'ok' : 'bad';
-        verdict.textContent = ok ? s('correct') : `${s('wrong')}${typeof expected === 'number' ? fmt(expected) : fmtList(expected)}`;
+        const want1 = (v: number) => { const e = exactForm(v); return e === null ? fmt(v) : `${e} ≈ ${fmt(v)}`; };
+        verdict.textContent = ok ? s('correct') : `${s('wrong')}${typeof expected === 'number' ? want1(expected) : `(${Array.from(expected, want1).join(listSeparator())})`}`;
       } catch (e) {
         verdict.className = 'bad';
         verdict.textContent = `${s('unreadable')}${(e as Error).message}`;
@@ -169,8 +174,8 @@ export async function mount(ctx: DemoContext): Promise<void> {
   }
 
   const quatInputs = (name: string, q: number[], list: HTMLInputElement[]) => h('div', { class: 'row quat-in' },
-    ...['w', 'x', 'y', 'z'].map((c, i) => {
-      const inp = h('input', { type: 'number', step: 'any', value: formatParam(q[i]!, 6), name: `${name}-${c}`, 'aria-label': `${name} ${c}` });
+    ...['q₀', 'q₁', 'q₂', 'q₃'].map((c, i) => {
+      const inp = h('input', { type: 'number', step: 'any', value: formatParam(q[i]!, 6), name: `${name}-q${i}`, 'aria-label': `${name}: ${c}` });
       inp.addEventListener('input', () => { const v = Number(inp.value); if (inp.value !== '' && Number.isFinite(v)) { q[i] = v; update(); } });
       list.push(inp);
       return h('label', {}, c, ' ', inp);

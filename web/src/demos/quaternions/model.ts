@@ -1,5 +1,7 @@
 // The quaternion demo's data: the quaternions of slide 15 (q_α, q_β, q_γ and the units) and its
-// exercises, in the slide's order.
+// exercises, in the slide's order; reading a typed answer, and writing an exact value as the slide does.
+
+import { parseExpression } from '../../ui/expr';
 
 const R = Math.SQRT1_2;
 
@@ -17,3 +19,25 @@ export const EXERCISES: [Op, string, string?][] = [
   ['conj', 'q_α'], ['conj', 'q_β'], ['conj', 'q_γ'], ['norm', 'q_α'], ['norm', 'q_β'], ['norm', 'q_γ'],
   ['inv', 'q_α'], ['inv', 'q_β'], ['inv', 'q_γ'],
 ];
+
+/**
+ * The numbers of a typed answer. Separated by semicolons (`0,5; 0,5`, the Polish way, where the comma is
+ * the decimal separator), or by a comma and a space, or by spaces (`0.5, 0.5`, `0.5 0.5`); each may be an
+ * expression (`√2/2`, `sqrt(2)/2`, `1/2`, `−1`). Throws an Error naming the part it cannot read.
+ */
+export function parseAnswer(text: string): number[] {
+  const parts = text.includes(';') ? text.split(';') : text.trim().split(/,\s+|\s+/);
+  return parts.map((t) => t.trim()).filter((t) => t !== '').map(parseExpression);
+}
+
+const EXACT: [number, string][] = [
+  [0, '0'], [1, '1'], [2, '2'], [0.5, '1/2'], [0.25, '1/4'], [Math.SQRT1_2, '√2/2'], [Math.SQRT2, '√2'], [Math.SQRT1_2 / 2, '√2/4'],
+];
+
+/** The exact form of `v` when it is one of the values slide 15's answers take (±½, ±√2/2, …), else null. */
+export function exactForm(v: number): string | null {
+  for (const [x, text] of EXACT) {
+    if (Math.abs(Math.abs(v) - x) < 1e-12) return x === 0 ? '0' : `${v < 0 ? '−' : ''}${text}`;
+  }
+  return null;
+}

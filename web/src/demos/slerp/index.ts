@@ -5,6 +5,7 @@ import { t as tr } from '../../app/i18n';
 import { Colors, SceneBuilder } from '../../gpu/scene';
 import { slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
+import { frac, math, mi, mn, mo, mspace, paren, quaternion, row, sub } from '../../ui/mathml';
 import { Plot } from '../../ui/plot';
 import { DEG, begin, fieldset, fmt, fmtList, layout, player, plotCanvas, readout, view3d, yprSliders } from '../kit';
 import type { DemoContext } from '../types';
@@ -19,6 +20,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
 
   const { host, view } = view3d(ctx, s('threeLabel'), { camera: { azimuth: 0.45, elevation: 0.35, distance: 11 } });
   const values = h('div', { 'data-testid': 'slerp-readout' });
+  const formulaBox = h('div', { 'data-value': 'slerp-formula' });
   const figure = new Plot(plotCanvas(s('figureLabel'), true));
   const speed = new Plot(plotCanvas(s('speed')));
   const q = (ypr: readonly number[]) => m.yprToQuat((ypr[0] ?? 0) * DEG, (ypr[1] ?? 0) * DEG, (ypr[2] ?? 0) * DEG);
@@ -71,7 +73,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
       ],
     });
     speed.draw({
-      x: [0, 1], y: [0, Math.max(60, ...wN.map((w) => w / DEG)) * 1.1], xLabel: 't', yLabel: '°/t',
+      x: [0, 1], y: [0, Math.max(60, ...wN.map((w) => w / DEG)) * 1.1], xLabel: 'α', yLabel: '°/α',
       series: [
         { xs: ts.slice(0, -1).map((t) => t + 0.5 / SAMPLES), ys: Array.from(wS, (w) => w / DEG), color: '#f08c1a', label: 'slerp' },
         { xs: ts.slice(0, -1).map((t) => t + 0.5 / SAMPLES), ys: Array.from(wN, (w) => w / DEG), color: '#4a8cff', label: 'lerp, nlerp' },
@@ -82,19 +84,39 @@ export async function mount(ctx: DemoContext): Promise<void> {
     replaceChildren(
       values,
       readout([
-        ['q₀', 'q0', fmtList(q0)],
-        ['q₁', 'q1', fmtList(q1)],
+        ['q₁', 'q0', fmtList(q0)],
+        ['q₂', 'q1', fmtList(q1)],
         [s('dot'), 'dot', fmt(dot)],
         [`φ`, 'phi', `${fmt(phi / DEG, 2)}°`],
-        [`lerp(${fmt(state.t, 3)})`, 'lerp', fmtList(ql)],
-        [`nlerp(${fmt(state.t, 3)})`, 'nlerp', fmtList(qn)],
-        [`slerp(${fmt(state.t, 3)})`, 'qt', fmtList(qs)],
+        [`lerp(α = ${fmt(state.t, 3)})`, 'lerp', fmtList(ql)],
+        [`nlerp(α = ${fmt(state.t, 3)})`, 'nlerp', fmtList(qn)],
+        [`slerp(α = ${fmt(state.t, 3)})`, 'qt', fmtList(qs)],
         [s('angle'), 'angle', `${fmt(m.rotationAngleBetween(q0, q1) / DEG, 2)}°`],
       ]),
       h('p', { class: 'note' }, `${s('lerpNote')}${fmt(m.quatNorm(ql))}`),
       dot < 0 && state.way === 'short' ? h('p', { class: 'note' }, s('flip')) : null,
     );
+    showFormula(q0, q1used, m.quatAngle4d(q0, q1used), m.quatDot(q0, q1used), qs);
     ctx.setUrlState(writeState(state));
+  }
+
+  /** Slide 18's formula, then the same with the current numbers (with −q₂ where the short way flipped it). */
+  function showFormula(q1: Float64Array, q2: Float64Array, phi: number, dot: number, result: Float64Array): void {
+    const q = (k: string) => sub('q', k);
+    const sinOf = (...x: Parameters<typeof row>) => row(mi('sin'), paren(...x));
+    const symbolic = math(mi('slerp'), paren(q('1'), mo(','), q('2'), mo(','), mi('α')), mo('='),
+      frac(sinOf(paren(mn('1'), mo('−'), mi('α')), mi('φ')), row(mi('sin'), mi('φ'))), mo('·'), q('1'), mo('+'),
+      frac(sinOf(mi('α'), mi('φ')), row(mi('sin'), mi('φ'))), mo('·'), q('2'), mo(','),
+      mspace(), mi('cos'), mi('φ'), mo('='), q('1'), mo('·'), q('2'));
+    let numeric: Element;
+    try {
+      const [w1, w2] = m.slerpWeights(q1, q2, state.t);
+      numeric = math(mi('φ'), mo('='), mn(`${fmt(phi / DEG, 2)}°`), mo(','), mspace(), mi('cos'), mi('φ'), mo('='), mn(fmt(dot)), mo(';'), mspace(),
+        mi('slerp'), mo('='), mn(fmt(w1!)), mo('·'), q('1'), mo('+'), mn(fmt(w2!)), mo('·'), q('2'), mo('='), quaternion(result));
+    } catch {
+      numeric = h('p', { class: 'note' }, s('antipodal'));
+    }
+    replaceChildren(formulaBox, symbolic, numeric);
   }
 
   const tSlider = slider({ label: s('t'), name: 't', min: 0, max: 1, step: 0.001, value: state.t, onInput: (v) => { state.t = v; update(); } });
@@ -111,6 +133,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
   ], [
     host,
     h('p', { class: 'caption' }, s('labels')),
+    h('figure', {}, h('h2', {}, s('formula')), formulaBox),
     h('div', { class: 'plots' },
       h('figure', {}, figure.canvas, h('figcaption', {}, s('figure'), ' ', s('third'))),
       h('figure', {}, speed.canvas, h('figcaption', {}, s('speed')))),

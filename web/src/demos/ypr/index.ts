@@ -8,24 +8,25 @@ import { button } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
 import { math, matrix, matrix3, mo, row, sub } from '../../ui/mathml';
 import { DEG, begin, fieldset, fmt, fmtList, layout, readout, slideNote, view3d, yprSliders } from '../kit';
+import { listSeparator } from '../../ui/numbers';
 import type { DemoContext } from '../types';
 import { readState, writeState } from './state';
 
 const S = strings(
   {
     title: 'Yaw, pitch, roll: macierz obrotu',
-    lead: 'Odchylenie (yaw) wokół y, pochylenie (pitch) wokół x, przechylenie (roll) wokół z; R = R_yaw ∘ R_pitch ∘ R_roll. Dodatni yaw skręca w lewo, dodatni pitch opuszcza nos, dodatni roll opuszcza prawe skrzydło.',
+    lead: 'Odchylenie (yaw) wokół osi y, pochylenie (pitch) wokół osi x, przechylenie (roll) wokół osi z; R = R(θy, j) ∘ R(θp, i) ∘ R(θr, k) (slajd 11). Dodatnie odchylenie skręca w lewo, dodatnie pochylenie opuszcza nos, dodatnie przechylenie opuszcza prawe skrzydło.',
     angles: 'Kąty',
-    aviation: 'konwencja lotnicza (yaw w prawo, pitch nos w górę)',
+    aviation: 'konwencja lotnicza (odchylenie w prawo, pochylenie: nos w górę)',
     steps: 'Krok po kroku',
-    moving: 'osie ruchome: yaw, potem pitch, potem roll',
-    fixed: 'osie stałe: roll, potem pitch, potem yaw',
+    moving: 'osie ruchome: odchylenie, potem pochylenie, potem przechylenie',
+    fixed: 'osie stałe: przechylenie, potem pochylenie, potem odchylenie',
     step: 'krok',
     matrix: 'Macierz M_R',
     misprint: 'Na slajdzie 11 są dwa błędy druku: w wierszu 1, kolumnie 2 jest „s_y s_p c_r − c_y c_p”, a powinno być s_y s_p c_r − c_y s_r; w wierszu 3, kolumnie 2 jest „c_y s_p c_r + s_y c_r”, a powinno być c_y s_p c_r + s_y s_r (iloczyn trzech obrotów; z błędami macierz nie jest ortogonalna). Powyżej poprawione.',
     quat: 'kwaternion q',
     back: 'z macierzy z powrotem (mat3ToYpr)',
-    avNote: 'W konwencji lotniczej: ψ (yaw) = −θy, θ (pitch) = −θp, φ (roll) = θr.',
+    avNote: 'W konwencji lotniczej: ψ (odchylenie) = −θy, θ (pochylenie) = −θp, φ (przechylenie) = θr.',
     view: 'Samolot obracany krok po kroku; ślad pokazuje orientację końcową',
   },
   {
@@ -101,7 +102,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
       ['θy, θp, θr', 'angles', `${fmt(y / DEG, 2)}°, ${fmt(pt / DEG, 2)}°, ${fmt(r / DEG, 2)}°`],
       [s('quat'), 'q', fmtList(full)],
       ['M_R', 'matrix', fmtList(M)],
-      [s('back'), 'back', Array.from(back, (v) => `${fmt(v / DEG, 2)}°`).join(', ')],
+      [s('back'), 'back', Array.from(back, (v) => `${fmt(v / DEG, 2)}°`).join(listSeparator())],
       ['det M_R', 'det', fmt(m.mat3Determinant(M), 6)],
     ]), aviation ? h('p', { class: 'note' }, s('avNote')) : null);
     ctx.setUrlState(writeState({ ypr: angles, step, order, aviation }));

@@ -1,0 +1,77 @@
+// Polish first: every demo's Polish page (each of its parts) shows no English word outside the lecture's own
+// English terms, and writes its numbers with a decimal comma; the index too.
+import { describe, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { ready, usePlayground } from './lib/app.mjs';
+import { DEMOS } from './lib/demos.mjs';
+
+const app = usePlayground();
+
+/** The pages to read: every demo, and each part of the demos that show one part at a time. */
+const PAGES = Object.keys(DEMOS).flatMap((d) =>
+  d === 'orientation' ? [`${d}&part=up`, `${d}&part=avg`] : d === 'euler-troubles' ? [`${d}&part=wrap`, `${d}&part=twins`, `${d}&part=lock`] : [d],
+);
+
+/**
+ * What the lecture itself writes in English (slide headings, "Ease In", "Gimbal lock", „Up”, the slide-10
+ * caption's yaw/pitch/roll, given in parentheses after the Polish noun), and names: removed before checking.
+ */
+const ALLOWED = [
+  /Yaw, pitch, roll/g, /\((?:yaw|pitch|roll)\)/g, /gimbal lock/gi, /ease[- ]in(?:\/out|-out)?/gi, /„[Uu]p”/g,
+  /\b(?:slerp|lerp|nlerp|squad|Hermite(?:’a)?|Bézier(?:a)?|Catmull-Rom|JSON|WebGPU|WebGL2|Horn|Shepperd|fps)\b/g,
+  /\b[a-z]+[A-Z][A-Za-z0-9]*\b/g, // API names such as mat3ToYpr
+];
+
+/** English words that have no business in a Polish page (none of them is also a Polish word). */
+const ENGLISH = [
+  'the', 'and', 'of', 'with', 'from', 'for', 'is', 'are', 'this', 'that', 'forward', 'up', 'camera', 'linear', 'naive',
+  'robust', 'details', 'step', 'time', 'speed', 'angle', 'axis', 'target', 'filter', 'play', 'pause', 'reset', 'view',
+  'branch', 'way', 'key', 'keys', 'mode', 'yaw', 'pitch', 'roll', 'lock', 'drawn', 'circle', 'eight', 'stop', 'short',
+  'long', 'euler', 'error', 'mean', 'distance', 'rotation', 'matrix', 'quaternion', 'ship', 'ghost', 'ghosts', 'nose',
+  'wing', 'left', 'right', 'down', 'export', 'loading', 'retry', 'copy', 'no', 'yes', 'not', 'frames', 'second',
+];
+const ENGLISH_RE = new RegExp(`(?<![\\p{L}])(${ENGLISH.join('|')})(?![\\p{L}])`, 'giu');
+
+/** Every text a student can see or hear: the visible text, option labels, accessible names, placeholders, titles. */
+function pageText(page) {
+  return page.evaluate(() => {
+    const attrs = [...document.querySelectorAll('[aria-label], [placeholder], [title], option')].map((e) =>
+      [e.getAttribute('aria-label'), e.getAttribute('placeholder'), e.getAttribute('title'), e.tagName === 'OPTION' ? e.textContent : null].filter(Boolean).join(' | '),
+    );
+    // biome-ignore lint/performance/useDomNodeTextContent: innerText is the text shown (hidden parts left out), which is the point
+    return `${document.body.innerText}\n${attrs.join('\n')}`;
+  });
+}
+
+function englishWords(text) {
+  let t = text;
+  for (const re of ALLOWED) t = t.replace(re, ' ');
+  return [...new Set([...t.matchAll(ENGLISH_RE)].map((m) => m[1]))];
+}
+
+describe('Polish pages', () => {
+  test('the index', async () => {
+    const { page } = await app.page();
+    await page.goto(`${app.url}?lang=pl`);
+    await page.waitForSelector('main.index');
+    assert.deepEqual(englishWords(await pageText(page)), []);
+  });
+
+  for (const p of PAGES) {
+    test(`${p}: no English words, decimal commas`, async () => {
+      const { page } = await app.page();
+      await page.goto(`${app.url}?demo=${p}&lang=pl&backend=webgl2`);
+      await ready(page);
+      const text = await pageText(page);
+      assert.deepEqual(englishWords(text), [], `English in the Polish page ${p}`);
+      const points = [...text.matchAll(/\d\.\d+/g)].map((m) => m[0]);
+      assert.deepEqual(points, [], `${p}: numbers with a decimal point in Polish`);
+      assert.match(text, /\d,\d/, `${p}: no number with a decimal comma at all`);
+    });
+  }
+});
+
+test('the word check catches English and lets the lecture\'s terms through', () => {
+  assert.deepEqual(englishWords('forward i up oraz q (camera)'), ['forward', 'up', 'camera']);
+  assert.deepEqual(englishWords('odchylenie (yaw), gimbal lock, kierunek „Up”, slerp i mat3ToYpr'), []);
+});

@@ -1,0 +1,47 @@
+// How numbers are written on the page: in Polish with a decimal comma (0,7071) and lists separated by
+// semicolons ([0,7071; 0; 0,7071; 0]), as Polish texts write them; in English with a point and commas. The
+// URL and the JSON export always keep the point (app/params.ts, keyframes/model.ts): only what is shown
+// changes. The page sets the language once, at start.
+
+import type { Lang } from '../app/i18n';
+
+let lang: Lang = 'en';
+
+/** The language numbers are shown in from now on. */
+export function setNumberLanguage(l: Lang): void {
+  lang = l;
+}
+
+/** The decimal separator of the page's language. */
+export const decimalSeparator = (): string => (lang === 'pl' ? ',' : '.');
+
+/** The separator between the numbers of a list. */
+export const listSeparator = (): string => (lang === 'pl' ? '; ' : ', ');
+
+/** `v` to `digits` decimals, trailing zeros kept (for alignment), −0 shown as 0, in the page's language. */
+export function fmt(v: number, digits = 4): string {
+  const s = (Math.abs(v) < 0.5 * 10 ** -digits ? 0 : v).toFixed(digits);
+  return lang === 'pl' ? s.replace('.', ',') : s;
+}
+
+/** `[a, b, c, …]` (Polish: `[a; b; c; …]`) to `digits` decimals. */
+export function fmtList(q: ArrayLike<number>, digits = 4): string {
+  return `[${Array.from(q, (v) => fmt(v, digits)).join(listSeparator())}]`;
+}
+
+/** `v` to at most `digits` decimals, no trailing zeros (tick labels, slider values in text). */
+export function fmtShort(v: number, digits = 3): string {
+  const s = String(+v.toFixed(digits));
+  return lang === 'pl' ? s.replace('.', ',') : s;
+}
+
+const SUPERSCRIPT: Record<string, string> = { '-': '⁻', '0': '⁰', '1': '¹', '2': '²', '3': '³', '4': '⁴', '5': '⁵', '6': '⁶', '7': '⁷', '8': '⁸', '9': '⁹' };
+
+/** `v` in scientific notation with `digits` decimals, written as on paper: `2,92 · 10⁻¹⁴` (0 as `0`). */
+export function fmtExp(v: number, digits = 2): string {
+  if (v === 0) return '0';
+  if (!Number.isFinite(v)) return String(v);
+  const [mantissa, exponent] = v.toExponential(digits).split('e') as [string, string];
+  const e = String(Number(exponent)).replace(/./g, (c) => SUPERSCRIPT[c] ?? c);
+  return `${lang === 'pl' ? mantissa.replace('.', ',') : mantissa} · 10${e}`;
+}
