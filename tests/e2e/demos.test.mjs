@@ -37,6 +37,13 @@ describe('the page around the demos', () => {
     await page.goto(`${app.url}?lang=en`);
     const ids = await page.$$eval('.cards a[data-demo]', (as) => as.map((a) => a.dataset.demo));
     assert.deepEqual(ids.sort(), Object.keys(DEMOS).sort());
+    // The lecture's map: every technique of slides 1–3 links to its demos or says it has none yet.
+    const techniques = await page.$$eval('.outline li[data-technique]', (lis) =>
+      lis.map((li) => ({ name: li.dataset.technique, links: li.querySelectorAll('a').length, none: li.querySelectorAll('.none-yet').length })));
+    assert.equal(techniques.length, 12);
+    for (const t of techniques) assert.ok((t.links > 0) !== (t.none > 0), `${t.name}: needs demo links or "no demo yet"`);
+    assert.ok(techniques.find((t) => t.name === 'Motion capture').none === 1);
+    assert.ok(techniques.find((t) => t.name === 'Keyframing').links >= 1);
     await page.screenshot({ path: screenshotPath('index'), fullPage: true });
   });
 
@@ -100,7 +107,7 @@ describe('the page around the demos', () => {
 
   test('slide 15: the exercise q_α·q_β checks a typed answer', async () => {
     const { page } = await app.open('demo=quaternions&ex=4&lang=en&backend=webgl2');
-    assert.match(await page.locator('[data-value="task"]').textContent(), /q_α · q_β/);
+    assert.match(await page.locator('[data-value="task"]').textContent(), /qα · qβ/);
     await page.fill('input[name="answer"]', '1/2, 1/2, 1/2, 1/2');
     await page.click('[data-action="check"]');
     assert.equal(await page.locator('[data-value="verdict"]').textContent(), 'Correct!');

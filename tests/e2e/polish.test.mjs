@@ -17,7 +17,7 @@ const PAGES = Object.keys(DEMOS).flatMap((d) =>
  * caption's yaw/pitch/roll, given in parentheses after the Polish noun), and names: removed before checking.
  */
 const ALLOWED = [
-  /Yaw, pitch, roll/g, /\((?:yaw|pitch|roll)\)/g, /gimbal lock/gi, /ease[- ]in(?:\/out|-out)?/gi, /„[Uu]p”/g,
+  /Yaw, pitch, roll/g, /\((?:yaw|pitch|roll|keyframing|rigid body|articulated rigid body|camera viewpoint)\)/g, /Motion capture/g, /gimbal lock/gi, /ease[- ]in(?:\/out|-out)?/gi, /„[Uu]p”/g,
   /\b(?:slerp|lerp|nlerp|squad|Hermite(?:’a)?|Bézier(?:a)?|Catmull-Rom|JSON|WebGPU|WebGL2|Horn|Shepperd|fps)\b/g,
   /\b[a-z]+[A-Z][A-Za-z0-9]*\b/g, // API names such as mat3ToYpr
 ];
@@ -67,6 +67,7 @@ describe('Polish pages', () => {
       const points = [...text.matchAll(/\d\.\d+/g)].map((m) => m[0]);
       assert.deepEqual(points, [], `${p}: numbers with a decimal point in Polish`);
       assert.match(text, /\d,\d/, `${p}: no number with a decimal comma at all`);
+      assert.doesNotMatch(text, /\p{L}_/u, `${p}: a TeX-style underscore in the visible text`);
     });
   }
 });

@@ -18,6 +18,9 @@ const pl = {
   gpuErrorTitle: 'Błąd grafiki',
   retry: 'Spróbuj ponownie',
   errorTitle: 'Coś poszło nie tak',
+  outlineTitle: 'Plan wykładu i demonstracje',
+  noDemoYet: 'jeszcze bez demonstracji',
+  allDemos: 'Wszystkie demonstracje, w kolejności slajdów',
   panicBody: 'W module obliczeniowym (Rust/WebAssembly) wystąpił błąd wewnętrzny. Odśwież stronę; jeśli błąd się powtórzy, zgłoś go z tym komunikatem:',
   reload: 'Odśwież stronę',
   details: 'Szczegóły',
@@ -35,7 +38,7 @@ const pl = {
   demoFollowCard: 'Prosty filtr i filtr z regulacją prędkości obok siebie; α, tor celu (także rysowany ręcznie), odległość w czasie, wpływ liczby klatek.',
   demoOrientation: 'Modelowanie orientacji',
   demoOrientationCard: 'Kierunek „up” kamery i statku; średnia dwóch macierzy obrotu, jej wyznacznik 1/4, najbliższy obrót i środek slerp.',
-  demoYpr: 'Yaw, pitch, roll',
+  demoYpr: 'Yaw, pitch, roll (odchylenie, pochylenie, przechylenie)',
   demoYprCard: 'Suwaki kątów, macierz M_R z liczbami (z poprawionymi błędami slajdu), obrót krok po kroku wokół osi ruchomych i stałych, konwencja lotnicza.',
   demoEuler: 'Kłopoty z kątami Eulera',
   demoEulerCard: 'Od 170° do −170° naiwnie i krótszą drogą; dwie trójki kątów, jedna orientacja; gimbal lock z pierścieniami i slerp dla porównania.',
@@ -67,6 +70,9 @@ const en: Record<StringKey, string> = {
   gpuErrorTitle: 'Graphics error',
   retry: 'Try again',
   errorTitle: 'Something went wrong',
+  outlineTitle: 'The lecture’s outline and its demos',
+  noDemoYet: 'no demo yet',
+  allDemos: 'Every demo, in the order of the slides',
   panicBody: 'The computing module (Rust/WebAssembly) hit an internal error. Reload the page; if it happens again, please report it with this message:',
   reload: 'Reload the page',
   details: 'Details',
@@ -114,3 +120,6 @@ export function browserLang(languages: readonly string[]): Lang {
   }
   return 'en';
 }
+
+/** The page's own tables, for the tests (strings.test.ts). */
+export const PAGE_TABLES = { pl, en } as const;

@@ -18,8 +18,30 @@ export function h<K extends keyof HTMLElementTagNameMap>(tag: K, attrs: Attrs = 
 export function append(el: Element, ...children: Child[]): void {
   for (const c of children) {
     if (c === null || c === undefined || c === false) continue;
-    el.append(typeof c === 'string' ? document.createTextNode(c) : c);
+    if (typeof c === 'string') el.append(...withSubscripts(c));
+    else el.append(c);
   }
+}
+
+/** `x_i`, `M_R`, `q_α`, `R_{θy,j}`: the lecture's subscripts, written TeX-style in the string tables. */
+const SUBSCRIPT = /(?<=[\p{L}\p{N}′'])_(\{[^}]*\}|[\p{L}\p{N}]+)/gu;
+
+/**
+ * Text as nodes, with each TeX-style subscript (`M_R`) as a real `<sub>` (so no underscore reaches the
+ * page). Still text only: nothing becomes markup.
+ */
+export function withSubscripts(text: string): Node[] {
+  const out: Node[] = [];
+  let last = 0;
+  for (const m of text.matchAll(SUBSCRIPT)) {
+    if (m.index > last) out.push(document.createTextNode(text.slice(last, m.index)));
+    const s = document.createElement('sub');
+    s.textContent = m[1]!.replace(/^\{|\}$/g, '');
+    out.push(s);
+    last = m.index + m[0].length;
+  }
+  if (last < text.length || out.length === 0) out.push(document.createTextNode(text.slice(last)));
+  return out;
 }
 
 /** Replaces all children of `el`. */

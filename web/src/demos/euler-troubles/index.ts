@@ -1,7 +1,6 @@
 // The troubles of Euler-angle interpolation (slide 12): the 360° period, two triples for one pose, and
 // the gimbal lock of (0°, 0°, 0°) → (90°, −90°, −90°), Euler interpolation against slerp, with gimbal rings.
 
-import { strings } from '../../app/strings';
 import { Colors, SceneBuilder } from '../../gpu/scene';
 import { slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
@@ -9,58 +8,8 @@ import { Plot } from '../../ui/plot';
 import { DEG, begin, fieldset, fmt, fmtList, layout, player, plotCanvas, readout, view3d, yprSliders } from '../kit';
 import { listSeparator } from '../../ui/numbers';
 import type { DemoContext } from '../types';
+import { S } from './strings';
 import { readState, writeState, type Part } from './state';
-
-const S = strings(
-  {
-    title: 'Ewentualne problemy interpolacji kątów Eulera',
-    lead: 'Slajd 12: okres 360°, niejednoznaczna reprezentacja obrotu (dwie trójki kątów, jedna orientacja) i gimbal lock (blokada zawieszenia kardanowego). Porównaj interpolację kątów z interpolacją kwaternionów.',
-    part: 'Przykład',
-    wrap: 'okres 360°: od 170° do −170°',
-    twins: 'niejednoznaczna reprezentacja obrotu',
-    lock: 'gimbal lock: (0°, 0°, 0°) → (90°, −90°, −90°)',
-    t: 'parametr t',
-    from: 'odchylenie początkowe',
-    to: 'odchylenie końcowe',
-    naive: 'naiwnie (1 − t)·a + t·b',
-    short: 'krótszą drogą (przez ±180°)',
-    wrapNote: 'Naiwnie samolot obraca się o 340° przez 0°; krótszą drogą o 20° przez 180° (jak od 170° do 190°).',
-    twinsNote: 'Trójka (θy + 180°, 180° − θp, θr + 180°) daje tę samą orientację (na slajdzie: θy ± 180°, −θp ± 180°, θr ± 180°). Interpolacja kątów do jednej lub drugiej trójki daje różne ruchy.',
-    lockNote: 'Przy pochyleniu −90° oś przechylenia pokrywa się z osią odchylenia (pierścienie leżą w jednej płaszczyźnie): (90°, −90°, −90°) to ten sam obrót co samo pochylenie o −90°. Slerp idzie wprost; interpolacja kątów przechodzi przez (45°, −45°, −45°), okrężną drogą.',
-    end: 'orientacja końcowa (odchylenie, pochylenie, przechylenie)',
-    between: 'kąt między środkami',
-    mid: 'pozycja pośrednia (t = 1/2)',
-    euler: 'interpolacja kątów Eulera',
-    slerp: 'slerp kwaternionów',
-    same: 'kąt obrotu między nimi',
-    view: 'Porównanie dwóch interpolacji',
-    plot: 'Odchylenie w funkcji t',
-  },
-  {
-    title: 'The troubles of Euler angles',
-    lead: 'Slide 12: the 360° period, two angle triples for one orientation, and gimbal lock. Compare interpolating the angles with interpolating quaternions.',
-    part: 'Example',
-    wrap: 'the 360° period: from 170° to −170°',
-    twins: 'two triples, one pose',
-    lock: 'gimbal lock: (0°, 0°, 0°) → (90°, −90°, −90°)',
-    t: 'parameter t',
-    from: 'start yaw',
-    to: 'end yaw',
-    naive: 'naive (1 − t)·a + t·b',
-    short: 'the short way (through ±180°)',
-    wrapNote: 'Naively the airplane turns 340° through 0°; the short way it turns 20° through 180° (like from 170° to 190°).',
-    twinsNote: 'The triple (θy + 180°, 180° − θp, θr + 180°) gives the same orientation (the slide: θy ± 180°, −θp ± 180°, θr ± 180°). Interpolating the angles towards one triple or the other gives different motions.',
-    lockNote: 'At pitch −90° the roll axis coincides with the yaw axis (the rings lie in one plane): (90°, −90°, −90°) is the same rotation as a pitch of −90° alone. Slerp goes straight there; interpolating the angles passes (45°, −45°, −45°), the long way round.',
-    end: 'end orientation (yaw, pitch, roll)',
-    between: 'angle between the midpoints',
-    mid: 'midpoint (t = 1/2)',
-    euler: 'Euler-angle interpolation',
-    slerp: 'quaternion slerp',
-    same: 'rotation angle between them',
-    view: 'Two interpolations compared',
-    plot: 'Yaw as a function of t',
-  },
-);
 
 export async function mount(ctx: DemoContext): Promise<void> {
   const { m, s, state: initial } = begin(ctx, S, readState);

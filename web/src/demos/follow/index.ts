@@ -2,7 +2,6 @@
 // side, α under the student's hand, the target's path picked or drawn by hand, both trajectories and the
 // distance to the target over time, and what changes with the frame rate.
 
-import { strings } from '../../app/strings';
 import { Colors, SceneBuilder } from '../../gpu/scene';
 import { slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
@@ -10,63 +9,9 @@ import { prepare2d } from '../../ui/canvas2d';
 import { Plot } from '../../ui/plot';
 import { begin, fieldset, fmt, layout, player, plotCanvas, readout, view3d } from '../kit';
 import type { DemoContext } from '../types';
+import { S } from './strings';
 import { mean, padDistance, simulateFollow, targetVelocity } from './model';
 import { DURATION, FRAME_RATES, MAX_DRAWN_POINTS, readState, writeState, type PathKind } from './state';
-
-const S = strings(
-  {
-    title: 'Kamera podążająca za celem',
-    lead: 'Kamera w cᵢ podąża za obiektem w Tᵢ: cᵢ₊₁ = (1 − α)cᵢ + αTᵢ₊₁ (slajd 6). Z regulacją prędkości kamera liczy swoją średnią prędkość vᵢ = (cᵢ − cᵢ₋₁)/Δt i oczekiwaną pozycję c′ᵢ₊₁ = cᵢ + vᵢΔt = 2cᵢ − cᵢ₋₁ (Δt się skraca), a potem cᵢ₊₁ = (1 − α)(2cᵢ − cᵢ₋₁) + αTᵢ₊₁ (slajd 7).',
-    path: 'Tor celu',
-    circle: 'okrąg',
-    eight: 'ósemka',
-    stop: 'ruszanie i zatrzymywanie się',
-    drawn: 'narysowany ręcznie',
-    draw: 'Narysuj tor (przeciągnij po polu)',
-    alpha: 'α',
-    fps: 'klatki na sekundę',
-    mode: 'α przy zmianie liczby klatek',
-    fixed: 'stałe α na klatkę (zależy od fps)',
-    tau: 'α = 1 − exp(−Δt/τ), τ = 0,25 s (dla prostego filtra niezależne od fps)',
-    time: 'czas',
-    simple: 'prosty filtr (slajd 6)',
-    predictive: 'z regulacją prędkości (slajd 7)',
-    top: 'Widok z góry: cel (pomarańczowy), prosty filtr (niebieski), z regulacją (fioletowy)',
-    dist: 'Odległość od celu w czasie',
-    lag: 'średnia odległość',
-    fpsTable: 'Średnia odległość od celu przy 30, 60 i 120 klatkach na sekundę',
-    fixedShort: 'stałe α',
-    tauShort: 'α z τ',
-    view: 'Cel (samolot) i dwie kamery',
-    note: 'Prosty filtr zostaje w tyle o v(1 − α)/α za celem o stałej prędkości v; z regulacją prędkości dogania go, ale wybiega za cel, gdy ten staje lub skręca. Przy stałym α na klatkę zachowanie obu filtrów zależy od liczby klatek. α z czasu τ daje to samo wygładzenie przy każdej liczbie klatek tylko prostemu filtrowi: filtr z regulacją przewiduje co klatkę, więc jego drgania są tym szybsze, im więcej klatek (tabela: średnia odległość przy 30 / 60 / 120 fps, z τ i bez).',
-  },
-  {
-    title: 'A camera following a target',
-    lead: 'The camera at cᵢ follows the object at Tᵢ: cᵢ₊₁ = (1 − α)cᵢ + αTᵢ₊₁ (slide 6). With speed regulation the camera takes its mean velocity vᵢ = (cᵢ − cᵢ₋₁)/Δt and the expected position c′ᵢ₊₁ = cᵢ + vᵢΔt = 2cᵢ − cᵢ₋₁ (Δt cancels), then cᵢ₊₁ = (1 − α)(2cᵢ − cᵢ₋₁) + αTᵢ₊₁ (slide 7).',
-    path: 'The target’s path',
-    circle: 'circle',
-    eight: 'figure eight',
-    stop: 'stop and go',
-    drawn: 'drawn by hand',
-    draw: 'Draw the path (drag across the field)',
-    alpha: 'α',
-    fps: 'frames per second',
-    mode: 'α when the frame rate changes',
-    fixed: 'fixed α per frame (depends on fps)',
-    tau: 'α = 1 − exp(−Δt/τ), τ = 0.25 s (independent of fps for the simple filter)',
-    time: 'time',
-    simple: 'simple filter (slide 6)',
-    predictive: 'speed-regulated (slide 7)',
-    top: 'Top view: target (orange), simple filter (blue), speed-regulated (purple)',
-    dist: 'Distance to the target over time',
-    lag: 'mean distance',
-    fpsTable: 'Mean distance to the target at 30, 60 and 120 frames per second',
-    fixedShort: 'fixed α',
-    tauShort: 'α from τ',
-    view: 'The target (airplane) and two cameras',
-    note: 'The simple filter lags v(1 − α)/α behind a target moving at constant velocity v; the speed-regulated one catches up but overshoots when the target stops or turns. With a fixed α per frame both filters depend on the frame rate. α from a time constant τ gives the same smoothing at every frame rate for the simple filter only: the speed-regulated one predicts every frame, so it oscillates the faster the more frames (table: mean distance at 30 / 60 / 120 fps, with τ and without).',
-  },
-);
 
 export async function mount(ctx: DemoContext): Promise<void> {
   const { m, s, state: initial } = begin(ctx, S, readState);

@@ -2,7 +2,6 @@
 // motion with p0, v0, p1, u0, u1 under the student's hands (drag the points and the velocity arrow, or type
 // numbers); a body moving along it and its speed stopping at u1; the same curve as a Bézier curve.
 
-import { strings } from '../../app/strings';
 import { Colors, SceneBuilder } from '../../gpu/scene';
 import { slider, type Slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
@@ -11,40 +10,8 @@ import { Plot } from '../../ui/plot';
 import { begin, fieldset, fmt, layout, player, plotCanvas, readout, view3d } from '../kit';
 import { fmtExp } from '../../ui/numbers';
 import type { DemoContext } from '../types';
+import { S } from './strings';
 import { readState, writeState } from './state';
-
-const S = strings(
-  {
-    title: 'Krzywe Hermite’a i ease-in',
-    lead: 'W chwili u₀ obiekt jest w p₀ z prędkością v₀, w chwili u₁ zatrzymuje się w p₁: q(u) = p₀J₀(u) + (u₁ − u₀)v₀J₁(u) + p₁J₃(u), gdzie Jᵢ(u) = Hᵢ((u − u₀)/(u₁ − u₀)).',
-    basis: 'Wielomiany Hermite’a H₀…H₃ na [0, 1]',
-    table: 'Wartości i pochodne na końcach (tabela ze slajdu 5)',
-    motion: 'Ruch ease-in',
-    u: 'czas u',
-    curve: 'q(u): przeciągnij p₀, p₁ i grot strzałki v₀',
-    speed: 'Prędkość q′(u): spada do zera w u₁',
-    bezier: 'Ta sama krzywa jako krzywa Béziera: punkty kontrolne p₀, p₀ + (u₁ − u₀)v₀/3, p₁, p₁',
-    diff: 'największa różnica Hermite − Bézier',
-    view: 'Samolot przesuwa się wzdłuż x o q(u); duchy co 0,1 czasu',
-    position: 'położenie q(u)',
-    velocity: 'prędkość q′(u)',
-  },
-  {
-    title: 'Hermite curves and ease-in',
-    lead: 'At time u₀ the object is at p₀ with velocity v₀; at u₁ it stops at p₁: q(u) = p₀J₀(u) + (u₁ − u₀)v₀J₁(u) + p₁J₃(u), with Jᵢ(u) = Hᵢ((u − u₀)/(u₁ − u₀)).',
-    basis: 'The Hermite polynomials H₀…H₃ on [0, 1]',
-    table: 'Values and slopes at the ends (the table of slide 5)',
-    motion: 'The ease-in motion',
-    u: 'time u',
-    curve: 'q(u): drag p₀, p₁ and the tip of the v₀ arrow',
-    speed: 'The speed q′(u): it falls to zero at u₁',
-    bezier: 'The same curve as a Bézier curve: control points p₀, p₀ + (u₁ − u₀)v₀/3, p₁, p₁',
-    diff: 'largest difference Hermite − Bézier',
-    view: 'The airplane moves along x by q(u); ghosts every 0.1 of time',
-    position: 'position q(u)',
-    velocity: 'velocity q′(u)',
-  },
-);
 
 const COLORS = ['#e5534b', '#46b45a', '#4a7bff', '#f0c419'];
 const U_RANGE: [number, number] = [0, 4];

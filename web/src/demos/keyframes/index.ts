@@ -2,78 +2,15 @@
 // ease in/out or linear for position, slerp or squad for orientation, Euler angles for comparison; play,
 // pause, scrub; export and import as JSON. The model lives in model.ts; sampling is anim-core's.
 
-import { strings } from '../../app/strings';
 import { Colors, SceneBuilder } from '../../gpu/scene';
 import { prepare2d } from '../../ui/canvas2d';
 import { button, slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
 import { DEG, begin, fieldset, fmt, fmtList, layout, player, readout, view3d, yprSliders } from '../kit';
 import type { DemoContext } from '../types';
+import { S } from './strings';
 import { readState, writeState } from './state';
 import { ORIENTATION_MODES, POSITION_MODES, fromJson, sortKeys, timesDistinct, toJson, type Animation } from './model';
-
-const S = strings(
-  {
-    title: 'Klatki kluczowe',
-    lead: 'Animacja z klatek kluczowych: w wybranych chwilach zadajemy położenie i orientację, a program wylicza wszystko pomiędzy — krzywymi Hermite’a dla położenia, slerp lub squad dla orientacji.',
-    timeline: 'Oś czasu (kliknij klucz, aby go wybrać; przeciągnij, aby przesunąć)',
-    time: 'czas',
-    add: 'Dodaj klucz w bieżącej chwili',
-    remove: 'Usuń wybrany klucz',
-    key: 'Wybrany klucz',
-    position: 'położenie',
-    orientation: 'orientacja',
-    tangent: 'styczna (Hermite)',
-    posMode: 'interpolacja położenia',
-    oriMode: 'interpolacja orientacji',
-    exportJson: 'Eksport JSON',
-    importJson: 'Wczytanie z JSON',
-    load: 'Wczytaj',
-    imported: 'Wczytano.',
-    importError: 'Nie wczytano: ',
-    sameTime: 'W tej chwili jest już klucz.',
-    needOne: 'Animacja potrzebuje co najmniej jednego klucza.',
-    view: 'Samolot na torze animacji; półprzezroczyste samoloty w kluczach',
-    now: 'teraz',
-    'mode-linear': 'liniowa',
-    'mode-hermite': 'Hermite’a',
-    'mode-catmull-rom': 'Catmull-Rom',
-    'mode-ease-in-out': 'ease in/out (łagodne ruszanie i hamowanie)',
-    'mode-slerp': 'slerp',
-    'mode-squad': 'squad',
-    'mode-euler': 'kąty Eulera',
-  },
-  {
-    title: 'Keyframes',
-    lead: 'Keyframe animation: at chosen times we set the position and the orientation, and the program computes everything in between — Hermite curves for the position, slerp or squad for the orientation.',
-    timeline: 'Timeline (click a key to select it; drag it to move it)',
-    time: 'time',
-    add: 'Add a key at the current time',
-    remove: 'Delete the selected key',
-    key: 'Selected key',
-    position: 'position',
-    orientation: 'orientation',
-    tangent: 'tangent (Hermite)',
-    posMode: 'position interpolation',
-    oriMode: 'orientation interpolation',
-    exportJson: 'Export JSON',
-    importJson: 'Import JSON',
-    load: 'Load',
-    imported: 'Loaded.',
-    importError: 'Not loaded: ',
-    sameTime: 'There is a key at this time already.',
-    needOne: 'An animation needs at least one key.',
-    view: 'The airplane on the animation’s path; ghosts at the keys',
-    now: 'now',
-    'mode-linear': 'linear',
-    'mode-hermite': 'Hermite',
-    'mode-catmull-rom': 'Catmull-Rom',
-    'mode-ease-in-out': 'ease in/out',
-    'mode-slerp': 'slerp',
-    'mode-squad': 'squad',
-    'mode-euler': 'Euler angles',
-  },
-);
 
 export async function mount(ctx: DemoContext): Promise<void> {
   const { m, s, state: initial } = begin(ctx, S, readState);

@@ -2,71 +2,14 @@
 // of two rotation matrices is not a rotation — its determinant and column lengths, what it does to the
 // body's axes, next to the nearest true rotation and the slerp midpoint.
 
-import { strings } from '../../app/strings';
 import { Colors, SceneBuilder } from '../../gpu/scene';
 import { slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
 import { frac, math, matrix, matrix3, mn, mo } from '../../ui/mathml';
 import { DEG, begin, fieldset, fmt, fmtList, layout, readout, view3d } from '../kit';
 import type { DemoContext } from '../types';
+import { S } from './strings';
 import { readState, writeState } from './state';
-
-const S = strings(
-  {
-    title: 'Modelowanie orientacji',
-    lead: 'Orientację bryły wyznacza kierunek, w którym patrzy, i kierunek „w górę” (slajd 8: kierunek „Up”). Macierze obrotu nie nadają się do uśredniania: średnia dwóch obrotów nie jest obrotem (slajd 9).',
-    up: 'Kierunek „up”',
-    part: 'Przykład',
-    partUp: 'kamera i statek z kierunkiem „up”',
-    partAvg: 'średnia dwóch macierzy obrotu (slajd 9)',
-    orbit: 'położenie kamery (azymut)',
-    height: 'wysokość kamery',
-    roll: 'obrót „up” wokół kierunku patrzenia',
-    upNote: 'Kamera patrzy na samolot (oś z kamery), a jej oś y jest jak najbliżej wybranego kierunku „up”. Bez „up” obrót wokół kierunku patrzenia byłby nieokreślony.',
-    avg: 'Średnia macierzy',
-    numbers: 'Liczby',
-    det: 'wyznacznik',
-    lengths: 'długości kolumn',
-    orth: 'max |MᵀM − I|',
-    isRot: 'czy to obrót?',
-    yes: 'tak',
-    no: 'nie',
-    nearest: 'najbliższy obrót (Horn)',
-    slerpMid: 'środek slerp',
-    avgNote: 'Strzałki pokazują, dokąd średnia macierz przenosi osie x, y, z samolotu: skrócone do √2/2 i nieprostopadłe. Najbliższy prawdziwy obrót to dokładnie środek slerp dwóch obrotów (półprzezroczysty samolot).',
-    view: 'Scena orientacji',
-    forward: 'kierunek patrzenia',
-    upVec: 'kierunek „up”',
-    qCamera: 'q (kamera)',
-  },
-  {
-    title: 'Modelling orientation',
-    lead: 'A body’s orientation is fixed by the direction it looks in and an “up” direction (slide 8). Rotation matrices cannot be averaged: the average of two rotations is not a rotation (slide 9).',
-    up: 'The “up” direction',
-    part: 'Example',
-    partUp: 'a camera and a spaceship with an “up”',
-    partAvg: 'the average of two rotation matrices (slide 9)',
-    orbit: 'camera position (azimuth)',
-    height: 'camera height',
-    roll: 'turn “up” about the view direction',
-    upNote: 'The camera looks at the airplane (its z axis), and its y axis is as close to the chosen “up” as possible. Without “up”, the turn about the view direction would be undetermined.',
-    avg: 'The average matrix',
-    numbers: 'Numbers',
-    det: 'determinant',
-    lengths: 'column lengths',
-    orth: 'max |MᵀM − I|',
-    isRot: 'a rotation?',
-    yes: 'yes',
-    no: 'no',
-    nearest: 'nearest rotation (Horn)',
-    slerpMid: 'slerp midpoint',
-    avgNote: 'The arrows show where the average matrix sends the body’s x, y, z axes: shortened to √2/2 and not perpendicular. The nearest true rotation is exactly the slerp midpoint of the two rotations (translucent airplane).',
-    view: 'The orientation scene',
-    forward: 'forward',
-    upVec: 'up',
-    qCamera: 'q (camera)',
-  },
-);
 
 export async function mount(ctx: DemoContext): Promise<void> {
   const { m, s, state } = begin(ctx, S, readState);

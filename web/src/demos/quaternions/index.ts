@@ -2,7 +2,6 @@
 // that checks a typed answer, the i, j, k table, v ↦ q·v·q⁻¹ in 3D, axis–angle ↔ quaternion, q and −q.
 
 import { formatParam } from '../../app/params';
-import { strings } from '../../app/strings';
 import { Colors, SceneBuilder } from '../../gpu/scene';
 import { button, slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
@@ -10,63 +9,9 @@ import { math, mathInline, mi, mo, quaternionInline, row, sup } from '../../ui/m
 import { DEG, begin, fieldset, fmt, fmtList, layout, readout, view3d } from '../kit';
 import { listSeparator } from '../../ui/numbers';
 import type { DemoContext } from '../types';
+import { S } from './strings';
 import { EXERCISES, PRESETS, exactForm, parseAnswer, type Op } from './model';
 import { readState, writeState } from './state';
-
-const S = strings(
-  {
-    title: 'Kwaterniony',
-    lead: 'q = q₀ + q₁i + q₂j + q₃k. Obrót o kąt θ wokół osi u to q = (cos θ/2, sin θ/2·u), a obrócony wektor to q·v·q⁻¹ (twierdzenie ze slajdu 16). q i −q to ten sam obrót.',
-    calc: 'Kalkulator',
-    presets: 'przykłady ze slajdu 15',
-    results: 'Wyniki',
-    exercise: 'Ćwiczenie',
-    newExercise: 'Nowe zadanie',
-    check: 'Sprawdź',
-    answerHelp: 'Wpisz cztery liczby q₀, q₁, q₂, q₃ rozdzielone średnikami (np. 1/2; 0; √2/2; −1) albo jedną liczbę dla normy. Można pisać z przecinkiem dziesiętnym (0,5) oraz √2/2 lub sqrt(2)/2.',
-    placeholder4: 'np. 1/2; 0; √2/2; −1',
-    placeholder1: 'np. 3/4',
-    correct: 'Dobrze!',
-    wrong: 'Jeszcze nie. Poprawna odpowiedź: ',
-    unreadable: 'Nie rozumiem: ',
-    table: 'Tabliczka mnożenia i, j, k (wiersz · kolumna)',
-    rotate: 'Obrót wektora v ↦ q·v·q⁻¹',
-    axis: 'oś u',
-    angle: 'kąt θ',
-    negate: 'użyj −q zamiast q',
-    negNote: '−q obraca wektor tak samo: q·v·q⁻¹ = (−q)·v·(−q)⁻¹. Z −q odczytamy kąt 360° − θ wokół osi −u, czyli ten sam obrót.',
-    fromAA: 'q z osi i kąta',
-    toAA: 'z q z powrotem: oś i kąt (θ = 2·arccos q₀)',
-    view: 'Wektor v (biały), jego obraz q·v·q⁻¹ (pomarańczowy) i oś obrotu (żółta)',
-    zero: 'Kwaternion zerowy nie ma odwrotności.',
-  },
-  {
-    title: 'Quaternions',
-    lead: 'q = q₀ + q₁i + q₂j + q₃k. The rotation by θ about the axis u is q = (cos θ/2, sin θ/2·u), and the rotated vector is q·v·q⁻¹ (the theorem of slide 16). q and −q are the same rotation.',
-    calc: 'Calculator',
-    presets: 'examples of slide 15',
-    results: 'Results',
-    exercise: 'Exercise',
-    newExercise: 'New exercise',
-    check: 'Check',
-    answerHelp: 'Type four numbers q₀, q₁, q₂, q₃ separated by commas and spaces or by semicolons (e.g. 1/2, 0, √2/2, −1), or one number for a norm; √2/2 and sqrt(2)/2 are fine.',
-    placeholder4: 'e.g. 1/2, 0, √2/2, −1',
-    placeholder1: 'e.g. 3/4',
-    correct: 'Correct!',
-    wrong: 'Not yet. The answer: ',
-    unreadable: 'Cannot read: ',
-    table: 'The multiplication table of i, j, k (row · column)',
-    rotate: 'Rotating a vector v ↦ q·v·q⁻¹',
-    axis: 'axis u',
-    angle: 'angle θ',
-    negate: 'use −q instead of q',
-    negNote: '−q rotates the vector alike: q·v·q⁻¹ = (−q)·v·(−q)⁻¹. From −q one reads the angle 360° − θ about −u: the same rotation.',
-    fromAA: 'q from axis and angle',
-    toAA: 'back from q: axis and angle (θ = 2·arccos q₀)',
-    view: 'The vector v (white), its image q·v·q⁻¹ (orange) and the rotation axis (yellow)',
-    zero: 'The zero quaternion has no inverse.',
-  },
-);
 
 export async function mount(ctx: DemoContext): Promise<void> {
   const { m, s, state: initial } = begin(ctx, S, readState);

@@ -1,0 +1,34 @@
+// Every table of words: the Polish and the English one have the same keys, and no Polish string is left
+// equal to its English one, except symbols, formulas and names, which both languages write alike.
+
+import { expect, test } from 'vitest';
+import { PAGE_TABLES } from './i18n';
+import type { Strings } from './strings';
+
+const modules = import.meta.glob<{ S: Strings<string> }>('../demos/*/strings.ts', { eager: true });
+
+const tables: [string, { pl: Record<string, string>; en: Record<string, string> }][] = [
+  ['app/i18n.ts', PAGE_TABLES],
+  ...Object.entries(modules).map(([path, m]) => [path, m.S.tables] as [string, { pl: Record<string, string>; en: Record<string, string> }]),
+];
+
+/** Names and terms written alike in both languages. */
+const NAMES = new Set(['slerp', 'squad', 'Catmull-Rom', 'Hermite', 'lerp', 'nlerp']);
+
+/** No word of four or more letters: a symbol, a formula or a number, the same in every language. */
+const isSymbolic = (s: string) => !/\p{L}{4,}/u.test(s.replace(/\b(sin|cos|max|arccos|det)\b/g, ''));
+
+test('every demo has its strings in a strings.ts', () => {
+  expect(Object.keys(modules).length).toBe(9);
+});
+
+for (const [where, t] of tables) {
+  test(`${where}: the same keys in Polish and English`, () => {
+    expect(Object.keys(t.en).sort()).toEqual(Object.keys(t.pl).sort());
+  });
+
+  test(`${where}: no Polish string left in English`, () => {
+    const same = Object.keys(t.pl).filter((k) => t.pl[k] === t.en[k] && !isSymbolic(t.pl[k]!) && !NAMES.has(t.pl[k]!));
+    expect(same.map((k) => `${k}: ${t.pl[k]}`)).toEqual([]);
+  });
+}
