@@ -5,7 +5,7 @@ export function parseExpression(text: string): number {
   const src = text.replace(/\s+/g, '').replace(/,/g, '.').replace(/−/g, '-').replace(/√/g, 'sqrt');
   let i = 0;
   const fail = (): never => {
-    throw new Error(`cannot read “${text}”`);
+    throw Object.assign(new Error(`cannot read “${text}”`), { code: 'unreadable', params: { text } });
   };
   const peek = () => src[i];
   function primary(): number {

@@ -7,6 +7,7 @@ import { prepare2d } from '../../ui/canvas2d';
 import { button, slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
 import { DEG, begin, fieldset, fmt, fmtList, layout, player, readout, view3d, yprSliders } from '../kit';
+import { errorText } from '../../app/errors';
 import type { DemoContext } from '../types';
 import { S } from './strings';
 import { readState, writeState } from './state';
@@ -160,7 +161,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
       message.textContent = s('imported');
       update();
     } catch (e) {
-      message.textContent = `${s('importError')}${(e as Error).message}`;
+      message.textContent = `${s('importError')}${errorText(e, ctx.page.lang)}`;
     }
   }, { 'data-action': 'import' });
 

@@ -58,9 +58,17 @@ export function toJson(a: Animation): string {
   return JSON.stringify(exportable(a), null, 2);
 }
 
+/**
+ * An import error: the English `message`, and a `code` with `params` for the page's own language
+ * (app/errors.ts has the Polish texts).
+ */
+function importError(code: string, message: string, params: Record<string, string | number> = {}): Error {
+  return Object.assign(new Error(message), { code, params });
+}
+
 const triple = (v: unknown, what: string): [number, number, number] => {
   if (!Array.isArray(v) || v.length !== 3 || !v.every((x) => typeof x === 'number' && Number.isFinite(x))) {
-    throw new Error(`${what} must be an array of 3 finite numbers`);
+    throw importError('json-triple', `${what} must be an array of 3 finite numbers`, { what });
   }
   return [v[0], v[1], v[2]];
 };
@@ -71,21 +79,21 @@ export function fromJson(text: string): Animation {
   try {
     d = JSON.parse(text);
   } catch (e) {
-    throw new Error(`not JSON: ${(e as Error).message}`);
+    throw importError('json-syntax', `not JSON: ${(e as Error).message}`);
   }
-  if (typeof d !== 'object' || d === null) throw new Error('expected an object');
+  if (typeof d !== 'object' || d === null) throw importError('json-not-object', 'expected an object');
   const o = d as Record<string, unknown>;
-  if (o.format !== 'animation-basics-keyframes') throw new Error('format must be "animation-basics-keyframes"');
-  if (!POSITION_MODES.includes(o.position as PositionMode)) throw new Error(`position must be one of ${POSITION_MODES.join(', ')}`);
-  if (!ORIENTATION_MODES.includes(o.orientation as OrientationMode)) throw new Error(`orientation must be one of ${ORIENTATION_MODES.join(', ')}`);
-  if (typeof o.duration !== 'number' || !(o.duration > 0 && o.duration <= 600)) throw new Error('duration must be a number in (0, 600]');
-  if (!Array.isArray(o.keys) || o.keys.length < 1 || o.keys.length > 100) throw new Error('keys must be an array of 1 to 100 keys');
+  if (o.format !== 'animation-basics-keyframes') throw importError('json-format', 'format must be "animation-basics-keyframes"');
+  if (!POSITION_MODES.includes(o.position as PositionMode)) throw importError('json-choice', `position must be one of ${POSITION_MODES.join(', ')}`, { what: 'position', values: POSITION_MODES.join(', ') });
+  if (!ORIENTATION_MODES.includes(o.orientation as OrientationMode)) throw importError('json-choice', `orientation must be one of ${ORIENTATION_MODES.join(', ')}`, { what: 'orientation', values: ORIENTATION_MODES.join(', ') });
+  if (typeof o.duration !== 'number' || !(o.duration > 0 && o.duration <= 600)) throw importError('json-duration', 'duration must be a number in (0, 600]');
+  if (!Array.isArray(o.keys) || o.keys.length < 1 || o.keys.length > 100) throw importError('json-keys', 'keys must be an array of 1 to 100 keys');
   const keys = o.keys.map((k: unknown, i: number) => {
-    if (typeof k !== 'object' || k === null) throw new Error(`keys[${i}] must be an object`);
+    if (typeof k !== 'object' || k === null) throw importError('json-key-object', `keys[${i}] must be an object`, { what: `keys[${i}]` });
     const r = k as Record<string, unknown>;
-    if (typeof r.time !== 'number' || !Number.isFinite(r.time)) throw new Error(`keys[${i}].time must be a finite number`);
+    if (typeof r.time !== 'number' || !Number.isFinite(r.time)) throw importError('json-key-time', `keys[${i}].time must be a finite number`, { what: `keys[${i}].time` });
     return { time: r.time, position: triple(r.position, `keys[${i}].position`), ypr: triple(r.ypr, `keys[${i}].ypr`), tangent: triple(r.tangent, `keys[${i}].tangent`) };
   });
-  if (!timesDistinct(keys)) throw new Error('key times must all differ');
+  if (!timesDistinct(keys)) throw importError('json-times-distinct', 'key times must all differ');
   return { keys: sortKeys(keys), position: o.position as PositionMode, orientation: o.orientation as OrientationMode, duration: o.duration };
 }

@@ -8,6 +8,7 @@ import { h, replaceChildren } from '../../ui/dom';
 import { math, mathInline, mi, mo, quaternionInline, row, sup } from '../../ui/mathml';
 import { DEG, begin, fieldset, fmt, fmtList, layout, readout, view3d } from '../kit';
 import { listSeparator } from '../../ui/numbers';
+import { errorText } from '../../app/errors';
 import type { DemoContext } from '../types';
 import { S } from './strings';
 import { EXERCISES, PRESETS, exactForm, parseAnswer, type Op } from './model';
@@ -60,7 +61,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
     try {
       q = m.quatFromAxisAngle(axis, angle * DEG);
     } catch (e) {
-      replaceChildren(rotation, h('p', { class: 'bad' }, (e as Error).message));
+      replaceChildren(rotation, h('p', { class: 'bad' }, errorText(e, ctx.page.lang)));
       return;
     }
     const qq = negate ? q.map((v) => -v) : q;
@@ -100,7 +101,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
         verdict.textContent = ok ? s('correct') : `${s('wrong')}${typeof expected === 'number' ? want1(expected) : `(${Array.from(expected, want1).join(listSeparator())})`}`;
       } catch (e) {
         verdict.className = 'bad';
-        verdict.textContent = `${s('unreadable')}${(e as Error).message}`;
+        verdict.textContent = `${s('unreadable')}${errorText(e, ctx.page.lang)}`;
       }
     }, { 'data-action': 'check' });
     input.addEventListener('keydown', (e) => { if (e.key === 'Enter') checkB.click(); });

@@ -1,0 +1,44 @@
+// Errors in the page's language: the JS API's errors carry a code and parameters, and the page has its own
+// Polish (and English) text for each code the demos can meet.
+
+import { readFileSync } from 'node:fs';
+import { beforeAll, expect, test } from 'vitest';
+import init, * as m from '../wasm/math/anim_math.js';
+import { fromJson } from '../demos/keyframes/model';
+import { parseExpression } from '../ui/expr';
+import { setNumberLanguage } from '../ui/numbers';
+import { errorText } from './errors';
+
+beforeAll(async () => {
+  await init({ module_or_path: readFileSync(new URL('../wasm/math/anim_math_bg.wasm', import.meta.url)) });
+});
+
+function thrown(f: () => unknown): unknown {
+  try {
+    f();
+  } catch (e) {
+    return e;
+  }
+  throw new Error('expected an error');
+}
+
+test('API errors in Polish, with their parameters', () => {
+  setNumberLanguage('pl');
+  expect(errorText(thrown(() => m.quatFromAxisAngle([0, 0, 0], 1)), 'pl')).toBe('axis: wektor ma długość zero, więc nie wyznacza kierunku');
+  expect(errorText(thrown(() => m.quatMul([1, 0, 0], [1, 0, 0, 0])), 'pl')).toBe('a: potrzeba 4 liczb, jest 3');
+  expect(errorText(thrown(() => m.mat3ToQuat([0, -0.5, 0.5, 0.5, 0.5, 0, -0.5, 0, 0.5])), 'pl')).toBe('m: to nie jest macierz obrotu (wyznacznik 0,25)');
+  expect(errorText(thrown(() => m.easeIn(0, 1, 2, 3, 3, 3)), 'pl')).toMatch(/^przedział \[3, 3\] jest pusty/);
+  setNumberLanguage('en');
+  expect(errorText(thrown(() => m.mat3ToQuat([0, -0.5, 0.5, 0.5, 0.5, 0, -0.5, 0, 0.5])), 'en')).toBe('m: the matrix is not a rotation (determinant 0.25)');
+});
+
+test('the keyframe import and the answer reader speak Polish too', () => {
+  expect(errorText(thrown(() => fromJson('{')), 'pl')).toBe('to nie jest poprawny JSON');
+  expect(errorText(thrown(() => fromJson('{"format": "nope"}')), 'pl')).toMatch(/^pole format musi mieć wartość/);
+  expect(errorText(thrown(() => parseExpression('x')), 'pl')).toBe('nie rozumiem „x”');
+});
+
+test('an error without a known code keeps its own message', () => {
+  expect(errorText(new Error('something else'), 'pl')).toBe('something else');
+  expect(errorText('text', 'pl')).toBe('text');
+});
