@@ -35,7 +35,16 @@ export const frac = (a: Arg, b: Arg) => el('mfrac', a, b);
 export const sub = (a: Arg, b: Arg) => el('msub', typeof a === 'string' ? mi(a) : a, typeof b === 'string' ? mn(b) : b);
 export const sup = (a: Arg, b: Arg) => el('msup', typeof a === 'string' ? mi(a) : a, typeof b === 'string' ? mn(b) : b);
 export const sqrt = (a: Arg) => el('msqrt', a);
-export const paren = (...c: Arg[]) => row(mo('('), ...c, mo(')'));
+/**
+ * A bracket that keeps the height of the text: without a math font (a fresh machine has DejaVu only)
+ * Chromium stretches `(` and `)` around fractions and scripts to twice the line's height.
+ */
+export function bracket(t: string): M {
+  const e = mo(t);
+  e.setAttribute('stretchy', 'false');
+  return e;
+}
+export const paren = (...c: Arg[]) => row(bracket('('), ...c, bracket(')'));
 /** A space of `width` (em) between two parts of a formula. */
 export function mspace(width = 0.6): M {
   const e = document.createElementNS(NS, 'mspace');
@@ -114,4 +123,37 @@ export function math(...c: Arg[]): HTMLElement {
 /** Inline `<math>`. */
 export function mathInline(...c: Arg[]): M {
   return el('math', ...c);
+}
+
+/** Names written upright, as one identifier: functions and operators of the slides. */
+const FUNCTIONS = new Set(['sin', 'cos', 'arccos', 'slerp', 'lerp', 'Tr', 'det', 'Rot']);
+
+/**
+ * A formula written in a compact linear notation, as MathML: single letters are variables (italic), known
+ * names (`sin`, `cos`, `arccos`, `slerp`, `Tr`) upright, digits numbers, `x_i` / `x_{ij}` subscripts,
+ * `x^2` / `(…)^{−1}` superscripts (on the thing just before), everything else an operator (`+ − · = ( ) ‖ ∘`).
+ * Pieces of MathML can be spliced in with `{0}`, `{1}`, … from `parts` (numbers, matrices). Text only: nothing
+ * becomes markup.
+ */
+export function formula(src: string, ...parts: M[]): M {
+  const out: M[] = [];
+  const TOKEN = /(\s{2,})|\s|\{(\d+)\}|(\p{L}+)|(\d+(?:[.,]\d+)?)|([_^])(\{[^}]*\}|[\p{L}\p{N}−*-]+)|(.)/gu;
+  for (const m of src.matchAll(TOKEN)) {
+    const [, gap, part, word, number, script, scriptBody, op] = m;
+    if (gap !== undefined) out.push(mspace(1));
+    else if (part !== undefined) out.push(parts[Number(part)] ?? mo('?'));
+    else if (word !== undefined) {
+      if (FUNCTIONS.has(word) || word.length === 1) out.push(mi(word));
+      else for (const ch of word) out.push(mi(ch));
+    } else if (number !== undefined) out.push(mn(number));
+    else if (script !== undefined) {
+      const base = out.pop() ?? mi('');
+      const body = scriptBody!.replace(/^\{|\}$/g, '');
+      const inner = /^\p{N}+$/u.test(body) ? mn(body) : row(...[...body].map((c) => (/\p{L}/u.test(c) ? mi(c) : /\p{N}/u.test(c) ? mn(c) : mo(c))));
+      // A superscript on a subscripted letter (q_0^2) is one msubsup, so the two stack over each other.
+      if (script === '^' && base.tagName === 'msub') out.push(el('msubsup', base.children[0]!, base.children[1]!, inner));
+      else out.push(script === '_' ? el('msub', base, inner) : el('msup', base, inner));
+    } else if (op !== undefined) out.push('(){}'.includes(op) ? bracket(op) : mo(op));
+  }
+  return row(...out);
 }

@@ -5,10 +5,10 @@
 import { Colors, SceneBuilder } from '../../gpu/scene';
 import { slider, type Slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
-import { math, mo, row, sub, mi } from '../../ui/mathml';
+import { formula, math, mn, num } from '../../ui/mathml';
 import { Plot } from '../../ui/plot';
 import { begin, fieldset, fmt, layout, player, plotCanvas, readout, view3d } from '../kit';
-import { fmtExp } from '../../ui/numbers';
+import { fmtExp, listSeparator } from '../../ui/numbers';
 import type { DemoContext } from '../types';
 import { S } from './strings';
 import { readState, writeState } from './state';
@@ -34,6 +34,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
   const speedPlot = new Plot(plotCanvas(s('speed')));
   const tableBox = h('div', { class: 'table-box' });
   const values = h('div');
+  const formulaBox = h('div', { 'data-value': 'hermite-formulas' });
   const clamp = (v: number, lo: number, hi: number) => Math.min(hi, Math.max(lo, v));
 
   function update(): void {
@@ -83,7 +84,28 @@ export async function mount(ctx: DemoContext): Promise<void> {
       ["q'(u₁)", 'v-end', fmt(m.easeInVelocity(p0, v0, p1, u0, u1, u1) as number)],
       [s('diff'), 'bezier-diff', fmtExp(maxDiff)],
     ]));
+    showFormulas(p0, v0, p1, u0, u1, u, ctrl);
     ctx.setUrlState(writeState({ ease: [st[0]!, st[1]!, st[2]!, st[3]!, st[4]!, st[5]!] }));
+  }
+
+  /** Slides 4–5's formulas, then slide 4's ease-in with the current numbers at u, term by term. */
+  function showFormulas(p0: number, v0: number, p1: number, u0: number, u1: number, u: number, ctrl: number[]): void {
+    const d = u1 - u0;
+    const su = Math.min(1, Math.max(0, (u - u0) / d)); // where u is within [u0, u1], as the ease-in clamps it
+    const [h0, h1, , h3] = Array.from(m.hermiteBasis(su));
+    const q = m.easeIn(p0, v0, p1, u0, u1, u) as number;
+    const N = (v: number) => mn(num(v, 3));
+    const sep = listSeparator().trim();
+    replaceChildren(formulaBox,
+      h('p', { class: 'caption' }, s('general')),
+      math(formula('q(u) = x_0 H_0(u) + v_0 H_1(u) + v_1 H_2(u) + x_1 H_3(u)')),
+      h('p', { class: 'caption' }, s('bezierForm')),
+      math(formula('q(u) = p_0 H_0 + 3(p_1 − p_0) H_1 + 3(p_3 − p_2) H_2 + p_3 H_3')),
+      h('p', { class: 'caption' }, s('easeForm')),
+      math(formula('q(u) = p_0 J_0(u) + (u_1 − u_0) v_0 J_1(u) + p_1 J_3(u),   J_i(u) = H_i((u − u_0)/(u_1 − u_0))')),
+      math(formula('s = (u − u_0)/(u_1 − u_0) = {0},   q = {1}·{2} + {3}·{4} + {5}·{6} = {7}',
+        N(su), N(p0), N(h0!), N(d * v0), N(h1!), N(p1), N(h3!), N(q))),
+      math(formula(`p_0, p_1, p_2, p_3 = {0}${sep} {1}${sep} {2}${sep} {3}`, ...ctrl.map((c) => N(c)))));
   }
 
   // The basis and its table do not depend on the state: draw once.
@@ -95,7 +117,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
   replaceChildren(tableBox, h('table', { class: 'grid-table', 'data-value': 'hermite-table' },
     h('tr', {}, h('th', {}, ''), ...['H₀', 'H₁', 'H₂', 'H₃'].map((x) => h('th', {}, x))),
     ...ends.map((r, i) => h('tr', {}, h('th', {}, rowsLabel[i]!), ...Array.from(r, (v) => h('td', {}, fmt(v, 0)))))),
-    math(row(sub('H', '0'), mo('='), mo('('), mi('1'), mo('+'), mi('2u'), mo(')'), mo('('), mi('1'), mo('−'), mi('u'), mo(')²'), mo(','), sub('H', '3'), mo('='), mi('u²'), mo('('), mi('3'), mo('−'), mi('2u'), mo(')'))));
+    math(formula('H_0 = (1 + 2u)(1 − u)^2,   H_1 = u(1 − u)^2,   H_2 = −u^2(1 − u),   H_3 = u^2(3 − 2u)')));
 
   const defs: [string, number, number, number, number][] = [['p₀', 0, -8, 8, 0.1], ['v₀', 1, -20, 20, 0.1], ['p₁', 2, -8, 8, 0.1], ['u₀', 3, 0, 4, 0.05], ['u₁', 4, 0, 4, 0.05]];
   const sliders: Slider[] = defs.map(([label, i, lo, hi, step]) => slider({
@@ -118,6 +140,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
     h('div', { class: 'plots' },
       h('figure', {}, curvePlot.canvas, h('figcaption', {}, s('curve'), ' — ', s('bezier'))),
       h('figure', {}, speedPlot.canvas, h('figcaption', {}, s('speed')))),
+    h('figure', {}, h('h2', {}, s('formulas')), formulaBox),
     host,
     h('figure', {}, basisPlot.canvas, h('figcaption', {}, s('basis'))),
   ]);

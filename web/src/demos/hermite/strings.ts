@@ -17,6 +17,10 @@ export const S = strings(
     view: 'Samolot przesuwa się wzdłuż x o q(u); duchy co 0,1 czasu',
     position: 'położenie q(u)',
     velocity: 'prędkość q′(u)',
+    formulas: 'Wzory ze slajdów 4–5',
+    general: 'Ogólna krzywa Hermite’a (slajd 5): punkty x₀, x₁, wektory styczne v₀, v₁',
+    bezierForm: 'Krzywa Béziera o punktach kontrolnych p₀, p₁, p₂, p₃ w postaci Hermite’a (slajd 5)',
+    easeForm: 'Ease in na przedziale [u₀, u₁] (slajd 4), z bieżącymi liczbami przy u',
   },
   {
     title: 'Hermite curves and ease-in',
@@ -32,5 +36,9 @@ export const S = strings(
     view: 'The airplane moves along x by q(u); ghosts every 0.1 of time',
     position: 'position q(u)',
     velocity: 'velocity q′(u)',
+    formulas: 'The formulas of slides 4–5',
+    general: 'The general Hermite curve (slide 5): points x₀, x₁, tangent vectors v₀, v₁',
+    bezierForm: 'The Bézier curve with control points p₀, p₁, p₂, p₃ in Hermite form (slide 5)',
+    easeForm: 'Ease in on [u₀, u₁] (slide 4), with the current numbers at u',
   },
 );

@@ -5,7 +5,7 @@ import { formatParam } from '../../app/params';
 import { Colors, SceneBuilder } from '../../gpu/scene';
 import { button, slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
-import { math, mathInline, mi, mo, quaternionInline, row, sup } from '../../ui/mathml';
+import { formula, math, mathInline, mi, mn, num, quaternionInline } from '../../ui/mathml';
 import { DEG, begin, fieldset, fmt, fmtList, layout, readout, view3d } from '../kit';
 import { listSeparator } from '../../ui/numbers';
 import { errorText } from '../../app/errors';
@@ -24,6 +24,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
   const results = h('div');
   const rotation = h('div');
   const exerciseBox = h('div');
+  const unitBox = h('div', { 'data-value': 'unit-formulas' });
   const inputsA: HTMLInputElement[] = [], inputsB: HTMLInputElement[] = [];
 
   function op(o: Op, x: number[], y?: number[]): Float64Array | number {
@@ -84,6 +85,20 @@ export async function mount(ctx: DemoContext): Promise<void> {
       ['q·v·q⁻¹', 'rotated', fmtList(rv)],
       [s('toAA'), 'axis-angle', `${fmtList(u)}, ${fmt(aa.angle / DEG, 2)}°`],
     ]), negate ? h('p', { class: 'note' }, s('negNote')) : null);
+    showUnitFormulas(qq, aa.angle, u);
+  }
+
+  /** Slide 13 with the rotation's own numbers: ‖q‖² = 1, θ = 2 arccos q₀, u = (q₁, q₂, q₃)/sin(θ/2). */
+  function showUnitFormulas(q: ArrayLike<number>, theta: number, u: ArrayLike<number>): void {
+    const N = (v: number, d = 4) => mn(num(v, d));
+    const sep = listSeparator().trim();
+    const norm = m.quatNorm(q);
+    const sinHalf = m.quatNorm([0, q[1]!, q[2]!, q[3]!]); // ‖(q₁, q₂, q₃)‖ = sin(θ/2) for a unit q
+    replaceChildren(unitBox,
+      math(formula('‖q‖² = q_0^2 + q_1^2 + q_2^2 + q_3^2 = {0} = 1', N(norm * norm, 6))),
+      math(formula('θ = 2 arccos q_0 = 2 arccos({0}) = {1}', N(q[0]!), mn(`${num(theta / DEG, 2)}°`))),
+      math(formula(`u = (q_1${sep} q_2${sep} q_3) / sin(θ/2) = ({0}${sep} {1}${sep} {2}) / {3} = ({4}${sep} {5}${sep} {6})`,
+        N(q[1]!), N(q[2]!), N(q[3]!), N(sinHalf), N(u[0]!), N(u[1]!), N(u[2]!))));
   }
 
   function updateExercise(): void {
@@ -158,7 +173,13 @@ export async function mount(ctx: DemoContext): Promise<void> {
     h('figure', {}, h('h2', {}, s('rotate')), h('p', {}, s('axis')), axisInputs, angleSlider.element,
       h('label', { class: 'check' }, neg, ' ', s('negate')), rotation),
     h('figure', {}, h('h2', {}, s('table')), h('div', { class: 'table-box' }, tableEl),
-      math(row(sup('i', '2'), mo('='), sup('j', '2'), mo('='), sup('k', '2'), mo('='), mi('ijk'), mo('='), mo('−'), mi('1')))),
+      math(formula('i^2 = j^2 = k^2 = ijk = −1'))),
+    h('figure', {}, h('h2', {}, s('field')),
+      math(formula('ℚ = { q_0 + q_1 i + q_2 j + q_3 k : q_i ∈ ℝ }')),
+      h('p', { class: 'caption' }, s('embed')),
+      math(formula('ℝ ⊂ ℚ: a ↦ a + 0i + 0j + 0k,    ℝ^3 ⊂ ℚ: v ↦ v_1 i + v_2 j + v_3 k')),
+      math(formula('q^* = q_0 − q_1 i − q_2 j − q_3 k,    ‖q‖ = √(q_0^2 + q_1^2 + q_2^2 + q_3^2),    q^{−1} = q^*/‖q‖²')),
+      h('p', { class: 'caption' }, s('unit')), unitBox),
   ]);
   update();
   await view;

@@ -28,6 +28,9 @@ export const S = strings(
     toAA: 'z q z powrotem: oś i kąt (θ = 2·arccos q₀)',
     view: 'Wektor v (biały), jego obraz q·v·q⁻¹ (pomarańczowy) i oś obrotu (żółta)',
     zero: 'Kwaternion zerowy nie ma odwrotności.',
+    field: 'Ciało kwaternionów ℚ (slajdy 13–14)',
+    embed: 'Liczby rzeczywiste i wektory są kwaternionami:',
+    unit: 'Kwaternion jednostkowy i obrót, który opisuje (slajd 13), z liczbami bieżącego obrotu:',
   },
   {
     title: 'Quaternions',
@@ -54,5 +57,8 @@ export const S = strings(
     toAA: 'back from q: axis and angle (θ = 2·arccos q₀)',
     view: 'The vector v (white), its image q·v·q⁻¹ (orange) and the rotation axis (yellow)',
     zero: 'The zero quaternion has no inverse.',
+    field: 'The quaternions ℚ, a (skew) field (slides 13–14)',
+    embed: 'Real numbers and vectors are quaternions:',
+    unit: 'A unit quaternion and the rotation it stands for (slide 13), with the current rotation’s numbers:',
   },
 );
