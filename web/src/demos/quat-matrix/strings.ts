@@ -19,6 +19,10 @@ export const S = strings(
     note: 'Na slajdzie indeksy wyrazów są od 1 (m₁,₁ … m₃,₃), a równanie „2m₀,₀ − Tr M = 4q₀² − 1” powinno brzmieć Tr M = 4q₀² − 1 (Tr M = m₁,₁ + m₂,₂ + m₃,₃); pozostałe trzy, 2mᵢ,ᵢ − Tr M = 4qᵢ² − 1, są poprawne.',
     plot: 'Błąd naiwnej metody (log₁₀ stopni) w funkcji odległości od 180° (log₁₀ stopni); odporna: poniżej 10⁻¹³',
     view: 'Samolot z odpornym q (pełny) i z naiwnym q (duch)',
+    symbolic: 'q → M_R (slajd 17), symbolicznie i z bieżącymi liczbami:',
+    columns: 'Kolumny M_R to obrazy i, j, k przez obrót v ↦ q·v·q⁻¹:',
+    relations: 'M_R → q: sumy i różnice wyrazów pozadiagonalnych (slajd 17), z lewej strony z M, z prawej z q:',
+    diagonal: 'Przekątna (slajd 17, poprawione: Tr M = 4q₀² − 1 zamiast „2m₀,₀ − Tr M”):',
   },
   {
     title: 'Quaternion ↔ rotation matrix',
@@ -36,5 +40,9 @@ export const S = strings(
     note: 'The slide indexes entries from 1 (m₁,₁ … m₃,₃), and its equation “2m₀,₀ − Tr M = 4q₀² − 1” should read Tr M = 4q₀² − 1 (Tr M = m₁,₁ + m₂,₂ + m₃,₃); the other three, 2mᵢ,ᵢ − Tr M = 4qᵢ² − 1, are right.',
     plot: 'Error of the naive method (log₁₀ degrees) against the distance from 180° (log₁₀ degrees); the robust one stays below 10⁻¹³',
     view: 'The airplane with the robust q (solid) and with the naive q (ghost)',
+    symbolic: 'q → M_R (slide 17), in symbols and with the current numbers:',
+    columns: 'The columns of M_R are the images of i, j, k under the rotation v ↦ q·v·q⁻¹:',
+    relations: 'M_R → q: sums and differences of the off-diagonal entries (slide 17), the left side from M, the right from q:',
+    diagonal: 'The diagonal (slide 17, corrected: Tr M = 4q₀² − 1 instead of “2m₀,₀ − Tr M”):',
   },
 );
