@@ -76,3 +76,23 @@ test('the word check catches English and lets the lecture\'s terms through', () 
   assert.deepEqual(englishWords('forward i up oraz q (camera)'), ['forward', 'up', 'camera']);
   assert.deepEqual(englishWords('odchylenie (yaw), gimbal lock, kierunek „Up”, slerp i mat3ToYpr'), []);
 });
+
+/** Each slide's formulas, as the MathML's text reads without spaces, that the demo must typeset. */
+const FORMULAS = {
+  hermite: ['H0=(1+2u)(1−u)2', 'H1=u(1−u)2', 'H2=−u2(1−u)', 'H3=u2(3−2u)', 'q(u)=x0H0(u)+v0H1(u)+v1H2(u)+x1H3(u)', 'q(u)=p0H0+3(p1−p0)H1+3(p3−p2)H2+p3H3'],
+  quaternions: ['‖q‖²=q02+q12+q22+q32', 'θ=2arccosq0', 'u=(q1;q2;q3)/sin(θ/2)', 'q*=q0−q1i−q2j−q3k', 'q−1=q*/‖q‖²', 'ℝ3⊂ℚ'],
+  'quat-matrix': ['MR=', 'm2,1+m1,2', 'm3,2−m2,3', 'TrM', 'i↦qiq−1'],
+  slerp: ['slerp(q1,q2,α)=sin((1−α)φ)sinφ·q1+sin(αφ)sinφ·q2', 'cosφ=q1·q2'],
+};
+
+describe('the slides\' formulas, typeset', () => {
+  for (const [demo, wanted] of Object.entries(FORMULAS)) {
+    test(`${demo}: ${wanted.length} formulas as MathML`, async () => {
+      const { page } = await app.page();
+      await page.goto(`${app.url}?demo=${demo}&lang=pl&backend=webgl2`);
+      await ready(page);
+      const text = await page.$$eval('math', (ms) => ms.map((m) => m.textContent.replace(/\s+/g, '')).join(' '));
+      for (const f of wanted) assert.ok(text.includes(f), `${demo}: ${f} is not on the page`);
+    });
+  }
+});
