@@ -52,11 +52,25 @@ impl OrbitCamera {
         self.target + self.distance * Vec3::new(sa * ce, se, ca * ce)
     }
 
+    /// The narrowest horizontal field of view the camera keeps, radians: in a tall or square view (a phone,
+    /// a narrow embed) the vertical field widens until the width sees this much, so a scene laid out side
+    /// by side (the slerp demo's three airplanes) stays in the picture. 51° is just under what 40° vertical
+    /// gives at 4:3, so views of 4:3 and wider are unchanged.
+    pub const MIN_FOV_X: f32 = 51.0 * core::f32::consts::PI / 180.0;
+
+    /// The vertical field of view used at `aspect` (`width / height`): `fov_y`, or wider where the
+    /// horizontal field would be narrower than [`MIN_FOV_X`](Self::MIN_FOV_X).
+    #[must_use]
+    pub fn effective_fov_y(&self, aspect: f32) -> f32 {
+        let needed = 2.0 * ((Self::MIN_FOV_X / 2.0).tan() / aspect).atan();
+        self.fov_y.max(needed)
+    }
+
     /// The view-projection matrix for an aspect ratio `width / height` (wgpu's clip space, z in [0, 1]).
     pub fn view_proj(&self, aspect: f32) -> Mat4 {
         let aspect = if aspect.is_finite() && aspect > 0.0 { aspect } else { 1.0 };
         let view = glam::camera::rh::view::look_at_mat4(self.eye(), self.target, Vec3::Y);
-        let proj = glam::camera::rh::proj::directx::perspective(self.fov_y, aspect, 0.05, 200.0);
+        let proj = glam::camera::rh::proj::directx::perspective(self.effective_fov_y(aspect), aspect, 0.05, 200.0);
         proj * view
     }
 
@@ -72,5 +86,38 @@ impl OrbitCamera {
         if factor.is_finite() && factor > 0.0 {
             self.distance = (self.distance * factor).clamp(Self::MIN_DISTANCE, Self::MAX_DISTANCE);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Where a world point lands on screen, x and y in [−1, 1] when visible.
+    fn ndc(c: &OrbitCamera, aspect: f32, p: Vec3) -> (f32, f32) {
+        let v = c.view_proj(aspect) * p.extend(1.0);
+        (v.x / v.w, v.y / v.w)
+    }
+
+    /// Edge: a view taller than wide still shows the slerp demo's outer airplanes (x = ±3.6 at 11 away).
+    #[test]
+    fn narrow_view_keeps_the_width_of_the_scene() {
+        let c = OrbitCamera { azimuth: 0.45, elevation: 0.35, distance: 11.0, ..OrbitCamera::default() };
+        for aspect in [0.5, 0.75, 1.0, 1.6, 2.4] {
+            for x in [-3.6f32, 3.6] {
+                let (sx, sy) = ndc(&c, aspect, Vec3::new(x, 0.0, 0.0));
+                assert!(sx.abs() < 1.0 && sy.abs() < 1.0, "aspect {aspect}: x = {x} lands at ({sx}, {sy})");
+            }
+        }
+    }
+
+    /// At 4:3 and wider the field of view is the camera's own (the reference images are 4:3).
+    #[test]
+    fn wide_views_keep_the_vertical_field_of_view() {
+        let c = OrbitCamera::default();
+        for aspect in [4.0 / 3.0, 1.6, 2.0] {
+            assert_eq!(c.effective_fov_y(aspect), c.fov_y);
+        }
+        assert!(c.effective_fov_y(0.5) > c.fov_y);
     }
 }

@@ -45,3 +45,15 @@ export function fmtExp(v: number, digits = 2): string {
   const e = String(Number(exponent)).replace(/./g, (c) => SUPERSCRIPT[c] ?? c);
   return `${lang === 'pl' ? mantissa.replace('.', ',') : mantissa} · 10${e}`;
 }
+
+const EXACT: [number, string][] = [
+  [0, '0'], [1, '1'], [2, '2'], [0.5, '1/2'], [0.25, '1/4'], [Math.SQRT1_2, '√2/2'], [Math.SQRT2, '√2'], [Math.SQRT1_2 / 2, '√2/4'],
+];
+
+/** The exact form of `v` when it is one of the values the slides write exactly (±½, ±√2/2, …), else null. */
+export function exactForm(v: number): string | null {
+  for (const [x, text] of EXACT) {
+    if (Math.abs(Math.abs(v) - x) < 1e-12) return x === 0 ? '0' : `${v < 0 ? '−' : ''}${text}`;
+  }
+  return null;
+}

@@ -5,15 +5,26 @@
 import { Colors, SceneBuilder } from '../../gpu/scene';
 import { slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
-import { frac, math, matrix, matrix3, mn, mo } from '../../ui/mathml';
+import { frac, math, matrix, mn, mo, num, row } from '../../ui/mathml';
 import { DEG, begin, fieldset, fmt, fmtList, layout, readout, view3d } from '../kit';
+import { exactForm } from '../../ui/numbers';
 import type { DemoContext } from '../types';
 import { S } from './strings';
 import { readState, writeState } from './state';
 
+/** A matrix entry as the slide writes it: ½ rather than 0.5 where the value is one of the slides' exact ones. */
+function exactCell(v: number): Element {
+  const e = exactForm(v);
+  return e === '1/2' ? frac(mn('1'), mn('2')) : e === '−1/2' ? row(mo('−'), frac(mn('1'), mn('2'))) : mn(e ?? num(v, 2));
+}
+
+/** Where the spaceship's vertical loop is centred, and its radius. */
+const LOOP_RADIUS = 1.2;
+const LOOP_CENTRE = [-2.5, 1.4, -1.0];
+
 export async function mount(ctx: DemoContext): Promise<void> {
   const { m, s, state } = begin(ctx, S, readState);
-  let { part, azimuth, height, upRoll } = state;
+  let { part, azimuth, height, upRoll, loop } = state;
 
   const { host, view } = view3d(ctx, s('view'), { camera: { azimuth: 0.8, elevation: 0.45, distance: 9 } });
   const values = h('div');
@@ -34,17 +45,39 @@ export async function mount(ctx: DemoContext): Promise<void> {
       // "Up": the world y, turned about the view direction by the slider.
       const up = m.quatRotate(m.quatFromAxisAngle(forward, upRoll * DEG), [0, 1, 0]);
       const qc = m.lookRotation(forward, up);
-      const shipPos = [-2.5, 0.8, -1.5];
-      const qs = m.lookRotation(target.map((v, i) => v - shipPos[i]!), up);
+      // The spaceship flies a vertical loop (radius LOOP_RADIUS, centre LOOP_CENTRE) and its "up" travels with it:
+      // everything about it is the loop's turn R_x(loop) applied to the ship at the bottom (flying +z, up +y).
+      const turn = m.quatFromAxisAngle([1, 0, 0], -loop * DEG);
+      const at = m.quatRotate(turn, [0, -LOOP_RADIUS, 0]);
+      const shipPos = LOOP_CENTRE.map((c, i) => c + at[i]!);
+      const velocity = m.quatRotate(turn, [0, 0, 1]);
+      const shipUp = m.quatRotate(turn, [0, 1, 0]);
+      const qs = m.lookRotation(velocity, shipUp);
       scene.body({ rotation: [1, 0, 0, 0], axes: 1.4 })
         .body({ kind: 'camera', position: camPos, rotation: qc, scale: 0.9, axes: 1.2, up: 1.5 })
         .body({ kind: 'camera', position: shipPos, rotation: qs, scale: 0.6, up: 2, tint: Colors.purple, tintAmount: 0.35 })
         .segment(camPos, target, Colors.grey);
+      // The loop itself, and the ship as it would be with the world's "up", the camera's rule: upside
+      // down at the top it is not, it flips through the vertical (where the rule has no answer at all).
+      const ring = Array.from({ length: 49 }, (_, k) => {
+        const p = m.quatRotate(m.quatFromAxisAngle([1, 0, 0], (k / 48) * 2 * Math.PI), [0, -LOOP_RADIUS, 0]); // pixels only: a circle to draw
+        return LOOP_CENTRE.map((c, i) => c + p[i]!);
+      });
+      scene.polyline(ring, Colors.purple);
+      let worldUpShip: Float64Array | null = null;
+      try {
+        worldUpShip = m.lookRotation(velocity, [0, 1, 0]);
+        scene.body({ kind: 'camera', position: shipPos, rotation: worldUpShip, scale: 0.6, up: 2, opacity: 0.3 });
+      } catch {
+        // Flying straight up or down: the world's up is parallel to the view, no orientation follows.
+      }
       note.textContent = s('upNote');
       replaceChildren(values, readout([
         [s('forward'), 'forward', fmtList(forward, 3)],
         [s('upVec'), 'up', fmtList(up, 3)],
         [s('qCamera'), 'q-camera', fmtList(qc)],
+        [s('shipUp'), 'ship-up', fmtList(shipUp, 3)],
+        [s('shipWorldUp'), 'ship-world-up', worldUpShip ? fmtList(m.quatRotate(worldUpShip, [0, 1, 0]), 3) : s('undetermined')],
       ]));
       replaceChildren(formula);
     } else {
@@ -65,7 +98,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
       note.textContent = s('avgNote');
       replaceChildren(formula, math(
         frac(mn('1'), mn('2')), mo('['), matrix([[0, 0, 1], [0, 1, 0], [-1, 0, 0]].map((r) => r.map((v) => mn(String(v).replace('-', '−'))))), mo('+'),
-        matrix([[0, -1, 0], [1, 0, 0], [0, 0, 1]].map((r) => r.map((v) => mn(String(v).replace('-', '−'))))), mo(']'), mo('='), matrix3(avg, 2)),
+        matrix([[0, -1, 0], [1, 0, 0], [0, 0, 1]].map((r) => r.map((v) => mn(String(v).replace('-', '−'))))), mo(']'), mo('='), matrix([0, 1, 2].map((r) => [0, 1, 2].map((c) => exactCell(avg[3 * r + c]!))))),
       );
       replaceChildren(values, readout([
         [s('det'), 'det', fmt(d.determinant, 6)],
@@ -77,7 +110,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
       ]));
     }
     void view.then((v) => v.setScene(scene.build()));
-    ctx.setUrlState(writeState({ part, azimuth, height, upRoll }));
+    ctx.setUrlState(writeState({ part, azimuth, height, upRoll, loop }));
   }
 
   const partSel = h('select', { name: 'part', 'aria-label': s('part') },
@@ -88,6 +121,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
     slider({ label: s('orbit'), name: 'az', min: -180, max: 180, step: 1, value: azimuth, unit: '°', onInput: (v) => { azimuth = v; update(); } }).element,
     slider({ label: s('height'), name: 'h', min: -3, max: 3, step: 0.05, value: height, onInput: (v) => { height = v; update(); } }).element,
     slider({ label: s('roll'), name: 'roll', min: -180, max: 180, step: 1, value: upRoll, unit: '°', onInput: (v) => { upRoll = v; update(); } }).element,
+    slider({ label: s('loop'), name: 'loop', min: -180, max: 180, step: 1, value: loop, unit: '°', onInput: (v) => { loop = v; update(); } }).element,
   );
   layout(ctx, s('title'), s('lead'), [
     fieldset(s('part'), partSel, upBox, avgBox),

@@ -13,6 +13,8 @@ export interface OrientationState {
   height: number;
   /** The tilt of the "up" vector, degrees (`roll=`). */
   upRoll: number;
+  /** Where the spaceship is on its vertical loop, degrees from the bottom (`loop=`). */
+  loop: number;
 }
 
 export const SCHEMA: Schema<OrientationState> = {
@@ -20,6 +22,7 @@ export const SCHEMA: Schema<OrientationState> = {
   azimuth: num(40, -180, 180, 2).at('az'),
   height: num(1.5, -3, 3, 2).at('h'),
   upRoll: num(0, -180, 180, 2).at('roll'),
+  loop: num(150, -180, 180, 1),
 };
 
 export const DEFAULT_STATE: OrientationState = readParams(SCHEMA, new URLSearchParams(), []);

@@ -3,6 +3,8 @@
 
 import { parseExpression } from '../../ui/expr';
 
+export { exactForm } from '../../ui/numbers';
+
 const R = Math.SQRT1_2;
 
 /** The presets of the calculator: slide 15's q_α = √2/2 + √2/2·j, q_β = √2/2 + √2/2·k, q_γ = 2, and 1, i, j, k. */
@@ -28,16 +30,4 @@ export const EXERCISES: [Op, string, string?][] = [
 export function parseAnswer(text: string): number[] {
   const parts = text.includes(';') ? text.split(';') : text.trim().split(/,\s+|\s+/);
   return parts.map((t) => t.trim()).filter((t) => t !== '').map(parseExpression);
-}
-
-const EXACT: [number, string][] = [
-  [0, '0'], [1, '1'], [2, '2'], [0.5, '1/2'], [0.25, '1/4'], [Math.SQRT1_2, '√2/2'], [Math.SQRT2, '√2'], [Math.SQRT1_2 / 2, '√2/4'],
-];
-
-/** The exact form of `v` when it is one of the values slide 15's answers take (±½, ±√2/2, …), else null. */
-export function exactForm(v: number): string | null {
-  for (const [x, text] of EXACT) {
-    if (Math.abs(Math.abs(v) - x) < 1e-12) return x === 0 ? '0' : `${v < 0 ? '−' : ''}${text}`;
-  }
-  return null;
 }
