@@ -66,6 +66,9 @@ describe('Polish pages', () => {
       assert.deepEqual(englishWords(text), [], `English in the Polish page ${p}`);
       const points = [...text.matchAll(/\d\.\d+/g)].map((m) => m[0]);
       assert.deepEqual(points, [], `${p}: numbers with a decimal point in Polish`);
+      // A list of decimal-comma numbers separated by commas cannot be read: Polish lists use semicolons.
+      const ambiguous = [...text.matchAll(/\d,\d+°?, -?\d+,\d/g)].map((m) => m[0]);
+      assert.deepEqual(ambiguous, [], `${p}: decimal-comma numbers in a comma-separated list`);
       assert.match(text, /\d,\d/, `${p}: no number with a decimal comma at all`);
       assert.doesNotMatch(text, /\p{L}_/u, `${p}: a TeX-style underscore in the visible text`);
     });

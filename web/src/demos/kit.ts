@@ -62,7 +62,7 @@ export type Triple = [number, number, number];
  * Three sliders for yaw, pitch, roll in degrees, starting at `initial`; after each move `onChange` gets
  * a new triple (the caller's arrays are never written to).
  */
-export function yprSliders(ctx: DemoContext, name: string, initial: readonly number[], onChange: (v: Triple) => void): { element: HTMLElement; set(v: readonly number[]): void } {
+export function yprSliders(ctx: DemoContext, name: string, initial: readonly number[], onChange: (v: Triple) => void): { element: HTMLElement; set(v: readonly number[]): void; relabel(labels: readonly string[]): void } {
   const keys: StringKey[] = ['yaw', 'pitch', 'roll'];
   const current: Triple = [initial[0] ?? 0, initial[1] ?? 0, initial[2] ?? 0];
   const sliders: Slider[] = keys.map((k, i) =>
@@ -74,6 +74,7 @@ export function yprSliders(ctx: DemoContext, name: string, initial: readonly num
   return {
     element: h('div', { class: 'triple' }, ...sliders.map((s) => s.element)),
     set(v) { v.forEach((x, i) => { if (i < 3) { current[i] = x; sliders[i]?.set(x); } }); },
+    relabel(labels) { labels.forEach((l, i) => { sliders[i]?.relabel(l); }); },
   };
 }
 

@@ -1,11 +1,13 @@
 // Form controls bound to state: a slider with a number box, a button; input handlers only report values.
 
-import { h } from './dom';
+import { h, replaceChildren } from './dom';
 
 export interface Slider {
   element: HTMLElement;
   /** Shows `v` without firing `onInput`. */
   set(v: number): void;
+  /** Changes the label (visible and accessible). */
+  relabel(label: string): void;
 }
 
 let nextId = 0;
@@ -39,9 +41,15 @@ export function slider(opts: {
   number.addEventListener('change', () => {
     number.value = range.value;
   });
-  const element = h('div', { class: 'slider' }, h('label', { for: id }, opts.label), range, h('span', { class: 'num' }, number, opts.unit ?? ''));
+  const label = h('label', { for: id }, opts.label);
+  const element = h('div', { class: 'slider' }, label, range, h('span', { class: 'num' }, number, opts.unit ?? ''));
   return {
     element,
+    relabel(text: string) {
+      replaceChildren(label, text);
+      range.setAttribute('aria-label', text);
+      number.setAttribute('aria-label', `${text} (${opts.unit ?? ''})`);
+    },
     set(v: number) {
       range.value = String(v);
       number.value = String(v);

@@ -83,7 +83,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
       [s('fromAA'), 'q', fmtList(qq)],
       ['v', 'v', fmtList(v)],
       ['q·v·q⁻¹', 'rotated', fmtList(rv)],
-      [s('toAA'), 'axis-angle', `${fmtList(u)}, ${fmt(aa.angle / DEG, 2)}°`],
+      [s('toAA'), 'axis-angle', `${fmtList(u)}${listSeparator()}${fmt(aa.angle / DEG, 2)}°`],
     ]), negate ? h('p', { class: 'note' }, s('negNote')) : null);
     showUnitFormulas(qq, aa.angle, u);
   }

@@ -2,6 +2,7 @@
 // rotation built one step at a time about the moving axes (yaw, pitch, roll) or the fixed axes (roll,
 // pitch, yaw), arriving at the same pose; the aviation convention as a switch.
 
+import { t as tr } from '../../app/i18n';
 import { Colors, SceneBuilder } from '../../gpu/scene';
 import { button } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
@@ -50,6 +51,13 @@ export async function mount(ctx: DemoContext): Promise<void> {
       const c = [Colors.y, Colors.x, Colors.z][order === 'moving' ? step : [2, 1, 0][step]!]!;
       scene.segment(dir.map((v) => -2.6 * v) as number[], dir.map((v) => 2.6 * v) as number[], c);
     }
+    if (aviation) {
+      // The aviation axes of slide 10's caption: x to the right and y down (the lecture's −x and −y), z ahead.
+      const ax = m.quatRotate(full, [-1.5, 0, 0]), ay = m.quatRotate(full, [0, -1.5, 0]);
+      scene.segment([0, 0, 0], ax, Colors.orange).point(ax, Colors.orange)
+        .segment([0, 0, 0], ay, Colors.yellow).point(ay, Colors.yellow);
+    }
+    sliders.relabel(aviation ? [s('psi'), s('theta'), s('phi')] : [tr(ctx.page.lang, 'yaw'), tr(ctx.page.lang, 'pitch'), tr(ctx.page.lang, 'roll')]);
     void view.then((v) => v.setScene(scene.build()));
     stepLabel.textContent = `${step}/3`;
 
@@ -64,15 +72,16 @@ export async function mount(ctx: DemoContext): Promise<void> {
     );
     const back = m.mat3ToYpr(M);
     replaceChildren(values, readout([
-      ['θy, θp, θr', 'angles', `${fmt(y / DEG, 2)}°, ${fmt(pt / DEG, 2)}°, ${fmt(r / DEG, 2)}°`],
+      ['θy, θp, θr', 'angles', [y, pt, r].map((v) => `${fmt(v / DEG, 2)}°`).join(listSeparator())],
       [s('quat'), 'q', fmtList(full)],
       ['M_R', 'matrix', fmtList(M)],
       [s('back'), 'back', Array.from(back, (v) => `${fmt(v / DEG, 2)}°`).join(listSeparator())],
       ['det M_R', 'det', fmt(m.mat3Determinant(M), 6)],
-    ]), aviation ? h('p', { class: 'note' }, s('avNote')) : null);
+    ]), aviation ? h('p', { class: 'note' }, s('avNote'), ' ', s('avAxes')) : null);
     ctx.setUrlState(writeState({ ypr: angles, step, order, aviation }));
   }
 
+  const sliders = yprSliders(ctx, 'ypr', angles, (v) => { angles = v; update(); });
   const av = h('input', { type: 'checkbox', name: 'aviation', checked: aviation });
   av.addEventListener('change', () => { aviation = av.checked; update(); });
   const orderSel = h('select', { name: 'order', 'aria-label': s('steps') },
@@ -82,7 +91,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
   const stepButtons = [0, 1, 2, 3].map((k) => button(String(k), () => { step = k; update(); }, { class: 'small', 'data-step': String(k) }));
 
   layout(ctx, s('title'), s('lead'), [
-    fieldset(s('angles'), yprSliders(ctx, 'ypr', angles, (v) => { angles = v; update(); }).element, h('label', { class: 'check' }, av, ' ', s('aviation'))),
+    fieldset(s('angles'), sliders.element, h('label', { class: 'check' }, av, ' ', s('aviation'))),
     fieldset(s('steps'), orderSel, h('div', { class: 'row' }, `${s('step')}: `, ...stepButtons, stepLabel)),
     fieldset(s('matrix'), values),
   ], [host, h('figure', {}, formula, slideNote(s('misprint')))]);

@@ -18,6 +18,10 @@ export const S = strings(
     back: 'z macierzy z powrotem (mat3ToYpr)',
     avNote: 'W konwencji lotniczej: ψ (odchylenie) = −θy, θ (pochylenie) = −θp, φ (przechylenie) = θr.',
     view: 'Samolot obracany krok po kroku; ślad pokazuje orientację końcową',
+    psi: 'ψ: odchylenie lotnicze (w prawo)',
+    theta: 'θ: pochylenie lotnicze (nos w górę)',
+    phi: 'φ: przechylenie lotnicze',
+    avAxes: 'Osie lotnicze (pomarańczowa x w prawo, żółta y w dół, z do przodu) pokazane przy samolocie.',
   },
   {
     title: 'Yaw, pitch, roll: the rotation matrix',
@@ -34,5 +38,9 @@ export const S = strings(
     back: 'back from the matrix (mat3ToYpr)',
     avNote: 'In the aviation convention: ψ (yaw) = −θy, θ (pitch) = −θp, φ (roll) = θr.',
     view: 'The airplane turned step by step; the ghost shows the final orientation',
+    psi: 'ψ: aviation yaw (to the right)',
+    theta: 'θ: aviation pitch (nose up)',
+    phi: 'φ: aviation roll',
+    avAxes: 'The aviation axes (orange x to the right, yellow y down, z ahead) are drawn at the airplane.',
   },
 );
