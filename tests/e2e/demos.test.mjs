@@ -119,7 +119,7 @@ describe('the page around the demos', () => {
 
   test('slide 12: the gimbal-lock midpoints are 33.68° apart', async () => {
     const { page } = await app.open('demo=euler-troubles&part=lock&lang=en&backend=webgl2');
-    assert.equal(await page.locator('[data-value="euler-mid"]').textContent(), '45.00°, -45.00°, -45.00°');
+    assert.equal(await page.locator('[data-value="euler-mid"]').textContent(), '45.00°, −45.00°, −45.00°');
     assert.equal(await page.locator('[data-value="between"]').textContent(), '33.6842°');
   });
 

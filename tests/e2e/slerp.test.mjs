@@ -54,7 +54,8 @@ for (const backend of ['webgpu', 'webgl2']) {
       const { page } = await openDemo(`demo=slerp&backend=${backend}&lang=en&t=1`);
       const q1 = await page.locator('[data-value="q1"]').textContent();
       const qt = await page.locator('[data-value="qt"]').textContent();
-      const parse = (s) => JSON.parse(s);
+      // The page writes a real minus sign (U+2212); JSON wants a hyphen.
+      const parse = (s) => JSON.parse(s.replaceAll('−', '-'));
       const a = parse(q1), b = parse(qt);
       const dot = a.reduce((s, v, i) => s + v * b[i], 0);
       assert.ok(Math.abs(Math.abs(dot) - 1) < 1e-3, `q(1) = ${qt} is not the rotation q1 = ${q1}`);

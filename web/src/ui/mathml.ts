@@ -22,7 +22,7 @@ function leaf(tag: string, text: string): M {
 /** A number, with a real minus sign, to `digits` decimals (trailing zeros kept for alignment), with the
  * page's decimal separator. */
 export function num(v: number, digits = 4): string {
-  return fmt(v, digits).replace('-', '−');
+  return fmt(v, digits);
 }
 
 export const mi = (t: string) => leaf('mi', t);

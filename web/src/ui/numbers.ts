@@ -18,9 +18,12 @@ export const decimalSeparator = (): string => (lang === 'pl' ? ',' : '.');
 /** The separator between the numbers of a list. */
 export const listSeparator = (): string => (lang === 'pl' ? '; ' : ', ');
 
-/** `v` to `digits` decimals, trailing zeros kept (for alignment), −0 shown as 0, in the page's language. */
+/**
+ * `v` to `digits` decimals, trailing zeros kept (for alignment), −0 shown as 0, with a real minus sign
+ * (U+2212, as printed mathematics has it), in the page's language.
+ */
 export function fmt(v: number, digits = 4): string {
-  const s = (Math.abs(v) < 0.5 * 10 ** -digits ? 0 : v).toFixed(digits);
+  const s = (Math.abs(v) < 0.5 * 10 ** -digits ? 0 : v).toFixed(digits).replace('-', '−');
   return lang === 'pl' ? s.replace('.', ',') : s;
 }
 
@@ -31,7 +34,7 @@ export function fmtList(q: ArrayLike<number>, digits = 4): string {
 
 /** `v` to at most `digits` decimals, no trailing zeros (tick labels, slider values in text). */
 export function fmtShort(v: number, digits = 3): string {
-  const s = String(+v.toFixed(digits));
+  const s = String(+v.toFixed(digits)).replace('-', '−');
   return lang === 'pl' ? s.replace('.', ',') : s;
 }
 

@@ -9,6 +9,9 @@ import { DEG, begin, fieldset, fmt, fmtList, layout, player, plotCanvas, readout
 import { listSeparator } from '../../ui/numbers';
 import type { DemoContext } from '../types';
 import { S } from './strings';
+
+/** `text` with each `{name}` replaced by `values[name]`. */
+const fill = (text: string, values: Record<string, string>) => text.replace(/\{(\w+)\}/g, (_, k: string) => values[k] ?? `{${k}}`);
 import { readState, writeState, type Part } from './state';
 
 export async function mount(ctx: DemoContext): Promise<void> {
@@ -57,7 +60,11 @@ export async function mount(ctx: DemoContext): Promise<void> {
           { xs: us, ys: us.map((u) => m.lerpAngleShortest(a, b, u) / DEG), color: '#f08c1a', label: s('short') },
         ],
       });
-      note.textContent = s('wrapNote');
+      note.textContent = fill(s('wrapNote'), {
+        a: `${fmt(wrapEnds[0]!, 0)}°`, b: `${fmt(wrapEnds[1]!, 0)}°`,
+        naive: `${fmt(Math.abs(m.lerpAngleNaive(a, b, 1) - a) / DEG, 0)}°`,
+        short: `${fmt(Math.abs(m.wrapAngle(m.lerpAngleShortest(a, b, 1) - a)) / DEG, 0)}°`,
+      });
       replaceChildren(values, readout([
         [s('naive'), 'naive', `${fmt(yn / DEG, 2)}°`],
         [s('short'), 'short', `${fmt(ys / DEG, 2)}° = ${fmt(m.wrapAngle(ys) / DEG, 2)}°`],
@@ -92,7 +99,9 @@ export async function mount(ctx: DemoContext): Promise<void> {
       trail(scene, (u) => m.slerpShortest(q(start), q(lockEnd), u), 2.4, Colors.orange);
       const midE = q(lerp3(start, lockEnd, 0.5)), midS = m.slerpShortest(q(start), q(lockEnd), 0.5);
       const midSypr = Array.from(m.quatToYpr(midS), (v) => v / DEG);
-      note.textContent = s('lockNote');
+      const deg = (v: readonly number[]) => `(${v.map((x) => `${fmt(x, 0)}°`).join(listSeparator())})`;
+      note.textContent = fill(s('lockNote'), { end: deg(lockEnd), mid: deg(lerp3(start, lockEnd, 0.5)), between: `${fmt(m.rotationAngleBetween(midE, midS) / DEG, 2)}°` })
+        + fill(s(m.isGimbalLocked(lockEnd[1]! * DEG, 1e-6) ? 'lockNow' : 'noLockNow'), { pitch: `${fmt(lockEnd[1]!, 0)}°` });
       replaceChildren(values, readout([
         [`${s('euler')} (t)`, 'euler-now', eul.map((v) => `${fmt(v, 2)}°`).join(listSeparator())],
         [`${s('euler')}, ${s('mid')}`, 'euler-mid', lerp3(start, lockEnd, 0.5).map((v) => `${fmt(v, 2)}°`).join(listSeparator())],
