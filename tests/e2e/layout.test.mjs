@@ -62,3 +62,25 @@ for (const frame of FRAMES) {
     }
   });
 }
+
+describe('embedded at the README\'s own size (900×560)', () => {
+  for (const demo of Object.keys(DEMOS)) {
+    test(`${demo}: the main view (3D, or the first plot) and the first controls are in the frame`, async () => {
+      const { page } = await app.page();
+      await page.setViewportSize({ width: 900, height: 560 });
+      await page.goto(`${app.url}?demo=${demo}&lang=pl&backend=webgl2&embed=1`);
+      await ready(page);
+      const box = await page.evaluate(() => {
+        const r = (sel) => document.querySelector(sel)?.getBoundingClientRect();
+        // The demo's main view: the first canvas of the right-hand column (the 3D view, or hermite's curve).
+        const view = document.querySelector('.main canvas')?.getBoundingClientRect(), controls = r('.controls fieldset');
+        return { view: view && { top: view.top, bottom: view.bottom, left: view.left, right: view.right }, controls: controls && { top: controls.top } };
+      });
+      await page.screenshot({ path: screenshotPath(`embed-900-${demo}`) });
+      assert.ok(box.view, `${demo}: no view`);
+      assert.ok(box.view.top >= 0 && box.view.bottom <= 560 + 1, `${demo}: the view spans ${box.view.top}–${box.view.bottom} px of a 560 px frame`);
+      assert.ok(box.view.right <= 900 + 1, `${demo}: the view is cut at the right (${box.view.right} px)`);
+      assert.ok(box.controls.top < 560 / 2, `${demo}: the controls start at ${box.controls.top} px`);
+    });
+  }
+});

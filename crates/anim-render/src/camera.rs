@@ -66,6 +66,21 @@ impl OrbitCamera {
         self.fov_y.max(needed)
     }
 
+    /// The distance at which a row of bodies along the world's x axis, `half_width` to either side of the
+    /// target (how the demos lay bodies out side by side), fits the view's width at `aspect` as this camera
+    /// sees it: what keeps the whole row in the picture in a narrow view.
+    #[must_use]
+    pub fn distance_to_fit(&self, half_width: f32, aspect: f32) -> f32 {
+        let aspect = if aspect.is_finite() && aspect > 0.0 { aspect } else { 1.0 };
+        let fov_x = 2.0 * ((self.effective_fov_y(aspect) / 2.0).tan() * aspect).atan();
+        // The ends ±w·x are w·|cos a| to the side of the view axis and up to w·|sin a|·cos e nearer than the
+        // target (a: azimuth, e: elevation); each must stay within tan(fov_x/2) of its depth.
+        let (sa, ca) = self.azimuth.sin_cos();
+        // 5 % of margin, so the ends are not on the very edge.
+        let d = 1.05 * half_width * (ca.abs() / (fov_x / 2.0).tan() + sa.abs() * self.elevation.cos());
+        d.clamp(Self::MIN_DISTANCE, Self::MAX_DISTANCE)
+    }
+
     /// The view-projection matrix for an aspect ratio `width / height` (wgpu's clip space, z in [0, 1]).
     pub fn view_proj(&self, aspect: f32) -> Mat4 {
         let aspect = if aspect.is_finite() && aspect > 0.0 { aspect } else { 1.0 };
@@ -107,6 +122,24 @@ mod tests {
             for x in [-3.6f32, 3.6] {
                 let (sx, sy) = ndc(&c, aspect, Vec3::new(x, 0.0, 0.0));
                 assert!(sx.abs() < 1.0 && sy.abs() < 1.0, "aspect {aspect}: x = {x} lands at ({sx}, {sy})");
+            }
+        }
+    }
+
+    /// A row framed by distance_to_fit lands inside the picture at every aspect ratio, seen at an angle.
+    #[test]
+    fn a_fitted_row_is_inside_the_picture() {
+        for aspect in [0.4, 0.9, 1.0, 1.6, 3.0] {
+            for azimuth in [0.0, 0.45, -0.6] {
+                let mut c = OrbitCamera { azimuth, elevation: 0.35, ..OrbitCamera::default() };
+                c.distance = c.distance_to_fit(5.0, aspect);
+                for p in [Vec3::X * 5.0, -Vec3::X * 5.0] {
+                    let (sx, sy) = ndc(&c, aspect, p);
+                    assert!(
+                        sx.abs() < 1.0 && sy.abs() < 1.0,
+                        "aspect {aspect}, azimuth {azimuth}: {p} at ({sx}, {sy})"
+                    );
+                }
             }
         }
     }

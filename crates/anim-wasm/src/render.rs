@@ -189,6 +189,18 @@ impl CanvasRenderer {
         Ok(())
     }
 
+    /// Moves the camera away (never nearer) until a scene `halfWidth` wide on either side of its target fits
+    /// the canvas at its current size: a demo's whole row of bodies in the picture at any aspect ratio.
+    #[wasm_bindgen(js_name = fitCamera)]
+    pub fn fit_camera(&mut self, #[wasm_bindgen(js_name = halfWidth)] half_width: f32) -> Result<(), JsValue> {
+        let radius = args::number("halfWidth", f64::from(half_width))? as f32;
+        let (w, h) = self.renderer.size();
+        let mut c = self.renderer.camera();
+        c.distance = c.distance.max(c.distance_to_fit(radius, w as f32 / h as f32));
+        self.renderer.set_camera(c);
+        Ok(())
+    }
+
     /// Puts the camera back to its default three-quarter view.
     #[wasm_bindgen(js_name = resetCamera)]
     pub fn reset_camera(&mut self) {

@@ -17,6 +17,8 @@ export interface CameraPose {
   azimuth?: number;
   elevation?: number;
   distance?: number;
+  /** Half the width (about the target) of what must stay in the picture: the camera backs off to show it. */
+  fit?: number;
 }
 
 export interface View3DOptions {
@@ -42,6 +44,8 @@ export class View3D {
   private firstFrameDone = false;
   /** Frames presented so far, mirrored in the canvas's `data-frames` (tests wait on it, not on time). */
   private framesPresented = 0;
+  /** True until the student orbits or zooms: a resize then frames the scene again for the new shape. */
+  private cameraAsPosed = true;
   private retries = 0;
   private readonly resizeObserver = new ResizeObserver(() => this.fitCanvas());
   private readonly pointers = new Map<number, { x: number; y: number }>();
@@ -86,6 +90,8 @@ export class View3D {
     const t = c.target ?? [0, 0, 0];
     // What the pose leaves out, the renderer's default camera fills in (anim-render's OrbitCamera).
     r.setCamera(t[0], t[1], t[2], c.azimuth, c.elevation, c.distance);
+    if (c.fit !== undefined) r.fitCamera(c.fit);
+    this.cameraAsPosed = true;
   }
 
   /** Schedules one frame on the next animation frame (several requests in one frame draw once). */
@@ -164,6 +170,7 @@ export class View3D {
     if (!this.canvas || !this.renderer) return;
     this.sizeCanvas(this.canvas);
     this.renderer.resize(this.canvas.width, this.canvas.height);
+    if (this.cameraAsPosed && this.opts.camera?.fit !== undefined) this.applyCamera(this.renderer);
     this.requestRender();
   }
 
@@ -196,6 +203,8 @@ export class View3D {
 
   private camera(f: (r: CanvasRenderer) => void): void {
     if (!this.renderer) return;
+    // Any move leaves the pose; a reset (applyCamera) inside f returns to it.
+    this.cameraAsPosed = false;
     f(this.renderer);
     this.requestRender();
   }

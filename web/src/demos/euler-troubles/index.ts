@@ -19,7 +19,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
   let { part, t, twin, lockEnd } = initial;
   const wrapEnds = [...initial.wrap];
 
-  const { host, view } = view3d(ctx, s('view'), { camera: { azimuth: 0.6, elevation: 0.35, distance: 9 } });
+  const { host, view } = view3d(ctx, s('view'), { camera: { azimuth: 0.6, elevation: 0.35, distance: 9, fit: 4.4 } });
   const plot = new Plot(plotCanvas(s('plot')));
   const values = h('div');
   const note = h('p', { class: 'note' });

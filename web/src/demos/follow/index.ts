@@ -18,7 +18,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
   let { path: kind, alpha, fps, tau: useTau, time } = initial;
   let drawn: number[][] = initial.drawn;
 
-  const { host, view } = view3d(ctx, s('view'), { camera: { azimuth: 0.3, elevation: 0.9, distance: 12 } });
+  const { host, view } = view3d(ctx, s('view'), { camera: { azimuth: 0.3, elevation: 0.9, distance: 12, fit: 4 } });
   const top = new Plot(plotCanvas(s('top'), true));
   const dist = new Plot(plotCanvas(s('dist')));
   const values = h('div');

@@ -19,7 +19,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
   let t = initial.time;
   let selected = 0;
 
-  const { host, view } = view3d(ctx, s('view'), { camera: { azimuth: 0.5, elevation: 0.55, distance: 11 } });
+  const { host, view } = view3d(ctx, s('view'), { camera: { azimuth: 0.5, elevation: 0.55, distance: 11, fit: 4 } });
   const timeline = h('canvas', { class: 'plot timeline', 'aria-label': s('timeline') });
   const keyBox = h('div');
   const values = h('div');

@@ -30,7 +30,7 @@ export const S = strings(
     zero: 'Kwaternion zerowy nie ma odwrotności.',
     field: 'Ciało kwaternionów ℚ (slajdy 13–14)',
     embed: 'Liczby rzeczywiste i wektory są kwaternionami:',
-    unit: 'Kwaternion jednostkowy i obrót, który opisuje (slajd 13), z liczbami bieżącego obrotu:',
+    unit: 'Kwaternion jednostkowy i obrót, który opisuje (slajd 13), dla bieżącego obrotu:',
   },
   {
     title: 'Quaternions',

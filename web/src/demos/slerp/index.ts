@@ -18,7 +18,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
   const L = (k: Parameters<typeof tr>[1]) => tr(ctx.page.lang, k);
   const { m, s, state } = begin(ctx, S, readState);
 
-  const { host, view } = view3d(ctx, s('threeLabel'), { camera: { azimuth: 0.45, elevation: 0.35, distance: 11 } });
+  const { host, view } = view3d(ctx, s('threeLabel'), { camera: { azimuth: 0.45, elevation: 0.35, distance: 11, fit: 5.4 } });
   const values = h('div', { 'data-testid': 'slerp-readout' });
   const formulaBox = h('div', { 'data-value': 'slerp-formula' });
   const figure = new Plot(plotCanvas(s('figureLabel'), true));

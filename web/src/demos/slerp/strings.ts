@@ -20,7 +20,7 @@ export const S = strings(
     current: 'Pozycja pośrednia q(α)',
     angle: 'kąt obrotu z q₁ do q₂',
     flip: 'q₁·q₂ < 0: q₂ zastąpiono przez −q₂ (ten sam obrót), aby iść krótszą drogą; wzór poniżej liczy z −q₂.',
-    formula: 'Wzór ze slajdu 18 z bieżącymi liczbami',
+    formula: 'Wzór ze slajdu 18 po podstawieniu bieżących wartości',
     antipodal: 'q₂ = −q₁: φ = 180°, wzór daje 0/0 (każdy wielki okrąg jest najkrótszy).',
   },
   {
