@@ -5,7 +5,7 @@
 import { Colors, SceneBuilder } from '../../gpu/scene';
 import { slider, type Slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
-import { formula, math, mn, num } from '../../ui/mathml';
+import { formula, math, mn, num, paren } from '../../ui/mathml';
 import { Plot } from '../../ui/plot';
 import { begin, fieldset, fmt, layout, player, plotCanvas, readout, view3d } from '../kit';
 import { fmtExp, listSeparator } from '../../ui/numbers';
@@ -20,6 +20,9 @@ export async function mount(ctx: DemoContext): Promise<void> {
   const { m, s, state } = begin(ctx, S, readState);
   // p0, v0, p1, u0, u1, u: the demo's own copy, changed by the sliders and by dragging.
   const st: number[] = [...state.ease];
+  // Slide 5's general curve: x0, v0, v1, x1, and where its formula is read.
+  const gen: number[] = [...state.gen];
+  let gu = state.gu;
 
   const { host, view } = view3d(ctx, s('view'), { camera: { azimuth: 0.2, elevation: 0.5, distance: 9 }, tall: false });
   const basisPlot = new Plot(plotCanvas(s('basis')));
@@ -32,6 +35,18 @@ export async function mount(ctx: DemoContext): Promise<void> {
     update();
   });
   const speedPlot = new Plot(plotCanvas(s('speed')));
+  // Drag x0, x1 (the ends), the arrows v0, v1 (the tangents) or the Bézier points p1, p2: one curve.
+  const genPlot = new Plot(plotCanvas(s('genPlot')), (id, x, y) => {
+    const c = (v: number) => clamp(v, -20, 20);
+    if (id === 'x0') gen[0] = clamp(y, -3, 4);
+    if (id === 'x1') gen[3] = clamp(y, -3, 4);
+    if (id === 'v0' && x > 0.02) gen[1] = c((y - gen[0]!) / x);
+    if (id === 'v1' && x > 1.02) gen[2] = c((y - gen[3]!) / (x - 1));
+    if (id === 'p1') gen[1] = c(3 * (y - gen[0]!));
+    if (id === 'p2') gen[2] = c(3 * (gen[3]! - y));
+    update();
+  });
+  const genBox = h('div', { 'data-value': 'general-formulas' });
   const tableBox = h('div', { class: 'table-box' });
   const values = h('div');
   const formulaBox = h('div', { 'data-value': 'hermite-formulas' });
@@ -85,7 +100,47 @@ export async function mount(ctx: DemoContext): Promise<void> {
       [s('diff'), 'bezier-diff', fmtExp(maxDiff)],
     ]));
     showFormulas(p0, v0, p1, u0, u1, u, ctrl);
-    ctx.setUrlState(writeState({ ease: [st[0]!, st[1]!, st[2]!, st[3]!, st[4]!, st[5]!] }));
+    showGeneral();
+    ctx.setUrlState(writeState({ ease: [st[0]!, st[1]!, st[2]!, st[3]!, st[4]!, st[5]!], gen: [gen[0]!, gen[1]!, gen[2]!, gen[3]!], gu }));
+  }
+
+  /** Slide 5's general Hermite curve and the same curve as a Bézier curve, drawn and written out at gu. */
+  function showGeneral(): void {
+    const [x0, v0, v1, x1] = gen as [number, number, number, number];
+    const ctrl = m.hermiteToBezier(x0, v0, v1, x1) as number[];
+    const us = Array.from({ length: 101 }, (_, i) => i / 100);
+    const L = 0.18; // arrow length along u, in the plot's units (drawing only)
+    genPlot.draw({
+      x: [-0.1, 1.3], y: [-3, 4], xLabel: 'u', yLabel: 'q',
+      series: [
+        { xs: us, ys: us.map((w) => m.hermite(x0, v0, v1, x1, w) as number), color: '#f08c1a', label: 'Hermite' },
+        { xs: us, ys: us.map((w) => m.bezierPoint(ctrl[0]!, ctrl[1]!, ctrl[2]!, ctrl[3]!, w) as number), color: '#9cc0ff', dash: [5, 4], label: 'Bézier', width: 1.5 },
+        { xs: [0, 1 / 3, 2 / 3, 1], ys: ctrl, color: '#5b6472', width: 1, dash: [2, 3] },
+      ],
+      markers: [
+        { x: 0, y: x0, color: '#e6e9ee', label: 'x₀ = p₀', handle: 'x0' },
+        { x: 1, y: x1, color: '#e6e9ee', label: 'x₁ = p₃', handle: 'x1' },
+        { x: 1 / 3, y: ctrl[1]!, color: '#9cc0ff', label: 'p₁', handle: 'p1' },
+        { x: 2 / 3, y: ctrl[2]!, color: '#9cc0ff', label: 'p₂', handle: 'p2' },
+        { x: gu, y: m.hermite(x0, v0, v1, x1, gu) as number, color: '#ffd27a' },
+      ],
+      arrows: [
+        { x: 0, y: x0, dx: L, dy: v0 * L, color: '#46b45a', handle: 'v0' },
+        { x: 1, y: x1, dx: L, dy: v1 * L, color: '#46b45a', handle: 'v1' },
+      ],
+      cursor: gu,
+    });
+    const [h0, h1, h2, h3] = Array.from(m.hermiteBasis(gu));
+    const q = m.hermite(x0, v0, v1, x1, gu) as number;
+    // A negative factor in a product is written in brackets, as on paper: 2·(−0,125).
+    const N = (v: number) => (v < 0 ? paren(mn(num(v, 3))) : mn(num(v, 3)));
+    replaceChildren(genBox,
+      math(formula('q(u) = x_0 H_0(u) + v_0 H_1(u) + v_1 H_2(u) + x_1 H_3(u)')),
+      math(formula('q({0}) = {1}·{2} + {3}·{4} + {5}·{6} + {7}·{8} = {9}', N(gu), N(x0), N(h0!), N(v0), N(h1!), N(v1), N(h2!), N(x1), N(h3!), N(q))),
+      math(formula('q(u) = p_0 H_0 + 3(p_1 − p_0) H_1 + 3(p_3 − p_2) H_2 + p_3 H_3')),
+      math(formula('= {0}·{1} + 3({2} − {3})·{4} + 3({5} − {6})·{7} + {8}·{9} = {10}',
+        N(ctrl[0]!), N(h0!), N(ctrl[1]!), N(ctrl[0]!), N(h1!), N(ctrl[3]!), N(ctrl[2]!), N(h2!), N(ctrl[3]!), N(h3!),
+        N(m.bezierPoint(ctrl[0]!, ctrl[1]!, ctrl[2]!, ctrl[3]!, gu) as number))));
   }
 
   /** Slides 4–5's formulas, then slide 4's ease-in with the current numbers at u, term by term. */
@@ -94,7 +149,8 @@ export async function mount(ctx: DemoContext): Promise<void> {
     const su = Math.min(1, Math.max(0, (u - u0) / d)); // where u is within [u0, u1], as the ease-in clamps it
     const [h0, h1, , h3] = Array.from(m.hermiteBasis(su));
     const q = m.easeIn(p0, v0, p1, u0, u1, u) as number;
-    const N = (v: number) => mn(num(v, 3));
+    // A negative factor in a product is written in brackets, as on paper: 2·(−0,125).
+    const N = (v: number) => (v < 0 ? paren(mn(num(v, 3))) : mn(num(v, 3)));
     const sep = listSeparator().trim();
     replaceChildren(formulaBox,
       h('p', { class: 'caption' }, s('general')),
@@ -141,6 +197,8 @@ export async function mount(ctx: DemoContext): Promise<void> {
       h('figure', {}, curvePlot.canvas, h('figcaption', {}, s('curve'), ' — ', s('bezier'))),
       h('figure', {}, speedPlot.canvas, h('figcaption', {}, s('speed')))),
     h('figure', {}, h('h2', {}, s('formulas')), formulaBox),
+    h('figure', {}, h('h2', {}, s('genTitle')), genPlot.canvas, h('figcaption', {}, s('genCaption')),
+      slider({ label: s('gu'), name: 'gu', min: 0, max: 1, step: 0.01, value: gu, onInput: (v) => { gu = v; update(); } }).element, genBox),
     host,
     h('figure', {}, basisPlot.canvas, h('figcaption', {}, s('basis'))),
   ]);

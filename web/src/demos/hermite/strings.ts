@@ -21,6 +21,10 @@ export const S = strings(
     general: 'Ogólna krzywa Hermite’a (slajd 5): punkty x₀, x₁, wektory styczne v₀, v₁',
     bezierForm: 'Krzywa Béziera o punktach kontrolnych p₀, p₁, p₂, p₃ w postaci Hermite’a (slajd 5)',
     easeForm: 'Ease in na przedziale [u₀, u₁] (slajd 4), po podstawieniu bieżących wartości przy danym u',
+    genTitle: 'Ogólna krzywa Hermite’a i ta sama krzywa Béziera (slajd 5)',
+    genPlot: 'Krzywa q(u) na [0, 1]: przeciągnij x₀, x₁, groty strzałek v₀, v₁ albo punkty kontrolne p₁, p₂',
+    genCaption: 'Przeciągnij końce x₀, x₁, groty strzałek v₀, v₁ albo punkty kontrolne Béziera p₁, p₂: to jedna krzywa, bo p₁ = x₀ + v₀/3 i p₂ = x₁ − v₁/3.',
+    gu: 'u dla wzoru',
   },
   {
     title: 'Hermite curves and ease-in',
@@ -40,5 +44,9 @@ export const S = strings(
     general: 'The general Hermite curve (slide 5): points x₀, x₁, tangent vectors v₀, v₁',
     bezierForm: 'The Bézier curve with control points p₀, p₁, p₂, p₃ in Hermite form (slide 5)',
     easeForm: 'Ease in on [u₀, u₁] (slide 4), with the current numbers at u',
+    genTitle: 'The general Hermite curve and the same curve as a Bézier curve (slide 5)',
+    genPlot: 'The curve q(u) on [0, 1]: drag x₀, x₁, the arrow heads v₀, v₁ or the control points p₁, p₂',
+    genCaption: 'Drag the ends x₀, x₁, the arrow heads v₀, v₁ or the Bézier control points p₁, p₂: it is one curve, since p₁ = x₀ + v₀/3 and p₂ = x₁ − v₁/3.',
+    gu: 'u for the formula',
   },
 );
