@@ -7,6 +7,7 @@ import { h, replaceChildren } from '../../ui/dom';
 import { Plot } from '../../ui/plot';
 import { DEG, begin, fieldset, fmt, fmtList, layout, player, plotCanvas, readout, view3d, yprSliders } from '../kit';
 import { listSeparator } from '../../ui/numbers';
+import { formula, math } from '../../ui/mathml';
 import type { DemoContext } from '../types';
 import { S } from './strings';
 
@@ -130,7 +131,10 @@ export async function mount(ctx: DemoContext): Promise<void> {
   layout(ctx, s('title'), s('lead'), [
     fieldset(s('part'), partSel, partBoxes.wrap, partBoxes.twins, partBoxes.lock),
     fieldset(s('t'), tSlider.element, play, values),
-  ], [host, note, plotFigure]);
+  ], [host, note, h('figure', {}, h('h2', {}, s('formulas')),
+    h('p', { class: 'caption' }, s('periodFormula')), math(formula('θ ≡ θ + 360°')),
+    h('p', { class: 'caption' }, s('twinFormula')), math(formula('(θ_y, θ_p, θ_r) ~ (θ_y ± 180°, −θ_p ± 180°, θ_r ± 180°)')),
+    h('p', { class: 'caption' }, s('lockFormula')), math(formula('(0°, 0°, 0°) → (90°, −90°, −90°):    t = 1/2 ↦ (45°, −45°, −45°)'))), plotFigure]);
   update();
   await view;
 }

@@ -28,6 +28,10 @@ export const S = strings(
     same: 'kąt obrotu między nimi',
     view: 'Porównanie dwóch interpolacji',
     plot: 'Odchylenie w funkcji t',
+    formulas: 'Wzory ze slajdu 12',
+    periodFormula: 'Okres 360°: kąty różniące się o 360° to ten sam obrót.',
+    twinFormula: 'Niejednoznaczna reprezentacja obrotu: ta sama orientacja z dwóch trójek kątów.',
+    lockFormula: 'Gimbal lock: pozycja pośrednia interpolacji kątów.',
   },
   {
     title: 'The troubles of Euler angles',
@@ -54,5 +58,9 @@ export const S = strings(
     same: 'rotation angle between them',
     view: 'Two interpolations compared',
     plot: 'Yaw as a function of t',
+    formulas: 'The formulas of slide 12',
+    periodFormula: 'A period of 360°: angles 360° apart are one rotation.',
+    twinFormula: 'An ambiguous representation of a rotation: one orientation from two triples.',
+    lockFormula: 'Gimbal lock: the in-between pose of interpolating the angles.',
   },
 );

@@ -8,6 +8,7 @@ import { h, replaceChildren } from '../../ui/dom';
 import { prepare2d } from '../../ui/canvas2d';
 import { Plot } from '../../ui/plot';
 import { begin, fieldset, fmt, layout, player, plotCanvas, readout, view3d } from '../kit';
+import { formula, math } from '../../ui/mathml';
 import type { DemoContext } from '../types';
 import { S } from './strings';
 import { mean, padDistance, simulateFollow, targetVelocity } from './model';
@@ -142,7 +143,13 @@ export async function mount(ctx: DemoContext): Promise<void> {
       slider({ label: 'α', name: 'alpha', min: 0.005, max: 0.5, step: 0.005, value: alpha, onInput: (v) => { alpha = v; update(); } }).element,
       h('label', {}, s('fps'), ' ', fpsSel), h('label', { class: 'check' }, tauBox, ' ', s('tau'))),
     fieldset(s('time'), timeSlider.element, play, values),
-  ], [host, h('p', { class: 'note' }, s('note')), rateTable, h('div', { class: 'plots' },
+  ], [host, h('figure', {}, h('h2', {}, s('formulas')),
+    h('p', { class: 'caption' }, s('simple')), math(formula('c_{i+1} = (1 − α) c_i + α T_{i+1},    α ∈ (0, 1)')),
+    h('p', { class: 'caption' }, s('predictive')),
+    math(formula('v_i = (c_i − c_{i−1})/Δt,    c′_{i+1} = c_i + v_i Δt = 2c_i − c_{i−1}')),
+    math(formula('c_{i+1} = (1 − α)(2c_i − c_{i−1}) + α T_{i+1}')),
+    h('p', { class: 'caption' }, s('tauFormula')), math(formula('α = 1 − e^{−Δt/τ}'))),
+  h('p', { class: 'note' }, s('note')), rateTable, h('div', { class: 'plots' },
     h('figure', {}, top.canvas, h('figcaption', {}, s('top'))),
     h('figure', {}, dist.canvas, h('figcaption', {}, s('dist'))))]);
   update();

@@ -28,6 +28,8 @@ export const S = strings(
     tauShort: 'α z τ',
     view: 'Cel (samolot) i dwie kamery',
     note: 'Prosty filtr zostaje w tyle o v(1 − α)/α za celem o stałej prędkości v; z regulacją prędkości dogania go, ale wybiega za cel, gdy ten staje lub skręca. Przy stałym α na klatkę zachowanie obu filtrów zależy od liczby klatek. α z czasu τ daje to samo wygładzenie przy każdej liczbie klatek tylko prostemu filtrowi: filtr z regulacją przewiduje co klatkę, więc jego drgania są tym szybsze, im więcej klatek (tabela: średnia odległość przy 30 / 60 / 120 fps, z τ i bez).',
+    formulas: 'Wzory ze slajdów 6–7',
+    tauFormula: 'α ze stałej czasowej τ (dla kroku Δt):',
   },
   {
     title: 'A camera following a target',
@@ -54,5 +56,7 @@ export const S = strings(
     tauShort: 'α from τ',
     view: 'The target (airplane) and two cameras',
     note: 'The simple filter lags v(1 − α)/α behind a target moving at constant velocity v; the speed-regulated one catches up but overshoots when the target stops or turns. With a fixed α per frame both filters depend on the frame rate. α from a time constant τ gives the same smoothing at every frame rate for the simple filter only: the speed-regulated one predicts every frame, so it oscillates the faster the more frames (table: mean distance at 30 / 60 / 120 fps, with τ and without).',
+    formulas: 'The formulas of slides 6–7',
+    tauFormula: 'α from a time constant τ (for a step Δt):',
   },
 );
