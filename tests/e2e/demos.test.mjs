@@ -114,7 +114,8 @@ describe('the page around the demos', () => {
     await page.fill('input[name="answer"]', '1/2, -1/2, 1/2, 1/2');
     await page.click('[data-action="check"]');
     assert.match(await page.locator('[data-value="verdict"]').textContent(), /Not yet/);
-    assert.equal(await page.locator('[data-value="ba"]').textContent().then((t) => t.replace(/\s/g, '')), '0.5000−0.5000i+0.5000j+0.5000k');
+    // The decimals, and the exact value beside them as the slide writes it.
+    assert.equal(await page.locator('[data-value="ba"]').textContent().then((t) => t.replace(/\s/g, '')), '0.5000−0.5000i+0.5000j+0.5000k=1/2−1/2i+1/2j+1/2k');
   });
 
   test('slide 12: the gimbal-lock midpoints are 33.68° apart', async () => {

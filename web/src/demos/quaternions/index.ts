@@ -11,7 +11,7 @@ import { listSeparator } from '../../ui/numbers';
 import { errorText } from '../../app/errors';
 import type { DemoContext } from '../types';
 import { S } from './strings';
-import { EXERCISES, PRESETS, exactForm, parseAnswer, type Op } from './model';
+import { EXERCISES, PRESETS, exactForm, parseAnswer, quaternionExact, type Op } from './model';
 import { readState, writeState } from './state';
 
 export async function mount(ctx: DemoContext): Promise<void> {
@@ -42,7 +42,15 @@ export async function mount(ctx: DemoContext): Promise<void> {
 
   function updateCalc(): void {
     const rows: [string, string, Node][] = [];
-    const show = (v: Float64Array | number) => (typeof v === 'number' ? mathInline(mi(fmt(v))) : quaternionInline(v));
+    // Decimals, and the exact value beside them where the slide would write one (½, √2/2).
+    const show = (v: Float64Array | number) => {
+      if (typeof v === 'number') {
+        const e = exactForm(v);
+        return h('span', {}, mathInline(mi(fmt(v))), e && /[/√]/.test(e) ? h('span', { class: 'exact' }, ` = ${e}`) : null);
+      }
+      const e = quaternionExact(v);
+      return h('span', {}, quaternionInline(v), e ? h('span', { class: 'exact' }, ` = ${e}`) : null);
+    };
     for (const [label, key, f] of [
       ['a + b', 'sum', () => op('add', a, b)], ['a − b', 'diff', () => op('sub', a, b)],
       ['a · b', 'ab', () => op('mul', a, b)], ['b · a', 'ba', () => op('mul', b, a)],

@@ -3,7 +3,9 @@
 
 import { parseExpression } from '../../ui/expr';
 
-export { exactForm } from '../../ui/numbers';
+import { exactForm } from '../../ui/numbers';
+
+export { exactForm };
 
 const R = Math.SQRT1_2;
 
@@ -30,4 +32,21 @@ export const EXERCISES: [Op, string, string?][] = [
 export function parseAnswer(text: string): number[] {
   const parts = text.includes(';') ? text.split(';') : text.trim().split(/,\s+|\s+/);
   return parts.map((t) => t.trim()).filter((t) => t !== '').map(parseExpression);
+}
+
+/**
+ * `q₀ + q₁i + q₂j + q₃k` written exactly (`√2/2 + √2/2j`) when every component is one of the slides' exact
+ * values and at least one is not a whole number; else null (the decimals say it all).
+ */
+export function quaternionExact(q: ArrayLike<number>): string | null {
+  const forms = Array.from(q, (v) => exactForm(v));
+  if (forms.some((f) => f === null) || forms.every((f) => !f!.includes('/') && !f!.includes('√'))) return null;
+  const terms = forms.flatMap((f, k) => (f === '0' ? [] : [{ f: f!, unit: ['', 'i', 'j', 'k'][k]! }]));
+  if (terms.length === 0) return '0';
+  return terms.map(({ f, unit }, i) => {
+    const neg = f.startsWith('−');
+    const body = neg ? f.slice(1) : f;
+    const sign = i === 0 ? (neg ? '−' : '') : neg ? ' − ' : ' + ';
+    return `${sign}${body}${unit}`;
+  }).join('');
 }
