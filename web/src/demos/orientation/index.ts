@@ -57,10 +57,11 @@ export async function mount(ctx: DemoContext): Promise<void> {
         .body({ kind: 'camera', position: camPos, rotation: qc, scale: 0.9, axes: 1.2, up: 1.5 })
         .body({ kind: 'camera', position: shipPos, rotation: qs, scale: 0.6, up: 2, tint: Colors.purple, tintAmount: 0.35 })
         .segment(camPos, target, Colors.grey);
-      // The loop itself, and the ship as it would be with the world's "up", the camera's rule: upside
-      // down at the top it is not, it flips through the vertical (where the rule has no answer at all).
+      // The loop, drawn as 48 chords (the bottom point turned by k/48 of a full turn about x); then the
+      // ship as it would be with the world's "up", the camera's rule: at the top it flies head up instead
+      // of back to the centre, and through the vertical the rule has no answer at all.
       const ring = Array.from({ length: 49 }, (_, k) => {
-        const p = m.quatRotate(m.quatFromAxisAngle([1, 0, 0], (k / 48) * 2 * Math.PI), [0, -LOOP_RADIUS, 0]); // pixels only: a circle to draw
+        const p = m.quatRotate(m.quatFromAxisAngle([1, 0, 0], (k / 48) * 2 * Math.PI), [0, -LOOP_RADIUS, 0]);
         return LOOP_CENTRE.map((c, i) => c + p[i]!);
       });
       scene.polyline(ring, Colors.purple);
