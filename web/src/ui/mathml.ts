@@ -27,8 +27,14 @@ export function num(v: number, digits = 4): string {
 
 export const mi = (t: string) => leaf('mi', t);
 export const mo = (t: string) => leaf('mo', t);
-export function mn(v: string | number): M {
-  return leaf('mn', typeof v === 'number' ? num(v) : v);
+/** A number element: a number to `digits` decimals (see [`num`]), or a text as given. */
+export function mn(v: string | number, digits = 4): M {
+  return leaf('mn', typeof v === 'number' ? num(v, digits) : v);
+}
+
+/** A number as a factor in a product, bracketed when negative, as on paper: `2·(−0,125)`. */
+export function factor(v: number, digits = 4): M {
+  return v < 0 ? paren(mn(v, digits)) : mn(v, digits);
 }
 export const row = (...c: Arg[]) => el('mrow', ...c);
 export const frac = (a: Arg, b: Arg) => el('mfrac', a, b);

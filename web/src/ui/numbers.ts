@@ -12,8 +12,8 @@ export function setNumberLanguage(l: Lang): void {
   lang = l;
 }
 
-/** The decimal separator of the page's language. */
-export const decimalSeparator = (): string => (lang === 'pl' ? ',' : '.');
+/** A number's text with the page's decimal separator (a comma in Polish). */
+const localize = (s: string): string => (lang === 'pl' ? s.replace('.', ',') : s);
 
 /** The separator between the numbers of a list. */
 export const listSeparator = (): string => (lang === 'pl' ? '; ' : ', ');
@@ -23,8 +23,7 @@ export const listSeparator = (): string => (lang === 'pl' ? '; ' : ', ');
  * (U+2212, as printed mathematics has it), in the page's language.
  */
 export function fmt(v: number, digits = 4): string {
-  const s = (Math.abs(v) < 0.5 * 10 ** -digits ? 0 : v).toFixed(digits).replace('-', '−');
-  return lang === 'pl' ? s.replace('.', ',') : s;
+  return localize((Math.abs(v) < 0.5 * 10 ** -digits ? 0 : v).toFixed(digits).replace('-', '−'));
 }
 
 /** `[a, b, c, …]` (Polish: `[a; b; c; …]`) to `digits` decimals. */
@@ -34,8 +33,7 @@ export function fmtList(q: ArrayLike<number>, digits = 4): string {
 
 /** `v` to at most `digits` decimals, no trailing zeros (tick labels, slider values in text). */
 export function fmtShort(v: number, digits = 3): string {
-  const s = String(+v.toFixed(digits)).replace('-', '−');
-  return lang === 'pl' ? s.replace('.', ',') : s;
+  return localize(String(+v.toFixed(digits)).replace('-', '−'));
 }
 
 const SUPERSCRIPT: Record<string, string> = { '-': '⁻', '0': '⁰', '1': '¹', '2': '²', '3': '³', '4': '⁴', '5': '⁵', '6': '⁶', '7': '⁷', '8': '⁸', '9': '⁹' };
@@ -46,7 +44,7 @@ export function fmtExp(v: number, digits = 2): string {
   if (!Number.isFinite(v)) return String(v);
   const [mantissa, exponent] = v.toExponential(digits).split('e') as [string, string];
   const e = String(Number(exponent)).replace(/./g, (c) => SUPERSCRIPT[c] ?? c);
-  return `${lang === 'pl' ? mantissa.replace('.', ',') : mantissa} · 10${e}`;
+  return `${localize(mantissa)} · 10${e}`;
 }
 
 const EXACT: [number, string][] = [

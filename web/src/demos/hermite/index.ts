@@ -5,7 +5,7 @@
 import { Colors, SceneBuilder } from '../../gpu/scene';
 import { slider, type Slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
-import { formula, math, mn, num, paren } from '../../ui/mathml';
+import { factor, formula, math } from '../../ui/mathml';
 import { Plot } from '../../ui/plot';
 import { begin, fieldset, fmt, layout, player, plotCanvas, readout, view3d } from '../kit';
 import { fmtExp, listSeparator } from '../../ui/numbers';
@@ -132,8 +132,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
     });
     const [h0, h1, h2, h3] = Array.from(m.hermiteBasis(gu));
     const q = m.hermite(x0, v0, v1, x1, gu) as number;
-    // A negative factor in a product is written in brackets, as on paper: 2·(−0,125).
-    const N = (v: number) => (v < 0 ? paren(mn(num(v, 3))) : mn(num(v, 3)));
+    const N = (v: number) => factor(v, 3);
     replaceChildren(genBox,
       math(formula('q(u) = x_0 H_0(u) + v_0 H_1(u) + v_1 H_2(u) + x_1 H_3(u)')),
       math(formula('q({0}) = {1}·{2} + {3}·{4} + {5}·{6} + {7}·{8} = {9}', N(gu), N(x0), N(h0!), N(v0), N(h1!), N(v1), N(h2!), N(x1), N(h3!), N(q))),
@@ -149,8 +148,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
     const su = Math.min(1, Math.max(0, (u - u0) / d)); // where u is within [u0, u1], as the ease-in clamps it
     const [h0, h1, , h3] = Array.from(m.hermiteBasis(su));
     const q = m.easeIn(p0, v0, p1, u0, u1, u) as number;
-    // A negative factor in a product is written in brackets, as on paper: 2·(−0,125).
-    const N = (v: number) => (v < 0 ? paren(mn(num(v, 3))) : mn(num(v, 3)));
+    const N = (v: number) => factor(v, 3);
     const sep = listSeparator().trim();
     replaceChildren(formulaBox,
       h('p', { class: 'caption' }, s('general')),

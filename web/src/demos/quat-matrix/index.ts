@@ -4,7 +4,7 @@
 import { Colors, SceneBuilder } from '../../gpu/scene';
 import { slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
-import { formula, math, matrix, matrix3, mn, mo, num, quaternion } from '../../ui/mathml';
+import { formula, math, matrix, matrix3, mn, mo, quaternion } from '../../ui/mathml';
 import { Plot } from '../../ui/plot';
 import { DEG, begin, fieldset, fmt, fmtList, layout, plotCanvas, readout, slideNote, view3d } from '../kit';
 import { fmtExp, listSeparator } from '../../ui/numbers';
@@ -39,10 +39,9 @@ export async function mount(ctx: DemoContext): Promise<void> {
     scene.segment(axis.map((c) => -2.5 * c), axis.map((c) => 2.5 * c), Colors.yellow);
     void view.then((v) => v.setScene(scene.build()));
     const f = (t: string) => formula(t);
-    const N = (v: number) => mn(num(v, 4));
     const sep = listSeparator().trim();
     const images = [[1, 0, 0], [0, 1, 0], [0, 0, 1]].map((e) => m.quatRotate(q, e));
-    const relation = (r: Relation) => math(formula(`${r.left} = {0} = {1} = ${r.right}`, N(r.leftValue), N(r.rightValue)));
+    const relation = (r: Relation) => math(formula(`${r.left} = {0} = {1} = ${r.right}`, mn(r.leftValue), mn(r.rightValue)));
     replaceChildren(formulas,
       math(mo('q'), mo('='), quaternion(q, 6)),
       h('p', { class: 'caption' }, s('symbolic')),
@@ -52,7 +51,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
         [f('2q_1 q_3 − 2q_2 q_0'), f('2q_2 q_3 + 2q_1 q_0'), f('q_0^2 − q_1^2 − q_2^2 + q_3^2')],
       ]), mo('='), matrix3(M, 6)),
       h('p', { class: 'caption' }, s('columns')),
-      ...['i', 'j', 'k'].map((u, c) => math(formula(`${u} ↦ q${u}q^{−1} = ({0}${sep} {1}${sep} {2})`, ...Array.from(images[c]!, N)))),
+      ...['i', 'j', 'k'].map((u, c) => math(formula(`${u} ↦ q${u}q^{−1} = ({0}${sep} {1}${sep} {2})`, ...Array.from(images[c]!, (v) => mn(v))))),
       h('p', { class: 'caption' }, s('relations')),
       ...offDiagonalRelations(M, q).map(relation),
       h('p', { class: 'caption' }, s('diagonal')),

@@ -98,15 +98,14 @@ export async function mount(ctx: DemoContext): Promise<void> {
 
   /** Slide 13 with the rotation's own numbers: ‖q‖² = 1, θ = 2 arccos q₀, u = (q₁, q₂, q₃)/sin(θ/2). */
   function showUnitFormulas(q: ArrayLike<number>, theta: number, u: ArrayLike<number>): void {
-    const N = (v: number, d = 4) => mn(num(v, d));
     const sep = listSeparator().trim();
     const norm = m.quatNorm(q);
     const sinHalf = m.quatNorm([0, q[1]!, q[2]!, q[3]!]); // ‖(q₁, q₂, q₃)‖ = sin(θ/2) for a unit q
     replaceChildren(unitBox,
-      math(formula('‖q‖² = q_0^2 + q_1^2 + q_2^2 + q_3^2 = {0} = 1', N(norm * norm, 6))),
-      math(formula('θ = 2 arccos q_0 = 2 arccos({0}) = {1}', N(q[0]!), mn(`${num(theta / DEG, 2)}°`))),
+      math(formula('‖q‖² = q_0^2 + q_1^2 + q_2^2 + q_3^2 = {0} = 1', mn(norm * norm, 6))),
+      math(formula('θ = 2 arccos q_0 = 2 arccos({0}) = {1}', mn(q[0]!), mn(`${num(theta / DEG, 2)}°`))),
       math(formula(`u = (q_1${sep} q_2${sep} q_3) / sin(θ/2) = ({0}${sep} {1}${sep} {2}) / {3} = ({4}${sep} {5}${sep} {6})`,
-        N(q[1]!), N(q[2]!), N(q[3]!), N(sinHalf), N(u[0]!), N(u[1]!), N(u[2]!))));
+        mn(q[1]!), mn(q[2]!), mn(q[3]!), mn(sinHalf), mn(u[0]!), mn(u[1]!), mn(u[2]!))));
   }
 
   function updateExercise(): void {
