@@ -3,7 +3,8 @@
 //   - native: criterion, anim-core's batch paths vs glam's per-element calls; and wasm vs native;
 //   - page weight (gzip -9 of every file the browser fetched) of ?demo=slerp on WebGPU and WebGL2 vs a
 //     three.js page with one lit airplane and axes; time to the first drawn frame, same pages;
-//   - frame time inside wasm for 1, 100, 10,000 bodies; wasm memory after 100 and 10,000 frames.
+//   - frame time inside wasm for 1, 100, 10,000 bodies; wasm memory and JS heap after a warm-up and after
+//     10,000 frames, on both backends.
 // Writes target/bench/results.json and the table between the bench markers in README.md.
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
@@ -60,7 +61,7 @@ main(async () => {
 
   const site = await serve(join(ROOT, 'web', 'dist'));
   const benchSite = await serve(join(ROOT, 'bench', 'dist'));
-  const context = await launch(GPU_FLAGS);
+  const context = await launch([...GPU_FLAGS, '--js-flags=--expose-gc']);
   const rows = [];
   const add = (name, ours, peer, oursValue, peerValue, unit, higherIsBetter) =>
     rows.push({ name, ours, peer, peer_value: peerValue, ours_value: oursValue, unit, ratio: higherIsBetter ? oursValue / peerValue : peerValue / oursValue });
@@ -103,14 +104,15 @@ main(async () => {
     log('Measuring frame time and memory inside wasm…');
     for (const b of ['webgpu', 'webgl2']) {
       const fp = await context.newPage();
-      // 10,000 frames on WebGPU (about 2 minutes on the software adapter); WebGL2 through ANGLE on SwiftShader
-      // is several times slower per frame, so its memory run is 1,000 frames.
-      await fp.goto(`${benchSite.url}frame/index.html?backend=${b}&frames=${b === 'webgpu' ? 10_000 : 1_000}`);
-      await fp.waitForSelector('body[data-ready="true"]', { timeout: 600_000 });
+      // 10,000 frames on each backend, yielding after each (about 3 minutes each on the software adapters).
+      await fp.goto(`${benchSite.url}frame/index.html?backend=${b}&frames=10000`);
+      await fp.waitForSelector('body[data-ready="true"]', { timeout: 900_000 });
       const f = await fp.evaluate(() => window.__results);
       await fp.close();
       for (const n of ['1', '100', '10000']) add(`frame time in wasm, ${Number(n).toLocaleString('en')} bodies (${b}, median of 60)`, `setBodies + render`, 'one 60 Hz frame', f.frameMs[n], 1000 / 60, 'ms', false);
-      add(`wasm memory after ${f.frames.toLocaleString('en')} frames of 100 moving bodies (${b})`, `after ${f.frames.toLocaleString('en')} frames`, 'after 100 frames', f.memoryBytes.last / 1e6, f.memoryBytes.first / 1e6, 'MB', false);
+      const span = `frames ${f.warmUp.toLocaleString('en')} → ${f.frames.toLocaleString('en')}`;
+      add(`wasm memory, 100 moving bodies, ${span} (${b})`, `after ${f.frames.toLocaleString('en')} frames`, `after ${f.warmUp.toLocaleString('en')} frames`, f.memory.last.wasm / 1e6, f.memory.first.wasm / 1e6, 'MB', false);
+      add(`JS heap after GC, 100 moving bodies, ${span} (${b})`, `after ${f.frames.toLocaleString('en')} frames`, `after ${f.warmUp.toLocaleString('en')} frames`, f.memory.last.heap / 1e6, f.memory.first.heap / 1e6, 'MB', false);
     }
   } finally {
     await context.close();

@@ -1,5 +1,6 @@
 // Frame time inside wasm (setBodies + render, CPU side; the GPU works asynchronously) for 1, 100 and
-// 10,000 bodies, and wasm memory after 100 and after 10,000 animated frames (it must not grow).
+// 10,000 bodies, and wasm memory and the JS heap after a warm-up and after 10,000 animated frames (they
+// must not grow).
 const params = new URLSearchParams(location.search);
 const backend = params.get('backend') === 'webgl2' ? 'webgl2' : 'webgpu';
 const FRAMES = Number(params.get('frames') ?? 10_000);
@@ -53,18 +54,27 @@ const anim = [];
 for (let i = 0; i < 200; i++) anim.push(bodies(100, i));
 const memory = {};
 // A small canvas for the long run: the software GPU must draw every frame, and memory does not depend
-// on the picture's size.
+// on the picture's size. The loop yields after every frame, as a page's animation loop does: WebGL2 can
+// only report a frame's fence done (and wgpu free its staging memory) once the page has returned to the
+// event loop, so a loop that draws hundreds of frames between yields measures that backlog, not a leak.
+// Memory is read after a forced garbage collection (the bench starts Chromium with --expose-gc).
 const canvas = document.getElementById('c');
 canvas.width = 64;
 canvas.height = 64;
 renderer.resize(64, 64);
+const WARM_UP = 1_500;
+const sample = () => {
+  globalThis.gc?.();
+  return { wasm: wasm.memory.buffer.byteLength, heap: performance.memory?.usedJSHeapSize ?? NaN };
+};
 const t0 = performance.now();
 for (let f = 1; f <= FRAMES; f++) {
   renderer.setBodies(anim[f % 200]);
   renderer.render();
-  if (f % 500 === 0) await yieldNow();
-  if (f === 100 || f === FRAMES) memory[f === 100 ? 'first' : 'last'] = wasm.memory.buffer.byteLength;
+  await yieldNow();
+  if (f === WARM_UP) memory.first = sample();
+  if (f === FRAMES) memory.last = sample();
 }
-window.__results = { backend, frameMs: frame, memoryBytes: memory, frames: FRAMES, loopMs: performance.now() - t0 };
+window.__results = { backend, frameMs: frame, memory, warmUp: WARM_UP, frames: FRAMES, loopMs: performance.now() - t0 };
 document.getElementById('out').textContent = JSON.stringify(window.__results, null, 1);
 document.body.dataset.ready = 'true';

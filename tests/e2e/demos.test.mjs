@@ -3,7 +3,7 @@
 // language switch, hostile URLs, and the lecture's numbers where the lecture puts them.
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { canvasShot, framesDrawn, nextFrame, usePlayground } from './lib/app.mjs';
+import { canvasShot, framesDrawn, nextFrame, settled, usePlayground } from './lib/app.mjs';
 import { colourCount, differentFraction, screenshotPath } from './lib/browser.mjs';
 import { DEMOS, move, readouts } from './lib/demos.mjs';
 
@@ -140,5 +140,47 @@ describe('the page around the demos', () => {
     await page.click('[data-action="import"]');
     assert.match(await page.locator('p.note[role="status"]').textContent(), /Not loaded: format/);
     assert.equal(await count(), '5');
+  });
+
+  test('keyframes: the segment formula substitutes the current time and the keys around it', async () => {
+    const { page } = await app.open('demo=keyframes&lang=en&backend=webgl2&time=2.6');
+    const text = (await page.locator('[data-value="segment-formulas"]').textContent()).replace(/\s+/g, '');
+    assert.match(text, /u=\(t−t2\)\/\(t3−t2\)=\(2\.600−2\.000\)\/\(4\.000−2\.000\)=0\.300/);
+    assert.match(text, /Δt=t3−t2=2\.000/);
+    await move(page, 'time', '6');
+    await settled(page);
+    assert.match(await page.locator('[data-value="segment-formulas"]').textContent(), /holds the last key/);
+  });
+
+  test('slide 5: dragging the general curve’s handles sets v0 (through p1), v1 and x1, and the handles follow', async () => {
+    const { page } = await app.open('demo=hermite&lang=en&backend=webgl2');
+    const plot = page.locator('canvas[data-handles*=\'"x1"\']');
+    await plot.scrollIntoViewIfNeeded();
+    const handles = async () => JSON.parse(await plot.getAttribute('data-handles'));
+    const gen = () => page.evaluate(() => new URL(location.href).searchParams.get('gen')?.split(',').map(Number));
+    const drag = async (id, dy) => {
+      const box = await plot.boundingBox();
+      const [x, y] = (await handles())[id];
+      await page.mouse.move(box.x + x, box.y + y);
+      await page.mouse.down();
+      await page.mouse.move(box.x + x, box.y + y + dy / 2);
+      await page.mouse.move(box.x + x, box.y + y + dy);
+      await page.mouse.up();
+      await settled(page);
+    };
+    const start = await handles();
+    const [x0, v0, v1, x1] = (await gen()) ?? [0, 4, -2, 1];
+    await drag('p1', -30);
+    const a = await gen();
+    assert.ok(a[1] > v0 + 0.1, `dragging p1 up did not raise v0 = 3(p1 − p0): ${v0} → ${a[1]}`);
+    assert.deepEqual([a[0], a[2], a[3]], [x0, v1, x1], 'dragging p1 changed more than v0');
+    assert.ok(Math.abs((await handles()).p1[1] - (start.p1[1] - 30)) <= 2, 'the p1 handle did not follow the pointer');
+    await drag('v1', 25);
+    const b = await gen();
+    assert.ok(b[2] !== a[2] && b[1] === a[1] && b[3] === a[3], `dragging v1's arrow set ${JSON.stringify(a)} → ${JSON.stringify(b)}`);
+    await drag('x1', -20);
+    const c = await gen();
+    assert.ok(c[3] > b[3] && c[2] === b[2], `dragging x1 up set ${JSON.stringify(b)} → ${JSON.stringify(c)}`);
+    assert.match(await page.locator('[data-value="general-formulas"]').textContent(), /H/);
   });
 });

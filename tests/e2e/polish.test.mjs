@@ -87,6 +87,7 @@ const FORMULAS = {
   'quat-matrix': ['MR=', 'm2,1+m1,2', 'm3,2−m2,3', 'TrM', 'i↦qiq−1'],
   slerp: ['slerp(q1,q2,α)=sin((1−α)φ)sinφ·q1+sin(αφ)sinφ·q2', 'cosφ=q1·q2'],
   follow: ['ci+1=(1−α)ci+αTi+1', 'vi=(ci−ci−1)/Δt', 'c′i+1=ci+viΔt=2ci−ci−1', 'ci+1=(1−α)(2ci−ci−1)+αTi+1', 'α=1−e−Δt/τ'],
+  keyframes: ['u=(t−t', 'Δt=t', 'H0=', 'q(t)=slerp(slerp(q'],
   'euler-troubles': ['(θy,θp,θr)~(θy±180°,−θp±180°,θr±180°)', '(0°,0°,0°)→(90°,−90°,−90°)'],
 };
 

@@ -138,16 +138,24 @@ const FUNCTIONS = new Set(['sin', 'cos', 'arccos', 'slerp', 'lerp', 'Tr', 'det',
  * A formula written in a compact linear notation, as MathML: single letters are variables (italic), known
  * names (`sin`, `cos`, `arccos`, `slerp`, `Tr`) upright, digits numbers, `x_i` / `x_{ij}` subscripts,
  * `x^2` / `(…)^{−1}` superscripts (on the thing just before), everything else an operator (`+ − · = ( ) ‖ ∘`).
- * Pieces of MathML can be spliced in with `{0}`, `{1}`, … from `parts` (numbers, matrices). Text only: nothing
- * becomes markup.
+ * Pieces of MathML can be spliced in with `{0}`, `{1}`, … from `parts` (numbers, matrices); a piece used twice
+ * appears twice (a copy). Text only: nothing becomes markup.
  */
 export function formula(src: string, ...parts: M[]): M {
   const out: M[] = [];
+  const used = new Set<number>();
+  // An element can be in one place only: a second `{i}` gets a copy instead of moving the first away.
+  const piece = (i: number): M => {
+    const p = parts[i];
+    if (!p) return mo('?');
+    if (!used.has(i)) { used.add(i); return p; }
+    return p.cloneNode(true) as M;
+  };
   const TOKEN = /(\s{2,})|\s|\{(\d+)\}|(\p{L}+)|(\d+(?:[.,]\d+)?)|([_^])(\{[^}]*\}|[\p{L}\p{N}−*-]+)|(.)/gu;
   for (const m of src.matchAll(TOKEN)) {
     const [, gap, part, word, number, script, scriptBody, op] = m;
     if (gap !== undefined) out.push(mspace(1));
-    else if (part !== undefined) out.push(parts[Number(part)] ?? mo('?'));
+    else if (part !== undefined) out.push(piece(Number(part)));
     else if (word !== undefined) {
       if (FUNCTIONS.has(word) || word.length === 1) out.push(mi(word));
       else for (const ch of word) out.push(mi(ch));

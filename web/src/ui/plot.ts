@@ -76,6 +76,10 @@ export class Plot {
     if (!canvas) return;
     const { g, w, h } = canvas;
     const { sx, sy } = this.toPx(spec, w, h);
+    // Where each handle is drawn (CSS px from the canvas's top left), for tests and tools that drag them.
+    if (this.onDrag) {
+      this.canvas.dataset.handles = JSON.stringify(Object.fromEntries(this.handles().map((hd) => [hd.id, [Math.round(sx(hd.x)), Math.round(sy(hd.y))]])));
+    }
     g.font = '11px system-ui, sans-serif';
     g.strokeStyle = '#2a313c';
     g.fillStyle = '#9aa4b2';

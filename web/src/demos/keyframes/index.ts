@@ -7,11 +7,12 @@ import { prepare2d } from '../../ui/canvas2d';
 import { button, slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
 import { DEG, begin, fieldset, fmt, fmtList, layout, player, readout, view3d, yprSliders } from '../kit';
+import { factor, formula, math, mn, quaternion } from '../../ui/mathml';
 import { errorText } from '../../app/errors';
 import type { DemoContext } from '../types';
 import { S } from './strings';
 import { readState, writeState } from './state';
-import { ORIENTATION_MODES, POSITION_MODES, fromJson, sortKeys, timesDistinct, toJson, type Animation } from './model';
+import { ORIENTATION_MODES, POSITION_MODES, fromJson, segmentAt, sortKeys, timesDistinct, toJson, type Animation } from './model';
 
 export async function mount(ctx: DemoContext): Promise<void> {
   const { m, s, state: initial } = begin(ctx, S, readState);
@@ -23,6 +24,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
   const timeline = h('canvas', { class: 'plot timeline', 'aria-label': s('timeline') });
   const keyBox = h('div');
   const values = h('div');
+  const formulaBox = h('div', { 'data-value': 'segment-formulas' });
   const message = h('p', { class: 'note', role: 'status' });
   const jsonOut = h('textarea', { rows: 8, readonly: true, 'aria-label': s('exportJson'), class: 'json' });
   const jsonIn = h('textarea', { rows: 6, 'aria-label': s('importJson'), class: 'json' });
@@ -66,8 +68,47 @@ export async function mount(ctx: DemoContext): Promise<void> {
       [`${s('position')} (${fmt(t, 2)} s)`, 'position', fmtList(pos, 3)],
       [s('orientation'), 'orientation', fmtList(ori)],
     ]));
+    showFormulas(pos, ori);
     jsonOut.value = toJson(anim);
     ctx.setUrlState(writeState({ anim, time: t }));
+  }
+
+  /** The formulas that give the pose at t: the segment's u, then the position's and orientation's rule. */
+  function showFormulas(pos: ArrayLike<number>, ori: ArrayLike<number>): void {
+    const seg = segmentAt(anim.keys, t);
+    const N = (v: number) => factor(v, 3);
+    const vec = (v: ArrayLike<number>) => formula('({0}; {1}; {2})', mn(v[0]!, 3), mn(v[1]!, 3), mn(v[2]!, 3));
+    if (seg.kind !== 'between') {
+      const k = seg.key + 1;
+      replaceChildren(formulaBox,
+        h('p', { class: 'caption' }, s(seg.kind === 'before' ? 'heldFirst' : 'heldLast')),
+        math(formula(`p(t) = p_${k} = {0},   q(t) = q_${k}`, vec(pos))));
+      return;
+    }
+    const { i, u, dt } = seg;
+    const [a, b] = [i + 1, i + 2];
+    const [ta, tb] = [anim.keys[i]!.time, anim.keys[i + 1]!.time];
+    const [h0, h1, h2, h3] = Array.from(m.hermiteBasis(u));
+    const position = anim.position === 'linear'
+      ? [math(formula(`p(t) = (1 − u) p_${a} + u p_${b} = {0}`, vec(pos)))]
+      : [
+          math(formula(`p(t) = p_${a} H_0(u) + Δt v_${a} H_1(u) + Δt v_${b} H_2(u) + p_${b} H_3(u),   Δt = t_${b} − t_${a} = {0}`, N(dt))),
+          math(formula('H_0 = {0},   H_1 = {1},   H_2 = {2},   H_3 = {3},   p(t) = {4}', N(h0!), N(h1!), N(h2!), N(h3!), vec(pos))),
+          h('p', { class: 'caption' }, s(`velocity-${anim.position}`)),
+          anim.position === 'catmull-rom' ? math(formula('v_i = (p_{i+1} − p_{i−1})/(t_{i+1} − t_{i−1})')) : null,
+        ];
+    const orientation = {
+      slerp: `q(t) = slerp(q_${a}, q_${b}, u)`,
+      squad: `q(t) = slerp(slerp(q_${a}, q_${b}, u), slerp(s_${a}, s_${b}, u), 2u(1 − u))`,
+      euler: `(ψ, θ, φ)(t) = (1 − u)(ψ, θ, φ)_${a} + u (ψ, θ, φ)_${b}`,
+    }[anim.orientation];
+    replaceChildren(formulaBox,
+      h('p', { class: 'caption' }, s('segment')),
+      math(formula(`u = (t − t_${a})/(t_${b} − t_${a}) = ({0} − {1})/({2} − {3}) = {4}`, N(t), N(ta), N(tb), N(ta), N(u))),
+      ...position,
+      h('p', { class: 'caption' }, s(`rule-${anim.orientation}`)),
+      math(formula(orientation)),
+      math(formula('q(t) = {0}', quaternion(ori, 3))));
   }
 
   function update(): void {
@@ -171,6 +212,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
   ], [
     host,
     h('figure', {}, timeline, h('figcaption', {}, s('timeline'))),
+    h('figure', {}, h('h2', {}, s('formulas')), formulaBox),
     h('div', { class: 'plots' },
       h('figure', {}, h('h2', {}, s('exportJson')), jsonOut),
       h('figure', {}, h('h2', {}, s('importJson')), jsonIn, loadB)),

@@ -97,3 +97,23 @@ export function fromJson(text: string): Animation {
   if (!timesDistinct(keys)) throw importError('json-times-distinct', 'key times must all differ');
   return { keys: sortKeys(keys), position: o.position as PositionMode, orientation: o.orientation as OrientationMode, duration: o.duration };
 }
+
+/** Where time `t` falls among the keys (sorted by time), as anim-core's tracks locate it. */
+export type Segment =
+  | { kind: 'before' | 'after'; key: number }
+  | { kind: 'between'; i: number; u: number; dt: number };
+
+/**
+ * The segment `i` with `t_i ≤ t < t_{i+1}`, its length `dt` and the local parameter
+ * `u = (t − t_i)/(t_{i+1} − t_i)`; at or before the first key (or with one key) `before`, at or after the
+ * last `after`: the track holds that key's value there.
+ */
+export function segmentAt(keys: readonly Key[], t: number): Segment {
+  const n = keys.length;
+  if (n === 1 || t <= keys[0]!.time) return { kind: 'before', key: 0 };
+  if (t >= keys[n - 1]!.time) return { kind: 'after', key: n - 1 };
+  let i = 0;
+  while (keys[i + 1]!.time <= t) i++;
+  const dt = keys[i + 1]!.time - keys[i]!.time;
+  return { kind: 'between', i, u: (t - keys[i]!.time) / dt, dt };
+}

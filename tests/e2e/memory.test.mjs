@@ -1,0 +1,83 @@
+// Memory over a long run: the production build's renderer draws 100 moving bodies frame after frame,
+// yielding to the event loop after each as a page's animation loop does, on WebGPU and on WebGL2. After
+// a warm-up, 2,000 more frames may grow neither wasm memory nor the JS heap (measured after a forced
+// garbage collection) by more than 1 MB.
+//
+// Why the warm-up: on WebGL2, wgpu keeps each frame's staging memory (in wasm memory) until it sees the
+// frame's fence signalled, which WebGL2 can only report once the page has returned to the event loop; the
+// number of frames in flight settles after some hundreds of frames, and memory with it (a harness that
+// drew 500 frames between yields grew by 6 MB per 1,000 frames for that reason alone).
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { readdirSync } from 'node:fs';
+import { join } from 'node:path';
+import { DIST, usePlayground } from './lib/app.mjs';
+
+const app = usePlayground();
+const MB = 1e6;
+const FRAMES = 2000;
+/** Frames before the first measurement: measured plateaus at about 1,500 (WebGL2) and 500 (WebGPU). */
+const WARM_UP = { webgpu: 500, webgl2: 1500 };
+const MODULE = { webgpu: /^anim_render_webgpu-.*\.js$/, webgl2: /^anim_render_webgl-.*\.js$/ };
+
+/** The harness page: the built render module, 200 precomputed scenes, `runFrames(n)`. */
+function harness(moduleFile) {
+  return `<!doctype html><meta charset="utf-8"><canvas id="c" width="64" height="64"></canvas>
+<script type="module">
+const mod = await import('./assets/${moduleFile}');
+const wasm = await mod.default();
+const renderer = await mod.CanvasRenderer.create(document.getElementById('c'));
+const L = mod.bodyLayout();
+const scenes = Array.from({ length: 200 }, (_, t) => {
+  const d = new Float32Array(L.floats * 100);
+  for (let i = 0; i < 100; i++) {
+    const a = 0.5 * (t * 0.01 + i * 0.37), o = L.floats * i;
+    d.set([(i % 10) * 0.5 - 2.5, 0, Math.floor(i / 10) * 0.5 - 2.5], o + L.position);
+    d[o + L.scale] = 0.2;
+    d.set([Math.cos(a), 0, Math.sin(a), 0], o + L.rotation);
+    d[o + L.kind] = mod.BodyKind.Airplane;
+    d[o + L.opacity] = 1;
+    d[o + L.axes] = 1.5;
+  }
+  return d;
+});
+const channel = new MessageChannel();
+const yieldNow = () => new Promise((r) => { channel.port1.onmessage = () => r(); channel.port2.postMessage(0); });
+let frame = 0, presented = 0;
+window.runFrames = async (n) => {
+  for (let k = 0; k < n; k++, frame++) {
+    renderer.setBodies(scenes[frame % 200]);
+    if (renderer.render()) presented++;
+    await yieldNow();
+  }
+  return { wasmBytes: wasm.memory.buffer.byteLength, presented };
+};
+document.body.dataset.ready = 'true';
+</script>`;
+}
+
+for (const backend of ['webgpu', 'webgl2']) {
+  test(`${backend}: ${FRAMES} frames of 100 moving bodies after a warm-up grow wasm memory and the JS heap by at most 1 MB`, async () => {
+    const file = readdirSync(join(DIST, 'assets')).find((f) => MODULE[backend].test(f));
+    assert.ok(file, `no ${backend} render module in web/dist/assets: run the build first`);
+    const { page } = await app.page();
+    await page.route('**/memory-harness.html', (route) => route.fulfill({ contentType: 'text/html', body: harness(file) }));
+    await page.goto(`${app.url}memory-harness.html`);
+    await page.waitForSelector('body[data-ready="true"]', { timeout: 30_000 });
+    const cdp = await page.context().newCDPSession(page);
+    const measure = async (n) => {
+      const r = await page.evaluate((k) => window.runFrames(k), n);
+      await cdp.send('HeapProfiler.collectGarbage');
+      const { usedSize } = await cdp.send('Runtime.getHeapUsage');
+      return { ...r, heap: usedSize };
+    };
+    const before = await measure(WARM_UP[backend]);
+    const after = await measure(FRAMES);
+    const drawn = after.presented - before.presented;
+    assert.ok(drawn > FRAMES * 0.9, `only ${drawn} of ${FRAMES} frames were presented`);
+    const grew = (a, b) => `${(a / MB).toFixed(2)} → ${(b / MB).toFixed(2)} MB`;
+    assert.ok(after.wasmBytes - before.wasmBytes <= MB, `wasm memory ${grew(before.wasmBytes, after.wasmBytes)} over ${FRAMES} frames`);
+    assert.ok(after.heap - before.heap <= MB, `JS heap ${grew(before.heap, after.heap)} over ${FRAMES} frames`);
+    process.stdout.write(`# ${backend}: wasm memory ${grew(before.wasmBytes, after.wasmBytes)}, JS heap ${grew(before.heap, after.heap)}, ${drawn} frames presented\n`);
+  });
+}
