@@ -24,17 +24,40 @@ function once<T>(key: string, load: () => Promise<T>): Promise<T> {
   return p;
 }
 
+/**
+ * The render modules' wasm files (the same files the wasm-bindgen glue fetches by default; Vite emits
+ * each once). `loadRuntime` starts the likely one's download before the glue's JS has even arrived, so
+ * compiling it (streamed) overlaps loading the page's scripts.
+ */
+const WASM: Record<Backend, URL> = {
+  webgpu: new URL('../wasm/webgpu/anim_render_webgpu_bg.wasm', import.meta.url),
+  webgl2: new URL('../wasm/webgl/anim_render_webgl_bg.wasm', import.meta.url),
+};
+const fetched = new Map<Backend, Promise<Response>>();
+
+function fetchWasm(backend: Backend): Promise<Response> {
+  let r = fetched.get(backend);
+  if (!r) {
+    r = fetch(WASM[backend]);
+    fetched.set(backend, r);
+  }
+  return r;
+}
+
 /** The module of `backend`, instantiated. */
 export function loadRenderModule(backend: Backend): Promise<RenderModule> {
   return once(backend, async () => {
+    const wasm = fetchWasm(backend);
     if (backend === 'webgpu') {
       const m = await import('../wasm/webgpu/anim_render_webgpu.js');
-      await m.default();
+      await m.default({ module_or_path: wasm });
+      performance.mark('wasm-ready');
       instantiated.push(m);
       return m;
     }
     const m = (await import('../wasm/webgl/anim_render_webgl.js')) as unknown as RenderModule;
-    await m.default();
+    await m.default({ module_or_path: wasm });
+    performance.mark('wasm-ready');
     instantiated.push(m);
     return m;
   });
@@ -49,18 +72,8 @@ function loadMathOnly(): Promise<MathApi> {
   });
 }
 
-interface GpuNavigator {
-  gpu?: { requestAdapter(): Promise<unknown> };
-}
-
-async function hasWebGpu(): Promise<boolean> {
-  const gpu = (navigator as Navigator & GpuNavigator).gpu;
-  if (!gpu) return false;
-  try {
-    return Boolean(await gpu.requestAdapter());
-  } catch {
-    return false;
-  }
+function hasWebGpu(): boolean {
+  return 'gpu' in navigator && Boolean((navigator as Navigator & { gpu?: unknown }).gpu);
 }
 
 function hasWebGl2(): boolean {
@@ -71,16 +84,17 @@ function hasWebGl2(): boolean {
   }
 }
 
-/** The backends to try in order (forced ones alone), and the math API from the first one's module. */
+/**
+ * The backends to try in order (forced ones alone), and the math API from the first one's module.
+ * WebGPU is tried wherever the browser has the API: the renderer asks for the adapter itself, once, and a
+ * browser without one (API present, no adapter) falls back to WebGL2 on a fresh canvas (`View3D`). Asking
+ * for an adapter here first, as before, cost a second adapter request on the first frame's path.
+ */
 export async function loadRuntime(choice: BackendChoice): Promise<{ order: Backend[]; math: MathApi }> {
-  // Where the browser has WebGPU at all, fetch and compile its module while the adapter is asked for:
-  // the two round trips overlap instead of adding up (the first frame's largest cost). Should there be
-  // no adapter after all, that download was in vain and WebGL2 follows.
-  if (choice !== 'webgl2' && (navigator as Navigator & GpuNavigator).gpu) void loadRenderModule('webgpu').catch(() => undefined);
   let order: Backend[];
   if (choice === 'webgpu') order = ['webgpu'];
   else if (choice === 'webgl2') order = ['webgl2'];
-  else if (await hasWebGpu()) order = ['webgpu', 'webgl2'];
+  else if (hasWebGpu()) order = ['webgpu', 'webgl2'];
   else if (hasWebGl2()) order = ['webgl2'];
   else order = [];
   const first = order[0];

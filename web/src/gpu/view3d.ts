@@ -113,6 +113,8 @@ export class View3D {
       try {
         const { CanvasRenderer: Renderer } = await loadRenderModule(backend);
         this.renderer = await Renderer.create(canvas);
+        // For the benchmarks, with 'wasm-ready' (runtime.ts) and 'first-frame': where the first frame's time goes.
+        performance.mark('renderer-ready');
         this.canvas = canvas;
         break;
       } catch (e) {
