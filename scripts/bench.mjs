@@ -74,13 +74,15 @@ main(async () => {
     await mp.close();
     const m = (op, lib) => math.rows.find((r) => r.op === op && r.lib.startsWith(lib));
     for (const op of ['slerp', 'nlerp', 'mul', 'to_mat3', 'slerp single', 'mul single']) {
-      const o = math.rows.find((r) => r.op === op && r.lib.startsWith('ours'));
-      for (const p of math.rows.filter((r) => r.op === op && !r.lib.startsWith('ours'))) {
-        add(`${op} (wasm in Chromium${op.includes('single') ? `, ${math.singleN.toLocaleString('en')} calls` : `, ${math.n.toLocaleString('en')} elements`})`, o.lib, p.lib, o.melemPerS, p.melemPerS, 'Melem/s', true);
+      for (const o of math.rows.filter((r) => r.op === op && r.lib.startsWith('ours'))) {
+        for (const p of math.rows.filter((r) => r.op === op && !r.lib.startsWith('ours'))) {
+          add(`${op} (wasm in Chromium${op.includes('single') ? `, ${math.singleN.toLocaleString('en')} calls` : `, ${math.n.toLocaleString('en')} elements`})`, o.lib, p.lib, o.melemPerS, p.melemPerS, 'Melem/s', true);
+        }
       }
     }
-    const wasmSlerpNs = 1000 / m('slerp', 'ours').melemPerS;
-    add('batch slerp, wasm vs native', 'anim-core batch in wasm', 'anim-core batch native', wasmSlerpNs, native.slerp, 'ns/elem', false);
+    // The same kernel on both sides: in wasm through QuatBuffer (no copies), natively through criterion.
+    const wasmSlerpNs = 1000 / m('slerp', 'ours QuatBuffer').melemPerS;
+    add('batch slerp, wasm vs native', 'anim-core batch in wasm (QuatBuffer)', 'anim-core batch native', wasmSlerpNs, native.slerp, 'ns/elem', false);
     for (const [op, a, b] of [['slerp', 'slerp', 'glamSlerp'], ['nlerp', 'nlerp', 'glamNlerp'], ['mul', 'mul', 'glamMul'], ['to_mat3', 'mat', 'glamMat']]) {
       add(`${op} (native, criterion)`, 'anim-core batch', `glam per element`, native[a], native[b], 'ns/elem', false);
     }

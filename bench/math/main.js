@@ -51,6 +51,11 @@ const rows = [];
 const row = (op, lib, ms, n) => rows.push({ op, lib, ms, n, melemPerS: n / ms / 1000 });
 
 row('slerp', 'ours slerpBatch', time(() => ours.slerpBatch(A, B, T, OUT)), N);
+// The zero-copy path: the quaternions already live in wasm memory (QuatBuffer), nothing is copied.
+const QA = new ours.QuatBuffer(N), QB = new ours.QuatBuffer(N), QO = new ours.QuatBuffer(N);
+QA.view.set(A);
+QB.view.set(B);
+row('slerp', 'ours QuatBuffer.slerpInto', time(() => QO.slerpInto(QA, QB, T)), N);
 row('slerp', 'gl-matrix quat.slerp', time(() => { for (let i = 0; i < N; i++) quat.slerp(go[i], ga[i], gb[i], T); }), N);
 row('slerp', 'three Quaternion.slerpQuaternions', time(() => { for (let i = 0; i < N; i++) tout[i].slerpQuaternions(ta[i], tb[i], T); }), N);
 row('nlerp', 'ours nlerpBatch', time(() => ours.nlerpBatch(A, B, T, OUT)), N);

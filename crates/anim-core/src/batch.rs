@@ -70,6 +70,182 @@ fn slerp_one(a: &[f32], b: &[f32], t: f32, out: &mut [f32]) {
     }
 }
 
+/// Quaternions per block of [`slerp_block`]: four, one per lane of a 128-bit vector (wasm `simd128`,
+/// SSE). With one quaternion at a time the series of [`slerp_weights`] is a chain of dependent scalar
+/// operations (the loop over interleaved `w, x, y, z` does not vectorise in wasm); four independent
+/// chains side by side in lane arrays are what LLVM's SLP vectoriser turns into vector code.
+const BLOCK: usize = 4;
+
+/// [`slerp_one`] on four quaternions at once (`a`, `b`, `out`: 16 floats; `t`: one per quaternion). The
+/// same arithmetic in the same order per lane, so the results equal [`slerp_one`]'s bit for bit.
+///
+/// Portable form, for native builds (optimised for speed, where LLVM vectorises it). The wasm build is
+/// optimised for size (`opt-level = "z"`), which turns LLVM's vectorisers off, so there [`simd`] writes the
+/// same block with `simd128` instructions.
+#[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+#[inline(always)]
+fn slerp_block(a: &[f32], b: &[f32], t: [f32; BLOCK], out: &mut [f32]) {
+    let mut x = [0.0f32; BLOCK];
+    let mut sign = [0.0f32; BLOCK];
+    for l in 0..BLOCK {
+        let (a, b) = (&a[4 * l..4 * l + 4], &b[4 * l..4 * l + 4]);
+        let dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+        sign[l] = if dot < 0.0 { -1.0 } else { 1.0 };
+        x[l] = (dot * sign[l]).min(1.0);
+    }
+    let mut ct = [1.0f32; BLOCK];
+    let mut cd = [1.0f32; BLOCK];
+    let mut tt = [0.0f32; BLOCK];
+    let mut dd = [0.0f32; BLOCK];
+    let mut d = [0.0f32; BLOCK];
+    for l in 0..BLOCK {
+        d[l] = 1.0 - t[l];
+        tt[l] = t[l] * t[l];
+        dd[l] = d[l] * d[l];
+    }
+    let mut i = SERIES_TERMS;
+    while i > 0 {
+        i -= 1;
+        for l in 0..BLOCK {
+            let xm1 = x[l] - 1.0;
+            ct[l] = 1.0 + (U[i] * tt[l] - V[i]) * xm1 * ct[l];
+            cd[l] = 1.0 + (U[i] * dd[l] - V[i]) * xm1 * cd[l];
+        }
+    }
+    for l in 0..BLOCK {
+        let (wa, wb) = (d[l] * cd[l], t[l] * ct[l] * sign[l]);
+        for k in 0..4 {
+            out[4 * l + k] = wa * a[4 * l + k] + wb * b[4 * l + k];
+        }
+    }
+}
+
+/// [`slerp_block`] in wasm `simd128`: one quaternion's four numbers per vector for the products and the
+/// result, one lane per quaternion (after a transpose) for the dot product and the series. No fused
+/// multiply–add (wasm has none in `simd128`), the operations in [`slerp_one`]'s order, so every lane's
+/// result is bit for bit the scalar one's (checked by the batch tests, which also run in wasm).
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+mod simd {
+    use super::{BLOCK, SERIES_TERMS, U, V};
+    use core::arch::wasm32::*;
+
+    #[inline(always)]
+    fn load(s: &[f32], at: usize) -> v128 {
+        assert!(at + 4 <= s.len());
+        // SAFETY: four floats from `at` are in bounds (checked above); v128_load has no alignment requirement.
+        unsafe { v128_load(s.as_ptr().add(at).cast()) }
+    }
+
+    #[inline(always)]
+    fn store(s: &mut [f32], at: usize, v: v128) {
+        assert!(at + 4 <= s.len());
+        // SAFETY: as in `load`, for writing.
+        unsafe { v128_store(s.as_mut_ptr().add(at).cast(), v) }
+    }
+
+    /// Lane `k` of `v` in all four lanes.
+    #[inline(always)]
+    fn lane<const K: usize>(v: v128) -> v128 {
+        i32x4_shuffle::<K, K, K, K>(v, v)
+    }
+
+    #[inline(always)]
+    pub(super) fn slerp_block(a: &[f32], b: &[f32], t: [f32; BLOCK], out: &mut [f32]) {
+        let (a0, a1, a2, a3) = (load(a, 0), load(a, 4), load(a, 8), load(a, 12));
+        let (b0, b1, b2, b3) = (load(b, 0), load(b, 4), load(b, 8), load(b, 12));
+        // Products w·w, x·x, y·y, z·z per quaternion, transposed so each row holds one component of all four.
+        let (p0, p1, p2, p3) = (f32x4_mul(a0, b0), f32x4_mul(a1, b1), f32x4_mul(a2, b2), f32x4_mul(a3, b3));
+        let (t0, t1) = (i32x4_shuffle::<0, 4, 1, 5>(p0, p1), i32x4_shuffle::<0, 4, 1, 5>(p2, p3));
+        let (t2, t3) = (i32x4_shuffle::<2, 6, 3, 7>(p0, p1), i32x4_shuffle::<2, 6, 3, 7>(p2, p3));
+        let (pw, px) = (i32x4_shuffle::<0, 1, 4, 5>(t0, t1), i32x4_shuffle::<2, 3, 6, 7>(t0, t1));
+        let (py, pz) = (i32x4_shuffle::<0, 1, 4, 5>(t2, t3), i32x4_shuffle::<2, 3, 6, 7>(t2, t3));
+        let dot = f32x4_add(f32x4_add(f32x4_add(pw, px), py), pz);
+        let one = f32x4_splat(1.0);
+        let sign = v128_bitselect(f32x4_splat(-1.0), one, f32x4_lt(dot, f32x4_splat(0.0)));
+        let x = f32x4_min(f32x4_mul(dot, sign), one);
+        let t = f32x4(t[0], t[1], t[2], t[3]);
+        let d = f32x4_sub(one, t);
+        let (tt, dd) = (f32x4_mul(t, t), f32x4_mul(d, d));
+        let xm1 = f32x4_sub(x, one);
+        let (mut ct, mut cd) = (one, one);
+        let mut i = SERIES_TERMS;
+        while i > 0 {
+            i -= 1;
+            let (u, v) = (f32x4_splat(U[i]), f32x4_splat(V[i]));
+            ct = f32x4_add(one, f32x4_mul(f32x4_mul(f32x4_sub(f32x4_mul(u, tt), v), xm1), ct));
+            cd = f32x4_add(one, f32x4_mul(f32x4_mul(f32x4_sub(f32x4_mul(u, dd), v), xm1), cd));
+        }
+        let wa = f32x4_mul(d, cd);
+        let wb = f32x4_mul(f32x4_mul(t, ct), sign);
+        let mix = |wa: v128, a: v128, wb: v128, b: v128| f32x4_add(f32x4_mul(wa, a), f32x4_mul(wb, b));
+        store(out, 0, mix(lane::<0>(wa), a0, lane::<0>(wb), b0));
+        store(out, 4, mix(lane::<1>(wa), a1, lane::<1>(wb), b1));
+        store(out, 8, mix(lane::<2>(wa), a2, lane::<2>(wb), b2));
+        store(out, 12, mix(lane::<3>(wa), a3, lane::<3>(wb), b3));
+    }
+}
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+use simd::slerp_block;
+
+/// The index of the first float in `d` that is NaN or infinite, if any. The common case (all finite) is
+/// one pass of lane-wise sums of `x·0`, which vectorise (`x·0` is ±0 for a finite `x` and NaN otherwise);
+/// only a failing input is searched again for the index.
+#[must_use]
+pub fn first_non_finite(d: &[f32]) -> Option<usize> {
+    if all_finite(d) { None } else { d.iter().position(|x| !x.is_finite()) }
+}
+
+/// Whether every float of `d` is finite: lane-wise sums of `x·0` (±0 for a finite `x`, NaN for NaN and
+/// ±∞), portable form (vectorised natively).
+#[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+fn all_finite(d: &[f32]) -> bool {
+    const LANES: usize = 16;
+    let mut acc = [0.0f32; LANES];
+    let mut chunks = d.chunks_exact(LANES);
+    for c in &mut chunks {
+        for l in 0..LANES {
+            acc[l] += c[l] * 0.0;
+        }
+    }
+    chunks.remainder().iter().all(|x| x.is_finite()) && acc.iter().all(|&s| s == 0.0)
+}
+
+/// [`all_finite`] in wasm `simd128` (the size-optimised build does not vectorise the portable form).
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+fn all_finite(d: &[f32]) -> bool {
+    use core::arch::wasm32::*;
+    let zero = f32x4_splat(0.0);
+    let mut acc = zero;
+    let mut chunks = d.chunks_exact(4);
+    for c in &mut chunks {
+        // SAFETY: `c` is four floats; v128_load has no alignment requirement.
+        let v = unsafe { v128_load(c.as_ptr().cast()) };
+        acc = f32x4_add(acc, f32x4_mul(v, zero));
+    }
+    chunks.remainder().iter().all(|x| x.is_finite()) && i32x4_all_true(f32x4_eq(acc, zero))
+}
+
+/// The loop of [`slerp`] and [`slerp_each`]: blocks of four, then the rest one by one.
+fn slerp_loop(a: &[f32], b: &[f32], t: impl Fn(usize) -> f32, out: &mut [f32]) {
+    let blocks = a.len() / (4 * BLOCK);
+    let split = blocks * 4 * BLOCK;
+    let (oh, ot) = out.split_at_mut(split);
+    for (j, ((a, b), o)) in a[..split]
+        .chunks_exact(4 * BLOCK)
+        .zip(b[..split].chunks_exact(4 * BLOCK))
+        .zip(oh.chunks_exact_mut(4 * BLOCK))
+        .enumerate()
+    {
+        let i = j * BLOCK;
+        slerp_block(a, b, [t(i), t(i + 1), t(i + 2), t(i + 3)], o);
+    }
+    for (j, ((a, b), o)) in
+        a[split..].chunks_exact(4).zip(b[split..].chunks_exact(4)).zip(ot.chunks_exact_mut(4)).enumerate()
+    {
+        slerp_one(a, b, t(blocks * BLOCK + j), o);
+    }
+}
+
 /// `n` slerps by the shortest arc, one `t` for all: `out[i] = slerp_shortest(a[i], b[i], t)`.
 /// Inputs should be unit quaternions; results are unit to about 10⁻⁶.
 ///
@@ -80,9 +256,7 @@ pub fn slerp(a: &[f32], b: &[f32], t: f32, out: &mut [f32]) -> Result<(), AnimEr
     check("a", a.len(), n4)?;
     check("b", b.len(), n4)?;
     check("out", out.len(), n4)?;
-    for ((a, b), o) in a.chunks_exact(4).zip(b.chunks_exact(4)).zip(out.chunks_exact_mut(4)) {
-        slerp_one(a, b, t, o);
-    }
+    slerp_loop(a, b, |_| t, out);
     Ok(())
 }
 
@@ -95,9 +269,7 @@ pub fn slerp_each(a: &[f32], b: &[f32], t: &[f32], out: &mut [f32]) -> Result<()
     check("a", a.len(), 4 * n)?;
     check("b", b.len(), 4 * n)?;
     check("out", out.len(), 4 * n)?;
-    for (((a, b), o), &t) in a.chunks_exact(4).zip(b.chunks_exact(4)).zip(out.chunks_exact_mut(4)).zip(t) {
-        slerp_one(a, b, t, o);
-    }
+    slerp_loop(a, b, |i| t[i], out);
     Ok(())
 }
 

@@ -15,6 +15,47 @@ fn unflat(v: &[f32]) -> Vec<DQuat> {
 }
 
 tests! {
+    fn batch_slerp_tail_after_the_blocks_of_four_and_blocks_equal_single_calls() {
+        // Counts that leave 1, 2 and 3 quaternions after the blocks of four, and fewer than one block.
+        let mut rng = Rng::new(202);
+        for n in [1usize, 2, 3, 5, 6, 7, 4003] {
+            let a: Vec<DQuat> = (0..n).map(|_| rng.unit_quat()).collect();
+            let mut b: Vec<DQuat> = (0..n).map(|_| rng.unit_quat()).collect();
+            // An antipodal pair in the tail: the flip must happen there too.
+            b[n - 1] = -a[n - 1];
+            let (fa, fb) = (flat(&a), flat(&b));
+            let ts: Vec<f32> = (0..n).map(|_| rng.next() as f32).collect();
+            let mut out = vec![0.0f32; 4 * n];
+            batch::slerp_each(&fa, &fb, &ts, &mut out).unwrap();
+            for i in 0..n {
+                let mut one = [0.0f32; 4];
+                batch::slerp_each(&fa[4 * i..4 * i + 4], &fb[4 * i..4 * i + 4], &ts[i..=i], &mut one).unwrap();
+                assert_eq!(&out[4 * i..4 * i + 4], &one, "n = {n}, i = {i}: a block differs from a single call");
+                let expected = interp::slerp_shortest(unflat(&fa)[i].normalize(), unflat(&fb)[i].normalize(), ts[i] as f64);
+                close_q(unflat(&one)[0], expected, 2e-6);
+            }
+        }
+    }
+
+    fn first_non_finite_finds_nan_and_infinities_in_blocks_and_tail_and_passes_extremes() {
+        let mut d = vec![0.5f32; 37];
+        d[3] = f32::MAX;
+        d[4] = -f32::MAX;
+        d[5] = f32::MIN_POSITIVE / 2.0; // subnormal
+        d[6] = -0.0;
+        assert_eq!(batch::first_non_finite(&d), None);
+        assert_eq!(batch::first_non_finite(&[]), None);
+        for (i, bad) in [(0, f32::NAN), (15, f32::INFINITY), (16, f32::NEG_INFINITY), (31, f32::NAN), (32, f32::INFINITY), (36, f32::NAN)] {
+            let mut e = d.clone();
+            e[i] = bad;
+            assert_eq!(batch::first_non_finite(&e), Some(i), "{bad} at {i}");
+        }
+        let mut e = d.clone();
+        e[20] = f32::NAN;
+        e[33] = f32::NAN;
+        assert_eq!(batch::first_non_finite(&e), Some(20), "the first of two");
+    }
+
     fn batch_slerp_matches_f64_slerp_shortest() {
         let mut rng = Rng::new(200);
         let n = 4000;

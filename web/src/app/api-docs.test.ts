@@ -1,4 +1,4 @@
-// The README's table of the JS math API lists every function the module exports, and nothing it does not:
+// The README's table of the JS math API lists every function and class the module exports, and nothing else:
 // the generated .d.ts is the truth, the table is checked against it.
 
 import { readFileSync } from 'node:fs';
@@ -12,7 +12,7 @@ const readme = readFileSync(new URL('../../../README.md', import.meta.url), 'utf
  * the panic hook when the module loads (`start`, run by wasm-bindgen itself) and the test-only hook.
  */
 const NOT_API = ['initSync', 'start', '__panicForTests'];
-const exported = [...dts.matchAll(/^export function (\w+)\(/gm)].map((m) => m[1]!).filter((n) => !NOT_API.includes(n));
+const exported = [...dts.matchAll(/^export (?:function (\w+)\(|class (\w+) )/gm)].map((m) => (m[1] ?? m[2])!).filter((n) => !NOT_API.includes(n));
 
 /** Names in backticks at the start of the API table's rows (`name(…)` or `name`). */
 function documented(): Set<string> {

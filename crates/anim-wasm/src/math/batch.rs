@@ -7,8 +7,8 @@ use wasm_bindgen::prelude::*;
 
 fn read(name: &str, v: &JsValue) -> Result<Vec<f32>, JsValue> {
     let d = args::f32_array(name, v)?.to_vec();
-    // One pass to keep the promise of no silent NaN: a non-finite input is named, not propagated.
-    if let Some(i) = d.iter().position(|x| !x.is_finite()) {
+    // One (vectorised) pass to keep the promise of no silent NaN: a non-finite input is named, not propagated.
+    if let Some(i) = batch::first_non_finite(&d) {
         return Err(args::not_finite_at(name, i, f64::from(d[i])));
     }
     Ok(d)

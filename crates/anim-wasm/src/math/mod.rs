@@ -2,6 +2,7 @@
 //! arguments ([`crate::args`]) and calls anim-core; nothing is computed here.
 
 mod batch;
+mod buffer;
 mod euler;
 mod follow;
 mod hermite;
