@@ -71,11 +71,20 @@ main(async () => {
     await mp.goto(`${benchSite.url}math/index.html`);
     await mp.waitForSelector('body[data-ready="true"]', { timeout: 600_000 });
     const math = await mp.evaluate(() => window.__results);
+    mkdirSync(join(ROOT, 'target', 'bench'), { recursive: true });
+    writeFileSync(join(ROOT, 'target', 'bench', 'math-rows.json'), JSON.stringify(math.rows, null, 2));
     await mp.close();
     const m = (op, lib) => math.rows.find((r) => r.op === op && r.lib.startsWith(lib));
-    for (const op of ['slerp', 'nlerp', 'mul', 'to_mat3', 'slerp single', 'mul single']) {
-      for (const o of math.rows.filter((r) => r.op === op && r.lib.startsWith('ours'))) {
-        for (const p of math.rows.filter((r) => r.op === op && !r.lib.startsWith('ours'))) {
+    for (const op of [...new Set(math.rows.map((r) => r.op))]) {
+      const oursRows = math.rows.filter((r) => r.op === op && r.lib.startsWith('ours'));
+      const peerRows = math.rows.filter((r) => r.op === op && !r.lib.startsWith('ours'));
+      for (const o of oursRows) {
+        // Single calls: the documented export against gl-matrix only; the fast path (with `out` where the
+        // function returns an array, as a loop calls it) against every peer. Skipped: fast without `out`
+        // where there is an out variant (in results.json all the same).
+        if (op.endsWith('single') && o.lib.endsWith(' fast') && oursRows.some((r) => r.lib.endsWith('fast, out'))) continue;
+        const peers = op.endsWith('single') && o.lib.endsWith('documented') ? peerRows.slice(0, 1) : peerRows;
+        for (const p of peers) {
           add(`${op} (wasm in Chromium${op.includes('single') ? `, ${math.singleN.toLocaleString('en')} calls` : `, ${math.n.toLocaleString('en')} elements`})`, o.lib, p.lib, o.melemPerS, p.melemPerS, 'Melem/s', true);
         }
       }

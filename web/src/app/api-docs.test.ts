@@ -9,9 +9,10 @@ const readme = readFileSync(new URL('../../../README.md', import.meta.url), 'utf
 
 /**
  * Exported functions of the module, less the loader's own (`initSync`), the start function that installs
- * the panic hook when the module loads (`start`, run by wasm-bindgen itself) and the test-only hook.
+ * the panic hook when the module loads (`start`, run by wasm-bindgen itself), the test-only hook and the
+ * single-call fast path's scratch area (used by app/fast-math.ts, documented in the README's text).
  */
-const NOT_API = ['initSync', 'start', '__panicForTests'];
+const NOT_API = ['initSync', 'start', '__panicForTests', '__scratch', '__scratchCall'];
 const exported = [...dts.matchAll(/^export (?:function (\w+)\(|class (\w+) )/gm)].map((m) => (m[1] ?? m[2])!).filter((n) => !NOT_API.includes(n));
 
 /** Names in backticks at the start of the API table's rows (`name(…)` or `name`). */

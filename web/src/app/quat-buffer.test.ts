@@ -15,7 +15,10 @@ beforeAll(async () => {
 function quats(n: number, seed: number): Float32Array {
   const q = new Float32Array(4 * n);
   let s = seed;
-  const next = () => ((s = (s * 1103515245 + 12345) % 2147483648) / 2147483648) * 2 - 1;
+  const next = () => {
+    s = (s * 1103515245 + 12345) % 2147483648;
+    return (s / 2147483648) * 2 - 1;
+  };
   for (let i = 0; i < n; i++) {
     const v = [next(), next(), next(), next()];
     const len = Math.hypot(...v);

@@ -3,6 +3,7 @@
 // Each is downloaded at most once.
 
 import type { BackendChoice } from './params';
+import { withFastCalls } from './fast-math';
 
 export type Backend = 'webgpu' | 'webgl2';
 type RenderModule = typeof import('../wasm/webgpu/anim_render_webgpu.js');
@@ -14,6 +15,8 @@ export type CanvasRendererClass = RenderModule['CanvasRenderer'];
 const modules = new Map<string, Promise<unknown>>();
 /** Every module instantiated so far (a page has one; the set is small either way). */
 const instantiated: MathApi[] = [];
+/** Each instantiated module's wasm memory (for the single-call fast path's scratch area). */
+const memories = new Map<MathApi, WebAssembly.Memory>();
 
 function once<T>(key: string, load: () => Promise<T>): Promise<T> {
   let p = modules.get(key) as Promise<T> | undefined;
@@ -50,15 +53,17 @@ export function loadRenderModule(backend: Backend): Promise<RenderModule> {
     const wasm = fetchWasm(backend);
     if (backend === 'webgpu') {
       const m = await import('../wasm/webgpu/anim_render_webgpu.js');
-      await m.default({ module_or_path: wasm });
+      const { memory } = await m.default({ module_or_path: wasm });
       performance.mark('wasm-ready');
       instantiated.push(m);
+      memories.set(m, memory);
       return m;
     }
     const m = (await import('../wasm/webgl/anim_render_webgl.js')) as unknown as RenderModule;
-    await m.default({ module_or_path: wasm });
+    const { memory } = await m.default({ module_or_path: wasm });
     performance.mark('wasm-ready');
     instantiated.push(m);
+    memories.set(m, memory);
     return m;
   });
 }
@@ -66,8 +71,9 @@ export function loadRenderModule(backend: Backend): Promise<RenderModule> {
 function loadMathOnly(): Promise<MathApi> {
   return once('math', async () => {
     const m = await import('../wasm/math/anim_math.js');
-    await m.default();
+    const { memory } = await m.default();
     instantiated.push(m);
+    memories.set(m, memory);
     return m;
   });
 }
@@ -85,7 +91,8 @@ function hasWebGl2(): boolean {
 }
 
 /**
- * The backends to try in order (forced ones alone), and the math API from the first one's module.
+ * The backends to try in order (forced ones alone), and the math API from the first one's module
+ * (with the single-call fast path of `fast-math.ts`).
  * WebGPU is tried wherever the browser has the API: the renderer asks for the adapter itself, once, and a
  * browser without one (API present, no adapter) falls back to WebGL2 on a fresh canvas (`View3D`). Asking
  * for an adapter here first, as before, cost a second adapter request on the first frame's path.
@@ -98,8 +105,10 @@ export async function loadRuntime(choice: BackendChoice): Promise<{ order: Backe
   else if (hasWebGl2()) order = ['webgl2'];
   else order = [];
   const first = order[0];
-  const math = first ? await loadRenderModule(first) : await loadMathOnly();
-  return { order, math };
+  const module = first ? await loadRenderModule(first) : await loadMathOnly();
+  // The API the demos and the console get: the module's functions, the hot single calls through the
+  // scratch area (fast-math.ts), same meaning and errors.
+  return { order, math: withFastCalls(module, memories.get(module)!) };
 }
 
 /** The message of a Rust panic in any module this page instantiated, if one happened. */

@@ -9,4 +9,5 @@ mod hermite;
 mod interp;
 mod matrix;
 mod quat;
+mod scratch;
 mod track;
