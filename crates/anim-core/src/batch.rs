@@ -70,13 +70,13 @@ fn slerp_one(a: &[f32], b: &[f32], t: f32, out: &mut [f32]) {
     }
 }
 
-/// Quaternions per block of [`slerp_block`]: four, one per lane of a 128-bit vector (wasm `simd128`,
-/// SSE). With one quaternion at a time the series of [`slerp_weights`] is a chain of dependent scalar
-/// operations (the loop over interleaved `w, x, y, z` does not vectorise in wasm); four independent
-/// chains side by side in lane arrays are what LLVM's SLP vectoriser turns into vector code.
-const BLOCK: usize = 4;
+/// Quaternions per block of [`slerp_block`]: sixteen, four 128-bit vectors of four (wasm `simd128`, SSE)
+/// or two of eight (AVX). With one quaternion at a time the series of [`slerp_weights`] is a chain of dependent
+/// scalar operations; independent chains side by side in lane arrays are what vectorises, and more than one
+/// vector's worth hides each step's latency.
+const BLOCK: usize = 16;
 
-/// [`slerp_one`] on four quaternions at once (`a`, `b`, `out`: 16 floats; `t`: one per quaternion). The
+/// [`slerp_one`] on [`BLOCK`] quaternions at once (`a`, `b`, `out`: 4·BLOCK floats; `t`: one per quaternion). The
 /// same arithmetic in the same order per lane, so the results equal [`slerp_one`]'s bit for bit.
 ///
 /// Portable form, for native builds (optimised for speed, where LLVM vectorises it). The wasm build is
@@ -149,14 +149,26 @@ mod simd {
         i32x4_shuffle::<K, K, K, K>(v, v)
     }
 
+    /// Four quaternions of a block, lane per quaternion: what the series needs, and the inputs for the mix.
+    struct Four {
+        a: [v128; 4],
+        b: [v128; 4],
+        sign: v128,
+        t: v128,
+        d: v128,
+        tt: v128,
+        dd: v128,
+        xm1: v128,
+    }
+
     #[inline(always)]
-    pub(super) fn slerp_block(a: &[f32], b: &[f32], t: [f32; BLOCK], out: &mut [f32]) {
-        let (a0, a1, a2, a3) = (load(a, 0), load(a, 4), load(a, 8), load(a, 12));
-        let (b0, b1, b2, b3) = (load(b, 0), load(b, 4), load(b, 8), load(b, 12));
+    fn four(a: &[f32], b: &[f32], at: usize, t: [f32; 4]) -> Four {
+        let a = [load(a, at), load(a, at + 4), load(a, at + 8), load(a, at + 12)];
+        let b = [load(b, at), load(b, at + 4), load(b, at + 8), load(b, at + 12)];
         // Products w·w, x·x, y·y, z·z per quaternion, transposed so each row holds one component of all four.
-        let (p0, p1, p2, p3) = (f32x4_mul(a0, b0), f32x4_mul(a1, b1), f32x4_mul(a2, b2), f32x4_mul(a3, b3));
-        let (t0, t1) = (i32x4_shuffle::<0, 4, 1, 5>(p0, p1), i32x4_shuffle::<0, 4, 1, 5>(p2, p3));
-        let (t2, t3) = (i32x4_shuffle::<2, 6, 3, 7>(p0, p1), i32x4_shuffle::<2, 6, 3, 7>(p2, p3));
+        let p = [f32x4_mul(a[0], b[0]), f32x4_mul(a[1], b[1]), f32x4_mul(a[2], b[2]), f32x4_mul(a[3], b[3])];
+        let (t0, t1) = (i32x4_shuffle::<0, 4, 1, 5>(p[0], p[1]), i32x4_shuffle::<0, 4, 1, 5>(p[2], p[3]));
+        let (t2, t3) = (i32x4_shuffle::<2, 6, 3, 7>(p[0], p[1]), i32x4_shuffle::<2, 6, 3, 7>(p[2], p[3]));
         let (pw, px) = (i32x4_shuffle::<0, 1, 4, 5>(t0, t1), i32x4_shuffle::<2, 3, 6, 7>(t0, t1));
         let (py, pz) = (i32x4_shuffle::<0, 1, 4, 5>(t2, t3), i32x4_shuffle::<2, 3, 6, 7>(t2, t3));
         let dot = f32x4_add(f32x4_add(f32x4_add(pw, px), py), pz);
@@ -165,23 +177,53 @@ mod simd {
         let x = f32x4_min(f32x4_mul(dot, sign), one);
         let t = f32x4(t[0], t[1], t[2], t[3]);
         let d = f32x4_sub(one, t);
-        let (tt, dd) = (f32x4_mul(t, t), f32x4_mul(d, d));
-        let xm1 = f32x4_sub(x, one);
-        let (mut ct, mut cd) = (one, one);
+        Four { a, b, sign, t, d, tt: f32x4_mul(t, t), dd: f32x4_mul(d, d), xm1: f32x4_sub(x, one) }
+    }
+
+    #[inline(always)]
+    fn mix(f: &Four, ct: v128, cd: v128, out: &mut [f32], at: usize) {
+        let wa = f32x4_mul(f.d, cd);
+        let wb = f32x4_mul(f32x4_mul(f.t, ct), f.sign);
+        let m = |wa: v128, a: v128, wb: v128, b: v128| f32x4_add(f32x4_mul(wa, a), f32x4_mul(wb, b));
+        store(out, at, m(lane::<0>(wa), f.a[0], lane::<0>(wb), f.b[0]));
+        store(out, at + 4, m(lane::<1>(wa), f.a[1], lane::<1>(wb), f.b[1]));
+        store(out, at + 8, m(lane::<2>(wa), f.a[2], lane::<2>(wb), f.b[2]));
+        store(out, at + 12, m(lane::<3>(wa), f.a[3], lane::<3>(wb), f.b[3]));
+    }
+
+    /// Sixteen quaternions as four groups of four whose series run interleaved: each series step depends
+    /// on the one before, so one group alone waits on the latency of every step (measured in V8 for 1M
+    /// slerps: one group 23.5 ns each, two 16.2, four 12.7). Written out, not as arrays of groups: the
+    /// size-optimised build keeps such arrays in memory (four groups as an array: 17.7 ns).
+    #[inline(always)]
+    pub(super) fn slerp_block(a: &[f32], b: &[f32], t: [f32; BLOCK], out: &mut [f32]) {
+        let f = four(a, b, 0, [t[0], t[1], t[2], t[3]]);
+        let g = four(a, b, 16, [t[4], t[5], t[6], t[7]]);
+        let h = four(a, b, 32, [t[8], t[9], t[10], t[11]]);
+        let k = four(a, b, 48, [t[12], t[13], t[14], t[15]]);
+        let one = f32x4_splat(1.0);
+        let (mut fct, mut fcd, mut gct, mut gcd) = (one, one, one, one);
+        let (mut hct, mut hcd, mut kct, mut kcd) = (one, one, one, one);
+        let step = |c: v128, x: v128, xm1: v128, u: v128, v: v128| {
+            f32x4_add(one, f32x4_mul(f32x4_mul(f32x4_sub(f32x4_mul(u, x), v), xm1), c))
+        };
         let mut i = SERIES_TERMS;
         while i > 0 {
             i -= 1;
             let (u, v) = (f32x4_splat(U[i]), f32x4_splat(V[i]));
-            ct = f32x4_add(one, f32x4_mul(f32x4_mul(f32x4_sub(f32x4_mul(u, tt), v), xm1), ct));
-            cd = f32x4_add(one, f32x4_mul(f32x4_mul(f32x4_sub(f32x4_mul(u, dd), v), xm1), cd));
+            fct = step(fct, f.tt, f.xm1, u, v);
+            fcd = step(fcd, f.dd, f.xm1, u, v);
+            gct = step(gct, g.tt, g.xm1, u, v);
+            gcd = step(gcd, g.dd, g.xm1, u, v);
+            hct = step(hct, h.tt, h.xm1, u, v);
+            hcd = step(hcd, h.dd, h.xm1, u, v);
+            kct = step(kct, k.tt, k.xm1, u, v);
+            kcd = step(kcd, k.dd, k.xm1, u, v);
         }
-        let wa = f32x4_mul(d, cd);
-        let wb = f32x4_mul(f32x4_mul(t, ct), sign);
-        let mix = |wa: v128, a: v128, wb: v128, b: v128| f32x4_add(f32x4_mul(wa, a), f32x4_mul(wb, b));
-        store(out, 0, mix(lane::<0>(wa), a0, lane::<0>(wb), b0));
-        store(out, 4, mix(lane::<1>(wa), a1, lane::<1>(wb), b1));
-        store(out, 8, mix(lane::<2>(wa), a2, lane::<2>(wb), b2));
-        store(out, 12, mix(lane::<3>(wa), a3, lane::<3>(wb), b3));
+        mix(&f, fct, fcd, out, 0);
+        mix(&g, gct, gcd, out, 16);
+        mix(&h, hct, hcd, out, 32);
+        mix(&k, kct, kcd, out, 48);
     }
 }
 #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
@@ -237,7 +279,7 @@ fn slerp_loop(a: &[f32], b: &[f32], t: impl Fn(usize) -> f32, out: &mut [f32]) {
         .enumerate()
     {
         let i = j * BLOCK;
-        slerp_block(a, b, [t(i), t(i + 1), t(i + 2), t(i + 3)], o);
+        slerp_block(a, b, core::array::from_fn(|k| t(i + k)), o);
     }
     for (j, ((a, b), o)) in
         a[split..].chunks_exact(4).zip(b[split..].chunks_exact(4)).zip(ot.chunks_exact_mut(4)).enumerate()

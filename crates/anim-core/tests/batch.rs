@@ -15,10 +15,10 @@ fn unflat(v: &[f32]) -> Vec<DQuat> {
 }
 
 tests! {
-    fn batch_slerp_tail_after_the_blocks_of_four_and_blocks_equal_single_calls() {
-        // Counts that leave 1, 2 and 3 quaternions after the blocks of four, and fewer than one block.
+    fn batch_slerp_tail_after_the_blocks_and_blocks_equal_single_calls() {
+        // Counts that leave 1 to 7 quaternions after the blocks of eight, exact blocks, and fewer than one block.
         let mut rng = Rng::new(202);
-        for n in [1usize, 2, 3, 5, 6, 7, 4003] {
+        for n in [1usize, 2, 3, 7, 15, 16, 17, 31, 33, 4003] {
             let a: Vec<DQuat> = (0..n).map(|_| rng.unit_quat()).collect();
             let mut b: Vec<DQuat> = (0..n).map(|_| rng.unit_quat()).collect();
             // An antipodal pair in the tail: the flip must happen there too.
