@@ -90,6 +90,7 @@ export function withFastCalls(m: MathApi, memory: WebAssembly.Memory): MathApi {
     const n = shapes.length;
     const [s0, s1, s2] = [shapes[0] ?? 0, shapes[1] ?? 0, shapes[2] ?? 0];
     const result = (dst: unknown): unknown => {
+      // The view `scratch()` returned before the call is still valid: no scratch operation allocates.
       const s = view;
       if (outLen === 0) return s[OUT];
       const r = dst instanceof Float64Array && dst.length === outLen ? dst : new Float64Array(outLen);
