@@ -3,7 +3,7 @@
 // a warm-up, 2,000 more frames may grow neither wasm memory nor the JS heap (measured after a forced
 // garbage collection) by more than 1 MB.
 //
-// Why the warm-up: on WebGL2, wgpu keeps each frame's staging memory (in wasm memory) until it sees the
+// Why a warm-up: on WebGL2, wgpu keeps each frame's staging memory (in wasm memory) until it sees the
 // frame's fence signalled, which WebGL2 can only report once the page has returned to the event loop; the
 // number of frames in flight settles after some hundreds of frames, and memory with it (a harness that
 // drew 500 frames between yields grew by 6 MB per 1,000 frames for that reason alone).
@@ -16,8 +16,12 @@ import { DIST, usePlayground } from './lib/app.mjs';
 const app = usePlayground();
 const MB = 1e6;
 const FRAMES = 2000;
-/** Frames before the first measurement: measured plateaus at about 1,500 (WebGL2) and 500 (WebGPU). */
-const WARM_UP = { webgpu: 500, webgl2: 1500 };
+/**
+ * The warm-up: frames in chunks of 250 until wasm memory has not grown for two chunks in a row (measured
+ * here: WebGPU from the start, WebGL2 after about 1,500 frames), at least 500 and at most 4,000 frames. A
+ * real leak never settles, and then the 2,000 frames after the cap grow memory past the limit.
+ */
+const WARM_UP = { chunk: 250, min: 500, max: 4000, still: 2 };
 const MODULE = { webgpu: /^anim_render_webgpu-.*\.js$/, webgl2: /^anim_render_webgl-.*\.js$/ };
 
 /** The harness page: the built render module, 200 precomputed scenes, `runFrames(n)`. */
@@ -71,13 +75,20 @@ for (const backend of ['webgpu', 'webgl2']) {
       const { usedSize } = await cdp.send('Runtime.getHeapUsage');
       return { ...r, heap: usedSize };
     };
-    const before = await measure(WARM_UP[backend]);
+    let warm = await page.evaluate((k) => window.runFrames(k), WARM_UP.chunk);
+    let frames = WARM_UP.chunk;
+    for (let still = 0; frames < WARM_UP.max && (frames < WARM_UP.min || still < WARM_UP.still); frames += WARM_UP.chunk) {
+      const next = await page.evaluate((k) => window.runFrames(k), WARM_UP.chunk);
+      still = next.wasmBytes === warm.wasmBytes ? still + 1 : 0;
+      warm = next;
+    }
+    const before = await measure(0);
     const after = await measure(FRAMES);
     const drawn = after.presented - before.presented;
     assert.ok(drawn > FRAMES * 0.9, `only ${drawn} of ${FRAMES} frames were presented`);
     const grew = (a, b) => `${(a / MB).toFixed(2)} → ${(b / MB).toFixed(2)} MB`;
     assert.ok(after.wasmBytes - before.wasmBytes <= MB, `wasm memory ${grew(before.wasmBytes, after.wasmBytes)} over ${FRAMES} frames`);
     assert.ok(after.heap - before.heap <= MB, `JS heap ${grew(before.heap, after.heap)} over ${FRAMES} frames`);
-    process.stdout.write(`# ${backend}: wasm memory ${grew(before.wasmBytes, after.wasmBytes)}, JS heap ${grew(before.heap, after.heap)}, ${drawn} frames presented\n`);
+    process.stdout.write(`# ${backend}: after ${frames} frames of warm-up, wasm memory ${grew(before.wasmBytes, after.wasmBytes)}, JS heap ${grew(before.heap, after.heap)}, ${drawn} frames presented\n`);
   });
 }

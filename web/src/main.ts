@@ -5,10 +5,8 @@ import { t, type Lang, type StringKey } from './app/i18n';
 import { describeError } from './app/errors';
 import { lastPanic, loadRuntime, type MathApi } from './app/runtime';
 import { readPageParams, writePageParams, type PageParams } from './app/params';
-import { DEMOS, findDemo } from './demos/registry';
-import { OUTLINE } from './app/outline';
+import { findDemo } from './demos/registry';
 import { button } from './ui/controls';
-import { demoPicture } from './ui/pictures';
 import { h, replaceChildren } from './ui/dom';
 import { setNumberLanguage } from './ui/numbers';
 
@@ -73,41 +71,21 @@ function shell(content: HTMLElement): void {
   );
 }
 
-/** Slides 1–3 as a map: each technique links to the demos that show it, or says there is none yet. */
-function outline(): HTMLElement {
-  const title = (id: string) => L(findDemo(id)?.title ?? 'unknownDemo');
-  return h('section', { class: 'outline', 'aria-labelledby': 'outline-title' },
-    h('h2', { id: 'outline-title' }, L('outlineTitle')),
-    h('div', { class: 'outline-slides' }, ...OUTLINE.map((s) => h('div', { class: 'outline-slide' },
-      h('h3', {}, `${L('slide').replace(/^./, (c) => c.toUpperCase())} ${s.slide}: ${s[page.lang]}`),
-      h('ul', {}, ...s.techniques.map((t) => h('li', { 'data-technique': t.en },
-        h('span', {}, t[page.lang]), ' — ',
-        ...(t.demos.length
-          ? t.demos.flatMap((id, i) => [i ? ', ' : '', h('a', { href: href({ demo: id }) }, title(id))])
-          : [h('em', { class: 'none-yet' }, L('noDemoYet'))]))))))));
-}
-
-function index(): HTMLElement {
-  return h('main', { class: 'index', 'data-ready': 'true' },
-    h('h1', {}, L('siteTitle')),
-    h('p', { class: 'lead' }, L('siteSubtitle')),
-    outline(),
-    h('h2', {}, L('allDemos')),
-    h('ul', { class: 'cards' }, ...DEMOS.map((d) =>
-      h('li', {}, h('a', { href: href({ demo: d.id }), 'data-demo': d.id },
-        demoPicture(d.id), h('strong', {}, L(d.title)), h('span', {}, L(d.card)), h('small', {}, `${L(/^\d+$/.test(d.slides) ? 'slide' : 'slides')} ${d.slides}`))))),
-  );
+/** The index page (its own chunk: a demo page never downloads the outline or the cards' pictures). */
+async function index(): Promise<HTMLElement> {
+  const { indexPage } = await import('./app/index-page');
+  return indexPage(page.lang, (demo) => href({ demo }));
 }
 
 async function start(): Promise<void> {
   if (!page.demo) {
-    shell(index());
+    shell(await index());
     return;
   }
   const info = findDemo(page.demo);
   if (!info) {
     page.invalid.push('demo');
-    shell(h('main', { class: 'index' }, h('p', { class: 'notice' }, `${L('unknownDemo')} ${page.demo}`), index()));
+    shell(h('main', { class: 'index' }, h('p', { class: 'notice' }, `${L('unknownDemo')} ${page.demo}`), await index()));
     return;
   }
   const root = h('main', { class: `demo demo-${info.id}`, 'data-demo': info.id });
