@@ -52,7 +52,15 @@ for (const frame of FRAMES) {
           const plain = await overflow(page);
           await page.screenshot({ path: screenshotPath(`${frame.name}-${demo}-${lang}`), fullPage: true });
           assert.ok(plain.over <= 1, `${demo} (${lang}): ${plain.over} px wider than ${frame.width} px: ${plain.culprits.join('; ')}`);
-          await page.addStyleTag({ content: WIDE_FONT_CSS });
+          // A constructed style sheet: the page's Content-Security-Policy refuses inline <style> (which
+          // addStyleTag would add), and the test must not switch the policy off to run.
+          await page.evaluate((css) => {
+            const sheet = new CSSStyleSheet();
+            sheet.replaceSync(css);
+            document.adoptedStyleSheets = [...document.adoptedStyleSheets, sheet];
+          }, WIDE_FONT_CSS);
+          const applied = await page.evaluate(() => getComputedStyle(document.body).fontFamily);
+          assert.match(applied, /DejaVu Sans Mono/, 'the wide font was not applied');
           await settled(page);
           const wide = await overflow(page);
           if (wide.over > 1) await page.screenshot({ path: screenshotPath(`${frame.name}-${demo}-${lang}-wide-font`), fullPage: true });
