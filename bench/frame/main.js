@@ -1,6 +1,8 @@
 // Frame time inside wasm (setBodies + render, CPU side; the GPU works asynchronously) for 1, 100 and
 // 10,000 bodies, and wasm memory and the JS heap after a warm-up and after 10,000 animated frames (they
 // must not grow).
+import { movingBodies, yieldNow } from '../../tests/e2e/lib/moving-bodies.js';
+
 const params = new URLSearchParams(location.search);
 const backend = params.get('backend') === 'webgl2' ? 'webgl2' : 'webgpu';
 const FRAMES = Number(params.get('frames') ?? 10_000);
@@ -8,28 +10,8 @@ const mod = backend === 'webgpu' ? await import('../../web/src/wasm/webgpu/anim_
 const wasm = await mod.default();
 const renderer = await mod.CanvasRenderer.create(document.getElementById('c'));
 
-// The record as the renderer defines it (anim-render's Body), not written out here.
-const L = mod.bodyLayout();
-
-/** `n` airplanes on a grid, each turned about y by an angle that moves with `t`, with body axes. */
-function bodies(n, t) {
-  const d = new Float32Array(L.floats * n);
-  for (let i = 0; i < n; i++) {
-    const a = 0.5 * (t * 0.01 + i * 0.37);
-    const o = L.floats * i;
-    d.set([(i % 100) * 0.12 - 6, 0, Math.floor(i / 100) * 0.12 - 6], o + L.position);
-    d[o + L.scale] = n > 1 ? 0.05 : 1;
-    d.set([Math.cos(a), 0, Math.sin(a), 0], o + L.rotation);
-    d[o + L.kind] = mod.BodyKind.Airplane;
-    d[o + L.opacity] = 1;
-    d[o + L.axes] = 1.5;
-  }
-  return d;
-}
-
-/** Yields to the browser without timers, which background throttling may stretch to seconds. */
-const channel = new MessageChannel();
-const yieldNow = () => new Promise((r) => { channel.port1.onmessage = () => r(); channel.port2.postMessage(0); });
+/** `n` airplanes on a grid of 100 a row, turned by an angle that moves with `t`. */
+const bodies = (n, t) => movingBodies(mod, n, t, { columns: 100, spacing: 0.12, scale: n > 1 ? 0.05 : 1 });
 
 function median(xs) {
   const s = [...xs].sort((a, b) => a - b);

@@ -9,7 +9,7 @@
 // drew 500 frames between yields grew by 6 MB per 1,000 frames for that reason alone).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { readdirSync } from 'node:fs';
+import { readFileSync, readdirSync } from 'node:fs';
 import { join } from 'node:path';
 import { DIST, usePlayground } from './lib/app.mjs';
 
@@ -22,31 +22,18 @@ const FRAMES = 2000;
  * real leak never settles, and then the 2,000 frames after the cap grow memory past the limit.
  */
 const WARM_UP = { chunk: 250, min: 500, max: 4000, still: 2 };
+const SCENE = readFileSync(join(import.meta.dirname, 'lib', 'moving-bodies.js'), 'utf8');
 const MODULE = { webgpu: /^anim_render_webgpu-.*\.js$/, webgl2: /^anim_render_webgl-.*\.js$/ };
 
-/** The harness page: the built render module, 200 precomputed scenes, `runFrames(n)`. */
+/** The harness page: the built render module, 200 precomputed scenes (lib/moving-bodies.js), `runFrames(n)`. */
 function harness(moduleFile) {
   return `<!doctype html><meta charset="utf-8"><canvas id="c" width="64" height="64"></canvas>
 <script type="module">
 const mod = await import('./assets/${moduleFile}');
 const wasm = await mod.default();
 const renderer = await mod.CanvasRenderer.create(document.getElementById('c'));
-const L = mod.bodyLayout();
-const scenes = Array.from({ length: 200 }, (_, t) => {
-  const d = new Float32Array(L.floats * 100);
-  for (let i = 0; i < 100; i++) {
-    const a = 0.5 * (t * 0.01 + i * 0.37), o = L.floats * i;
-    d.set([(i % 10) * 0.5 - 2.5, 0, Math.floor(i / 10) * 0.5 - 2.5], o + L.position);
-    d[o + L.scale] = 0.2;
-    d.set([Math.cos(a), 0, Math.sin(a), 0], o + L.rotation);
-    d[o + L.kind] = mod.BodyKind.Airplane;
-    d[o + L.opacity] = 1;
-    d[o + L.axes] = 1.5;
-  }
-  return d;
-});
-const channel = new MessageChannel();
-const yieldNow = () => new Promise((r) => { channel.port1.onmessage = () => r(); channel.port2.postMessage(0); });
+const { movingBodies, yieldNow } = await import('./moving-bodies.js');
+const scenes = Array.from({ length: 200 }, (_, t) => movingBodies(mod, 100, t, { columns: 10, spacing: 0.5, scale: 0.2 }));
 let frame = 0, presented = 0;
 window.runFrames = async (n) => {
   for (let k = 0; k < n; k++, frame++) {
@@ -66,6 +53,7 @@ for (const backend of ['webgpu', 'webgl2']) {
     assert.ok(file, `no ${backend} render module in web/dist/assets: run the build first`);
     const { page } = await app.page();
     await page.route('**/memory-harness.html', (route) => route.fulfill({ contentType: 'text/html', body: harness(file) }));
+    await page.route('**/moving-bodies.js', (route) => route.fulfill({ contentType: 'text/javascript', body: SCENE }));
     await page.goto(`${app.url}memory-harness.html`);
     await page.waitForSelector('body[data-ready="true"]', { timeout: 30_000 });
     const cdp = await page.context().newCDPSession(page);

@@ -13,10 +13,17 @@ export type MathApi = Omit<MathModule, 'default' | 'initSync'>;
 export type CanvasRendererClass = RenderModule['CanvasRenderer'];
 
 const modules = new Map<string, Promise<unknown>>();
-/** Every module instantiated so far (a page has one; the set is small either way). */
-const instantiated: MathApi[] = [];
-/** Each instantiated module's wasm memory (for the single-call fast path's scratch area). */
+/**
+ * Every module instantiated so far (a page has one; the set is small either way), with its wasm memory
+ * (for the single-call fast path's scratch area).
+ */
 const memories = new Map<MathApi, WebAssembly.Memory>();
+
+/** Records `m` once its init (`m.default(…)`) has resolved, and returns it. */
+async function instantiated<M extends MathApi>(m: M, init: Promise<{ memory: WebAssembly.Memory }>): Promise<M> {
+  memories.set(m, (await init).memory);
+  return m;
+}
 
 function once<T>(key: string, load: () => Promise<T>): Promise<T> {
   let p = modules.get(key) as Promise<T> | undefined;
@@ -51,19 +58,12 @@ function fetchWasm(backend: Backend): Promise<Response> {
 export function loadRenderModule(backend: Backend): Promise<RenderModule> {
   return once(backend, async () => {
     const wasm = fetchWasm(backend);
-    if (backend === 'webgpu') {
-      const m = await import('../wasm/webgpu/anim_render_webgpu.js');
-      const { memory } = await m.default({ module_or_path: wasm });
-      performance.mark('wasm-ready');
-      instantiated.push(m);
-      memories.set(m, memory);
-      return m;
-    }
-    const m = (await import('../wasm/webgl/anim_render_webgl.js')) as unknown as RenderModule;
-    const { memory } = await m.default({ module_or_path: wasm });
+    const m =
+      backend === 'webgpu'
+        ? await import('../wasm/webgpu/anim_render_webgpu.js')
+        : ((await import('../wasm/webgl/anim_render_webgl.js')) as unknown as RenderModule);
+    await instantiated(m, m.default({ module_or_path: wasm }));
     performance.mark('wasm-ready');
-    instantiated.push(m);
-    memories.set(m, memory);
     return m;
   });
 }
@@ -71,10 +71,7 @@ export function loadRenderModule(backend: Backend): Promise<RenderModule> {
 function loadMathOnly(): Promise<MathApi> {
   return once('math', async () => {
     const m = await import('../wasm/math/anim_math.js');
-    const { memory } = await m.default();
-    instantiated.push(m);
-    memories.set(m, memory);
-    return m;
+    return instantiated(m, m.default());
   });
 }
 
@@ -113,7 +110,7 @@ export async function loadRuntime(choice: BackendChoice): Promise<{ order: Backe
 
 /** The message of a Rust panic in any module this page instantiated, if one happened. */
 export function lastPanic(): string | undefined {
-  for (const m of instantiated) {
+  for (const m of memories.keys()) {
     const p = m.lastPanic();
     if (p) return p;
   }
