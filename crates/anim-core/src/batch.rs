@@ -131,22 +131,38 @@ use simd::{all_finite, slerp_block};
 /// only a failing input is searched again for the index.
 #[must_use]
 pub fn first_non_finite(d: &[f32]) -> Option<usize> {
-    if all_finite(d) { None } else { d.iter().position(|x| !x.is_finite()) }
+    if all_finite(d, 1.0) { None } else { d.iter().position(|x| !x.is_finite()) }
 }
 
-/// Whether every float of `d` is finite: lane-wise sums of `x·0` (±0 for a finite `x`, NaN for NaN and
-/// ±∞), portable form (vectorised natively).
+/// The largest component magnitude the quaternion batches accept: `f32::MAX / 2⁶⁸ ≈ 1.15·10¹⁸` (about
+/// 2⁶⁰). Products of two such components, and sums of four products (a Hamilton product, a dot), stay
+/// below `f32::MAX` (4·2¹²⁰ = 2¹²² < 2¹²⁸), so no finite input overflows a kernel.
+pub const MAX_COMPONENT: f32 = f32::MAX / RANGE_SCALE;
+
+/// `2⁶⁸`: `x·2⁶⁸` overflows to ±∞ exactly when `|x| > MAX_COMPONENT`, which lets one vectorised pass
+/// check finiteness and range together.
+const RANGE_SCALE: f32 = 295_147_905_179_352_825_856.0;
+
+/// The index of the first float in `d` that is NaN, infinite or beyond ±[`MAX_COMPONENT`], if any: the
+/// same single pass as [`first_non_finite`], on `x·2⁶⁸`.
+#[must_use]
+pub fn first_out_of_range(d: &[f32]) -> Option<usize> {
+    if all_finite(d, RANGE_SCALE) { None } else { d.iter().position(|x| x.is_nan() || x.abs() > MAX_COMPONENT) }
+}
+
+/// Whether `x·scale` is finite for every float `x` of `d`: lane-wise sums of `x·scale·0` (±0 when finite,
+/// NaN for NaN and ±∞), portable form (vectorised natively).
 #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
-fn all_finite(d: &[f32]) -> bool {
+fn all_finite(d: &[f32], scale: f32) -> bool {
     const LANES: usize = 16;
     let mut acc = [0.0f32; LANES];
     let mut chunks = d.chunks_exact(LANES);
     for c in &mut chunks {
         for l in 0..LANES {
-            acc[l] += c[l] * 0.0;
+            acc[l] += c[l] * scale * 0.0;
         }
     }
-    chunks.remainder().iter().all(|x| x.is_finite()) && acc.iter().all(|&s| s == 0.0)
+    chunks.remainder().iter().all(|x| (x * scale).is_finite()) && acc.iter().all(|&s| s == 0.0)
 }
 
 /// The loop of [`slerp`] and [`slerp_each`]: blocks of four, then the rest one by one.

@@ -259,7 +259,7 @@ impl EulerOrder {
     #[must_use]
     pub fn from_quat(&self, q: DQuat) -> (f64, f64, f64) {
         assert!(self.is_valid(), "EulerOrder::from_quat: axes {:?} are not one of the 12 sequences", self.axes);
-        q.normalize().to_euler(self.glam())
+        quat::normalize(q).unwrap_or(q).to_euler(self.glam())
     }
 }
 

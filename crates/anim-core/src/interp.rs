@@ -31,6 +31,15 @@ pub fn lerp(a: DQuat, b: DQuat, t: f64) -> DQuat {
 #[must_use]
 pub fn nlerp(a: DQuat, b: DQuat, t: f64) -> DQuat {
     let c = lerp(a, b, t);
+    // Overflow: huge components or a huge `t` (extrapolating far) take the chord past `f64`, though its
+    // direction is representable; dividing a, b by a power of two and the weights by max(1, |t|) keeps it.
+    if !c.is_finite() {
+        let m = glam::DVec4::from(a).abs().max_element().max(glam::DVec4::from(b).abs().max_element());
+        let p = m.log2().floor().exp2();
+        let w = t.abs().max(1.0);
+        let c = (a / p) * ((1.0 - t) / w) + (b / p) * (t / w);
+        return quat::normalize(c).unwrap_or(c);
+    }
     quat::normalize(c).unwrap_or(c)
 }
 
@@ -39,13 +48,18 @@ pub fn nlerp(a: DQuat, b: DQuat, t: f64) -> DQuat {
 ///
 /// No sign flip: when `a·b < 0` this goes the long way, rotating by more than 180° (use [`slerp_shortest`]
 /// for the short way). Moves at constant angular speed; `a` and `b` should be unit quaternions
-/// (for others the path is the same arc scaled, with `φ` taken between their directions).
+/// (for others of one norm the path is the same arc scaled, with `φ` taken between their directions).
+/// Every finite `t` gives a point of the circle: far outside `[0, 1]` see the last two edge cases.
 ///
 /// Edge cases:
 /// - near-parallel, `φ < SLERP_PARALLEL_EPSILON`: the weights' limits `1 − t`, `t` (see that constant);
 /// - antipodal, `b = −a` (`φ = π`): every great circle from `a` to `−a` is a shortest one, the formula is
 ///   `0/0`. This takes the circle through `a·k`, which is orthogonal to `a` in 4D for every `a`; as a rotation the
-///   path is a full 360° turn of the body about its own z axis.
+///   path is a full 360° turn of the body about its own z axis;
+/// - extrapolating near-parallel, `t` outside `[0, 1]`: the normalised chord (nlerp), which stays unit;
+/// - extrapolating, `t` outside `[0, 1]`: the result rescaled to `‖a‖` (the weights' rounding is amplified
+///   by `1/sin φ` there), and beyond one turn, `|t| > 2π/φ`, `t` first reduced modulo `2π/φ` (the formula's
+///   period), so that it stays on the sphere even for `t = 1e300`.
 ///
 /// `φ` is computed as `2·atan2(‖a − b‖, ‖a + b‖)`, accurate to the last digit at both ends, where
 /// `arccos(a·b)` loses half of them.
@@ -54,6 +68,11 @@ pub fn slerp(a: DQuat, b: DQuat, t: f64) -> DQuat {
     let s = (a + b).length();
     let phi = angle_4d(a, b);
     if phi < SLERP_PARALLEL_EPSILON {
+        // Extrapolating along the near-parallel chord leaves the sphere (‖a + t(b − a)‖ grows with |t|):
+        // outside [0, 1] the chord is normalised (nlerp, overflow-safe), inside it is the slide's limit.
+        if !(0.0..=1.0).contains(&t) {
+            return nlerp(a, b, t);
+        }
         return lerp(a, b, t);
     }
     if s == 0.0 {
@@ -106,6 +125,7 @@ pub fn slerp_weights(a: DQuat, b: DQuat, t: f64) -> Option<(f64, f64)> {
         return None;
     }
     let inv_sin = 1.0 / phi.sin();
+    let t = within_one_turn(t, phi);
     Some((((1.0 - t) * phi).sin() * inv_sin, (t * phi).sin() * inv_sin))
 }
 
@@ -113,7 +133,23 @@ pub fn slerp_weights(a: DQuat, b: DQuat, t: f64) -> Option<(f64, f64)> {
 #[inline]
 fn slerp_arc(a: DQuat, b: DQuat, phi: f64, t: f64) -> DQuat {
     let inv_sin = 1.0 / phi.sin();
-    a * (((1.0 - t) * phi).sin() * inv_sin) + b * ((t * phi).sin() * inv_sin)
+    let arc = |t: f64| a * (((1.0 - t) * phi).sin() * inv_sin) + b * ((t * phi).sin() * inv_sin);
+    if (0.0..=1.0).contains(&t) {
+        return arc(t);
+    }
+    // Extrapolation: the weights grow to about 1/sin φ and cancel, so their rounding moves the point off
+    // the sphere (by ~1e-16/sin φ); it is put back on the sphere of a's norm. Beyond one turn (|t| > 2π/φ)
+    // the curve repeats, and t is reduced (exactly, by fmod) before (1 − t)φ and tφ lose their digits.
+    let q = arc(within_one_turn(t, phi));
+    quat::normalize(q).map_or(q, |u| u * quat::norm(a))
+}
+
+/// `t`, or for `|t|` beyond one turn of the slerp circle (`2π/φ`) the same point's parameter within it:
+/// `t mod 2π/φ` (exact, by fmod). Slerp's weights are periodic in `t` with that period, and for a huge `t`
+/// the products `(1 − t)φ`, `tφ` would lose every digit or overflow (`t = 1.8e308`).
+fn within_one_turn(t: f64, phi: f64) -> f64 {
+    let period = core::f64::consts::TAU / phi;
+    if t.abs() > period { t % period } else { t }
 }
 
 /// `a·k`: a quaternion of the same norm as `a` and orthogonal to it in 4D, for every `a`

@@ -201,5 +201,6 @@ fn jacobi_eigen4(mut a: [[f64; 4]; 4]) -> ([f64; 4], [[f64; 4]; 4]) {
 /// have length √2/2). [`nearest_rotation`] turns it into one; slerp gives the true midpoint.
 #[must_use]
 pub fn average(a: &DMat3, b: &DMat3) -> DMat3 {
-    (*a + *b) * 0.5
+    // Halved first: (a + b)/2 of entries near ±1.8e308 would overflow, a/2 + b/2 cannot (and halving is exact).
+    *a * 0.5 + *b * 0.5
 }

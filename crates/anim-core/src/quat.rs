@@ -98,7 +98,8 @@ pub fn inverse(q: DQuat) -> Result<DQuat, AnimError> {
     Ok(conj(q) * (1.0 / n) * (1.0 / n))
 }
 
-/// `q / ‖q‖`.
+/// `q / ‖q‖`, for every finite non-zero `q`: also when `‖q‖` itself is beyond `f64` (components near
+/// `±1.8e308`, whose norm overflows), by dividing by the largest component first.
 ///
 /// # Errors
 /// [`AnimError::ZeroQuaternion`] when `‖q‖ < ZERO_NORM_EPSILON`.
@@ -107,7 +108,29 @@ pub fn normalize(q: DQuat) -> Result<DQuat, AnimError> {
     if n.is_nan() || n < ZERO_NORM_EPSILON {
         return Err(AnimError::ZeroQuaternion);
     }
+    // Overflowed norm: q / max|qᵢ| has norm in [1, 2], and the same direction.
+    if n.is_infinite() {
+        let q = q / glam::DVec4::from(q).abs().max_element();
+        return Ok(q * (1.0 / norm(q)));
+    }
     Ok(q * (1.0 / n))
+}
+
+/// `v / ‖v‖` for every finite `v` whose length is at least `min_length`, also when `‖v‖` overflows
+/// (components near `±1.8e308`): the largest component is divided out first. `None` below `min_length`.
+#[must_use]
+pub fn unit_vector(v: DVec3, min_length: f64) -> Option<DVec3> {
+    let m = v.abs().max_element();
+    // 0/0 and NaN: no direction.
+    if m.is_nan() || m == 0.0 {
+        return None;
+    }
+    let s = v / m;
+    let len = s.length() * m;
+    if len.is_nan() || len < min_length {
+        return None;
+    }
+    Some(s / s.length())
 }
 
 /// The unit quaternion of the rotation by `angle` (radians, right-hand rule) about `axis` (slide 13):
@@ -118,11 +141,7 @@ pub fn normalize(q: DQuat) -> Result<DQuat, AnimError> {
 /// # Errors
 /// [`AnimError::ZeroVector`] when `‖axis‖ < ZERO_AXIS_EPSILON`.
 pub fn from_axis_angle(axis: DVec3, angle: f64) -> Result<DQuat, AnimError> {
-    let len = axis.length();
-    if len.is_nan() || len < ZERO_AXIS_EPSILON {
-        return Err(AnimError::ZeroVector);
-    }
-    let u = axis / len;
+    let u = unit_vector(axis, ZERO_AXIS_EPSILON).ok_or(AnimError::ZeroVector)?;
     let (s, c) = (angle * 0.5).sin_cos();
     Ok(DQuat::from_xyzw(u.x * s, u.y * s, u.z * s, c))
 }
@@ -152,12 +171,14 @@ pub fn to_axis_angle(q: DQuat) -> Result<(DVec3, f64), AnimError> {
 
 /// Rotates `v` by `q`: `q·v·q⁻¹` with `v` as the pure quaternion `v1·i + v2·j + v3·k` (slide 16).
 ///
-/// Any non-zero `q` is accepted: its norm cancels in `q·v·q⁻¹`, so `q` and `s·q` rotate alike.
+/// Any non-zero `q` is accepted: its norm cancels in `q·v·q⁻¹`, so `q` and `s·q` rotate alike; it is
+/// normalised first (`q⁻¹ = q*` then), so that a huge or tiny `q` cannot overflow the products.
 ///
 /// # Errors
 /// [`AnimError::ZeroQuaternion`] when `‖q‖ < ZERO_NORM_EPSILON`.
 pub fn rotate(q: DQuat, v: DVec3) -> Result<DVec3, AnimError> {
-    let r = mul(mul(q, from_vector(v)), inverse(q)?);
+    let u = normalize(q)?;
+    let r = mul(mul(u, from_vector(v)), conj(u));
     Ok(DVec3::new(r.x, r.y, r.z))
 }
 
@@ -182,7 +203,8 @@ pub fn rotation_angle_between(a: DQuat, b: DQuat) -> f64 {
         norm(a) >= ZERO_NORM_EPSILON && norm(b) >= ZERO_NORM_EPSILON,
         "rotation_angle_between: a and b must be non-zero quaternions"
     );
-    let (a, b) = (a.normalize(), b.normalize());
+    // Zero inputs are the caller's error (see # Panics); `unwrap_or` keeps release builds from panicking.
+    let (a, b) = (normalize(a).unwrap_or(a), normalize(b).unwrap_or(b));
     // 2·atan2(‖a − b‖, ‖a + b‖) is the 4D angle accurate at 0 and π; folding picks the shorter of q, −q.
     let d = (a - b).length();
     let s = (a + b).length();
@@ -200,7 +222,8 @@ pub fn rotation_angle_between(a: DQuat, b: DQuat) -> f64 {
 /// # Errors
 /// [`AnimError::ZeroVector`] when either vector has zero length.
 pub fn from_rotation_arc(from: DVec3, to: DVec3) -> Result<DQuat, AnimError> {
-    let (a, b) = (from.try_normalize().ok_or(AnimError::ZeroVector)?, to.try_normalize().ok_or(AnimError::ZeroVector)?);
+    let unit = |v| unit_vector(v, ZERO_AXIS_EPSILON).ok_or(AnimError::ZeroVector);
+    let (a, b) = (unit(from)?, unit(to)?);
     let d = a.dot(b);
     // Antiparallel: 1 + d = 0, the half-way vector is undefined; turn 180° about any perpendicular axis.
     if d < -1.0 + ANTIPARALLEL_EPSILON {
@@ -216,17 +239,28 @@ pub fn from_rotation_arc(from: DVec3, to: DVec3) -> Result<DQuat, AnimError> {
 /// below 1e-12 fewer than 6 of 16 digits are left) and any perpendicular axis is as right as another.
 pub const ANTIPARALLEL_EPSILON: f64 = 1e-12;
 
+/// Below this sine of the angle between `up` and `forward`, [`look_rotation`] counts them as parallel: the
+/// roll would be fixed by rounding alone (1e-12 rad is far below anything a student can set).
+pub const PARALLEL_EPSILON: f64 = 1e-12;
+
 /// The orientation whose +z axis points along `forward` and whose +y axis is as close to `up` as a right
 /// angle to `forward` allows (a camera or spaceship "looking at" something with a given "up", slide 8).
 ///
 /// # Errors
 /// [`AnimError::ZeroVector`] when `forward` or `up` is zero; [`AnimError::ParallelVectors`] when `up` is
-/// parallel to `forward` (no unique roll then).
+/// parallel to `forward` within [`PARALLEL_EPSILON`] (no unique roll then).
 pub fn look_rotation(forward: DVec3, up: DVec3) -> Result<DQuat, AnimError> {
-    let f = forward.try_normalize().ok_or(AnimError::ZeroVector)?;
-    up.try_normalize().ok_or(AnimError::ZeroVector)?;
+    let f = unit_vector(forward, ZERO_AXIS_EPSILON).ok_or(AnimError::ZeroVector)?;
+    let up = unit_vector(up, ZERO_AXIS_EPSILON).ok_or(AnimError::ZeroVector)?;
     // The body's x axis (its left, for the lecture's bodies) is up × forward; zero when they are parallel.
-    let x = up.cross(f).try_normalize().ok_or(AnimError::ParallelVectors)?;
+    let c = up.cross(f);
+    if c.length() < PARALLEL_EPSILON {
+        return Err(AnimError::ParallelVectors);
+    }
+    // Nearly parallel, the cross product's rounding tilts it out of the plane ⟂ f (by ~1e-16/‖c‖):
+    // one Gram–Schmidt step puts it back, so that the matrix, and the quaternion, stay orthonormal.
+    let x = c / c.length();
+    let x = (x - f * x.dot(f)).normalize();
     let y = f.cross(x);
     Ok(DQuat::from_mat3(&glam::DMat3::from_cols(x, y, f)))
 }

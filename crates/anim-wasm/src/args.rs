@@ -144,6 +144,12 @@ pub fn nonzero_quaternion(name: &str, v: &JsValue) -> Result<DQuat, JsValue> {
     }
 }
 
+/// A non-zero quaternion `[w, x, y, z]`, normalised (also when its norm overflows `f64`).
+pub fn unit_quaternion(name: &str, v: &JsValue) -> Result<DQuat, JsValue> {
+    let q = nonzero_quaternion(name, v)?;
+    quat::normalize(q).map_err(|e| core_error(name, e))
+}
+
 /// A vector `[x, y, z]`.
 pub fn vector(name: &str, v: &JsValue) -> Result<DVec3, JsValue> {
     let n = numbers(name, v, 3)?;
@@ -235,8 +241,10 @@ pub fn points(named: &[(&str, &JsValue)]) -> Result<(Vec<Vec<f64>>, bool), JsVal
     Ok((out, shape.map(|s| s.0).unwrap_or(true)))
 }
 
-/// Applies `f` component by component and returns a number (scalar points) or a `Float64Array`.
+/// Applies `f` component by component and returns a number (scalar points) or a `Float64Array`; a
+/// component that overflows is the [`overflow`] error about `names`.
 pub fn map_components(
+    names: &str,
     points: &[Vec<f64>],
     scalar: bool,
     f: impl Fn(&[f64]) -> Result<f64, JsValue>,
@@ -248,9 +256,31 @@ pub fn map_components(
         for (a, p) in args.iter_mut().zip(points) {
             *a = p[k];
         }
-        out.push(f(&args)?);
+        out.push(finite_number(names, f(&args)?)?);
     }
     Ok(if scalar { JsValue::from_f64(out[0]) } else { js_sys::Float64Array::from(out.as_slice()).into() })
+}
+
+/// The JS `Error` for a result beyond `f64`: the inputs `names` (the arguments it is computed from, e.g.
+/// `"a, b"`) are finite, but the result, or a quantity on the way to it (`t³` of a huge `t`), is larger than
+/// `f64::MAX` (about 1.8e308), so no number can show it. Code `overflow`; `argument` is `names`.
+pub fn overflow(names: &str) -> JsValue {
+    fail(
+        names,
+        "overflow",
+        format!("{names}: the computation passes the range of numbers (about ±1.8e308); give smaller values"),
+        &[],
+    )
+}
+
+/// `v` when it is finite, else the [`overflow`] error about `names`.
+pub fn finite_number(names: &str, v: f64) -> Result<f64, JsValue> {
+    if v.is_finite() { Ok(v) } else { Err(overflow(names)) }
+}
+
+/// `values` when all are finite, else the [`overflow`] error about `names`.
+pub fn finite(names: &str, values: Vec<f64>) -> Result<Vec<f64>, JsValue> {
+    if values.iter().all(|x| x.is_finite()) { Ok(values) } else { Err(overflow(names)) }
 }
 
 /// A parameter that must lie in `[lo, hi]`.
@@ -299,6 +329,52 @@ pub fn not_finite_at(name: &str, i: usize, v: f64) -> JsValue {
         format!("{name}[{i}] must be a finite number, got {v}"),
         &[("index", ErrorParam::Count(i)), ("value", ErrorParam::Number(v))],
     )
+}
+
+/// `Ok` when every float of a quaternion batch `d` is finite and within ±[`batch::MAX_COMPONENT`] (so no
+/// kernel can overflow), else the error about `name[i]`: `not-finite`, or `out-of-range`.
+pub fn batch_components(name: &str, d: &[f32]) -> Result<(), JsValue> {
+    let Some(i) = anim_core::batch::first_out_of_range(d) else { return Ok(()) };
+    let x = f64::from(d[i]);
+    if !x.is_finite() {
+        return Err(not_finite_at(name, i, x));
+    }
+    let max = f64::from(anim_core::batch::MAX_COMPONENT);
+    Err(fail(
+        &format!("{name}[{i}]"),
+        "out-of-range",
+        format!(
+            "{name}[{i}] must lie in [{:e}, {max:e}] (products of larger components overflow 32-bit floats), got {x:e}",
+            -max
+        ),
+        &[
+            ("index", ErrorParam::Count(i)),
+            ("value", ErrorParam::Number(x)),
+            ("min", ErrorParam::Number(-max)),
+            ("max", ErrorParam::Number(max)),
+        ],
+    ))
+}
+
+/// `Ok` when every `t` of a batch is a blend fraction in `[0, 1]` (the batch kernels' series is exact there
+/// and nowhere else), else the `out-of-range` (or `not-finite`) error about `name[i]`.
+pub fn fractions(name: &str, ts: &[f32]) -> Result<(), JsValue> {
+    let Some(i) = ts.iter().position(|t| !(0.0..=1.0).contains(t)) else { return Ok(()) };
+    let t = f64::from(ts[i]);
+    if !t.is_finite() {
+        return Err(not_finite_at(name, i, t));
+    }
+    Err(fail(
+        &format!("{name}[{i}]"),
+        "out-of-range",
+        format!("{name}[{i}] must lie in [0, 1], got {t}"),
+        &[
+            ("index", ErrorParam::Count(i)),
+            ("value", ErrorParam::Number(t)),
+            ("min", ErrorParam::Number(0.0)),
+            ("max", ErrorParam::Number(1.0)),
+        ],
+    ))
 }
 
 /// A string that must be one of `allowed` (a non-string is refused too, never read as one).

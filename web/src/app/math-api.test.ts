@@ -227,6 +227,13 @@ describe('bad input: an Error naming the argument, never a NaN or a panic', () =
     ['intrinsic not a boolean', () => m.eulerToQuat('YXZ', 'yes' as unknown as boolean, 0, 0, 0), { argument: 'intrinsic', code: 'not-a-boolean' }],
     ['mode not a string', () => m.sampleOrientationTrack([0, 1], [1, 0, 0, 0, 1, 0, 0, 0], 7 as unknown as 'slerp', [0.5]), { argument: 'mode', code: 'not-a-choice' }],
     ['unknown path', () => m.followTarget('square' as 'circle', 0, 8), { argument: 'path', code: 'not-a-choice' }],
+    // Finite inputs whose exact result is beyond f64: refused, never returned as ±Infinity or NaN.
+    ['product beyond f64', () => m.quatMul([1e200, 0, 0, 0], [1e200, 0, 0, 0]), { argument: 'a, b', code: 'overflow' }],
+    ['u³ beyond f64', () => m.hermiteBasis(1e103), { argument: 'u', code: 'overflow' }],
+    ['determinant beyond f64', () => m.mat3Determinant([1e103, 0, 0, 0, 1e103, 0, 0, 0, 1e103]), { argument: 'm', code: 'overflow' }],
+    ['phase beyond f64', () => m.followTarget('circle', 1, 5e-324), { argument: 't, period', code: 'overflow' }],
+    ['batch t outside [0, 1]', () => m.slerpBatch(new Float32Array([1, 0, 0, 0]), new Float32Array([0, 1, 0, 0]), 1.5, new Float32Array(4)), { argument: 't', code: 'out-of-range', params: { value: 1.5 } }],
+    ['batch component beyond 2^60', () => m.quatMulBatch(new Float32Array([1, 0, 2e18, 0]), new Float32Array(4), new Float32Array(4)), { argument: 'a[2]', code: 'out-of-range', params: { index: 2 } }],
   ];
   for (const [name, f, want] of coded) {
     test(`code and parameters: ${name}`, () => {

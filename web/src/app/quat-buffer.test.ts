@@ -105,8 +105,27 @@ describe('QuatBuffer', () => {
     for (const n of [0, -1, 1.5, Number.NaN, 2 ** 24 + 1]) {
       expect(() => new m.QuatBuffer(n)).toThrow(/^n must be a whole number from 1 to 16777216/);
     }
-    expect(() => O.slerpInto(new Float32Array(16) as unknown as m.QuatBuffer, B, 0.5)).toThrow(Error);
+    expect(() => O.slerpInto(A, B, 1.25)).toThrow(/^t must lie in \[0, 1\], got 1\.25$/);
+    expect(() => O.slerpInto(A, B, new Float32Array([0, 1, -0.5, 0]))).toThrow(/^t\[2\] must lie in \[0, 1\], got -0\.5$/);
+    A.view[2] = 3e18;
+    expect(() => O.mulInto(A, B)).toThrow(/^a\.view\[2\] must lie in \[-1\.15\d*e18, 1\.15\d*e18\] \(products of larger components overflow 32-bit floats\)/);
+    A.view[2] = 0;
+    expect(Array.from(O.view)).toEqual(before);
+    for (const [bad, what] of [[new Float32Array(16), 'a Float32Array'], [null, 'null'], [undefined, 'undefined'], [{ id: 1e9 }, 'a Object'], [3, 'number']] as const) {
+      const e = (() => {
+        try {
+          O.slerpInto(bad as unknown as m.QuatBuffer, B, 0.5);
+        } catch (x) {
+          return x as Error & { argument?: string; code?: string };
+        }
+        throw new Error('no error');
+      })();
+      expect(e.message).toBe(`a must be a QuatBuffer (not freed), got ${what}`);
+      expect([e.argument, e.code]).toEqual(['a', 'not-a-quat-buffer']);
+    }
     short.free();
     expect(() => short.length).toThrow(Error);
+    // A freed buffer is no longer one: its id names nothing.
+    expect(() => O.slerpInto(A, short, 0.5)).toThrow(/^b must be a QuatBuffer \(not freed\)/);
   });
 });

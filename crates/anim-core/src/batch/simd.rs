@@ -103,16 +103,17 @@ pub(super) fn slerp_block(a: &[f32], b: &[f32], t: [f32; BLOCK], out: &mut [f32]
     mix(&k, kct, kcd, out, 48);
 }
 
-/// Whether every float of `d` is finite, as the portable `all_finite` in `batch.rs` (sums of `x·0`), in
-/// `simd128`: the size-optimised build does not vectorise the portable form.
-pub(super) fn all_finite(d: &[f32]) -> bool {
+/// Whether `x·scale` is finite for every float `x` of `d`, as the portable `all_finite` in `batch.rs`
+/// (sums of `x·scale·0`), in `simd128`: the size-optimised build does not vectorise the portable form.
+pub(super) fn all_finite(d: &[f32], scale: f32) -> bool {
     let zero = f32x4_splat(0.0);
+    let s = f32x4_splat(scale);
     let mut acc = zero;
     let mut chunks = d.chunks_exact(4);
     for c in &mut chunks {
         // SAFETY: `c` is four floats; v128_load has no alignment requirement.
         let v = unsafe { v128_load(c.as_ptr().cast()) };
-        acc = f32x4_add(acc, f32x4_mul(v, zero));
+        acc = f32x4_add(acc, f32x4_mul(f32x4_mul(v, s), zero));
     }
-    chunks.remainder().iter().all(|x| x.is_finite()) && i32x4_all_true(f32x4_eq(acc, zero))
+    chunks.remainder().iter().all(|x| (x * scale).is_finite()) && i32x4_all_true(f32x4_eq(acc, zero))
 }

@@ -26,8 +26,10 @@ fn out_array(name: &str, v: &JsValue, len: usize) -> Result<js_sys::Float32Array
     Ok(out)
 }
 
+/// Quaternions: whole ones, every component finite and within ±`batch::MAX_COMPONENT` (one vectorised pass).
 fn quats(name: &str, v: &JsValue) -> Result<Vec<f32>, JsValue> {
-    let d = read(name, v)?;
+    let d = args::f32_array(name, v)?.to_vec();
+    args::batch_components(name, &d)?;
     args::whole_items(name, d.len(), 4, "quaternion")?;
     Ok(d)
 }
@@ -51,7 +53,7 @@ type Pair = (Vec<f32>, Vec<f32>, js_sys::Float32Array, Vec<f32>);
 /// The quaternion arrays `a`, `b` (4n floats each), the output array (4n), and a zeroed result buffer.
 fn pair(a: &JsValue, b: &JsValue, out: &JsValue) -> Result<Pair, JsValue> {
     let a = quats("a", a)?;
-    let b = read("b", b)?;
+    let b = quats("b", b)?;
     same_len("b", &b, a.len())?;
     let out = out_array("out", out, a.len())?;
     let result = vec![0.0f32; a.len()];
@@ -60,18 +62,19 @@ fn pair(a: &JsValue, b: &JsValue, out: &JsValue) -> Result<Pair, JsValue> {
 
 /// `n` slerps **by the shortest arc** (each `b[i]` flipped to `−b[i]` when `a[i]·b[i] < 0`, unlike
 /// [`crate::math::interp::slerp`], the slide's formula) into `out`: `t` one number for all, or a
-/// `Float32Array` of `n`.
+/// `Float32Array` of `n`, each in `[0, 1]`. Components must lie within ±1.15e18 (`batch::MAX_COMPONENT`).
 #[wasm_bindgen(js_name = slerpBatch)]
 pub fn slerp_batch(a: F32Array, b: F32Array, t: NumberOrF32Array, out: F32Array) -> Result<(), JsValue> {
     let (a, b, out, mut result) = pair(&a, &b, &out)?;
     if let Some(t) = t.as_f64() {
-        let t = args::number("t", t)? as f32;
+        let t = args::in_range("t", t, 0.0, 1.0)? as f32;
         batch::slerp(&a, &b, t, &mut result).map_err(|e| args::core_error("a", e))?;
     } else {
         if !t.is_instance_of::<js_sys::Float32Array>() {
             return Err(args::fail("t", "not-a-number-or-float32array", "t must be a number or a Float32Array", &[]));
         }
         let ts = read("t", &t)?;
+        args::fractions("t", &ts)?;
         if ts.len() * 4 != a.len() {
             return Err(args::fail(
                 "t",
@@ -87,11 +90,12 @@ pub fn slerp_batch(a: F32Array, b: F32Array, t: NumberOrF32Array, out: F32Array)
 }
 
 /// `n` normalised lerps **by the shortest arc** (with the same flip as [`slerp_batch`], unlike
-/// [`crate::math::interp::nlerp`]) into `out`.
+/// [`crate::math::interp::nlerp`]) into `out`; `t` in `[0, 1]`.
 #[wasm_bindgen(js_name = nlerpBatch)]
 pub fn nlerp_batch(a: F32Array, b: F32Array, t: f64, out: F32Array) -> Result<(), JsValue> {
     let (a, b, out, mut result) = pair(&a, &b, &out)?;
-    batch::nlerp(&a, &b, args::number("t", t)? as f32, &mut result).map_err(|e| args::core_error("a", e))?;
+    batch::nlerp(&a, &b, args::in_range("t", t, 0.0, 1.0)? as f32, &mut result)
+        .map_err(|e| args::core_error("a", e))?;
     write(&out, &result);
     Ok(())
 }

@@ -129,13 +129,19 @@ pub fn wrap_angle(a: f64) -> Result<f64, JsValue> {
 /// Naive angle interpolation `a + (b − a)·t`.
 #[wasm_bindgen(js_name = lerpAngleNaive)]
 pub fn lerp_angle_naive(a: f64, b: f64, t: f64) -> Result<f64, JsValue> {
-    Ok(euler::lerp_angle_naive(args::number("a", a)?, args::number("b", b)?, args::number("t", t)?))
+    args::finite_number(
+        "a, b, t",
+        euler::lerp_angle_naive(args::number("a", a)?, args::number("b", b)?, args::number("t", t)?),
+    )
 }
 
 /// Wrap-aware angle interpolation: the short way round (170° → −170° turns 20°).
 #[wasm_bindgen(js_name = lerpAngleShortest)]
 pub fn lerp_angle_shortest(a: f64, b: f64, t: f64) -> Result<f64, JsValue> {
-    Ok(euler::lerp_angle_shortest(args::number("a", a)?, args::number("b", b)?, args::number("t", t)?))
+    args::finite_number(
+        "a, b, t",
+        euler::lerp_angle_shortest(args::number("a", a)?, args::number("b", b)?, args::number("t", t)?),
+    )
 }
 
 /// Slide 12's "Euler interpolation": each of yaw, pitch, roll interpolated on its own (no wrapping),
@@ -143,7 +149,8 @@ pub fn lerp_angle_shortest(a: f64, b: f64, t: f64) -> Result<f64, JsValue> {
 #[wasm_bindgen(js_name = lerpYpr)]
 pub fn lerp_ypr(a: NumberArray, b: NumberArray, t: f64) -> Result<Vec<f64>, JsValue> {
     let (a, b) = (args::numbers("a", &a, 3)?, args::numbers("b", &b, 3)?);
-    Ok(ypr_out(euler::lerp_ypr(Ypr::new(a[0], a[1], a[2]), Ypr::new(b[0], b[1], b[2]), args::number("t", t)?)))
+    let r = euler::lerp_ypr(Ypr::new(a[0], a[1], a[2]), Ypr::new(b[0], b[1], b[2]), args::number("t", t)?);
+    args::finite("a, b, t", ypr_out(r))
 }
 
 /// The orientations of the gimbal rings of a yaw/pitch/roll triple, outermost (yaw) first: 12 numbers,

@@ -10,7 +10,7 @@ use wasm_bindgen::prelude::*;
 pub fn follow_step(c: NumberOrArray, target: NumberOrArray, alpha: f64) -> Result<JsValue, JsValue> {
     let alpha = args::in_range("alpha", alpha, 0.0, 1.0)?;
     let (p, scalar) = args::points(&[("c", &c), ("target", &target)])?;
-    args::map_components(&p, scalar, |x| Ok(follow::step(x[0], x[1], alpha)))
+    args::map_components("c, target", &p, scalar, |x| Ok(follow::step(x[0], x[1], alpha)))
 }
 
 /// Slide 7: `(1 − α)·(2c − cPrev) + α·target`, `α ∈ [0, 1]`.
@@ -23,7 +23,7 @@ pub fn follow_step_predictive(
 ) -> Result<JsValue, JsValue> {
     let alpha = args::in_range("alpha", alpha, 0.0, 1.0)?;
     let (p, scalar) = args::points(&[("cPrev", &c_prev), ("c", &c), ("target", &target)])?;
-    args::map_components(&p, scalar, |x| Ok(follow::step_predictive(x[0], x[1], x[2], alpha)))
+    args::map_components("cPrev, c, target", &p, scalar, |x| Ok(follow::step_predictive(x[0], x[1], x[2], alpha)))
 }
 
 /// `α = 1 − exp(−dt/τ)`: the same smoothing at every frame rate (τ and dt in seconds, both > 0).
@@ -102,7 +102,8 @@ pub fn follow_target(
         "stop" => follow::TargetPath::StopAndGo,
         _ => follow::TargetPath::Drawn(&points),
     };
-    Ok(args::out_vec3(follow::target_position(path, t, period)))
+    // t/period is the phase: a tiny period overflows it.
+    args::finite("t, period", args::out_vec3(follow::target_position(path, t, period)))
 }
 
 /// The distance from camera to target after each step, `‖c_{i+1} − T_{i+1}‖`: `cameras` as
@@ -115,7 +116,8 @@ pub fn follow_lag_distances(cameras: NumberArray, targets: NumberArray) -> Resul
         Ok(n.chunks_exact(3).map(|c| DVec3::new(c[0], c[1], c[2])).collect())
     };
     let (c, t) = (vecs("cameras", &cameras)?, vecs("targets", &targets)?);
-    follow::lag_distances(&c, &t).map_err(|e| args::core_error("cameras", e))
+    let lags = follow::lag_distances(&c, &t).map_err(|e| args::core_error("cameras", e))?;
+    args::finite("cameras, targets", lags)
 }
 
 /// The orientation of a target flying nose first (+z) along `velocity`; the identity at rest.

@@ -8,13 +8,13 @@ use wasm_bindgen::prelude::*;
 /// `[H0(u), H1(u), H2(u), H3(u)]`, the Hermite basis of slide 5.
 #[wasm_bindgen(js_name = hermiteBasis)]
 pub fn hermite_basis(u: f64) -> Result<Vec<f64>, JsValue> {
-    Ok(hermite::basis(args::number("u", u)?).to_vec())
+    args::finite("u", hermite::basis(args::number("u", u)?).to_vec())
 }
 
 /// `[H0'(u), H1'(u), H2'(u), H3'(u)]`, the derivatives of the basis.
 #[wasm_bindgen(js_name = hermiteBasisDerivative)]
 pub fn hermite_basis_derivative(u: f64) -> Result<Vec<f64>, JsValue> {
-    Ok(hermite::basis_derivative(args::number("u", u)?).to_vec())
+    args::finite("u", hermite::basis_derivative(args::number("u", u)?).to_vec())
 }
 
 /// The Hermite curve `x0·H0(u) + v0·H1(u) + v1·H2(u) + x1·H3(u)`.
@@ -55,7 +55,8 @@ fn ease(
     // anim-core checks the interval (u1 > u0) and says so with AnimError::EmptyInterval.
     let (u0, u1, u) = (args::number("u0", u0)?, args::number("u1", u1)?, args::number("u", u)?);
     let (p, scalar) = args::points(&[("p0", p0), ("v0", v0), ("p1", p1)])?;
-    args::map_components(&p, scalar, |c| f(c[0], c[1], c[2], u0, u1, u).map_err(|e| args::core_error("u1", e)))
+    let names = "p0, v0, p1, u0, u1, u";
+    args::map_components(names, &p, scalar, |c| f(c[0], c[1], c[2], u0, u1, u).map_err(|e| args::core_error("u1", e)))
 }
 
 /// The velocity of [`ease_in`] at `u` (per unit of `u`).
@@ -114,7 +115,8 @@ fn curve_point(
 ) -> Result<JsValue, JsValue> {
     let u = args::number("u", u)?;
     let (p, scalar) = args::points(&points)?;
-    args::map_components(&p, scalar, |c| Ok(f(c[0], c[1], c[2], c[3], u)))
+    let names = format!("{}, {}, {}, {}, u", points[0].0, points[1].0, points[2].0, points[3].0);
+    args::map_components(&names, &p, scalar, |c| Ok(f(c[0], c[1], c[2], c[3], u)))
 }
 
 /// Four points of one shape turned into four others, component by component (between Hermite data and
@@ -123,9 +125,10 @@ type Convert4 = fn(f64, f64, f64, f64) -> (f64, f64, f64, f64);
 
 fn convert(points: [(&str, &JsValue); 4], f: Convert4) -> Result<js_sys::Array, JsValue> {
     let (p, scalar) = args::points(&points)?;
+    let names = format!("{}, {}, {}, {}", points[0].0, points[1].0, points[2].0, points[3].0);
     let out = js_sys::Array::new();
     for k in 0..4 {
-        out.push(&args::map_components(&p, scalar, |c| {
+        out.push(&args::map_components(&names, &p, scalar, |c| {
             let r = f(c[0], c[1], c[2], c[3]);
             Ok([r.0, r.1, r.2, r.3][k])
         })?);

@@ -14,7 +14,7 @@ macro_rules! interpolation {
             t: f64,
         ) -> Result<Vec<f64>, JsValue> {
             let (a, b) = ($check("a", &a)?, $check("b", &b)?);
-            Ok(out_quat($f(a, b, args::number("t", t)?)))
+            args::finite("a, b, t", out_quat($f(a, b, args::number("t", t)?)))
         }
     };
 }
@@ -32,13 +32,14 @@ interpolation!(/// Slerp by the shortest arc (`b` replaced by `−b` when `a·b 
 #[wasm_bindgen]
 pub fn squad(q1: NumberArray, s1: NumberArray, s2: NumberArray, q2: NumberArray, t: f64) -> Result<Vec<f64>, JsValue> {
     let q = |n, v| args::nonzero_quaternion(n, v);
-    Ok(out_quat(interp::squad(q("q1", &q1)?, q("s1", &s1)?, q("s2", &s2)?, q("q2", &q2)?, args::number("t", t)?)))
+    let r = interp::squad(q("q1", &q1)?, q("s1", &s1)?, q("s2", &s2)?, q("q2", &q2)?, args::number("t", t)?);
+    args::finite("q1, s1, s2, q2, t", out_quat(r))
 }
 
 /// Squad's inner control at key `q` between `prev` and `next` (evenly spaced keys).
 #[wasm_bindgen(js_name = squadControl)]
 pub fn squad_control(prev: NumberArray, q: NumberArray, next: NumberArray) -> Result<Vec<f64>, JsValue> {
-    let n = |name, v| args::nonzero_quaternion(name, v).map(|q| q.normalize());
+    let n = |name, v| args::unit_quaternion(name, v);
     Ok(out_quat(interp::squad_control(n("prev", &prev)?, n("q", &q)?, n("next", &next)?)))
 }
 
@@ -66,21 +67,21 @@ pub fn angular_speed(samples: NumberArray, dt: f64) -> Result<Vec<f64>, JsValue>
             &[("index", ErrorParam::Count(i))],
         ));
     }
-    Ok(interp::angular_speed(&qs, dt))
+    args::finite("samples, dt", interp::angular_speed(&qs, dt))
 }
 
 /// `φ` in `[0, π]`, the 4D angle between unit quaternions `a` and `b` (slide 18: `cos φ = a·b`); not the
 /// rotation angle, which [`crate::math::quat::rotation_angle_between`] gives.
 #[wasm_bindgen(js_name = quatAngle4d)]
 pub fn quat_angle_4d(a: NumberArray, b: NumberArray) -> Result<f64, JsValue> {
-    let unit = |n, v| args::nonzero_quaternion(n, v).map(|q| q.normalize());
+    let unit = |n, v| args::unit_quaternion(n, v);
     Ok(interp::angle_4d(unit("a", &a)?, unit("b", &b)?))
 }
 
 /// The 4D dot product `a·b` (slide 18's `cos φ` for unit quaternions).
 #[wasm_bindgen(js_name = quatDot)]
 pub fn quat_dot(a: NumberArray, b: NumberArray) -> Result<f64, JsValue> {
-    Ok(quat::dot(args::quaternion("a", &a)?, args::quaternion("b", &b)?))
+    args::finite_number("a, b", quat::dot(args::quaternion("a", &a)?, args::quaternion("b", &b)?))
 }
 
 /// The end slerp by the shortest arc goes to: `b`, or `−b` when `a·b < 0` (the same rotation).
@@ -94,7 +95,7 @@ pub fn shortest_end(a: NumberArray, b: NumberArray) -> Result<Vec<f64>, JsValue>
 /// where the formula is 0/0.
 #[wasm_bindgen(js_name = slerpWeights)]
 pub fn slerp_weights(a: NumberArray, b: NumberArray, t: f64) -> Result<Vec<f64>, JsValue> {
-    let (a, b) = (args::nonzero_quaternion("a", &a)?.normalize(), args::nonzero_quaternion("b", &b)?.normalize());
+    let (a, b) = (args::unit_quaternion("a", &a)?, args::unit_quaternion("b", &b)?);
     let (wa, wb) = interp::slerp_weights(a, b, args::number("t", t)?).ok_or_else(|| {
         args::fail(
             "b",

@@ -58,7 +58,7 @@ pub fn is_rotation(m: NumberArray, tolerance: Option<f64>) -> Result<bool, JsVal
 /// The determinant of a 3×3 matrix.
 #[wasm_bindgen(js_name = mat3Determinant)]
 pub fn mat3_determinant(m: NumberArray) -> Result<f64, JsValue> {
-    Ok(args::matrix("m", &m)?.determinant())
+    args::finite_number("m", args::matrix("m", &m)?.determinant())
 }
 
 /// `{ q, m }`: the rotation nearest to any matrix (Frobenius norm), as quaternion (w ≥ 0) and matrix.
@@ -76,7 +76,9 @@ pub fn nearest_rotation(m: NumberArray) -> Result<JsValue, JsValue> {
 pub fn mat3_defect(m: NumberArray) -> Result<JsValue, JsValue> {
     let m = args::matrix("m", &m)?;
     let (e, det) = matrix::rotation_defect(&m);
-    let lengths: Vec<f64> = (0..3).map(|c| m.col(c).length()).collect();
+    let e = args::finite_number("m", e)?;
+    let det = args::finite_number("m", det)?;
+    let lengths = args::finite("m", (0..3).map(|c| m.col(c).length()).collect())?;
     let obj = js_sys::Object::new();
     js_sys::Reflect::set(&obj, &"orthogonality".into(), &e.into())?;
     js_sys::Reflect::set(&obj, &"determinant".into(), &det.into())?;
@@ -87,5 +89,5 @@ pub fn mat3_defect(m: NumberArray) -> Result<JsValue, JsValue> {
 /// Slide 9's naive average `(A + B)/2` of two matrices (9 numbers row-major each); not a rotation in general.
 #[wasm_bindgen(js_name = mat3Average)]
 pub fn mat3_average(a: NumberArray, b: NumberArray) -> Result<Vec<f64>, JsValue> {
-    Ok(out_mat3(matrix::average(&args::matrix("a", &a)?, &args::matrix("b", &b)?)))
+    args::finite("a, b", out_mat3(matrix::average(&args::matrix("a", &a)?, &args::matrix("b", &b)?)))
 }

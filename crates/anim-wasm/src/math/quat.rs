@@ -32,7 +32,7 @@ macro_rules! binary {
             a: NumberArray,
             b: NumberArray,
         ) -> Result<Vec<f64>, JsValue> {
-            Ok(out_quat($f(args::quaternion("a", &a)?, args::quaternion("b", &b)?)))
+            args::finite("a, b", out_quat($f(args::quaternion("a", &a)?, args::quaternion("b", &b)?)))
         }
     };
 }
@@ -53,7 +53,7 @@ pub fn quat_conj(q: NumberArray) -> Result<Vec<f64>, JsValue> {
 /// The norm `‖q‖`.
 #[wasm_bindgen(js_name = quatNorm)]
 pub fn quat_norm(q: NumberArray) -> Result<f64, JsValue> {
-    Ok(quat::norm(args::quaternion("q", &q)?))
+    args::finite_number("q", quat::norm(args::quaternion("q", &q)?))
 }
 
 /// The inverse `q* / ‖q‖²`; throws for a zero quaternion.
@@ -68,7 +68,8 @@ pub fn quat_inv(q: NumberArray) -> Result<Vec<f64>, JsValue> {
 pub fn quat_rotate(q: NumberArray, v: NumberArray) -> Result<Vec<f64>, JsValue> {
     let q = args::nonzero_quaternion("q", &q)?;
     let v = args::vector("v", &v)?;
-    quat::rotate(q, v).map(out_vec3).map_err(|e| args::core_error("q", e))
+    let r = quat::rotate(q, v).map(out_vec3).map_err(|e| args::core_error("q", e))?;
+    args::finite("v", r)
 }
 
 /// The angle (radians, [0, π]) of the rotation from `a` to `b`, with `q` and `−q` as one.

@@ -90,7 +90,12 @@ fn v3(s: &[f64; LEN], at: usize) -> DVec3 {
     DVec3::new(s[at], s[at + 1], s[at + 2])
 }
 
+/// Writes the results, or refuses (`None`) when one is not finite: there the documented function throws its
+/// `overflow` error.
 fn put(s: &mut [f64; LEN], values: &[f64]) -> Option<usize> {
+    if !values.iter().all(|x| x.is_finite()) {
+        return None;
+    }
     s[OUT..OUT + values.len()].copy_from_slice(values);
     Some(values.len())
 }
