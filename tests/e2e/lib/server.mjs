@@ -17,7 +17,8 @@ const TYPES = {
 /** Serves `root` at `http://127.0.0.1:<port>/<prefix>`; resolves to { url, close, requests }. */
 export async function serve(root, prefix = '/') {
   const requests = [];
-  const server = createServer(async (req, res) => {
+  // Request lines up to 1 MB (Node's default is 16 kB): the input tests open links with 100 kB values.
+  const server = createServer({ maxHeaderSize: 1 << 20 }, async (req, res) => {
     const url = new URL(req.url ?? '/', 'http://x');
     requests.push({ path: url.pathname, at: Date.now() });
     if (!url.pathname.startsWith(prefix)) {

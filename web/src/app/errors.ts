@@ -39,6 +39,8 @@ const TEXTS: Record<string, { pl: Text; en: Text }> = {
   'empty-interval': { pl: (_a, p) => `przedział [${n(p.u0)}, ${n(p.u1)}] jest pusty: u₁ musi być większe od u₀`, en: (_a, p) => `the interval [${n(p.u0)}, ${n(p.u1)}] is empty: u₁ must be greater than u₀` },
   'out-of-range': { pl: (a, p) => `${a} = ${n(p.value)} leży poza ${n(p.range)}`, en: (a, p) => `${a} = ${n(p.value)} is outside ${n(p.range)}` },
   unreadable: { pl: (_a, p) => `nie rozumiem „${n(p.text)}”`, en: (_a, p) => `cannot read “${n(p.text)}”` },
+  'json-too-large': { pl: (_a, p) => `tekst ma ${n(p.length)} znaków, więcej niż ${n(p.max)}`, en: (_a, p) => `the text has ${n(p.length)} characters, more than ${n(p.max)}` },
+  'json-file-too-large': { pl: (_a, p) => `plik ma ${n(p.length)} bajtów, więcej niż ${n(p.max)}`, en: (_a, p) => `the file has ${n(p.length)} bytes, more than ${n(p.max)}` },
   'json-syntax': { pl: () => 'to nie jest poprawny JSON', en: () => 'this is not valid JSON' },
   'json-not-object': { pl: () => 'oczekiwano obiektu JSON', en: () => 'expected a JSON object' },
   'json-format': { pl: () => 'pole format musi mieć wartość "animation-basics-keyframes"', en: () => 'format must be "animation-basics-keyframes"' },

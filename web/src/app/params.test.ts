@@ -35,4 +35,10 @@ describe('page parameters', () => {
     expect(formatParam(120)).toBe('120');
     expect(formatParam(-0.33333333, 4)).toBe('-0.3333');
   });
+
+  test('formatParam of a tiny negative is "0", not "-0" (which would read back as −0 and change the link)', () => {
+    expect(formatParam(-5e-324, 2)).toBe('0');
+    expect(formatParam(-0.004, 2)).toBe('0');
+    expect(formatParam(-0)).toBe('0');
+  });
 });

@@ -142,10 +142,12 @@ export function readNumber(p: URLSearchParams, key: string, def: number, min: nu
   return readNumbers(p, key, [def], min, max, invalid)[0] ?? def;
 }
 
-/** Shortest decimal text of `v` with at most `digits` decimals (no trailing zeros). */
+/** Shortest decimal text of `v` with at most `digits` decimals (no trailing zeros; `0` for what rounds to ±0). */
 export function formatParam(v: number, digits = 4): string {
   const s = v.toFixed(digits);
-  return s.includes('.') ? s.replace(/\.?0+$/, '') : s;
+  const short = s.includes('.') ? s.replace(/\.?0+$/, '') : s;
+  // A tiny negative rounds to "-0.00": written as "-0", it would read back as −0 and be written "0".
+  return short === '-0' ? '0' : short;
 }
 
 /** The query string for the page: shared parameters plus the demo's own state, in a stable order. */

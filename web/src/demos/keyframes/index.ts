@@ -12,7 +12,7 @@ import { errorText } from '../../app/errors';
 import type { DemoContext } from '../types';
 import { S } from './strings';
 import { readState, writeState } from './state';
-import { ORIENTATION_MODES, POSITION_MODES, fromJson, segmentAt, sortKeys, timesDistinct, toJson, type Animation } from './model';
+import { MAX_JSON_CHARS, ORIENTATION_MODES, POSITION_MODES, checkFileSize, fromJson, segmentAt, sortKeys, timesDistinct, toJson, type Animation } from './model';
 
 export async function mount(ctx: DemoContext): Promise<void> {
   const { m, s, state: initial } = begin(ctx, S, readState);
@@ -27,7 +27,10 @@ export async function mount(ctx: DemoContext): Promise<void> {
   const formulaBox = h('div', { 'data-value': 'segment-formulas' });
   const message = h('p', { class: 'note', role: 'status' });
   const jsonOut = h('textarea', { rows: 8, readonly: true, 'aria-label': s('exportJson'), class: 'json' });
-  const jsonIn = h('textarea', { rows: 6, 'aria-label': s('importJson'), class: 'json' });
+  // One character over the import's limit: a longer paste is cut there by the browser (maxlength), and
+  // the import then says "too long" instead of "not JSON" about a file that was merely cut.
+  const jsonIn = h('textarea', { rows: 6, 'aria-label': s('importJson'), class: 'json', maxlength: String(MAX_JSON_CHARS + 1) });
+  const fileIn = h('input', { type: 'file', accept: '.json,application/json', 'aria-label': s('importFile'), 'data-action': 'import-file' });
 
   const track = () => {
     const keys = sortKeys(anim.keys);
@@ -192,9 +195,14 @@ export async function mount(ctx: DemoContext): Promise<void> {
     selected = Math.max(0, selected - 1);
     update();
   }, { 'data-action': 'remove-key' });
-  const loadB = button(s('load'), () => {
+  /** Says in the page's language why nothing was loaded (the animation stays as it was). */
+  const refuse = (e: unknown) => {
+    message.textContent = `${s('importError')}${errorText(e, ctx.page.lang)}`;
+  };
+  /** Replaces the animation by the one in `text`, or refuses it. */
+  const load = (text: string) => {
     try {
-      anim = fromJson(jsonIn.value);
+      anim = fromJson(text);
       selected = 0;
       t = Math.min(t, anim.duration);
       posSel.value = anim.position;
@@ -202,9 +210,23 @@ export async function mount(ctx: DemoContext): Promise<void> {
       message.textContent = s('imported');
       update();
     } catch (e) {
-      message.textContent = `${s('importError')}${errorText(e, ctx.page.lang)}`;
+      refuse(e);
     }
-  }, { 'data-action': 'import' });
+  };
+  const loadB = button(s('load'), () => load(jsonIn.value), { 'data-action': 'import' });
+  fileIn.addEventListener('change', () => {
+    const file = fileIn.files?.[0];
+    fileIn.value = '';
+    if (!file) return;
+    // The size first: a 100 MB file is refused without reading a byte of it.
+    try {
+      checkFileSize(file.size);
+    } catch (e) {
+      refuse(e);
+      return;
+    }
+    file.text().then(load, refuse);
+  });
 
   layout(ctx, s('title'), s('lead'), [
     fieldset(s('time'), tSlider.element, play, h('label', {}, s('posMode'), ' ', posSel), h('label', {}, s('oriMode'), ' ', oriSel), values),
@@ -215,7 +237,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
     h('figure', {}, h('h2', {}, s('formulas')), formulaBox),
     h('div', { class: 'plots' },
       h('figure', {}, h('h2', {}, s('exportJson')), jsonOut),
-      h('figure', {}, h('h2', {}, s('importJson')), jsonIn, loadB)),
+      h('figure', {}, h('h2', {}, s('importJson')), jsonIn, h('div', { class: 'row' }, loadB, h('label', { class: 'file' }, s('importFile'), ' ', fileIn)))),
   ]);
   update();
   await view;

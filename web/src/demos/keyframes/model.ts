@@ -73,8 +73,28 @@ const triple = (v: unknown, what: string): [number, number, number] => {
   return [v[0], v[1], v[2]];
 };
 
+/**
+ * The longest JSON text the import reads: 1,000,000 characters. The largest animation it accepts (100
+ * keys, every number at full precision, indented) is about 40 kB; a longer text is refused before
+ * `JSON.parse` is called, so a pasted 100 MB file costs one length check, not a frozen tab.
+ */
+export const MAX_JSON_CHARS = 1_000_000;
+
+/**
+ * Throws the `json-file-too-large` error for a file of more than [`MAX_JSON_CHARS`] bytes (a UTF-8 file
+ * has at least as many bytes as characters, so no file this size could be read), checked before reading.
+ */
+export function checkFileSize(bytes: number): void {
+  if (bytes > MAX_JSON_CHARS) {
+    throw importError('json-file-too-large', `the file has ${bytes} bytes, more than ${MAX_JSON_CHARS}`, { length: bytes, max: MAX_JSON_CHARS });
+  }
+}
+
 /** Parses exported JSON; throws an Error saying what is wrong (the current animation stays as it was). */
 export function fromJson(text: string): Animation {
+  if (text.length > MAX_JSON_CHARS) {
+    throw importError('json-too-large', `the text has ${text.length} characters, more than ${MAX_JSON_CHARS}`, { length: text.length, max: MAX_JSON_CHARS });
+  }
   let d: unknown;
   try {
     d = JSON.parse(text);
