@@ -1,6 +1,7 @@
 // Pieces every demo uses: the page layout, yaw/pitch/roll sliders, readouts, play/pause, formatting.
 
 import { t as tr, type StringKey } from '../app/i18n';
+import { summarizeBodies } from '../gpu/summary';
 import { View3D, type CameraPose } from '../gpu/view3d';
 import { button, slider, type Slider } from '../ui/controls';
 import { h, replaceChildren } from '../ui/dom';
@@ -49,6 +50,7 @@ export function view3d(ctx: DemoContext, label: string, opts: { camera?: CameraP
     backends: ctx.backends,
     lang: ctx.page.lang,
     label,
+    summarize: (bodies) => summarizeBodies(bodies, ctx.page.lang, (q) => ctx.math.quatToYpr(q)),
     onFirstFrame: () => ctx.markReady(),
     ...(opts.camera ? { camera: opts.camera } : {}),
     ...(opts.grid === undefined ? {} : { grid: opts.grid }),

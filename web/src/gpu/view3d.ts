@@ -8,6 +8,7 @@ import { lastPanic, loadRenderModule, type Backend } from '../app/runtime';
 import { t, type Lang } from '../app/i18n';
 import { h, replaceChildren } from '../ui/dom';
 import { button } from '../ui/controls';
+import { LiveRegion } from '../ui/live';
 
 export type { Backend };
 
@@ -32,6 +33,8 @@ export interface View3DOptions {
   onFirstFrame?: (backend: Backend) => void;
   /** Accessible description of what the view shows. */
   label: string;
+  /** The scene in words (gpu/summary.ts), kept in a polite live region that follows the state. */
+  summarize?: (bodies: Float32Array) => string;
 }
 
 /** The 3D view of one demo. Create with [`View3D.mount`]; feed it bodies; it draws when asked. */
@@ -49,6 +52,8 @@ export class View3D {
   private retries = 0;
   private readonly resizeObserver = new ResizeObserver(() => this.fitCanvas());
   private readonly pointers = new Map<number, { x: number; y: number }>();
+  /** The text alternative of the picture, throttled (ui/live.ts). */
+  private readonly summary = new LiveRegion({ 'data-value': 'view-summary' });
 
   private constructor(
     private readonly host: HTMLElement,
@@ -71,6 +76,7 @@ export class View3D {
   setScene(scene: { bodies: Float32Array; lines: Float32Array }): void {
     this.bodies = scene.bodies;
     this.lines = scene.lines;
+    if (this.opts.summarize) this.summary.set(this.opts.summarize(scene.bodies));
     if (this.renderer) {
       this.renderer.setBodies(scene.bodies);
       this.renderer.setLines(scene.lines);
@@ -108,7 +114,7 @@ export class View3D {
     for (const backend of this.opts.backends) {
       // A canvas keeps the first context it gives out, so each attempt gets a fresh one.
       const canvas = h('canvas', { class: 'view3d', tabindex: 0, role: 'img', 'aria-label': this.opts.label });
-      replaceChildren(this.host, canvas);
+      replaceChildren(this.host, canvas, this.summary.element);
       this.sizeCanvas(canvas);
       try {
         const { CanvasRenderer: Renderer } = await loadRenderModule(backend);
@@ -155,6 +161,8 @@ export class View3D {
         details.length ? h('details', {}, h('summary', {}, t(this.opts.lang, 'details')), h('pre', {}, details.join('\n'))) : null,
         titleKey === 'gpuErrorTitle' ? button(t(this.opts.lang, 'retry'), () => void this.start()) : null,
       ),
+      // Without a picture the words are all there is: the summary stays.
+      this.summary.element,
     );
   }
 

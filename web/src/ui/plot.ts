@@ -1,8 +1,17 @@
 // Line plots on a 2D canvas: axes with ticks, several series, markers, a cursor, draggable handles.
-// Drawing only: the numbers come from the demo (and through it from anim-core).
+// Drawing only: the numbers come from the demo (and through it from anim-core). Handles move by pointer
+// or by keyboard (the plot is focusable: Enter picks the next handle, arrows move it, Shift ten times as
+// far), each keyboard move announced in a polite live region.
 
+import { LiveRegion } from './live';
 import { fmtShort } from './numbers';
 import { prepare2d } from './canvas2d';
+
+/** Words of the keyboard help and announcements, in the page's language (`pl` or `en`). */
+const WORDS = {
+  pl: { keys: 'Enter: następny uchwyt, strzałki: przesunięcie, z Shift dziesięć razy dalej.', handle: 'uchwyt' },
+  en: { keys: 'Enter: next handle, arrows: move it, with Shift ten times as far.', handle: 'handle' },
+} as const;
 
 export interface Series {
   xs: ArrayLike<number>;
@@ -31,8 +40,8 @@ export interface PlotSpec {
   markers?: Marker[];
   /** Vertical line at this x. */
   cursor?: number;
-  /** Arrows from (x, y) by (dx, dy), in data units. */
-  arrows?: { x: number; y: number; dx: number; dy: number; color: string; handle?: string }[];
+  /** Arrows from (x, y) by (dx, dy), in data units; a `handle` arrow is dragged by its tip. */
+  arrows?: { x: number; y: number; dx: number; dy: number; color: string; handle?: string; label?: string }[];
 }
 
 const PAD = { l: 44, r: 12, t: 12, b: 30 };
@@ -53,13 +62,20 @@ export function ticks(lo: number, hi: number, n = 5): number[] {
 export class Plot {
   private spec: PlotSpec | null = null;
   private dragging: string | null = null;
+  /** The handle the keyboard moves (shown with a ring while the plot has focus). */
+  private selected: string | null = null;
+  private live: LiveRegion | null = null;
 
   constructor(
     readonly canvas: HTMLCanvasElement,
     private readonly onDrag?: (handle: string, x: number, y: number) => void,
+    private readonly lang: 'pl' | 'en' = 'en',
   ) {
     new ResizeObserver(() => this.spec && this.draw(this.spec)).observe(canvas);
-    if (onDrag) this.bindDrag();
+    if (onDrag) {
+      this.bindDrag();
+      this.bindKeys();
+    }
   }
 
   private toPx(spec: PlotSpec, w: number, h: number) {
@@ -76,13 +92,20 @@ export class Plot {
     if (!canvas) return;
     const { g, w, h } = canvas;
     const { sx, sy } = this.toPx(spec, w, h);
+    // Forced colours (high contrast): the system's text colour for every line and word the palette would
+    // draw in greys, on whatever background the system chose.
+    const forced = typeof matchMedia === 'function' && matchMedia('(forced-colors: active)').matches;
+    const ink = forced ? getComputedStyle(this.canvas).color : '#e6e9ee';
+    const muted = forced ? ink : '#9aa4b2';
+    const gridLine = forced ? ink : '#2a313c';
+    const axis = forced ? ink : '#5b6472';
     // Where each handle is drawn (CSS px from the canvas's top left), for tests and tools that drag them.
     if (this.onDrag) {
       this.canvas.dataset.handles = JSON.stringify(Object.fromEntries(this.handles().map((hd) => [hd.id, [Math.round(sx(hd.x)), Math.round(sy(hd.y))]])));
     }
     g.font = '11px system-ui, sans-serif';
-    g.strokeStyle = '#2a313c';
-    g.fillStyle = '#9aa4b2';
+    g.strokeStyle = gridLine;
+    g.fillStyle = muted;
     g.lineWidth = 1;
     for (const t of ticks(spec.x[0], spec.x[1])) {
       g.beginPath(); g.moveTo(sx(t), PAD.t); g.lineTo(sx(t), h - PAD.b); g.stroke();
@@ -92,7 +115,7 @@ export class Plot {
       g.beginPath(); g.moveTo(PAD.l, sy(t)); g.lineTo(w - PAD.r, sy(t)); g.stroke();
       g.textAlign = 'right'; g.fillText(fmtShort(t), PAD.l - 5, sy(t) + 4);
     }
-    g.strokeStyle = '#5b6472';
+    g.strokeStyle = axis;
     if (spec.y[0] < 0 && spec.y[1] > 0) { g.beginPath(); g.moveTo(PAD.l, sy(0)); g.lineTo(w - PAD.r, sy(0)); g.stroke(); }
     if (spec.xLabel) { g.textAlign = 'right'; g.fillText(spec.xLabel, w - PAD.r, h - 3); }
     if (spec.yLabel) { g.textAlign = 'left'; g.fillText(spec.yLabel, 4, 10); }
@@ -122,28 +145,86 @@ export class Plot {
       g.lineTo(x1 - 9 * Math.cos(ang + 0.4), y1 - 9 * Math.sin(ang + 0.4)); g.fill();
       if (a.handle) { g.beginPath(); g.arc(x1, y1, 7, 0, 2 * Math.PI); g.stroke(); }
     }
+    const focused = this.onDrag && document.activeElement === this.canvas;
+    const picked = focused ? this.handles().find((hd) => hd.id === this.selected) : undefined;
+    if (picked) {
+      g.strokeStyle = '#f08c1a'; g.lineWidth = 2.5;
+      g.beginPath(); g.arc(sx(picked.x), sy(picked.y), 12, 0, 2 * Math.PI); g.stroke();
+    }
     for (const m of spec.markers ?? []) {
       g.fillStyle = m.color;
       g.beginPath(); g.arc(sx(m.x), sy(m.y), m.handle ? 6 : 4, 0, 2 * Math.PI); g.fill();
-      if (m.handle) { g.strokeStyle = '#e6e9ee'; g.lineWidth = 1.5; g.beginPath(); g.arc(sx(m.x), sy(m.y), 9, 0, 2 * Math.PI); g.stroke(); }
-      if (m.label) { g.fillStyle = '#e6e9ee'; g.textAlign = 'left'; g.fillText(m.label, sx(m.x) + 8, sy(m.y) - 8); }
+      if (m.handle) { g.strokeStyle = ink; g.lineWidth = 1.5; g.beginPath(); g.arc(sx(m.x), sy(m.y), 9, 0, 2 * Math.PI); g.stroke(); }
+      if (m.label) { g.fillStyle = ink; g.textAlign = 'left'; g.fillText(m.label, sx(m.x) + 8, sy(m.y) - 8); }
     }
     g.restore();
     let lx = PAD.l + 6;
     for (const s of spec.series.filter((s) => s.label)) {
       g.fillStyle = s.color; g.fillRect(lx, PAD.t + 4, 14, 3);
-      g.fillStyle = '#e6e9ee'; g.textAlign = 'left'; g.fillText(s.label!, lx + 18, PAD.t + 9);
+      g.fillStyle = ink; g.textAlign = 'left'; g.fillText(s.label!, lx + 18, PAD.t + 9);
       lx += 26 + g.measureText(s.label!).width;
     }
   }
 
-  private handles(): { id: string; x: number; y: number }[] {
+  private handles(): { id: string; label: string; x: number; y: number }[] {
     const s = this.spec;
     if (!s) return [];
     return [
-      ...(s.markers ?? []).filter((m) => m.handle).map((m) => ({ id: m.handle!, x: m.x, y: m.y })),
-      ...(s.arrows ?? []).filter((a) => a.handle).map((a) => ({ id: a.handle!, x: a.x + a.dx, y: a.y + a.dy })),
+      ...(s.markers ?? []).filter((m) => m.handle).map((m) => ({ id: m.handle!, label: m.label ?? m.handle!, x: m.x, y: m.y })),
+      ...(s.arrows ?? []).filter((a) => a.handle).map((a) => ({ id: a.handle!, label: a.label ?? a.handle!, x: a.x + a.dx, y: a.y + a.dy })),
     ];
+  }
+
+  /** Where the keyboard's handle is, announced: "p₁ (handle 3 of 4): u = 0.33, 1.2". */
+  private announce(extra = ''): void {
+    const all = this.handles();
+    const i = all.findIndex((hd) => hd.id === this.selected);
+    const hd = all[i];
+    if (!hd || !this.spec) return;
+    if (!this.live) {
+      this.live = new LiveRegion({ 'data-value': 'plot-announcement' });
+      this.canvas.after(this.live.element);
+    }
+    const x = `${this.spec.xLabel ?? 'x'} = ${fmtShort(hd.x)}`;
+    const y = `${this.spec.yLabel ?? 'y'} = ${fmtShort(hd.y)}`;
+    this.live.set(`${hd.label} (${WORDS[this.lang].handle} ${i + 1}/${all.length}): ${x}, ${y}.${extra ? ` ${extra}` : ''}`);
+  }
+
+  private bindKeys(): void {
+    const c = this.canvas;
+    c.tabIndex = 0;
+    c.setAttribute('role', 'application');
+    c.setAttribute('aria-roledescription', this.lang === 'pl' ? 'wykres z uchwytami' : 'plot with handles');
+    c.setAttribute('aria-keyshortcuts', 'Enter ArrowLeft ArrowRight ArrowUp ArrowDown');
+    const redraw = () => this.spec && this.draw(this.spec);
+    c.addEventListener('focus', () => {
+      this.selected ??= this.handles()[0]?.id ?? null;
+      redraw();
+      this.announce(WORDS[this.lang].keys);
+    });
+    c.addEventListener('blur', redraw);
+    c.addEventListener('keydown', (e) => {
+      if (!this.spec) return;
+      const all = this.handles();
+      if (all.length === 0) return;
+      if (e.key === 'Enter' || e.key === ' ') {
+        e.preventDefault();
+        const i = all.findIndex((hd) => hd.id === this.selected);
+        this.selected = all[(i + (e.shiftKey ? all.length - 1 : 1)) % all.length]!.id;
+        redraw();
+        this.announce();
+        return;
+      }
+      const dir = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] }[e.key];
+      const hd = all.find((x) => x.id === this.selected);
+      if (!dir || !hd) return;
+      e.preventDefault();
+      // One step is a hundredth of the axis (Shift: a tenth), in data units, as a drag by that much would be.
+      const k = e.shiftKey ? 0.1 : 0.01;
+      const [x0, x1] = this.spec.x, [y0, y1] = this.spec.y;
+      this.onDrag?.(hd.id, hd.x + dir[0]! * k * (x1 - x0), hd.y + dir[1]! * k * (y1 - y0));
+      this.announce();
+    });
   }
 
   private bindDrag(): void {

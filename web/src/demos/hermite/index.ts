@@ -33,7 +33,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
     if (id === 'v0') { const dx = x - st[3]!; if (dx > 0.05) st[1] = clamp((y - st[0]!) / dx, -20, 20); }
     syncSliders();
     update();
-  });
+  }, ctx.page.lang);
   const speedPlot = new Plot(plotCanvas(s('speed')));
   // Drag x0, x1 (the ends), the arrows v0, v1 (the tangents) or the Bézier points p1, p2: one curve.
   const genPlot = new Plot(plotCanvas(s('genPlot')), (id, x, y) => {
@@ -45,7 +45,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
     if (id === 'p1') gen[1] = c(3 * (y - gen[0]!));
     if (id === 'p2') gen[2] = c(3 * (gen[3]! - y));
     update();
-  });
+  }, ctx.page.lang);
   const genBox = h('div', { 'data-value': 'general-formulas' });
   const tableBox = h('div', { class: 'table-box' });
   const values = h('div');
@@ -79,7 +79,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
         { x: u0 + (2 * d) / 3, y: ctrl[2]!, color: '#9cc0ff' },
         { x: u, y: m.easeIn(p0, v0, p1, u0, u1, u) as number, color: '#ffd27a' },
       ],
-      arrows: [{ x: u0, y: p0, dx: arrowLen, dy: v0 * arrowLen, color: '#46b45a', handle: 'v0' }],
+      arrows: [{ x: u0, y: p0, dx: arrowLen, dy: v0 * arrowLen, color: '#46b45a', handle: 'v0', label: 'v₀' }],
       cursor: u,
     });
     speedPlot.draw({ x: U_RANGE, y: [Math.min(-1, ...vs) * 1.1, Math.max(1, ...vs) * 1.1], xLabel: 'u', yLabel: "q'", series: [{ xs: us, ys: vs, color: '#46b45a' }], cursor: u });
@@ -125,8 +125,8 @@ export async function mount(ctx: DemoContext): Promise<void> {
         { x: gu, y: m.hermite(x0, v0, v1, x1, gu) as number, color: '#ffd27a' },
       ],
       arrows: [
-        { x: 0, y: x0, dx: L, dy: v0 * L, color: '#46b45a', handle: 'v0' },
-        { x: 1, y: x1, dx: L, dy: v1 * L, color: '#46b45a', handle: 'v1' },
+        { x: 0, y: x0, dx: L, dy: v0 * L, color: '#46b45a', handle: 'v0', label: 'v₀' },
+        { x: 1, y: x1, dx: L, dy: v1 * L, color: '#46b45a', handle: 'v1', label: 'v₁' },
       ],
       cursor: gu,
     });
@@ -171,7 +171,8 @@ export async function mount(ctx: DemoContext): Promise<void> {
   replaceChildren(tableBox, h('table', { class: 'grid-table', 'data-value': 'hermite-table' },
     h('tr', {}, h('th', {}, ''), ...['H₀', 'H₁', 'H₂', 'H₃'].map((x) => h('th', {}, x))),
     ...ends.map((r, i) => h('tr', {}, h('th', {}, rowsLabel[i]!), ...Array.from(r, (v) => h('td', {}, fmt(v, 0)))))),
-    math(formula('H_0 = (1 + 2u)(1 − u)^2,   H_1 = u(1 − u)^2,   H_2 = −u^2(1 − u),   H_3 = u^2(3 − 2u)')));
+    // Two per line: on one line the four do not fit the column and would scroll.
+    math(formula('H_0 = (1 + 2u)(1 − u)^2,   H_1 = u(1 − u)^2,')), math(formula('H_2 = −u^2(1 − u),   H_3 = u^2(3 − 2u)')));
 
   const defs: [string, number, number, number, number][] = [['p₀', 0, -8, 8, 0.1], ['v₀', 1, -20, 20, 0.1], ['p₁', 2, -8, 8, 0.1], ['u₀', 3, 0, 4, 0.05], ['u₁', 4, 0, 4, 0.05]];
   const sliders: Slider[] = defs.map(([label, i, lo, hi, step]) => slider({

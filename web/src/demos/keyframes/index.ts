@@ -6,6 +6,7 @@ import { Colors, SceneBuilder } from '../../gpu/scene';
 import { prepare2d } from '../../ui/canvas2d';
 import { button, slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
+import { LiveRegion } from '../../ui/live';
 import { DEG, begin, fieldset, fmt, fmtList, layout, player, readout, view3d, yprSliders } from '../kit';
 import { factor, formula, math, mn, quaternion } from '../../ui/mathml';
 import { errorText } from '../../app/errors';
@@ -21,7 +22,8 @@ export async function mount(ctx: DemoContext): Promise<void> {
   let selected = 0;
 
   const { host, view } = view3d(ctx, s('view'), { camera: { azimuth: 0.5, elevation: 0.55, distance: 11, fit: 4 } });
-  const timeline = h('canvas', { class: 'plot timeline', 'aria-label': s('timeline') });
+  const timeline = h('canvas', { class: 'plot timeline', 'aria-label': `${s('timeline')} ${s('timelineKeys')}`, tabindex: '0', role: 'application', 'aria-keyshortcuts': 'Enter ArrowLeft ArrowRight' });
+  const timelineLive = new LiveRegion({ 'data-value': 'timeline-announcement' });
   const keyBox = h('div');
   const values = h('div');
   const formulaBox = h('div', { 'data-value': 'segment-formulas' });
@@ -169,6 +171,34 @@ export async function mount(ctx: DemoContext): Promise<void> {
     dragKey = anim.keys.indexOf(k);
   });
   timeline.addEventListener('pointerup', () => (dragKey = null));
+  /** "Key 2 of 4 at 2.00 s", for the keyboard's moves. */
+  const announceKey = () => {
+    const k = anim.keys[selected];
+    if (k) timelineLive.set(s('keyAt').replace('{i}', String(selected + 1)).replace('{n}', String(anim.keys.length)).replace('{t}', fmt(k.time, 2)));
+  };
+  timeline.addEventListener('focus', announceKey);
+  timeline.addEventListener('keydown', (e) => {
+    if (e.key === 'Enter' || e.key === ' ') {
+      // The next key (Shift: the previous), as a click on it would select it.
+      e.preventDefault();
+      const n = anim.keys.length;
+      selected = (selected + (e.shiftKey ? n - 1 : 1)) % n;
+      update();
+      announceKey();
+      return;
+    }
+    const dir = e.key === 'ArrowLeft' ? -1 : e.key === 'ArrowRight' ? 1 : 0;
+    const k = anim.keys[selected];
+    if (!dir || !k) return;
+    e.preventDefault();
+    // As a drag by the same amount: 0.05 s a press (Shift: 0.5 s), within the animation, never onto another key.
+    const old = k.time;
+    k.time = Math.min(anim.duration, Math.max(0, Math.round((old + dir * (e.shiftKey ? 0.5 : 0.05)) * 20) / 20));
+    if (!timesDistinct(anim.keys)) k.time = old;
+    update();
+    selected = anim.keys.indexOf(k);
+    announceKey();
+  });
 
   const posSel = h('select', { name: 'position-mode', 'aria-label': s('posMode') }, ...POSITION_MODES.map((x) => h('option', { value: x, selected: anim.position === x }, s(`mode-${x}`))));
   posSel.addEventListener('change', () => { anim.position = posSel.value as Animation['position']; update(); });
@@ -233,7 +263,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
     fieldset(s('key'), h('div', { class: 'row' }, addB, removeB), message, keyBox),
   ], [
     host,
-    h('figure', {}, timeline, h('figcaption', {}, s('timeline'))),
+    h('figure', {}, timeline, timelineLive.element, h('figcaption', {}, s('timeline'), ' ', s('timelineKeys'))),
     h('figure', {}, h('h2', {}, s('formulas')), formulaBox),
     h('div', { class: 'plots' },
       h('figure', {}, h('h2', {}, s('exportJson')), jsonOut),

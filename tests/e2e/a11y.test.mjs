@@ -1,0 +1,154 @@
+// Accessibility, checked by axe-core (through @axe-core/playwright, pinned) against WCAG 2.1 A and AA on
+// the index and on every demo, in Polish and English, on its own page and in embed mode: zero violations.
+// A violation is printed with its rule, its help text and the elements it found, so that the fix is clear.
+import { describe, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { AxeBuilder } from '@axe-core/playwright';
+import { usePlayground } from './lib/app.mjs';
+import { DEMOS } from './lib/demos.mjs';
+
+const app = usePlayground();
+const TAGS = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa'];
+
+/** The violations axe finds on `page`, as readable lines (empty when there are none). */
+async function violations(page) {
+  const result = await new AxeBuilder({ page }).withTags(TAGS).analyze();
+  return result.violations.map((v) => `${v.id} (${v.impact}): ${v.help} — ${v.nodes.map((n) => n.target.join(' ')).slice(0, 5).join('; ')}`);
+}
+
+describe('axe-core, WCAG 2.1 A and AA', () => {
+  for (const lang of ['pl', 'en']) {
+    test(`the index (${lang})`, async () => {
+      const { page } = await app.page();
+      await page.goto(`${app.url}?lang=${lang}`);
+      await page.waitForSelector('.cards a[data-demo]');
+      assert.deepEqual(await violations(page), []);
+    });
+    for (const demo of Object.keys(DEMOS)) {
+      for (const embed of [false, true]) {
+        test(`${demo} (${lang}${embed ? ', embedded' : ''})`, async () => {
+          const { page } = await app.open(`demo=${demo}&lang=${lang}&backend=webgl2${embed ? '&embed=1' : ''}`);
+          assert.deepEqual(await violations(page), []);
+        });
+      }
+    }
+  }
+});
+
+/** Presses Tab until the focused element matches `selector` (at most 300 times): reachable by keyboard. */
+async function tabTo(page, selector) {
+  for (let i = 0; i < 300; i++) {
+    if (await page.evaluate((s) => document.activeElement?.matches(s) ?? false, selector)) return;
+    await page.keyboard.press('Tab');
+  }
+  throw new Error(`${selector} is not reachable with Tab`);
+}
+
+describe('every demo operated with the keyboard only', () => {
+  for (const demo of Object.keys(DEMOS)) {
+    test(`${demo}: a control moved by keys changes the numbers, and the 3D view orbits by keys`, async () => {
+      const { page } = await app.open(`demo=${demo}&lang=en&backend=webgl2`);
+      const before = await page.$$eval('.readout', (els) => els.map((e) => e.textContent).join('|'));
+      const url = page.url();
+      if (demo === 'hermite') {
+        // The general curve's handles: Enter picks the next one (x₁ after x₀), arrows move it.
+        const label = await page.locator('canvas[role="application"]').nth(1).getAttribute('aria-label');
+        await tabTo(page, `canvas[role="application"][aria-label="${label}"]`);
+        await page.keyboard.press('Enter');
+        for (let i = 0; i < 5; i++) await page.keyboard.press('ArrowUp');
+        await page.waitForFunction((u) => location.href !== u, url);
+        // The live region is throttled: the latest position arrives within its interval.
+        // (Each plot has its own, right after its canvas.)
+        await page.waitForFunction(() => /^x₁ = p₃ \(handle 2\/6\): u = 1, q = /.test(document.activeElement.nextElementSibling?.textContent ?? ''));
+      } else if (demo === 'keyframes') {
+        await tabTo(page, 'canvas.timeline');
+        await page.keyboard.press('Enter');
+        await page.keyboard.press('ArrowRight');
+        await page.waitForFunction(() => document.querySelector('[data-value="timeline-announcement"]')?.textContent === 'Key 2 of 4, at 2.05 s');
+        await page.waitForFunction((u) => location.href !== u, url);
+      } else if (demo === 'follow') {
+        // The drawn path needs a pointer; the preset paths are the keyboard's way.
+        await tabTo(page, 'select[name="path"]');
+        await page.keyboard.press('ArrowUp');
+        await page.waitForFunction(() => /path=eight/.test(location.search));
+      } else {
+        // The first slider, or (orientation) the first select.
+        await tabTo(page, 'input[type="range"], select');
+        const key = (await page.evaluate(() => document.activeElement.tagName)) === 'SELECT' ? 'ArrowDown' : 'ArrowRight';
+        for (let i = 0; i < 10; i++) await page.keyboard.press(key);
+        await page.waitForFunction((b) => [...document.querySelectorAll('.readout')].map((e) => e.textContent).join('|') !== b, before);
+      }
+      // The orbit camera: arrows on the focused view draw new frames.
+      await tabTo(page, 'canvas.view3d');
+      const frames = Number(await page.locator('canvas.view3d').getAttribute('data-frames'));
+      await page.keyboard.press('ArrowLeft');
+      await page.waitForFunction((n) => Number(document.querySelector('canvas.view3d').dataset.frames) > n, frames);
+      // Focus stays visible: the focused view has an outline.
+      assert.notEqual(await page.evaluate(() => getComputedStyle(document.activeElement).outlineStyle), 'none');
+    });
+  }
+});
+
+describe('the 3D view in words, motion and colour preferences', () => {
+  test('slerp: the view summary names the orientation and follows t, throttled', async () => {
+    const { page } = await app.open('demo=slerp&lang=en&backend=webgl2');
+    const region = page.locator('[data-value="view-summary"]');
+    assert.equal(await region.getAttribute('aria-live'), 'polite');
+    const first = await region.textContent();
+    assert.match(first, /Airplane: yaw -?\d+°, pitch -?\d+°, roll -?\d+°; q = \(/);
+    await page.locator('[name="t"]').fill('0.9');
+    await page.waitForFunction((f) => document.querySelector('[data-value="view-summary"]').textContent !== f, first, { timeout: 5000 });
+  });
+
+  test('Polish summary words', async () => {
+    const { page } = await app.open('demo=ypr&lang=pl&backend=webgl2');
+    assert.match(await page.locator('[data-value="view-summary"]').textContent(), /^Samolot: odchylenie 40°, pochylenie/);
+  });
+
+  test('prefers-reduced-motion: no demo draws a frame by itself', async () => {
+    for (const demo of Object.keys(DEMOS)) {
+      const { page } = await app.page();
+      await page.emulateMedia({ reducedMotion: 'reduce' });
+      await page.goto(`${app.url}?demo=${demo}&lang=en&backend=webgl2`);
+      await page.waitForSelector('main.demo[data-ready="true"]');
+      assert.equal(await page.evaluate(() => matchMedia('(prefers-reduced-motion: reduce)').matches), true);
+      const frames = await page.locator('canvas.view3d').first().getAttribute('data-frames');
+      await page.waitForTimeout(600);
+      assert.equal(await page.locator('canvas.view3d').first().getAttribute('data-frames'), frames, `${demo} drew by itself`);
+      await page.close();
+    }
+  });
+
+  test('forced colours: plots draw their words and lines in the system text colour, controls keep borders', async () => {
+    const { page } = await app.page();
+    await page.emulateMedia({ forcedColors: 'active' });
+    await page.goto(`${app.url}?demo=hermite&lang=en&backend=webgl2`);
+    await page.waitForSelector('main.demo[data-ready="true"]');
+    // The pixels of the basis plot's tick labels and axes: the system text colour (CanvasText), which is
+    // what forced colours make the canvas's own `color`, not the dark theme's greys.
+    const { ink, found } = await page.evaluate(() => {
+      const c = document.querySelector('canvas.plot');
+      const m = getComputedStyle(c).color.match(/\d+/g).map(Number);
+      const g = c.getContext('2d');
+      const d = g.getImageData(0, 0, c.width, c.height).data;
+      let found = 0;
+      for (let i = 0; i < d.length; i += 4) if (d[i + 3] === 255 && d[i] === m[0] && d[i + 1] === m[1] && d[i + 2] === m[2]) found++;
+      return { ink: m, found };
+    });
+    assert.ok(found > 50, `only ${found} pixels in the system text colour ${ink}`);
+    assert.notEqual(await page.evaluate(() => getComputedStyle(document.querySelector('button')).borderStyle), 'none');
+  });
+
+  test('touch targets: every control of every demo is at least 24 × 24 px', async () => {
+    for (const demo of Object.keys(DEMOS)) {
+      const { page } = await app.open(`demo=${demo}&lang=en&backend=webgl2`);
+      const small = await page.$$eval('button, input, select, summary, textarea, [tabindex], header a', (els) =>
+        els.filter((e) => e.offsetParent !== null).map((e) => {
+          const r = e.getBoundingClientRect();
+          return { what: `${e.tagName.toLowerCase()}${e.getAttribute('name') ? `[name=${e.getAttribute('name')}]` : ''}`, w: Math.round(r.width), h: Math.round(r.height) };
+        }).filter((x) => x.w < 24 || x.h < 24));
+      assert.deepEqual(small, [], demo);
+      await page.close();
+    }
+  });
+});

@@ -1,0 +1,41 @@
+// A polite live region: text a screen reader announces when the page is idle, throttled so that a demo
+// that plays, or a handle moved key by key, does not chatter. Only the latest text is announced.
+
+import { h } from './dom';
+
+/** The shortest time between two announcements, in milliseconds. */
+export const LIVE_INTERVAL_MS = 1500;
+
+export class LiveRegion {
+  private shown = '';
+  private pending: string | null = null;
+  private last = -Infinity;
+  private timer: ReturnType<typeof setTimeout> | null = null;
+
+  /**
+   * `element`: where the text goes; by default a new visually hidden `<p aria-live="polite">` with `attrs`,
+   * to be put in the page.
+   */
+  constructor(
+    attrs: Record<string, string> = {},
+    readonly element: HTMLElement = h('p', { class: 'sr-only', 'aria-live': 'polite', 'aria-atomic': 'true', ...attrs }),
+  ) {}
+
+  /** Announces `text` now, or when the interval since the last announcement has passed (the latest text wins). */
+  set(text: string, now = performance.now()): void {
+    if (text === this.shown && this.timer === null) return;
+    this.pending = text;
+    const wait = this.last + LIVE_INTERVAL_MS - now;
+    if (wait <= 0) this.flush(now);
+    else this.timer ??= setTimeout(() => this.flush(performance.now()), wait);
+  }
+
+  private flush(now: number): void {
+    this.timer = null;
+    if (this.pending === null || this.pending === this.shown) return;
+    this.shown = this.pending;
+    this.pending = null;
+    this.last = now;
+    this.element.textContent = this.shown;
+  }
+}
