@@ -6,6 +6,7 @@ import { describeError } from './app/errors';
 import { lastPanic, loadRuntime, type MathApi } from './app/runtime';
 import { readPageParams, writePageParams, type PageParams } from './app/params';
 import { findDemo } from './demos/registry';
+import { VIEWS, type FaultTarget } from './gpu/views';
 import { button } from './ui/controls';
 import { h, replaceChildren } from './ui/dom';
 import { setNumberLanguage } from './ui/numbers';
@@ -102,7 +103,8 @@ async function start(): Promise<void> {
  * `playground.math.slerp([1, 0, 0, 0], [0, 1, 0, 0], 1 / 3)`.
  */
 function exposeForConsole(math: MathApi): void {
-  (globalThis as { playground?: { math: MathApi } }).playground = { math };
+  // For course authors (math) and for the fault-injection tests (views: every 3D view on the page).
+  (globalThis as { playground?: { math: MathApi; views: readonly FaultTarget[] } }).playground = { math, views: VIEWS };
 }
 
 let fatalShown = false;

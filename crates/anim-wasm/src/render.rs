@@ -97,6 +97,26 @@ impl CanvasRenderer {
         BACKEND_NAME.into()
     }
 
+    /// The largest drawing-buffer side the device takes (`maxTextureDimension2D`): a canvas is sized to at
+    /// most this many device pixels a side (a larger one could not be configured).
+    #[wasm_bindgen(getter, js_name = maxTextureSize)]
+    pub fn max_texture_size(&self) -> u32 {
+        self.device.limits().max_texture_dimension_2d
+    }
+
+    /// Whether the device has been lost (the page then starts a new renderer on a fresh canvas).
+    #[wasm_bindgen(getter)]
+    pub fn lost(&self) -> bool {
+        self.lost.load(Ordering::Relaxed)
+    }
+
+    /// For the fault-injection tests: destroys the device, as a driver reset or a GPU process crash
+    /// would lose it. The next `render` throws `device-lost`.
+    #[wasm_bindgen(js_name = __loseDeviceForTests)]
+    pub fn lose_device_for_tests(&self) {
+        self.device.destroy();
+    }
+
     /// MSAA samples in use (1 or 4).
     #[wasm_bindgen(getter, js_name = sampleCount)]
     pub fn sample_count(&self) -> u32 {

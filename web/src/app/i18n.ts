@@ -16,6 +16,7 @@ const pl = {
   noGpuBody:
     'Ta przeglądarka nie udostępnia ani WebGPU, ani WebGL2, więc widoku 3D nie da się narysować. Liczby i wzory poniżej działają dalej. Spróbuj aktualnej przeglądarki Chrome, Edge, Firefox lub Safari albo włącz akcelerację sprzętową.',
   gpuErrorTitle: 'Błąd grafiki',
+  gpuLostBody: 'Karta graficzna przestała rysować (reset sterownika, uśpienie, zbyt wiele kart). „Spróbuj ponownie” zaczyna rysowanie od nowa.',
   retry: 'Spróbuj ponownie',
   errorTitle: 'Coś poszło nie tak',
   outlineTitle: 'Plan wykładu i demonstracje',
@@ -68,6 +69,7 @@ const en: Record<StringKey, string> = {
   noGpuBody:
     'This browser offers neither WebGPU nor WebGL2, so the 3D view cannot be drawn. The numbers and formulas below still work. Try a current Chrome, Edge, Firefox or Safari, or turn on hardware acceleration.',
   gpuErrorTitle: 'Graphics error',
+  gpuLostBody: 'The graphics device stopped drawing (a driver reset, sleep, too many tabs). “Try again” starts drawing again.',
   retry: 'Try again',
   errorTitle: 'Something went wrong',
   outlineTitle: 'The lecture’s outline and its demos',

@@ -9,6 +9,7 @@ import { t, type Lang } from '../app/i18n';
 import { h, replaceChildren } from '../ui/dom';
 import { button } from '../ui/controls';
 import { LiveRegion } from '../ui/live';
+import { VIEWS } from './views';
 
 export type { Backend };
 
@@ -52,6 +53,8 @@ export class View3D {
   private retries = 0;
   private readonly resizeObserver = new ResizeObserver(() => this.fitCanvas());
   private readonly pointers = new Map<number, { x: number; y: number }>();
+  /** The device or context was lost while the page was hidden: start again, quietly, once it is shown. */
+  private lostWhileHidden = false;
   /** The text alternative of the picture, throttled (ui/live.ts). */
   private readonly summary = new LiveRegion({ 'data-value': 'view-summary' });
 
@@ -63,8 +66,43 @@ export class View3D {
   /** Builds the view inside `host` (which sets its size through CSS). Never rejects: failures show in the page. */
   static async mount(host: HTMLElement, opts: View3DOptions): Promise<View3D> {
     const view = new View3D(host, opts);
+    VIEWS.push(view);
+    document.addEventListener('visibilitychange', () => view.onVisibility());
     await view.start();
     return view;
+  }
+
+  /**
+   * For the fault-injection tests: loses the GPU as a driver reset would: WebGPU's device destroyed,
+   * WebGL2's context lost through `WEBGL_lose_context`.
+   */
+  loseForTests(): void {
+    if (this.renderer?.backend === 'webgpu') this.renderer.__loseDeviceForTests();
+    else this.canvas?.getContext('webgl2')?.getExtension('WEBGL_lose_context')?.loseContext();
+    this.requestRender();
+  }
+
+  /** Hidden: nothing is drawn. Shown again: a frame, or (lost meanwhile) a fresh start. */
+  private onVisibility(): void {
+    if (document.hidden || !this.host.isConnected) return;
+    if (this.renderer?.lost) this.lostWhileHidden = true;
+    if (this.lostWhileHidden) {
+      this.lostWhileHidden = false;
+      this.renderer?.free();
+      this.renderer = null;
+      void this.start();
+      return;
+    }
+    this.requestRender();
+  }
+
+  /** The GPU went away: with the page shown, the message and Retry; hidden, a quiet restart when shown. */
+  private onLost(body: string): void {
+    if (document.hidden) {
+      this.lostWhileHidden = true;
+      return;
+    }
+    this.showMessage('gpuErrorTitle', body, []);
   }
 
   /** The backend drawing now, or null when none could start. */
@@ -119,6 +157,11 @@ export class View3D {
       try {
         const { CanvasRenderer: Renderer } = await loadRenderModule(backend);
         this.renderer = await Renderer.create(canvas);
+        // WebGL2 reports a lost context by this event (wgpu's GL backend does not): stop and say so.
+        canvas.addEventListener('webglcontextlost', (e) => {
+          e.preventDefault();
+          if (this.canvas === canvas) this.onLost(t(this.opts.lang, 'gpuLostBody'));
+        });
         // For the benchmarks, with 'wasm-ready' (runtime.ts) and 'first-frame': where the first frame's time goes.
         performance.mark('renderer-ready');
         this.canvas = canvas;
@@ -168,8 +211,11 @@ export class View3D {
 
   private sizeCanvas(canvas: HTMLCanvasElement): boolean {
     const dpr = Math.min(window.devicePixelRatio || 1, 3);
-    const w = Math.max(0, Math.round(canvas.clientWidth * dpr));
-    const h_ = Math.max(0, Math.round(canvas.clientHeight * dpr));
+    // At most the device's largest texture a side (a huge canvas could not be configured); before a
+    // renderer exists, WebGL2's guaranteed minimum.
+    const max = this.renderer?.maxTextureSize ?? 2048;
+    const w = Math.min(max, Math.max(0, Math.round(canvas.clientWidth * dpr)));
+    const h_ = Math.min(max, Math.max(0, Math.round(canvas.clientHeight * dpr)));
     if (canvas.width === w && canvas.height === h_) return false;
     canvas.width = w;
     canvas.height = h_;
@@ -188,11 +234,14 @@ export class View3D {
     this.frameRequested = false;
     const r = this.renderer;
     if (!r || !this.canvas) return;
+    // A background tab draws nothing; visibilitychange asks for the frame when it is shown.
+    if (document.hidden) return;
     let presented: boolean;
     try {
       presented = r.render();
     } catch (e) {
-      this.showMessage('gpuErrorTitle', describeError(e, this.opts.lang, lastPanic()), []);
+      if ((e as { code?: unknown }).code === 'device-lost') this.onLost(t(this.opts.lang, 'gpuLostBody'));
+      else this.showMessage('gpuErrorTitle', describeError(e, this.opts.lang, lastPanic()), []);
       return;
     }
     if (!presented) {
@@ -202,11 +251,12 @@ export class View3D {
     }
     this.retries = 0;
     this.canvas.dataset.frames = String(++this.framesPresented);
+    // Each canvas says what drew it once it has (a restart after a lost device makes a new canvas).
+    this.canvas.dataset.backend ??= r.backend;
     if (!this.firstFrameDone) {
       this.firstFrameDone = true;
       // For the benchmarks: navigation start to the first presented frame.
       performance.mark('first-frame');
-      this.canvas.dataset.backend = r.backend;
       this.opts.onFirstFrame?.(r.backend as Backend);
     }
   }
