@@ -12,6 +12,7 @@ import assert from 'node:assert/strict';
 import { readFileSync, readdirSync } from 'node:fs';
 import { join } from 'node:path';
 import { DIST, usePlayground } from './lib/app.mjs';
+import { warmUp } from './lib/warm-up.mjs';
 
 const app = usePlayground();
 const MB = 1e6;
@@ -63,13 +64,7 @@ for (const backend of ['webgpu', 'webgl2']) {
       const { usedSize } = await cdp.send('Runtime.getHeapUsage');
       return { ...r, heap: usedSize };
     };
-    let warm = await page.evaluate((k) => window.runFrames(k), WARM_UP.chunk);
-    let frames = WARM_UP.chunk;
-    for (let still = 0; frames < WARM_UP.max && (frames < WARM_UP.min || still < WARM_UP.still); frames += WARM_UP.chunk) {
-      const next = await page.evaluate((k) => window.runFrames(k), WARM_UP.chunk);
-      still = next.wasmBytes === warm.wasmBytes ? still + 1 : 0;
-      warm = next;
-    }
+    const { frames } = await warmUp((k) => page.evaluate((n) => window.runFrames(n), k), WARM_UP);
     const before = await measure(0);
     const after = await measure(FRAMES);
     const drawn = after.presented - before.presented;

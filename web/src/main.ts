@@ -3,10 +3,10 @@
 
 import { t, type Lang, type StringKey } from './app/i18n';
 import { describeError } from './app/errors';
-import { lastPanic, loadRuntime, type MathApi } from './app/runtime';
+import { lastPanic, loadRuntime, wasmBytes, type MathApi } from './app/runtime';
 import { readPageParams, writePageParams, type PageParams } from './app/params';
 import { findDemo } from './demos/registry';
-import { VIEWS, type FaultTarget } from './gpu/views';
+import { VIEWS, type TestHooks } from './gpu/views';
 import { button } from './ui/controls';
 import { h, replaceChildren } from './ui/dom';
 import { setNumberLanguage } from './ui/numbers';
@@ -103,8 +103,9 @@ async function start(): Promise<void> {
  * `playground.math.slerp([1, 0, 0, 0], [0, 1, 0, 0], 1 / 3)`.
  */
 function exposeForConsole(math: MathApi): void {
-  // For course authors (math) and for the fault-injection tests (views: every 3D view on the page).
-  (globalThis as { playground?: { math: MathApi; views: readonly FaultTarget[] } }).playground = { math, views: VIEWS };
+  // For course authors (math); for the fault-injection and long-session tests, every 3D view on the page
+  // and the bytes of every wasm memory.
+  (globalThis as { playground?: object }).playground = { math, views: VIEWS as readonly TestHooks[], wasmBytes };
 }
 
 let fatalShown = false;

@@ -108,6 +108,13 @@ export async function loadRuntime(choice: BackendChoice): Promise<{ order: Backe
   return { order, math: withFastCalls(module, memories.get(module)!) };
 }
 
+/** The bytes of the wasm memories of the math and render modules instantiated so far (for the memory tests). */
+export function wasmBytes(): number {
+  let n = 0;
+  for (const mem of memories.values()) n += mem.buffer.byteLength;
+  return n;
+}
+
 /** The message of a Rust panic in any module this page instantiated, if one happened. */
 export function lastPanic(): string | undefined {
   for (const m of memories.keys()) {

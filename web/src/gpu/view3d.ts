@@ -82,6 +82,12 @@ export class View3D {
     this.requestRender();
   }
 
+  /** For the long-session tests: draws now, as fast as the page can, not at the display's rate. */
+  drawNowForTests(): number {
+    this.drawFrame();
+    return this.framesPresented;
+  }
+
   /** Hidden: nothing is drawn. Shown again: a frame, or (lost meanwhile) a fresh start. */
   private onVisibility(): void {
     if (document.hidden || !this.host.isConnected) return;

@@ -1,9 +1,11 @@
-// Every 3D view on the page, for the fault-injection tests (`playground.views`): a module of its own so
+// Every 3D view on the page, for the fault-injection and long-session tests (`playground.views`): a module of its own so
 // that the page's entry can name the list without loading the renderer's code.
 
-/** What the tests may do to a view: lose its GPU as a driver reset would. */
-export interface FaultTarget {
+/** What the tests may do to a view: lose its GPU as a driver reset would; draw a frame now. */
+export interface TestHooks {
   loseForTests(): void;
+  /** Draws the current scene at once (not on the next animation frame); the frames presented so far. */
+  drawNowForTests(): number;
 }
 
-export const VIEWS: FaultTarget[] = [];
+export const VIEWS: TestHooks[] = [];
