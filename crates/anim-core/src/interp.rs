@@ -30,15 +30,14 @@ pub fn lerp(a: DQuat, b: DQuat, t: f64) -> DQuat {
 /// not a unit quaternion.
 #[must_use]
 pub fn nlerp(a: DQuat, b: DQuat, t: f64) -> DQuat {
-    let c = lerp(a, b, t);
+    let mut c = lerp(a, b, t);
     // Overflow: huge components or a huge `t` (extrapolating far) take the chord past `f64`, though its
     // direction is representable; dividing a, b by a power of two and the weights by max(1, |t|) keeps it.
     if !c.is_finite() {
         let m = glam::DVec4::from(a).abs().max_element().max(glam::DVec4::from(b).abs().max_element());
         let p = m.log2().floor().exp2();
         let w = t.abs().max(1.0);
-        let c = (a / p) * ((1.0 - t) / w) + (b / p) * (t / w);
-        return quat::normalize(c).unwrap_or(c);
+        c = (a / p) * ((1.0 - t) / w) + (b / p) * (t / w);
     }
     quat::normalize(c).unwrap_or(c)
 }

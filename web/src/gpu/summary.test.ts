@@ -36,7 +36,8 @@ test('Polish words and decimal commas; a camera; more than three bodies are coun
   for (let i = 0; i < 4; i++) b.body({ rotation: [1, 0, 0, 0] });
   const text = summarizeBodies(b.build().bodies, 'pl', toYpr);
   expect(text).toMatch(/^Kamera: odchylenie 90°, pochylenie 0°, przechylenie 0°; q = \(0,707; /);
-  expect(text).toMatch(/i jeszcze 2…\.$/);
+  // Two of a kind or more are numbered; beyond three bodies, counted.
+  expect(text).toMatch(/\. Samolot 1: .*\. Samolot 2: .*i jeszcze 2…\.$/);
   setNumberLanguage('en');
 });
 

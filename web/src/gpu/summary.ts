@@ -21,9 +21,20 @@ export function summarizeBodies(bodies: Float32Array, lang: 'pl' | 'en', toYpr: 
   const L = BODY_LAYOUT;
   const w = NAMES[lang];
   const solid: string[] = [];
+  // Numbered when a kind comes more than once (the slerp demo's three airplanes: lerp, nlerp, slerp).
+  const count = (k: number) => {
+    let n = 0;
+    for (let at = 0; at + L.floats <= bodies.length; at += L.floats) if (bodies[at + L.kind] === k && bodies[at + L.opacity]! >= 0.99) n++;
+    return n;
+  };
+  const many = { [Kind.airplane]: count(Kind.airplane) > 1, [Kind.camera]: count(Kind.camera) > 1 };
+  const seen = { [Kind.airplane]: 0, [Kind.camera]: 0 };
   for (let at = 0; at + L.floats <= bodies.length; at += L.floats) {
     const kind = bodies[at + L.kind]!;
     if ((kind !== Kind.airplane && kind !== Kind.camera) || bodies[at + L.opacity]! < 0.99) continue;
+    const k = kind as 0 | 1;
+    seen[k]++;
+    const name = many[k] ? `${w[k]} ${seen[k]}` : w[k];
     const q = Array.from(bodies.subarray(at + L.rotation, at + L.rotation + 4));
     let a: ArrayLike<number>;
     try {
@@ -33,7 +44,7 @@ export function summarizeBodies(bodies: Float32Array, lang: 'pl' | 'en', toYpr: 
       continue;
     }
     const deg = (r: number) => `${fmt((r * 180) / Math.PI, 0)}°`;
-    solid.push(`${w[kind as 0 | 1]}: ${w.yaw} ${deg(a[0]!)}, ${w.pitch} ${deg(a[1]!)}, ${w.roll} ${deg(a[2]!)}; q = (${q.map((c) => fmt(c, 3)).join('; ')})`);
+    solid.push(`${name}: ${w.yaw} ${deg(a[0]!)}, ${w.pitch} ${deg(a[1]!)}, ${w.roll} ${deg(a[2]!)}; q = (${q.map((c) => fmt(c, 3)).join('; ')})`);
   }
   if (solid.length === 0) return w.empty;
   const rest = solid.length - SUMMARY_BODIES;
