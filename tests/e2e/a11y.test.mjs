@@ -95,7 +95,8 @@ describe('the 3D view in words, motion and colour preferences', () => {
     const region = page.locator('[data-value="view-summary"]');
     assert.equal(await region.getAttribute('aria-live'), 'polite');
     const first = await region.textContent();
-    assert.match(first, /Airplane: yaw -?\d+°, pitch -?\d+°, roll -?\d+°; q = \(/);
+    // Three airplanes (lerp, nlerp, slerp), numbered.
+    assert.match(first, /^Airplane 1: yaw -?\d+°, pitch -?\d+°, roll -?\d+°; q = \(.*\. Airplane 3: /);
     await page.locator('[name="t"]').fill('0.9');
     await page.waitForFunction((f) => document.querySelector('[data-value="view-summary"]').textContent !== f, first, { timeout: 5000 });
   });
