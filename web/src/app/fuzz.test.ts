@@ -135,7 +135,7 @@ test(`${CALLS.toLocaleString('en')} generated calls over every function: finite 
     const out = fc.check(property, { numRuns: runs, seed: SEED, endOnFailure: true });
     if (out.failed) {
       const args = (out.counterexample?.[0] ?? []) as unknown[];
-      failures.push(`${name}(${args.map((a) => (Array.isArray(a) ? JSON.stringify(a) : ArrayBuffer.isView(a) ? `${a.constructor.name}[${Array.from(a as Float64Array)}]` : typeof a === 'string' ? JSON.stringify(a) : String(a))).join(', ')}): ${(out.errorInstance as Error | undefined)?.message ?? out.error}`);
+      failures.push(`${name}(${args.map((a) => (Array.isArray(a) ? JSON.stringify(a) : ArrayBuffer.isView(a) ? `${a.constructor.name}[${Array.from(a as Float64Array)}]` : typeof a === 'string' ? JSON.stringify(a) : String(a))).join(', ')}): ${(out.errorInstance as Error | undefined)?.message ?? "the property failed"}`);
     }
   }
   expect(failures, `seed ${SEED} (replay with FUZZ_SEED=${SEED})`).toEqual([]);
