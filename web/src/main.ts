@@ -6,7 +6,7 @@ import { describeError } from './app/errors';
 import { lastPanic, loadRuntime, wasmBytes, type MathApi } from './app/runtime';
 import { readPageParams, writePageParams, type PageParams } from './app/params';
 import { findDemo } from './demos/registry';
-import { VIEWS, type TestHooks } from './gpu/views';
+import { VIEWS } from './gpu/views';
 import { button } from './ui/controls';
 import { h, replaceChildren } from './ui/dom';
 import { setNumberLanguage } from './ui/numbers';
@@ -105,7 +105,7 @@ async function start(): Promise<void> {
 function exposeForConsole(math: MathApi): void {
   // For course authors (math); for the fault-injection and long-session tests, every 3D view on the page
   // and the bytes of every wasm memory.
-  (globalThis as { playground?: object }).playground = { math, views: VIEWS as readonly TestHooks[], wasmBytes };
+  (globalThis as { playground?: object }).playground = { math, views: VIEWS, wasmBytes };
 }
 
 let fatalShown = false;

@@ -126,11 +126,11 @@ pub fn unit_vector(v: DVec3, min_length: f64) -> Option<DVec3> {
         return None;
     }
     let s = v / m;
-    let len = s.length() * m;
-    if len.is_nan() || len < min_length {
+    let len = s.length();
+    if (len * m).is_nan() || len * m < min_length {
         return None;
     }
-    Some(s / s.length())
+    Some(s / len)
 }
 
 /// The unit quaternion of the rotation by `angle` (radians, right-hand rule) about `axis` (slide 13):
@@ -259,8 +259,7 @@ pub fn look_rotation(forward: DVec3, up: DVec3) -> Result<DQuat, AnimError> {
     }
     // Nearly parallel, the cross product's rounding tilts it out of the plane ⟂ f (by ~1e-16/‖c‖):
     // one Gram–Schmidt step puts it back, so that the matrix, and the quaternion, stay orthonormal.
-    let x = c / c.length();
-    let x = (x - f * x.dot(f)).normalize();
+    let x = (c - f * c.dot(f)).normalize();
     let y = f.cross(x);
     Ok(DQuat::from_mat3(&glam::DMat3::from_cols(x, y, f)))
 }

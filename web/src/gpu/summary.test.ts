@@ -64,3 +64,19 @@ test('the live region announces at once, then at most once per interval, the lat
   live.set('c', 5 * LIVE_INTERVAL_MS);
   expect(vi.getTimerCount()).toBe(0);
 });
+
+test('a text given as a function is built only when an announcement is due', () => {
+  vi.useFakeTimers();
+  const live = new LiveRegion({}, { textContent: '' } as HTMLElement);
+  let built = 0;
+  const text = (s: string) => () => {
+    built++;
+    return s;
+  };
+  live.set(text('a'), 0);
+  expect([live.element.textContent, built]).toEqual(['a', 1]);
+  for (let i = 1; i <= 50; i++) live.set(text(`frame ${i}`), i);
+  expect(built).toBe(1);
+  vi.advanceTimersByTime(LIVE_INTERVAL_MS);
+  expect([live.element.textContent, built]).toEqual(['frame 50', 2]);
+});

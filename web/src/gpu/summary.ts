@@ -20,22 +20,22 @@ export const SUMMARY_BODIES = 3;
 export function summarizeBodies(bodies: Float32Array, lang: 'pl' | 'en', toYpr: (q: number[]) => ArrayLike<number>): string {
   const L = BODY_LAYOUT;
   const w = NAMES[lang];
-  const solid: string[] = [];
-  // Numbered when a kind comes more than once (the slerp demo's three airplanes: lerp, nlerp, slerp).
-  const count = (k: number) => {
-    let n = 0;
-    for (let at = 0; at + L.floats <= bodies.length; at += L.floats) if (bodies[at + L.kind] === k && bodies[at + L.opacity]! >= 0.99) n++;
-    return n;
-  };
-  const many = { [Kind.airplane]: count(Kind.airplane) > 1, [Kind.camera]: count(Kind.camera) > 1 };
-  const seen = { [Kind.airplane]: 0, [Kind.camera]: 0 };
+  // The solid bodies first, so that a kind that comes more than once is numbered (the slerp demo's three
+  // airplanes: lerp, nlerp, slerp).
+  const bodiesOf: { kind: 0 | 1; q: number[] }[] = [];
   for (let at = 0; at + L.floats <= bodies.length; at += L.floats) {
     const kind = bodies[at + L.kind]!;
     if ((kind !== Kind.airplane && kind !== Kind.camera) || bodies[at + L.opacity]! < 0.99) continue;
-    const k = kind as 0 | 1;
-    seen[k]++;
-    const name = many[k] ? `${w[k]} ${seen[k]}` : w[k];
-    const q = Array.from(bodies.subarray(at + L.rotation, at + L.rotation + 4));
+    bodiesOf.push({ kind: kind as 0 | 1, q: Array.from(bodies.subarray(at + L.rotation, at + L.rotation + 4)) });
+  }
+  const total = (k: 0 | 1) => bodiesOf.filter((b) => b.kind === k).length;
+  const many = { [Kind.airplane]: total(Kind.airplane) > 1, [Kind.camera]: total(Kind.camera) > 1 };
+  const seen = { [Kind.airplane]: 0, [Kind.camera]: 0 };
+  const deg = (r: number) => `${fmt((r * 180) / Math.PI, 0)}°`;
+  const solid: string[] = [];
+  for (const { kind, q } of bodiesOf) {
+    seen[kind]++;
+    const name = many[kind] ? `${w[kind]} ${seen[kind]}` : w[kind];
     let a: ArrayLike<number>;
     try {
       a = toYpr(q);
@@ -43,7 +43,6 @@ export function summarizeBodies(bodies: Float32Array, lang: 'pl' | 'en', toYpr: 
       // A body without an orientation (a zero quaternion) has no angles to say; it is left out.
       continue;
     }
-    const deg = (r: number) => `${fmt((r * 180) / Math.PI, 0)}°`;
     solid.push(`${name}: ${w.yaw} ${deg(a[0]!)}, ${w.pitch} ${deg(a[1]!)}, ${w.roll} ${deg(a[2]!)}; q = (${q.map((c) => fmt(c, 3)).join('; ')})`);
   }
   if (solid.length === 0) return w.empty;

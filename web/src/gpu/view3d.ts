@@ -120,7 +120,9 @@ export class View3D {
   setScene(scene: { bodies: Float32Array; lines: Float32Array }): void {
     this.bodies = scene.bodies;
     this.lines = scene.lines;
-    if (this.opts.summarize) this.summary.set(this.opts.summarize(scene.bodies));
+    const summarize = this.opts.summarize;
+    // Built only when the (throttled) region announces, not every frame of a playing demo.
+    if (summarize) this.summary.set(() => summarize(scene.bodies));
     if (this.renderer) {
       this.renderer.setBodies(scene.bodies);
       this.renderer.setLines(scene.lines);

@@ -8,7 +8,7 @@ export const LIVE_INTERVAL_MS = 1500;
 
 export class LiveRegion {
   private shown = '';
-  private pending: string | null = null;
+  private pending: string | (() => string) | null = null;
   private last = -Infinity;
   private timer: ReturnType<typeof setTimeout> | null = null;
 
@@ -21,8 +21,12 @@ export class LiveRegion {
     readonly element: HTMLElement = h('p', { class: 'sr-only', 'aria-live': 'polite', 'aria-atomic': 'true', ...attrs }),
   ) {}
 
-  /** Announces `text` now, or when the interval since the last announcement has passed (the latest text wins). */
-  set(text: string, now = performance.now()): void {
+  /**
+   * Announces `text` now, or when the interval since the last announcement has passed (the latest text
+   * wins). `text` may be a function: it is then called only when an announcement is due, so that a caller
+   * that sets it every frame (the 3D view while a demo plays) builds the words at most once an interval.
+   */
+  set(text: string | (() => string), now = performance.now()): void {
     if (text === this.shown && this.timer === null) return;
     this.pending = text;
     const wait = this.last + LIVE_INTERVAL_MS - now;
@@ -32,10 +36,11 @@ export class LiveRegion {
 
   private flush(now: number): void {
     this.timer = null;
-    if (this.pending === null || this.pending === this.shown) return;
-    this.shown = this.pending;
+    const text = typeof this.pending === 'function' ? this.pending() : this.pending;
     this.pending = null;
+    if (text === null || text === this.shown) return;
+    this.shown = text;
     this.last = now;
-    this.element.textContent = this.shown;
+    this.element.textContent = text;
   }
 }
