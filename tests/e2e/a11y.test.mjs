@@ -4,7 +4,7 @@
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { AxeBuilder } from '@axe-core/playwright';
-import { usePlayground } from './lib/app.mjs';
+import { ready, settled, usePlayground } from './lib/app.mjs';
 import { DEMOS } from './lib/demos.mjs';
 
 const app = usePlayground();
@@ -111,7 +111,10 @@ describe('the 3D view in words, motion and colour preferences', () => {
       const { page } = await app.page();
       await page.emulateMedia({ reducedMotion: 'reduce' });
       await page.goto(`${app.url}?demo=${demo}&lang=en&backend=webgl2`);
-      await page.waitForSelector('main.demo[data-ready="true"]');
+      // Ready, fonts in, layout settled: a frame for a late resize (the math font swapping in) is not motion.
+      await ready(page);
+      await page.evaluate(() => document.fonts.ready);
+      await settled(page);
       assert.equal(await page.evaluate(() => matchMedia('(prefers-reduced-motion: reduce)').matches), true);
       const frames = await page.locator('canvas.view3d').first().getAttribute('data-frames');
       await page.waitForTimeout(600);
