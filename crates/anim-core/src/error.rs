@@ -47,6 +47,13 @@ pub enum AnimError {
     },
     /// A keyframe track with no keys, or with times not strictly increasing.
     BadKeys(&'static str),
+    /// A joint tree that is not one: a parent after its child, no joints or too many, a non-finite offset.
+    BadSkeleton {
+        /// The joint at fault (or the joint count, when that is the fault).
+        joint: usize,
+        /// What is wrong with it.
+        why: &'static str,
+    },
 }
 
 impl fmt::Display for AnimError {
@@ -71,6 +78,7 @@ impl fmt::Display for AnimError {
                 write!(f, "{name} has length {actual}, expected {expected}")
             }
             Self::BadKeys(why) => write!(f, "bad keys: {why}"),
+            Self::BadSkeleton { joint, why } => write!(f, "joint {joint}: {why}"),
         }
     }
 }
@@ -102,6 +110,7 @@ impl AnimError {
             Self::OutOfRange { .. } => "out-of-range",
             Self::LengthMismatch { .. } => "length-mismatch",
             Self::BadKeys(_) => "bad-keys",
+            Self::BadSkeleton { .. } => "bad-skeleton",
         }
     }
 
@@ -123,6 +132,7 @@ impl AnimError {
                 vec![("name", Text(name)), ("expected", Count(expected)), ("actual", Count(actual))]
             }
             Self::BadKeys(why) => vec![("why", Text(why))],
+            Self::BadSkeleton { joint, why } => vec![("joint", Count(joint)), ("why", Text(why))],
         }
     }
 }

@@ -10,6 +10,8 @@
 //! - [`matrix`]: quaternion ↔ rotation matrix, `is_rotation`, the nearest rotation of any matrix (slides 9, 17).
 //! - [`interp`]: lerp, nlerp, slerp (as on slide 18 and by the shortest arc), squad, angular speed (slide 18).
 //! - [`track`]: keyframe tracks of positions and orientations.
+//! - [`skeleton`]: joint trees and forward kinematics (slides 2–3); [`ik`]: inverse kinematics, four
+//!   solvers and joint limits.
 //! - [`batch`]: `f32` slice versions of the hot paths, for what the GPU draws.
 //!
 //! Conventions: `f64` everywhere a student reads a number; quaternions are [`glam::DQuat`] (glam stores
@@ -24,9 +26,11 @@ pub mod error;
 pub mod euler;
 pub mod follow;
 pub mod hermite;
+pub mod ik;
 pub mod interp;
 pub mod matrix;
 pub mod quat;
+pub mod skeleton;
 pub mod track;
 
 pub use error::{AnimError, ErrorParam};
