@@ -66,10 +66,10 @@ tests! {
                 );
                 world.push(match s.parents()[i] { Some(p) => world[p] * local, None => local });
             }
-            for i in 0..n {
-                let t = world[i].translation.vector;
+            for (i, w) in world.iter().enumerate() {
+                let t = w.translation.vector;
                 assert!(pose.positions[i].distance(DVec3::new(t.x, t.y, t.z)) < 1e-12 * (1.0 + n as f64));
-                let r = world[i].rotation;
+                let r = w.rotation;
                 same_rotation(pose.rotations[i], DQuat::from_xyzw(r.i, r.j, r.k, r.w), 1e-12 * (1.0 + n as f64));
             }
         }
