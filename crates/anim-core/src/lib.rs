@@ -10,6 +10,7 @@
 //! - [`matrix`]: quaternion ↔ rotation matrix, `is_rotation`, the nearest rotation of any matrix (slides 9, 17).
 //! - [`interp`]: lerp, nlerp, slerp (as on slide 18 and by the shortest arc), squad, angular speed (slide 18).
 //! - [`track`]: keyframe tracks of positions and orientations.
+//! - [`bvh`]: BioVision BVH motion capture, read, written and sampled (slide 1).
 //! - [`skeleton`]: joint trees and forward kinematics (slides 2–3); [`ik`]: inverse kinematics, four
 //!   solvers and joint limits.
 //! - [`batch`]: `f32` slice versions of the hot paths, for what the GPU draws.
@@ -22,6 +23,7 @@
 #![warn(clippy::must_use_candidate)]
 
 pub mod batch;
+pub mod bvh;
 pub mod error;
 pub mod euler;
 pub mod follow;

@@ -1,0 +1,145 @@
+//! Sampling a clip at any time: between frames by slerp per joint, by interpolating the Euler channels
+//! (slide 12's argument, on real data), or stepped.
+
+use super::Bvh;
+use super::parse::{joint_rotation, joint_translation};
+use crate::interp::slerp_shortest;
+use crate::skeleton::{Pose, Skeleton};
+use glam::{DQuat, DVec3};
+
+/// How a pose between two frames is made.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum FrameInterp {
+    /// Each joint's rotation by the shortest-arc slerp between the two frames' rotations.
+    Slerp,
+    /// Each channel's value (degrees for rotations) linearly, then composed: what interpolating Euler
+    /// angles does (a joint crossing ±180° in one channel spins the long way round).
+    Euler,
+    /// The earlier frame's pose, unchanged until the next frame.
+    Step,
+}
+
+impl FrameInterp {
+    /// All three.
+    pub const ALL: [FrameInterp; 3] = [Self::Slerp, Self::Euler, Self::Step];
+
+    /// `"slerp"`, `"euler"` or `"step"`.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Slerp => "slerp",
+            Self::Euler => "euler",
+            Self::Step => "step",
+        }
+    }
+
+    /// The mode named `name`, or `None`.
+    #[must_use]
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|m| m.name() == name)
+    }
+}
+
+impl Bvh {
+    /// The two frames around `time` (seconds, clamped to `[0, duration]`) and the fraction `u ∈ [0, 1)`
+    /// between them; `None` for a clip with no frames.
+    #[must_use]
+    pub fn frames_at(&self, time: f64) -> Option<(usize, usize, f64)> {
+        if self.frames == 0 {
+            return None;
+        }
+        let last = self.frames - 1;
+        let f = if time.is_nan() { 0.0 } else { (time / self.frame_time).clamp(0.0, last as f64) };
+        let k = (f.floor() as usize).min(last);
+        Some((k, (k + 1).min(last), f - k as f64))
+    }
+
+    /// The skeleton of the hierarchy (parents and offsets), in the rest pose.
+    ///
+    /// # Panics
+    /// Never for a parsed clip (its hierarchy is a tree of at most the joint limit).
+    #[must_use]
+    pub fn skeleton(&self) -> Skeleton {
+        let parents: Vec<Option<usize>> = self.joints.iter().map(|j| j.parent).collect();
+        let offsets: Vec<DVec3> = self.joints.iter().map(|j| j.offset).collect();
+        Skeleton::new(&parents, &offsets).expect("a parsed hierarchy is a tree")
+    }
+
+    /// Every joint's local rotation and translation at `time`, into the given vectors (reused).
+    pub fn local_pose_into(
+        &self,
+        time: f64,
+        interp: FrameInterp,
+        rotations: &mut Vec<DQuat>,
+        translations: &mut Vec<DVec3>,
+    ) {
+        let n = self.joints.len();
+        rotations.clear();
+        translations.clear();
+        let Some((k0, k1, u)) = self.frames_at(time) else {
+            rotations.resize(n, DQuat::IDENTITY);
+            translations.resize(n, DVec3::ZERO);
+            return;
+        };
+        let (r0, r1) = (self.frame(k0), self.frame(k1));
+        for j in &self.joints {
+            let t0 = joint_translation(j, r0);
+            let (q, t) = match interp {
+                FrameInterp::Step => (joint_rotation(j, r0), t0),
+                FrameInterp::Slerp => {
+                    let (a, b) = (joint_rotation(j, r0), joint_rotation(j, r1));
+                    (if u == 0.0 { a } else { slerp_shortest(a, b, u) }, t0.lerp(joint_translation(j, r1), u))
+                }
+                FrameInterp::Euler => {
+                    let mut row = [0.0; 6];
+                    let k = j.channels.len();
+                    for c in 0..k {
+                        let (a, b) = (r0[j.first_value + c], r1[j.first_value + c]);
+                        row[c] = a + (b - a) * u;
+                    }
+                    let local = super::BvhJoint { first_value: 0, ..j.clone() };
+                    (joint_rotation(&local, &row[..k]), joint_translation(&local, &row[..k]))
+                }
+            };
+            rotations.push(q);
+            translations.push(t);
+        }
+    }
+
+    /// The world pose (positions in the file's units, rotations) of every joint at `time`, into `pose`
+    /// (reused): the skeleton's forward kinematics on [`Bvh::local_pose_into`]'s locals.
+    pub fn world_pose_into(
+        &self,
+        time: f64,
+        interp: FrameInterp,
+        scratch: &mut (Vec<DQuat>, Vec<DVec3>),
+        pose: &mut Pose,
+    ) {
+        self.local_pose_into(time, interp, &mut scratch.0, &mut scratch.1);
+        let n = self.joints.len();
+        pose.positions.resize(n, DVec3::ZERO);
+        pose.rotations.resize(n, DQuat::IDENTITY);
+        for (i, j) in self.joints.iter().enumerate() {
+            let off = j.offset + scratch.1[i];
+            match j.parent {
+                None => {
+                    pose.positions[i] = off;
+                    pose.rotations[i] = scratch.0[i];
+                }
+                Some(p) => {
+                    let wp = pose.rotations[p];
+                    pose.positions[i] = pose.positions[p] + wp * off;
+                    pose.rotations[i] = (wp * scratch.0[i]).normalize();
+                }
+            }
+        }
+    }
+
+    /// [`Bvh::world_pose_into`], allocating.
+    #[must_use]
+    pub fn world_pose(&self, time: f64, interp: FrameInterp) -> Pose {
+        let mut pose = Pose::default();
+        self.world_pose_into(time, interp, &mut (Vec::new(), Vec::new()), &mut pose);
+        pose
+    }
+}
