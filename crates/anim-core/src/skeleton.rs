@@ -23,6 +23,18 @@ use glam::{DQuat, DVec3};
 /// keeps a hostile file or argument from asking for gigabytes.
 pub const MAX_JOINTS: usize = 1024;
 
+/// The largest coordinate (of an offset, a translation or an IK target) a skeleton accepts: 1e12 world
+/// units. Far beyond any scene (a kilometre in millimetres is 1e6), and small enough that sums and
+/// squared distances of a thousand joints stay far from `f64`'s overflow.
+pub const MAX_COORDINATE: f64 = 1e12;
+
+/// Whether every component of `v` is finite and within ±[`MAX_COORDINATE`].
+#[must_use]
+pub fn is_coordinate(v: DVec3) -> bool {
+    // `max_element` skips NaN: finiteness first.
+    v.is_finite() && v.abs().max_element() <= MAX_COORDINATE
+}
+
 /// A tree of joints with their local rotations and translations: the pose a solver changes and
 /// [`Skeleton::forward`] turns into world positions and rotations.
 #[derive(Clone, Debug, PartialEq)]
@@ -51,7 +63,7 @@ impl Skeleton {
     /// # Errors
     /// [`AnimError::BadSkeleton`] when there are no joints or more than [`MAX_JOINTS`], when the lengths
     /// differ, when a parent does not come before its child (which also rules out cycles), or when an
-    /// offset is not finite.
+    /// offset is not finite or beyond ±[`MAX_COORDINATE`].
     pub fn new(parents: &[Option<usize>], offsets: &[DVec3]) -> Result<Self, AnimError> {
         if parents.is_empty() || parents.len() > MAX_JOINTS {
             return Err(AnimError::BadSkeleton { joint: parents.len(), why: "needs 1 to 1024 joints" });
@@ -63,8 +75,8 @@ impl Skeleton {
             if p.is_some_and(|p| p >= i) {
                 return Err(AnimError::BadSkeleton { joint: i, why: "a parent must come before its child" });
             }
-            if !offsets[i].is_finite() {
-                return Err(AnimError::BadSkeleton { joint: i, why: "the offset is not finite" });
+            if !is_coordinate(offsets[i]) {
+                return Err(AnimError::BadSkeleton { joint: i, why: "the offset is not finite or beyond ±1e12" });
             }
         }
         let n = parents.len();
@@ -140,11 +152,13 @@ impl Skeleton {
     /// Sets joint `i`'s translation (added to its offset; a mocap file's position channels).
     ///
     /// # Errors
-    /// [`AnimError::OutOfRange`] for a joint index past the end or a non-finite translation.
+    /// [`AnimError::OutOfRange`] for a joint index past the end or a translation not finite or beyond
+    /// ±[`MAX_COORDINATE`].
     pub fn set_translation(&mut self, i: usize, t: DVec3) -> Result<(), AnimError> {
         self.check_index(i)?;
-        if !t.is_finite() {
-            return Err(AnimError::OutOfRange { name: "translation", value: f64::NAN, range: "finite numbers" });
+        if !is_coordinate(t) {
+            let value = t.abs().max_element();
+            return Err(AnimError::OutOfRange { name: "translation", value, range: "[−1e12, 1e12]" });
         }
         self.translations[i] = t;
         Ok(())

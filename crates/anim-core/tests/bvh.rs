@@ -150,6 +150,8 @@ tests! {
         assert_eq!(error_of(&t), (20, 4, BvhErrorKind::BadNumber(String::from("2O"))));
         let t = ARM.replace("10 20 30 90", "10 NaN 30 90");
         assert_eq!(error_of(&t).2, BvhErrorKind::BadNumber(String::from("NaN")));
+        let t = ARM.replace("OFFSET 1 2 3", "OFFSET 1 2e13 3");
+        assert_eq!(error_of(&t), (4, 11, BvhErrorKind::BadNumber(String::from("2e13"))));
         let t = ARM.replace("OFFSET 1 2 3", "OFFSET 1 x 3");
         assert_eq!(error_of(&t), (4, 11, BvhErrorKind::BadNumber(String::from("x"))));
     }

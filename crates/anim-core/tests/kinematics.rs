@@ -138,7 +138,9 @@ tests! {
         assert!(matches!(Skeleton::new(&[], &[]), Err(AnimError::BadSkeleton { .. })));
         assert!(matches!(Skeleton::new(&[None], &[DVec3::X, DVec3::X]), Err(AnimError::LengthMismatch { .. })));
         assert!(matches!(Skeleton::new(&[None], &[DVec3::new(f64::NAN, 0.0, 0.0)]), Err(AnimError::BadSkeleton { .. })));
+        assert!(matches!(Skeleton::new(&[None], &[DVec3::new(2e12, 0.0, 0.0)]), Err(AnimError::BadSkeleton { .. })));
         let mut s = arm(3);
+        assert!(s.set_translation(1, DVec3::new(0.0, -1e13, 0.0)).is_err());
         assert!(s.set_local_rotation(3, DQuat::IDENTITY).is_err());
         assert!(s.set_local_rotation(0, DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0)).is_err());
         assert!(s.set_local_rotation(0, DQuat::from_xyzw(f64::NAN, 0.0, 0.0, 1.0)).is_err());
@@ -321,6 +323,8 @@ tests! {
         assert!(ik::solve(&mut s, IkMethod::Ccd, &[IkGoal { effector: 0, ..g }], &o).is_err());
         assert!(ik::solve(&mut s, IkMethod::Ccd, &[IkGoal { effector: 4, ..g }], &o).is_err());
         assert!(ik::solve(&mut s, IkMethod::Ccd, &[IkGoal { target: DVec3::NAN, ..g }], &o).is_err());
+        // A target whose distance would overflow f64 (the fuzz found 1e308 with zero-length bones).
+        assert!(ik::solve(&mut s, IkMethod::Ccd, &[IkGoal { target: DVec3::new(0.0, 1e308, 0.0), ..g }], &o).is_err());
         assert!(ik::solve(&mut s, IkMethod::Ccd, &[g], &IkOptions { tolerance: -1.0, ..o }).is_err());
         assert!(ik::solve(&mut s, IkMethod::Ccd, &[g], &IkOptions { damping: f64::INFINITY, ..o }).is_err());
         assert!(ik::solve(&mut s, IkMethod::Ccd, &[g], &IkOptions { max_iterations: 10_001, ..o }).is_err());

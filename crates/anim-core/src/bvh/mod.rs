@@ -20,7 +20,7 @@ mod sample;
 mod write;
 
 pub use parse::{BvhError, BvhErrorKind, BvhLimits};
-pub use sample::FrameInterp;
+pub use sample::{FrameInterp, LocalPose};
 
 use glam::DVec3;
 
@@ -163,7 +163,7 @@ impl Bvh {
     ///
     /// # Errors
     /// [`BvhErrorKind::WrongValueCount`] (line 0) when `values` does not fit; [`BvhErrorKind::BadNumber`]
-    /// for a non-finite value or frame time, or a frame time that is not positive;
+    /// for a value or offset not within ±1e12, or a frame time that is not positive and finite;
     /// [`BvhErrorKind::BadHierarchy`] for a parent after its child or a channel listed twice.
     pub fn from_parts(mut joints: Vec<BvhJoint>, frame_time: f64, values: Vec<f64>) -> Result<Self, BvhError> {
         let at0 = |kind| BvhError { line: 0, column: 0, kind };
@@ -178,7 +178,12 @@ impl Bvh {
             j.first_value = count;
             count += j.channels.len();
         }
-        if !(frame_time.is_finite() && frame_time > 0.0) || values.iter().any(|v| !v.is_finite()) {
+        // NaN counts as too big.
+        let big = |v: f64| v.is_nan() || v.abs() > crate::skeleton::MAX_COORDINATE;
+        if !(frame_time.is_finite() && frame_time > 0.0)
+            || values.iter().any(|v| big(*v))
+            || joints.iter().any(|j| !crate::skeleton::is_coordinate(j.offset))
+        {
             return Err(at0(BvhErrorKind::BadNumber(String::from("not finite"))));
         }
         let frames = values.len().checked_div(count).unwrap_or(0);

@@ -48,7 +48,8 @@ pub enum BvhErrorKind {
     },
     /// A channel name that is none of the six.
     UnknownChannel(String),
-    /// A value that is not a finite number.
+    /// A value that is not a number within ±1e12 ([`crate::skeleton::MAX_COORDINATE`]), or a frame time
+    /// that is not positive.
     BadNumber(String),
     /// A row of motion with the wrong count of values.
     WrongValueCount {
@@ -106,7 +107,7 @@ impl fmt::Display for BvhErrorKind {
                     "unknown channel {c:?} (expected one of Xposition, Yposition, Zposition, Xrotation, Yrotation, Zrotation)"
                 )
             }
-            Self::BadNumber(s) => write!(f, "expected a finite number, found {s:?}"),
+            Self::BadNumber(s) => write!(f, "expected a number within ±1e12, found {s:?}"),
             Self::WrongValueCount { expected, found } => {
                 write!(f, "this row has {found} values, the hierarchy's channels need {expected}")
             }
@@ -260,10 +261,10 @@ fn quote(s: &str) -> String {
     format!("\"{short}\"")
 }
 
-/// A finite number as the file writes it (Rust's `f64` syntax, which accepts every decimal form BVH
-/// writers use); `inf`, `NaN` and the like are refused.
+/// A number as the file writes it (Rust's `f64` syntax, which accepts every decimal form BVH writers
+/// use), finite and within ±[`crate::skeleton::MAX_COORDINATE`]; `inf`, `NaN`, `1e300` are refused.
 fn parse_number(s: &str) -> Option<f64> {
-    s.parse::<f64>().ok().filter(|v| v.is_finite())
+    s.parse::<f64>().ok().filter(|v| v.abs() <= crate::skeleton::MAX_COORDINATE)
 }
 
 impl Bvh {

@@ -40,6 +40,16 @@ impl FrameInterp {
     }
 }
 
+/// Every joint's local rotation and translation at one time: what [`Bvh::local_pose_into`] fills, and
+/// the scratch space of [`Bvh::world_pose_into`] (kept between calls so that sampling allocates nothing).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct LocalPose {
+    /// Local rotations, unit quaternions.
+    pub rotations: Vec<DQuat>,
+    /// Translations (position channels), added to the offsets.
+    pub translations: Vec<DVec3>,
+}
+
 impl Bvh {
     /// The two frames around `time` (seconds, clamped to `[0, duration]`) and the fraction `u ∈ [0, 1)`
     /// between them; `None` for a clip with no frames.
@@ -66,13 +76,8 @@ impl Bvh {
     }
 
     /// Every joint's local rotation and translation at `time`, into the given vectors (reused).
-    pub fn local_pose_into(
-        &self,
-        time: f64,
-        interp: FrameInterp,
-        rotations: &mut Vec<DQuat>,
-        translations: &mut Vec<DVec3>,
-    ) {
+    pub fn local_pose_into(&self, time: f64, interp: FrameInterp, local: &mut LocalPose) {
+        let LocalPose { rotations, translations } = local;
         let n = self.joints.len();
         rotations.clear();
         translations.clear();
@@ -108,28 +113,22 @@ impl Bvh {
 
     /// The world pose (positions in the file's units, rotations) of every joint at `time`, into `pose`
     /// (reused): the skeleton's forward kinematics on [`Bvh::local_pose_into`]'s locals.
-    pub fn world_pose_into(
-        &self,
-        time: f64,
-        interp: FrameInterp,
-        scratch: &mut (Vec<DQuat>, Vec<DVec3>),
-        pose: &mut Pose,
-    ) {
-        self.local_pose_into(time, interp, &mut scratch.0, &mut scratch.1);
+    pub fn world_pose_into(&self, time: f64, interp: FrameInterp, scratch: &mut LocalPose, pose: &mut Pose) {
+        self.local_pose_into(time, interp, scratch);
         let n = self.joints.len();
         pose.positions.resize(n, DVec3::ZERO);
         pose.rotations.resize(n, DQuat::IDENTITY);
         for (i, j) in self.joints.iter().enumerate() {
-            let off = j.offset + scratch.1[i];
+            let off = j.offset + scratch.translations[i];
             match j.parent {
                 None => {
                     pose.positions[i] = off;
-                    pose.rotations[i] = scratch.0[i];
+                    pose.rotations[i] = scratch.rotations[i];
                 }
                 Some(p) => {
                     let wp = pose.rotations[p];
                     pose.positions[i] = pose.positions[p] + wp * off;
-                    pose.rotations[i] = (wp * scratch.0[i]).normalize();
+                    pose.rotations[i] = (wp * scratch.rotations[i]).normalize();
                 }
             }
         }
@@ -139,7 +138,7 @@ impl Bvh {
     #[must_use]
     pub fn world_pose(&self, time: f64, interp: FrameInterp) -> Pose {
         let mut pose = Pose::default();
-        self.world_pose_into(time, interp, &mut (Vec::new(), Vec::new()), &mut pose);
+        self.world_pose_into(time, interp, &mut LocalPose::default(), &mut pose);
         pose
     }
 }

@@ -127,7 +127,8 @@ pub struct IkReport {
 ///
 /// # Errors
 /// [`AnimError::OutOfRange`] for no goals, more than one for CCD or FABRIK, more than [`MAX_GOALS`], an
-/// effector past the end or without a parent, a non-finite target, a negative or non-finite tolerance or
+/// effector past the end or without a parent, a target not finite or beyond ±1e12
+/// ([`crate::skeleton::MAX_COORDINATE`]), a negative or non-finite tolerance or
 /// damping, or more than [`MAX_ITERATIONS`] iterations.
 pub fn solve(
     skeleton: &mut Skeleton,
@@ -158,8 +159,8 @@ pub fn solve(
         if skeleton.parents()[g.effector].is_none() {
             return out("effector", g.effector as f64, "joints with a parent");
         }
-        if !g.target.is_finite() {
-            return out("target", f64::NAN, "finite numbers");
+        if !crate::skeleton::is_coordinate(g.target) {
+            return out("target", g.target.abs().max_element(), "[−1e12, 1e12]");
         }
         paths.push(skeleton.path_to(g.effector)?);
     }

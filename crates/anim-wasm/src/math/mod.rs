@@ -3,6 +3,7 @@
 
 mod batch;
 mod buffer;
+mod bvh;
 mod euler;
 mod follow;
 mod hermite;
@@ -10,4 +11,5 @@ mod interp;
 mod matrix;
 mod quat;
 mod scratch;
+mod skeleton;
 mod track;

@@ -1,0 +1,245 @@
+//! `Skeleton`: a joint tree with forward and inverse kinematics (anim-core's `skeleton` and `ik`).
+
+use crate::args::{self, NumberArray};
+use anim_core::ik::{self, IkGoal, IkMethod, IkOptions, JointLimit};
+use anim_core::skeleton::{self, Pose};
+use anim_core::{DVec3, ErrorParam, quat};
+use wasm_bindgen::prelude::*;
+
+/// A joint index: an integer in `[0, count)`.
+pub(crate) fn index(name: &str, v: &JsValue, count: usize) -> Result<usize, JsValue> {
+    let Some(x) = v.as_f64() else {
+        return Err(args::fail(name, "not-a-number", format!("{name} must be a joint index (a number)"), &[]));
+    };
+    if x.fract() != 0.0 || x < 0.0 || x >= count as f64 {
+        return Err(args::fail(
+            name,
+            "out-of-range",
+            format!("{name} = {x} is not a joint index in [0, {count})"),
+            &[("value", ErrorParam::Number(x)), ("range", ErrorParam::Text("[0, jointCount)"))],
+        ));
+    }
+    Ok(x as usize)
+}
+
+/// `options[key]` as a number, or `None` when absent (undefined).
+pub(crate) fn option(options: &JsValue, key: &str) -> Result<Option<f64>, JsValue> {
+    if options.is_undefined() || options.is_null() {
+        return Ok(None);
+    }
+    if !options.is_object() {
+        return Err(args::fail("options", "not-an-object", "options must be an object", &[]));
+    }
+    let v = js_sys::Reflect::get(options, &JsValue::from_str(key)).unwrap_or(JsValue::UNDEFINED);
+    if v.is_undefined() {
+        return Ok(None);
+    }
+    let name = format!("options.{key}");
+    let x = v.as_f64().ok_or_else(|| args::fail(&name, "not-a-number", format!("{name} must be a number"), &[]))?;
+    args::number(&name, x).map(Some)
+}
+
+fn vec3s(v: &[f64]) -> Vec<DVec3> {
+    v.chunks_exact(3).map(|c| DVec3::new(c[0], c[1], c[2])).collect()
+}
+
+/// A tree of joints (each a rotation at an offset from its parent) with forward kinematics
+/// (`worldPositions`, `worldRotations`) and inverse kinematics (`solveIk`: `"ccd"`, `"fabrik"`,
+/// `"jacobian-transpose"`, `"dls"`), joints optionally limited (`setLimit`: a hinge or a ball joint).
+///
+/// `W_i = W_parent · local_i`, `P_i = P_parent + W_parent · offset_i`; parents come before their children.
+#[wasm_bindgen]
+pub struct Skeleton {
+    inner: skeleton::Skeleton,
+    pose: Pose,
+}
+
+#[wasm_bindgen]
+impl Skeleton {
+    /// From each joint's parent (`-1` for a root; a parent before its child) and offset (3 numbers per
+    /// joint, in the parent's frame), with every local rotation the identity.
+    #[wasm_bindgen(constructor)]
+    pub fn new(
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] parents: JsValue,
+        offsets: NumberArray,
+    ) -> Result<Skeleton, JsValue> {
+        let p = args::any_numbers("parents", &parents)?;
+        if p.is_empty() || p.len() > skeleton::MAX_JOINTS {
+            return Err(args::fail(
+                "parents",
+                "out-of-range",
+                format!("parents must list 1 to {} joints, got {}", skeleton::MAX_JOINTS, p.len()),
+                &[],
+            ));
+        }
+        let mut parents_idx = Vec::with_capacity(p.len());
+        for (i, &x) in p.iter().enumerate() {
+            if x == -1.0 {
+                parents_idx.push(None);
+            } else if x.fract() == 0.0 && x >= 0.0 && x < i as f64 {
+                parents_idx.push(Some(x as usize));
+            } else {
+                return Err(args::fail(
+                    &format!("parents[{i}]"),
+                    "bad-skeleton",
+                    format!("parents[{i}] = {x}: a parent must be -1 or an earlier joint's index"),
+                    &[("joint", ErrorParam::Count(i))],
+                ));
+            }
+        }
+        let o = args::numbers("offsets", &offsets, 3 * p.len())?;
+        let inner = skeleton::Skeleton::new(&parents_idx, &vec3s(&o)).map_err(|e| args::core_error("offsets", e))?;
+        let pose = inner.forward();
+        Ok(Skeleton { inner, pose })
+    }
+
+    /// How many joints.
+    #[wasm_bindgen(getter, js_name = jointCount)]
+    pub fn joint_count(&self) -> usize {
+        self.inner.joint_count()
+    }
+
+    /// Each joint's parent, `-1` for a root.
+    pub fn parents(&self) -> Vec<i32> {
+        self.inner.parents().iter().map(|p| p.map_or(-1, |p| p as i32)).collect()
+    }
+
+    /// Sets joint `i`'s local rotation `[w, x, y, z]` (non-zero; normalised, then clamped to its limit).
+    #[wasm_bindgen(js_name = setLocalRotation)]
+    pub fn set_local_rotation(&mut self, i: JsValue, q: NumberArray) -> Result<(), JsValue> {
+        let i = index("i", &i, self.inner.joint_count())?;
+        let q = args::unit_quaternion("q", &q)?;
+        self.inner.set_local_rotation(i, q).map_err(|e| args::core_error("q", e))?;
+        self.inner.forward_into(&mut self.pose);
+        Ok(())
+    }
+
+    /// Every joint's local rotation, 4 numbers `w, x, y, z` per joint.
+    #[wasm_bindgen(js_name = localRotations)]
+    pub fn local_rotations(&self) -> Vec<f64> {
+        self.inner.local_rotations().iter().flat_map(|q| quat::to_wxyz(*q)).collect()
+    }
+
+    /// Limits joint `i`: `kind` `"free"`; `"hinge"` with `options` `{ axis: [x, y, z], min, max }`
+    /// (radians, within [−π, π]); `"ball"` with `{ axis, cone, twistMin, twistMax }` (the cone's
+    /// half-angle in [0, π]). Axes are in the parent's frame. The joint's rotation is clamped at once.
+    #[wasm_bindgen(js_name = setLimit)]
+    pub fn set_limit(
+        &mut self,
+        i: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "'free' | 'hinge' | 'ball'")] kind: JsValue,
+        #[wasm_bindgen(
+            unchecked_param_type = "{ axis?: ArrayLike<number>; min?: number; max?: number; cone?: number; twistMin?: number; twistMax?: number }"
+        )]
+        options: JsValue,
+    ) -> Result<(), JsValue> {
+        let i = index("i", &i, self.inner.joint_count())?;
+        let kind = args::choice("kind", &kind, &["free", "hinge", "ball"])?;
+        let axis = || -> Result<DVec3, JsValue> {
+            let v = if options.is_object() {
+                js_sys::Reflect::get(&options, &JsValue::from_str("axis")).unwrap_or(JsValue::UNDEFINED)
+            } else {
+                JsValue::UNDEFINED
+            };
+            args::vector("options.axis", &v)
+        };
+        let num = |k: &str, default: f64| option(&options, k).map(|v| v.unwrap_or(default));
+        let pi = std::f64::consts::PI;
+        let limit = match kind {
+            "free" => JointLimit::Free,
+            "hinge" => JointLimit::Hinge { axis: axis()?, min: num("min", -pi)?, max: num("max", pi)? },
+            _ => JointLimit::Ball {
+                axis: axis()?,
+                cone: num("cone", pi)?,
+                twist_min: num("twistMin", -pi)?,
+                twist_max: num("twistMax", pi)?,
+            },
+        };
+        self.inner.set_limit(i, limit).map_err(|e| args::core_error("options", e))?;
+        self.inner.forward_into(&mut self.pose);
+        Ok(())
+    }
+
+    /// Puts every joint back in the rest pose (identity rotations, limits permitting).
+    pub fn reset(&mut self) {
+        self.inner.reset();
+        self.inner.forward_into(&mut self.pose);
+    }
+
+    /// World positions, 3 numbers per joint.
+    #[wasm_bindgen(js_name = worldPositions)]
+    pub fn world_positions(&self) -> Vec<f64> {
+        self.pose.positions.iter().flat_map(|p| p.to_array()).collect()
+    }
+
+    /// World rotations, 4 numbers `w, x, y, z` per joint.
+    #[wasm_bindgen(js_name = worldRotations)]
+    pub fn world_rotations(&self) -> Vec<f64> {
+        self.pose.rotations.iter().flat_map(|q| quat::to_wxyz(*q)).collect()
+    }
+
+    /// Solves inverse kinematics in place: `method` `"ccd"`, `"fabrik"`, `"jacobian-transpose"` or `"dls"`;
+    /// `effector` a joint index (or, for the Jacobian methods, an array of up to 4); `target` 3 numbers
+    /// per effector; `options` `{ maxIterations = 100, tolerance = 1e-4, damping = 0.1 }`. Returns
+    /// `{ iterations, error, reached, reachable, history }`: `error` the largest effector–target distance,
+    /// `reachable` whether the targets lie within the chains' reach by bone lengths alone, `history` the
+    /// error before and after each iteration (`Float64Array`).
+    #[wasm_bindgen(js_name = solveIk, unchecked_return_type = "{ iterations: number; error: number; reached: boolean; reachable: boolean; history: Float64Array }")]
+    pub fn solve_ik(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "'ccd' | 'fabrik' | 'jacobian-transpose' | 'dls'")] method: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number | ArrayLike<number>")] effector: JsValue,
+        target: NumberArray,
+        #[wasm_bindgen(unchecked_param_type = "{ maxIterations?: number; tolerance?: number; damping?: number }")]
+        options: JsValue,
+    ) -> Result<JsValue, JsValue> {
+        let names: Vec<&'static str> = IkMethod::ALL.iter().map(|m| m.name()).collect();
+        let method = IkMethod::from_name(args::choice("method", &method, &names)?).unwrap_or(IkMethod::Ccd);
+        let n = self.inner.joint_count();
+        let effectors: Vec<usize> = if effector.as_f64().is_some() {
+            vec![index("effector", &effector, n)?]
+        } else {
+            let list = args::any_numbers("effector", &effector)?;
+            let mut out = Vec::with_capacity(list.len());
+            for (k, e) in list.iter().enumerate() {
+                out.push(index(&format!("effector[{k}]"), &JsValue::from_f64(*e), n)?);
+            }
+            out
+        };
+        let t = args::numbers("target", &target, 3 * effectors.len())?;
+        let goals: Vec<IkGoal> =
+            effectors.iter().zip(vec3s(&t)).map(|(&e, target)| IkGoal { effector: e, target }).collect();
+        let d = IkOptions::default();
+        let iterations = option(&options, "maxIterations")?.map_or(Ok(d.max_iterations as f64), |v| {
+            args::in_range("options.maxIterations", v, 0.0, ik::MAX_ITERATIONS as f64)
+        })?;
+        let opts = IkOptions {
+            max_iterations: iterations as usize,
+            tolerance: option(&options, "tolerance")?.unwrap_or(d.tolerance),
+            damping: option(&options, "damping")?.unwrap_or(d.damping),
+        };
+        let report = ik::solve(&mut self.inner, method, &goals, &opts).map_err(|e| {
+            let arg = match &e {
+                anim_core::AnimError::OutOfRange { name, .. } => match *name {
+                    "goals" => "effector",
+                    "tolerance" => "options.tolerance",
+                    "damping" => "options.damping",
+                    other => other,
+                },
+                _ => "effector",
+            };
+            args::core_error(arg, e)
+        })?;
+        self.inner.forward_into(&mut self.pose);
+        let o = js_sys::Object::new();
+        let set = |k: &str, v: JsValue| {
+            let _ = js_sys::Reflect::set(&o, &JsValue::from_str(k), &v);
+        };
+        set("iterations", JsValue::from_f64(report.iterations as f64));
+        set("error", JsValue::from_f64(report.error));
+        set("reached", JsValue::from_bool(report.reached));
+        set("reachable", JsValue::from_bool(report.reachable));
+        set("history", js_sys::Float64Array::from(report.history.as_slice()).into());
+        Ok(o.into())
+    }
+}
