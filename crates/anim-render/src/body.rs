@@ -64,11 +64,14 @@ pub enum Kind {
     Sphere = 3,
     /// An arrow of length 1 along local +y (a vector, the "up" direction).
     Arrow = 4,
+    /// An octahedral bone from the origin (its head, the joint) to `(0, 1, 0)` (its tail, the child
+    /// joint), widest (0.1 across each way) a tenth of the way along, as Blender draws bones.
+    Bone = 5,
 }
 
 impl Kind {
     /// Every kind, in the order of their numbers (the renderer's meshes are in this order too).
-    pub const ALL: [Kind; 5] = [Kind::Airplane, Kind::Camera, Kind::Ring, Kind::Sphere, Kind::Arrow];
+    pub const ALL: [Kind; 6] = [Kind::Airplane, Kind::Camera, Kind::Ring, Kind::Sphere, Kind::Arrow, Kind::Bone];
 
     /// The kind with number `v`, or `None` for anything that is not one of them exactly.
     #[must_use]
@@ -289,12 +292,13 @@ enum InstanceSet {
 
 impl InstanceSet {
     /// Every kind's bodies, then the axes, then the up arrows.
-    const IN_DRAW_ORDER: [InstanceSet; 7] = [
+    const IN_DRAW_ORDER: [InstanceSet; Kind::ALL.len() + 2] = [
         InstanceSet::Bodies(Kind::Airplane),
         InstanceSet::Bodies(Kind::Camera),
         InstanceSet::Bodies(Kind::Ring),
         InstanceSet::Bodies(Kind::Sphere),
         InstanceSet::Bodies(Kind::Arrow),
+        InstanceSet::Bodies(Kind::Bone),
         InstanceSet::Axes,
         InstanceSet::UpArrows,
     ];
@@ -351,7 +355,7 @@ mod tests {
         let mut nan = good.clone();
         nan[16 + 5] = f32::NAN;
         assert_eq!(bodies_from_floats(&nan), Err(SceneDataError::NonFinite { record: 1, index: 5 }));
-        for kind in [5.0, -1.0, 0.5] {
+        for kind in [6.0, -1.0, 0.5] {
             let mut k = good.clone();
             k[16 + 12] = kind;
             assert_eq!(bodies_from_floats(&k), Err(SceneDataError::Kind { record: 1, kind }));

@@ -238,6 +238,30 @@ pub fn up_arrow_mesh() -> Vec<MeshVertex> {
     m
 }
 
+/// An octahedral bone along +y from the head `(0, 0, 0)` to the tail `(0, 1, 0)`, its four-cornered waist
+/// (half-width 0.1) at `y = 0.1`; flat-shaded, white (tinted per instance). A bone of length `l` is drawn
+/// scaled by `l` and turned so that +y points from the joint to its child.
+pub fn bone_mesh() -> Vec<MeshVertex> {
+    let mut m = Vec::with_capacity(24);
+    let (head, tail) = (Vec3::ZERO, Vec3::Y);
+    let w = 0.1;
+    let waist = [Vec3::new(w, 0.1, 0.0), Vec3::new(0.0, 0.1, w), Vec3::new(-w, 0.1, 0.0), Vec3::new(0.0, 0.1, -w)];
+    let centre = Vec3::new(0.0, 0.1, 0.0);
+    for i in 0..4 {
+        let (a, b) = (waist[i], waist[(i + 1) % 4]);
+        for apex in [head, tail] {
+            // Wound so that the face's normal points away from the bone's axis (outside).
+            let n = (b - a).cross(apex - a);
+            if n.dot((a + b + apex) / 3.0 - centre) >= 0.0 {
+                push_triangle(&mut m, a, b, apex, palette::WHITE);
+            } else {
+                push_triangle(&mut m, b, a, apex, palette::WHITE);
+            }
+        }
+    }
+    m
+}
+
 /// A square ground grid at height `y` of half-size `half` with lines every `step`, as a line list;
 /// every fifth line, and the two through the origin, brighter.
 pub fn grid_lines(y: f32, half: f32, step: f32) -> Vec<MeshVertex> {

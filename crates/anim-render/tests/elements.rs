@@ -90,6 +90,48 @@ fn element_sphere_arc_chord() {
     render("element-sphere", &data, &lines, None, false);
 }
 
+/// A bent arm and a branch as octahedral bones (head at the joint, tail at the child), with each joint's
+/// world axes on a small sphere: forward kinematics from anim-core drawn as Blender draws bones.
+#[test]
+fn element_bones() {
+    use anim_core::skeleton::Skeleton;
+    let parents = [None, Some(0), Some(1), Some(2), Some(1), Some(4)];
+    let offsets = [
+        DVec3::new(0.0, -1.4, 0.0),
+        DVec3::new(0.0, 1.2, 0.0),
+        DVec3::new(0.0, 1.0, 0.0),
+        DVec3::new(0.0, 0.8, 0.0),
+        DVec3::new(0.0, 0.9, 0.0),
+        DVec3::new(0.0, 0.7, 0.0),
+    ];
+    let mut s = Skeleton::new(&parents, &offsets).unwrap();
+    for (i, q) in
+        [(0, ypr(20.0, 0.0, -15.0)), (1, ypr(0.0, 0.0, 35.0)), (2, ypr(0.0, 30.0, 25.0)), (4, ypr(0.0, 0.0, -70.0))]
+    {
+        s.set_local_rotation(i, q).unwrap();
+    }
+    let pose = s.forward();
+    let v = |p: DVec3| p.as_vec3().to_array();
+    let mut list = Vec::new();
+    for (i, parent) in parents.iter().enumerate() {
+        list.push(
+            body(Kind::Sphere, pose.rotations[i])
+                .at(v(pose.positions[i]))
+                .scaled(0.07)
+                .tinted([0.95, 0.8, 0.1], 1.0)
+                .with_axes(4.0),
+        );
+        if let Some(p) = *parent {
+            let d = pose.positions[i] - pose.positions[p];
+            let q = quat::from_rotation_arc(DVec3::Y, d).unwrap();
+            list.push(
+                body(Kind::Bone, q).at(v(pose.positions[p])).scaled(d.length() as f32).tinted([0.62, 0.66, 0.74], 1.0),
+            );
+        }
+    }
+    render("element-bones", &bodies(&list), &[], None, true);
+}
+
 /// Onion skin: ghost copies at sampled times along a slerp, and the trail of the nose.
 #[test]
 fn element_ghosts_and_trail() {

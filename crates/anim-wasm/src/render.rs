@@ -281,6 +281,8 @@ pub enum BodyKind {
     Sphere = 3,
     /// An arrow of length 1 along local +y.
     Arrow = 4,
+    /// An octahedral bone from the origin to `(0, 1, 0)` (scale it by the bone's length).
+    Bone = 5,
 }
 
 // BodyKind must stay anim-render's Kind: a change to either fails to compile here.
@@ -291,7 +293,8 @@ const _: () = {
     assert!(BodyKind::Ring as u32 == Kind::Ring as u32);
     assert!(BodyKind::Sphere as u32 == Kind::Sphere as u32);
     assert!(BodyKind::Arrow as u32 == Kind::Arrow as u32);
-    assert!(Kind::ALL.len() == 5);
+    assert!(BodyKind::Bone as u32 == Kind::Bone as u32);
+    assert!(Kind::ALL.len() == 6);
 };
 
 /// Where each field of a body record is: offsets in floats, taken from anim-render's `Body` itself.
