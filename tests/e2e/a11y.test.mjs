@@ -66,6 +66,11 @@ describe('every demo operated with the keyboard only', () => {
         await page.keyboard.press('ArrowRight');
         await page.waitForFunction(() => document.querySelector('[data-value="timeline-announcement"]')?.textContent === 'Key 2 of 4, at 2.05 s');
         await page.waitForFunction((u) => location.href !== u, url);
+      } else if (demo === 'kinematics') {
+        // The IK target, whose pointer drag in 3D has sliders as its keyboard equivalent.
+        await tabTo(page, 'input[name="t1-x"]');
+        for (let i = 0; i < 10; i++) await page.keyboard.press('ArrowRight');
+        await page.waitForFunction((b) => [...document.querySelectorAll('.readout')].map((e) => e.textContent).join('|') !== b, before);
       } else if (demo === 'follow') {
         // The drawn path needs a pointer; the preset paths are the keyboard's way.
         await tabTo(page, 'select[name="path"]');

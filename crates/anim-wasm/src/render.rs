@@ -221,6 +221,15 @@ impl CanvasRenderer {
         Ok(())
     }
 
+    /// The camera's view-projection matrix at the canvas's current size: 16 numbers, column-major, to
+    /// wgpu's clip space (x, y in [−1, 1] with y up, z in [0, 1]). What a page needs to put a point of the
+    /// scene under the pointer, or a drag of the pointer into the scene.
+    #[wasm_bindgen(js_name = viewProjection)]
+    pub fn view_projection(&self) -> Vec<f32> {
+        let (w, h) = self.renderer.size();
+        self.renderer.camera().view_proj(w as f32 / h.max(1) as f32).to_cols_array().to_vec()
+    }
+
     /// Puts the camera back to its default three-quarter view.
     #[wasm_bindgen(js_name = resetCamera)]
     pub fn reset_camera(&mut self) {

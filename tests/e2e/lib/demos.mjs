@@ -10,6 +10,7 @@ export const DEMOS = {
   'quat-matrix': ['angle', '120'],
   slerp: ['t', '1'],
   keyframes: ['time', '4.5'],
+  kinematics: ['t1-x', '-2.5'],
 };
 
 /** Sets the control `name` to `value` (a select's option or an input's value), firing its events. */

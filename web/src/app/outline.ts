@@ -29,7 +29,7 @@ export const OUTLINE: readonly OutlineSlide[] = [
     techniques: [
       { pl: 'System cząstek (dym, płyn, tłum)', en: 'Particle systems (smoke, fluid, crowd)', demos: [] },
       { pl: 'Bryła sztywna (rigid body): jej orientacja', en: 'Rigid body: its orientation', demos: ['orientation', 'ypr', 'euler-troubles', 'quaternions', 'quat-matrix'] },
-      { pl: 'Przegubowa bryła sztywna (articulated rigid body)', en: 'Articulated rigid body', demos: [] },
+      { pl: 'Przegubowa bryła sztywna (articulated rigid body)', en: 'Articulated rigid body', demos: ['kinematics'] },
       { pl: 'Obiekty elastyczne', en: 'Elastic objects', demos: [] },
       { pl: 'Zmiana punktu widokowego kamery (camera viewpoint)', en: 'Camera viewpoint', demos: ['follow', 'orientation'] },
       { pl: 'Inne: oświetlenie, chmury itd.', en: 'Others: lighting, clouds, etc.', demos: [] },
@@ -38,8 +38,8 @@ export const OUTLINE: readonly OutlineSlide[] = [
   {
     slide: 3, pl: 'Techniki modelowania animacji', en: 'Techniques of modelling animation',
     techniques: [
-      { pl: 'Kinematyka prosta', en: 'Forward kinematics', demos: [] },
-      { pl: 'Kinematyka odwrotna', en: 'Inverse kinematics', demos: [] },
+      { pl: 'Kinematyka prosta', en: 'Forward kinematics', demos: ['kinematics'] },
+      { pl: 'Kinematyka odwrotna', en: 'Inverse kinematics', demos: ['kinematics'] },
       { pl: 'Dynamika prosta', en: 'Forward dynamics', demos: [] },
       { pl: 'Dynamika odwrotna', en: 'Inverse dynamics', demos: [] },
     ],

@@ -4,6 +4,7 @@
 import { expect, test } from 'vitest';
 import { PAGE_TABLES } from './i18n';
 import type { Strings } from './strings';
+import { DEMOS } from '../demos/registry';
 
 const modules = import.meta.glob<{ S: Strings<string> }>('../demos/*/strings.ts', { eager: true });
 
@@ -19,7 +20,7 @@ const NAMES = new Set(['slerp', 'squad', 'Catmull-Rom', 'Hermite', 'lerp', 'nler
 const isSymbolic = (s: string) => !/\p{L}{4,}/u.test(s.replace(/\b(sin|cos|max|arccos|det)\b/g, ''));
 
 test('every demo has its strings in a strings.ts', () => {
-  expect(Object.keys(modules).length).toBe(9);
+  expect(Object.keys(modules).length).toBe(DEMOS.length);
 });
 
 for (const [where, t] of tables) {

@@ -2,7 +2,7 @@
 
 import { t as tr, type StringKey } from '../app/i18n';
 import { summarizeBodies } from '../gpu/summary';
-import { View3D, type CameraPose } from '../gpu/view3d';
+import { View3D, type CameraPose, type DragHandles } from '../gpu/view3d';
 import { button, slider, type Slider } from '../ui/controls';
 import { h, replaceChildren } from '../ui/dom';
 import type { DemoContext } from './types';
@@ -44,7 +44,7 @@ export function fieldset(legend: string, ...children: (HTMLElement | null)[]): H
 }
 
 /** A 3D view in a host element; resolves when it started (or showed why it could not). */
-export function view3d(ctx: DemoContext, label: string, opts: { camera?: CameraPose; grid?: boolean; tall?: boolean } = {}) {
+export function view3d(ctx: DemoContext, label: string, opts: { camera?: CameraPose; grid?: boolean; tall?: boolean; handles?: DragHandles } = {}) {
   const host = h('div', { class: opts.tall === false ? 'view-host short' : 'view-host' });
   const view = View3D.mount(host, {
     backends: ctx.backends,
@@ -54,6 +54,7 @@ export function view3d(ctx: DemoContext, label: string, opts: { camera?: CameraP
     onFirstFrame: () => ctx.markReady(),
     ...(opts.camera ? { camera: opts.camera } : {}),
     ...(opts.grid === undefined ? {} : { grid: opts.grid }),
+    ...(opts.handles ? { handles: opts.handles } : {}),
   });
   return { host, view };
 }

@@ -9,6 +9,7 @@ import { t, type Lang } from '../app/i18n';
 import { h, replaceChildren } from '../ui/dom';
 import { button } from '../ui/controls';
 import { LiveRegion } from '../ui/live';
+import { project, unproject } from './project';
 import { VIEWS } from './views';
 
 export type { Backend };
@@ -36,6 +37,22 @@ export interface View3DOptions {
   label: string;
   /** The scene in words (gpu/summary.ts), kept in a polite live region that follows the state. */
   summarize?: (bodies: Float32Array) => string;
+  /** Points the pointer can drag in 3D (an IK target); a press elsewhere orbits the camera as usual. */
+  handles?: DragHandles;
+}
+
+/**
+ * Draggable points of the scene. A press within `radius` CSS pixels of one picks it; the drag moves it in
+ * the plane through it that faces the camera (its depth on the screen kept). The keyboard equivalent is
+ * the demo's own (sliders for the same coordinates).
+ */
+export interface DragHandles {
+  /** Where the handles are now, world coordinates. */
+  points(): readonly (readonly number[])[];
+  /** Handle `index` was dragged to world point `p`. */
+  drag(index: number, p: [number, number, number]): void;
+  /** Picking radius in CSS pixels (default 24). */
+  radius?: number;
 }
 
 /** The 3D view of one demo. Create with [`View3D.mount`]; feed it bodies; it draws when asked. */
@@ -53,6 +70,8 @@ export class View3D {
   private retries = 0;
   private readonly resizeObserver = new ResizeObserver(() => this.fitCanvas());
   private readonly pointers = new Map<number, { x: number; y: number }>();
+  /** The handle a pointer is dragging, and its clip depth (kept through the drag). */
+  private dragging: { pointer: number; index: number; z: number } | null = null;
   /** The device or context was lost while the page was hidden: start again, quietly, once it is shown. */
   private lostWhileHidden = false;
   /** The text alternative of the picture, throttled (ui/live.ts). */
@@ -86,6 +105,13 @@ export class View3D {
   drawNowForTests(): number {
     this.drawFrame();
     return this.framesPresented;
+  }
+
+  clientPointForTests(p: readonly number[]): { x: number; y: number } | null {
+    if (!this.renderer || !this.canvas) return null;
+    const rect = this.canvas.getBoundingClientRect();
+    const s = project(this.renderer.viewProjection(), p, rect.width, rect.height);
+    return { x: rect.left + s.x, y: rect.top + s.y };
   }
 
   /** Hidden: nothing is drawn. Shown again: a frame, or (lost meanwhile) a fresh start. */
@@ -277,18 +303,67 @@ export class View3D {
     this.requestRender();
   }
 
+  /** The handle under the pointer (nearest within the radius), with its clip depth, or null. */
+  private handleAt(canvas: HTMLCanvasElement, e: PointerEvent): { index: number; z: number } | null {
+    const handles = this.opts.handles;
+    if (!handles || !this.renderer) return null;
+    const rect = canvas.getBoundingClientRect();
+    const vp = this.renderer.viewProjection();
+    const radius = handles.radius ?? 24;
+    let best: { index: number; z: number } | null = null;
+    let nearest = radius;
+    const points = handles.points();
+    for (let index = 0; index < points.length; index++) {
+      const s = project(vp, points[index]!, rect.width, rect.height);
+      // Behind the camera (w ≤ 0): not on the screen.
+      if (s.w <= 0) continue;
+      const d = Math.hypot(s.x - (e.clientX - rect.left), s.y - (e.clientY - rect.top));
+      if (d <= nearest) {
+        nearest = d;
+        best = { index, z: s.z };
+      }
+    }
+    return best;
+  }
+
+  private dragTo(canvas: HTMLCanvasElement, e: PointerEvent, d: { index: number; z: number }): void {
+    if (!this.renderer || !this.opts.handles) return;
+    const rect = canvas.getBoundingClientRect();
+    const p = unproject(this.renderer.viewProjection(), e.clientX - rect.left, e.clientY - rect.top, d.z, rect.width, rect.height);
+    if (p && p.every(Number.isFinite)) this.opts.handles.drag(d.index, p);
+  }
+
   private bindInput(canvas: HTMLCanvasElement): void {
     canvas.style.touchAction = 'none';
     canvas.addEventListener('pointerdown', (e) => {
       canvas.setPointerCapture(e.pointerId);
+      const hit = this.pointers.size === 0 ? this.handleAt(canvas, e) : null;
+      if (hit) {
+        this.dragging = { pointer: e.pointerId, ...hit };
+        canvas.style.cursor = 'grabbing';
+        return;
+      }
       this.pointers.set(e.pointerId, { x: e.clientX, y: e.clientY });
     });
-    const release = (e: PointerEvent) => this.pointers.delete(e.pointerId);
+    const release = (e: PointerEvent) => {
+      if (this.dragging?.pointer === e.pointerId) {
+        this.dragging = null;
+        canvas.style.cursor = '';
+      }
+      this.pointers.delete(e.pointerId);
+    };
     canvas.addEventListener('pointerup', release);
     canvas.addEventListener('pointercancel', release);
     canvas.addEventListener('pointermove', (e) => {
+      if (this.dragging?.pointer === e.pointerId) {
+        this.dragTo(canvas, e, this.dragging);
+        return;
+      }
       const prev = this.pointers.get(e.pointerId);
-      if (!prev) return;
+      if (!prev) {
+        if (this.opts.handles && e.pointerType === 'mouse') canvas.style.cursor = this.handleAt(canvas, e) ? 'grab' : '';
+        return;
+      }
       if (this.pointers.size === 2) {
         // Pinch: the ratio of the fingers' distances before and after this move.
         const other = [...this.pointers.entries()].find(([id]) => id !== e.pointerId)?.[1];

@@ -1,0 +1,67 @@
+// The kinematics demo in the browser, on both backends: the IK target dragged in 3D follows the pointer
+// (in the plane facing the camera) and the solvers answer; a drag away from it orbits the camera; an
+// unreachable target is said to be so; forward mode moves the tip with a joint's slider.
+import { describe, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { framesDrawn, nextFrame, settled, usePlayground } from './lib/app.mjs';
+import { move } from './lib/demos.mjs';
+
+const app = usePlayground();
+const target = (page) => page.evaluate(() => new URLSearchParams(location.search).get('t1').split(',').map(Number));
+const screenOf = (page, p) => page.evaluate((q) => window.playground.views[0].clientPointForTests(q), p);
+
+for (const backend of ['webgpu', 'webgl2']) {
+  describe(`kinematics on ${backend}`, () => {
+    test('dragging the target moves it under the pointer, and every solver answers', async () => {
+      const { page } = await app.open(`demo=kinematics&backend=${backend}&lang=en`);
+      const start = await target(page);
+      const from = await screenOf(page, start);
+      await page.mouse.move(from.x, from.y);
+      await page.mouse.down();
+      for (let k = 1; k <= 8; k++) await page.mouse.move(from.x - 10 * k, from.y + 5 * k);
+      await page.mouse.up();
+      await page.waitForFunction((s) => new URLSearchParams(location.search).get('t1') !== s, start.join(','));
+      const moved = await target(page);
+      const now = await screenOf(page, moved);
+      // The target is where the pointer let go (the sliders' 0.001 rounding aside), the camera unmoved.
+      assert.ok(Math.hypot(now.x - (from.x - 80), now.y - (from.y + 40)) < 2, `target at ${now.x},${now.y}`);
+      assert.equal(await page.locator('[data-testid="ik-report"] tbody tr').count(), 4);
+      assert.equal(await page.inputValue('input[name="t1-x"]'), String(moved[0]));
+    });
+
+    test('a drag away from the target orbits the camera and leaves the target', async () => {
+      const { page } = await app.open(`demo=kinematics&backend=${backend}&lang=en`);
+      const before = await target(page);
+      const box = await page.locator('canvas.view3d').boundingBox();
+      const frames = await framesDrawn(page);
+      const pointBefore = await screenOf(page, before);
+      await page.mouse.move(box.x + 30, box.y + box.height - 60);
+      await page.mouse.down();
+      await page.mouse.move(box.x + 130, box.y + box.height - 60, { steps: 5 });
+      await page.mouse.up();
+      await nextFrame(page, frames);
+      assert.deepEqual(await target(page), before);
+      const pointAfter = await screenOf(page, before);
+      assert.ok(Math.hypot(pointAfter.x - pointBefore.x, pointAfter.y - pointBefore.y) > 10, 'the camera did not orbit');
+    });
+  });
+}
+
+describe('kinematics: what the solvers say', () => {
+  test('an unreachable target is named so, and each method stretches toward it', async () => {
+    const { page } = await app.open('demo=kinematics&backend=webgl2&lang=en&t1=9,0,0');
+    assert.match(await page.locator('[data-value="unreachable"]').textContent(), /beyond the chain’s reach/);
+    const reached = await page.$$eval('[data-value$="-reached"]', (els) => els.map((e) => e.textContent));
+    assert.deepEqual(reached, ['no', 'no', 'no', 'no']);
+  });
+
+  test('forward mode: a joint slider moves the tip; the Polish page speaks Polish', async () => {
+    const { page } = await app.open('demo=kinematics&backend=webgl2&lang=pl&mode=fk');
+    const tip = await page.locator('[data-value="effector"]').textContent();
+    await move(page, 'a1', '-90');
+    await page.waitForFunction((t) => document.querySelector('[data-value="effector"]').textContent !== t, tip);
+    await settled(page);
+    assert.match(await page.locator('h1').textContent(), /Kinematyka prosta i odwrotna/);
+    assert.match(page.url(), /a=30,-90,/);
+  });
+});

@@ -1,0 +1,204 @@
+// The kinematics demo (slides 2–3): an arm or a torso with two arms, posed by joint angles (forward) or
+// by a target dragged in 3D (inverse, four solvers side by side). State in `state`; the rigs and solves in
+// `model`; numbers from anim-core; drawing by View3D (bones, joint axes, limits) and Plot (convergence).
+
+import { t as tr } from '../../app/i18n';
+import { Colors, SceneBuilder, type Rgb } from '../../gpu/scene';
+import { slider } from '../../ui/controls';
+import { h, replaceChildren } from '../../ui/dom';
+import { formula, math } from '../../ui/mathml';
+import { Plot } from '../../ui/plot';
+import { begin, fieldset, fmt, layout, plotCanvas, readout, view3d } from '../kit';
+import type { DemoContext } from '../types';
+import { BALL_CONE, HINGE_RANGE, forwardPose, rigOf, solveAll, targets, type Rig, type Solved } from './model';
+import { METHODS, MAX_JOINTS, readState, writeState, type Method } from './state';
+import { S } from './strings';
+
+const METHOD_COLORS: Record<Method, Rgb> = { ccd: Colors.blue, fabrik: Colors.orange, 'jacobian-transpose': Colors.purple, dls: [0.1, 0.62, 0.45] };
+const css = (c: Rgb) => `rgb(${c.map((v) => Math.round(255 * v ** (1 / 2.2))).join(',')})`; // pixels only
+const LIMIT = 10;
+/** The methods' short names (the same in both languages), for the table and the plot's legend. */
+const SHORT: Record<Method, string> = { ccd: 'CCD', fabrik: 'FABRIK', 'jacobian-transpose': 'Jᵀ', dls: 'DLS' };
+
+export async function mount(ctx: DemoContext): Promise<void> {
+  const L = (k: Parameters<typeof tr>[1]) => tr(ctx.page.lang, k);
+  const { m, s, state } = begin(ctx, S, readState);
+  let rig: Rig = rigOf(state);
+
+  const { host, view } = view3d(ctx, s('threeLabel'), {
+    camera: { target: [0.4, 2, 0], azimuth: 0.55, elevation: 0.28, distance: 8, fit: 3.4 },
+    handles: {
+      points: () => (state.mode === 'ik' ? targets(rig, state) : []),
+      drag: (i, p) => {
+        const c = p.map((v) => Math.min(LIMIT, Math.max(-LIMIT, Number(v.toFixed(3))))) as [number, number, number];
+        if (i === 0) state.target = c;
+        else state.target2 = c;
+        targetSliders[i]?.forEach((sl, k) => sl.set(c[k]!));
+        update();
+      },
+    },
+  });
+  const report = h('div', {});
+  const table = h('div', { 'data-testid': 'ik-report' });
+  const notes = h('div', {});
+  const formulaBox = h('div', { 'data-value': 'kinematics-formula' });
+  const convergence = new Plot(plotCanvas(s('convergenceLabel')), undefined, ctx.page.lang);
+  let targetSliders: ReturnType<typeof slider>[][] = [];
+
+  function select<T extends string>(name: string, label: string, value: T, options: [T, string][], onChange: (v: T) => void): HTMLElement {
+    const el = h('select', { name, 'aria-label': label }, ...options.map(([v, text]) => h('option', { value: v, selected: v === value }, text)));
+    el.addEventListener('change', () => onChange(el.value as T));
+    return h('label', { class: 'row' }, label, ' ', el);
+  }
+
+  /** The bones, joint axes and (optionally) limits of one pose; other poses as thin lines. */
+  function drawPose(scene: SceneBuilder, pos: Float64Array, rot: Float64Array, limits: boolean): void {
+    const at = (j: number) => [pos[3 * j]!, pos[3 * j + 1]!, pos[3 * j + 2]!];
+    rig.parents.forEach((p, j) => {
+      scene.body({ kind: 'sphere', position: at(j), scale: 0.07, rotation: rot.subarray(4 * j, 4 * j + 4), tint: Colors.yellow, axes: 4 });
+      if (p < 0) return;
+      const d = [pos[3 * j]! - pos[3 * p]!, pos[3 * j + 1]! - pos[3 * p + 1]!, pos[3 * j + 2]! - pos[3 * p + 2]!];
+      const length = m.quatNorm([0, ...d]);
+      // A zero-length bone has no direction to draw.
+      if (length > 1e-9) scene.body({ kind: 'bone', position: at(p), scale: length, rotation: m.quatFromTwoVectors([0, 1, 0], d), tint: [0.62, 0.66, 0.74] });
+    });
+    if (!limits) return;
+    for (const j of rig.rotating) {
+      const p = rig.parents[j]!;
+      const wp = p < 0 ? [1, 0, 0, 0] : rot.subarray(4 * p, 4 * p + 4);
+      const rest = rig.rest.get(j)!;
+      const r = 0.35;
+      const point = (q: ArrayLike<number>) => { const v = m.quatRotate(m.quatMul(wp, q), rest); return [pos[3 * j]! + r * v[0]!, pos[3 * j + 1]! + r * v[1]!, pos[3 * j + 2]! + r * v[2]!]; };
+      if (state.limits === 'hinge' && j !== 0) {
+        const axis = rig.axes.get(j)!;
+        const arc = Array.from({ length: 33 }, (_, k) => point(m.quatFromAxisAngle(axis, -HINGE_RANGE + (2 * HINGE_RANGE * k) / 32)));
+        scene.polyline([at(j), ...arc, at(j)], Colors.yellow);
+      } else if (state.limits === 'ball') {
+        // The cone's edge: the rest direction tilted by the cone's angle, swept about the rest direction.
+        const tilt = m.quatFromAxisAngle(rest[1] !== 0 ? [1, 0, 0] : [0, 1, 0], BALL_CONE);
+        const rim = Array.from({ length: 33 }, (_, k) => point(m.quatMul(m.quatFromAxisAngle(rest, (k / 32) * 2 * Math.PI), tilt)));
+        scene.polyline(rim, Colors.yellow);
+        for (const k of [0, 8, 16, 24]) scene.segment(at(j), rim[k]!, Colors.yellow);
+      }
+    }
+  }
+
+  function update(): void {
+    const scene = new SceneBuilder();
+    let solved: Solved[] = [];
+    if (state.mode === 'fk') {
+      const sk = forwardPose(m, rig, state.angles);
+      drawPose(scene, sk.worldPositions(), sk.worldRotations(), false);
+      const p = sk.worldPositions();
+      const e = rig.effectors.map((j) => `(${fmt(p[3 * j]!, 3)}; ${fmt(p[3 * j + 1]!, 3)}; ${fmt(p[3 * j + 2]!, 3)})`).join(', ');
+      replaceChildren(report, readout([[s('effector'), 'effector', e]]));
+      replaceChildren(table);
+      replaceChildren(notes);
+      sk.free();
+    } else {
+      solved = solveAll(m, rig, state);
+      const chosen = solved.find((r) => r.method === state.method)!;
+      drawPose(scene, chosen.positions, chosen.rotations, state.limits !== 'none');
+      for (const r of solved) {
+        if (r.method === state.method) continue;
+        rig.parents.forEach((p, j) => { if (p >= 0) scene.segment(r.positions.subarray(3 * p, 3 * p + 3), r.positions.subarray(3 * j, 3 * j + 3), METHOD_COLORS[r.method]); });
+      }
+      targets(rig, state).forEach((t) => scene.point(t, Colors.yellow, 0.13));
+      const yes = (b: boolean) => (b ? s('yes') : s('no'));
+      const p = chosen.positions;
+      const e = rig.effectors.map((j) => `(${fmt(p[3 * j]!, 3)}; ${fmt(p[3 * j + 1]!, 3)}; ${fmt(p[3 * j + 2]!, 3)})`).join(', ');
+      replaceChildren(report, readout([
+        [s('effector'), 'effector', e],
+        [`${s(state.method)}: ${s('iters')}`, 'iterations', String(chosen.iterations)],
+        [s('error'), 'error', fmt(chosen.error, 6)],
+      ]));
+      replaceChildren(table, h('table', { class: 'readout-table' },
+        h('thead', {}, h('tr', {}, h('th', {}, s('solver')), h('th', {}, s('iters')), h('th', {}, s('error')), h('th', {}, s('reached')))),
+        h('tbody', {}, ...solved.map((r) => h('tr', { 'data-method': r.method, class: r.method === state.method ? 'chosen' : '' },
+          h('th', { scope: 'row' }, h('span', { class: `swatch swatch-${r.method}`, 'aria-hidden': 'true' }), ' ', SHORT[r.method]),
+          h('td', { 'data-value': `${r.method}-iterations` }, String(r.iterations)),
+          h('td', { 'data-value': `${r.method}-error` }, fmt(r.error, 6)),
+          h('td', { 'data-value': `${r.method}-reached` }, yes(r.reached)))))));
+      replaceChildren(notes,
+        chosen.reachable ? null : h('p', { class: 'note', 'data-value': 'unreachable' }, s('unreachable')),
+        state.start === 'straight' ? h('p', { class: 'note' }, s('singular')) : null,
+        rig.effectors.length === 2 ? h('p', { class: 'note' }, s('treeNote')) : null,
+        state.limits !== 'none' ? h('p', { class: 'note' }, s('limitNote')) : null);
+      const floor = -6;
+      const lg = (e: number) => Math.max(floor, e > 0 ? Math.log10(e) : floor); // pixels only
+      const most = Math.max(1, ...solved.map((r) => r.history.length - 1));
+      convergence.draw({
+        x: [0, most], y: [floor, Math.max(1, ...solved.map((r) => lg(r.history[0]!))) + 0.2], xLabel: s('iters'), yLabel: 'log₁₀',
+        series: solved.map((r) => ({ xs: Array.from(r.history, (_, k) => k), ys: Array.from(r.history, lg), color: css(METHOD_COLORS[r.method]), label: SHORT[r.method], width: r.method === state.method ? 3 : 1.5 })),
+      });
+    }
+    void view.then((v) => v.setScene(scene.build()));
+    showFormulas();
+    ctx.setUrlState(writeState(state));
+  }
+
+  function showFormulas(): void {
+    const parts: (HTMLElement | null)[] = [h('p', {}, s('fkFormula')), math(formula('W_i = W_{p(i)} · q_i ,  P_i = P_{p(i)} + W_{p(i)} · o_i · W_{p(i)}^{−1}'))];
+    if (state.mode === 'ik') {
+      const f: Record<Method, [string, string[]]> = {
+        ccd: [s('ccdFormula'), ['q_j ← Rot(e − P_j , t − P_j) · q_j']],
+        fabrik: [s('fabrikFormula'), ['p_i ← p_{i+1} + d_i · (p_i − p_{i+1}) / ‖p_i − p_{i+1}‖ ,  p_n = t', 'p_{i+1} ← p_i + d_i · (p_{i+1} − p_i) / ‖p_{i+1} − p_i‖ ,  p_0 = P_0']],
+        'jacobian-transpose': [s('jtFormula'), ['J_{·k} = a_k × (e − P_j) ,  Δθ = α J^T e ,  α = ⟨e, J J^T e⟩ / ‖J J^T e‖^2']],
+        dls: [s('dlsFormula'), ['Δθ = J^T (J J^T + λ^2 I)^{−1} e']],
+      };
+      const [text, lines] = f[state.method];
+      parts.push(h('p', {}, text), ...lines.map((l) => math(formula(l))));
+    }
+    replaceChildren(formulaBox, ...parts);
+  }
+
+  function controls(): (HTMLElement | null)[] {
+    const rebuild = () => { rig = rigOf(state); render(); };
+    const top = fieldset(s('rig'),
+      select('mode', s('mode'), state.mode, [['fk', s('modeFk')], ['ik', s('modeIk')]], (v) => { state.mode = v; render(); }),
+      select('rig', s('rig'), state.rig, [['arm', s('rigArm')], ['tree', s('rigTree')]], (v) => { state.rig = v; rebuild(); }),
+      state.rig === 'arm' ? slider({ label: s('joints'), name: 'joints', min: 3, max: MAX_JOINTS, step: 1, value: state.joints, onInput: (v) => { state.joints = v; rebuild(); } }).element : null);
+    if (state.mode === 'fk') {
+      const axisName = (j: number) => { const a = rig.axes.get(j)!; return a[1] ? s('axisY') : a[2] ? s('axisZ') : s('axisX'); };
+      return [top, fieldset(s('angles'), ...rig.rotating.map((j, k) => slider({
+        label: `${s('joint')} ${j} (${axisName(j)})`, name: `a${k}`, min: -180, max: 180, step: 1, value: state.angles[k] ?? 0, unit: '°',
+        onInput: (v) => { state.angles[k] = v; update(); },
+      }).element)), report];
+    }
+    const xyz = (name: string, value: [number, number, number], set: (v: [number, number, number]) => void) => ['x', 'y', 'z'].map((axis, k) => slider({
+      label: axis, name: `${name}-${axis}`, min: -LIMIT, max: LIMIT, step: 0.01, value: value[k]!,
+      onInput: (v) => { const c: [number, number, number] = [...value]; c[k] = v; value = c; set(c); update(); },
+    }));
+    targetSliders = [xyz('t1', state.target, (v) => { state.target = v; })];
+    if (rig.effectors.length === 2) targetSliders.push(xyz('t2', state.target2, (v) => { state.target2 = v; }));
+    return [
+      top,
+      fieldset(s('solver'),
+        select('method', s('solver'), state.method, METHODS.map((k) => [k, s(k)]), (v) => { state.method = v; update(); }),
+        select('limits', s('limits'), state.limits, [['none', s('limitsNone')], ['hinge', s('limitsHinge')], ['ball', s('limitsBall')]], (v) => { state.limits = v; update(); }),
+        select('start', s('start'), state.start, [['bent', s('startBent')], ['straight', s('startStraight')]], (v) => { state.start = v; update(); }),
+        slider({ label: s('damping'), name: 'damping', min: 0, max: 2, step: 0.005, value: state.damping, onInput: (v) => { state.damping = v; update(); } }).element,
+        slider({ label: s('iterations'), name: 'iterations', min: 1, max: 1000, step: 1, value: state.iterations, onInput: (v) => { state.iterations = v; update(); } }).element),
+      fieldset(s('target'), h('div', { class: 'triple' }, ...targetSliders[0]!.map((x) => x.element))),
+      targetSliders[1] ? fieldset(s('target2'), h('div', { class: 'triple' }, ...targetSliders[1].map((x) => x.element))) : null,
+      fieldset(s('result'), report, notes),
+    ];
+  }
+
+  function render(): void {
+    // The controls are rebuilt (a mode or rig has other controls): the focused one keeps the focus.
+    const focused = document.activeElement instanceof HTMLElement && ctx.root.contains(document.activeElement) ? document.activeElement.getAttribute('name') : null;
+    layout(ctx, L('demoKinematics'), s('lead'), controls(), [
+      host,
+      h('p', { class: 'caption' }, s(state.mode === 'ik' ? 'caption' : 'captionFk')),
+      state.mode === 'ik' ? h('figure', {}, h('h2', {}, s('report')), table) : null,
+      h('figure', {}, h('h2', {}, s('formulas')), formulaBox),
+      state.mode === 'ik' ? h('figure', {}, convergence.canvas, h('figcaption', {}, s('convergence'))) : null,
+    ]);
+    if (focused) ctx.root.querySelector<HTMLElement>(`[name="${CSS.escape(focused)}"]`)?.focus();
+    update();
+  }
+
+  render();
+  await view;
+}

@@ -1,0 +1,135 @@
+// The kinematics demo's model: the rigs (an arm of 3–8 joints, a torso with two arms), their limits,
+// the forward pose from joint angles, and every solver's answer from the same start pose. Pure: math
+// calls in, numbers out; no DOM.
+
+import type { MathApi } from '../../app/runtime';
+import type { KinematicsState, Limits, Method } from './state';
+import { METHODS } from './state';
+
+type V3 = [number, number, number];
+
+export interface Rig {
+  /** Each joint's parent, −1 for the root. */
+  parents: number[];
+  /** 3 numbers per joint: its offset from the parent, in the parent's frame. */
+  offsets: number[];
+  /** The joints that turn (a slider each in forward mode), in order. */
+  rotating: number[];
+  /** Each rotating joint's hinge axis (parent frame): the axis of forward mode and of hinge limits. */
+  axes: Map<number, V3>;
+  /** Each rotating joint's rest bone direction (toward its child): the axis of ball limits. */
+  rest: Map<number, V3>;
+  /** The end effectors: one for the arm, two (the hands) for the tree. */
+  effectors: number[];
+}
+
+const Y: V3 = [0, 1, 0];
+
+/** An arm of `joints` rotating joints along +y (bones 1.2, 1.05, 0.9, … long) and its tip; the base turns about y, the others alternately about z and x. */
+export function armRig(joints: number): Rig {
+  const n = joints + 1;
+  const parents = Array.from({ length: n }, (_, i) => i - 1);
+  const lengths = Array.from({ length: joints }, (_, i) => Math.max(0.45, 1.2 - 0.15 * i));
+  const offsets = [0, 0, 0, ...lengths.flatMap((l) => [0, l, 0])];
+  const rotating = Array.from({ length: joints }, (_, i) => i);
+  const axes = new Map<number, V3>(rotating.map((j) => [j, j === 0 ? Y : j % 2 === 1 ? [0, 0, 1] : [1, 0, 0]]));
+  return { parents, offsets, rotating, axes, rest: new Map(rotating.map((j) => [j, Y])), effectors: [n - 1] };
+}
+
+/** A torso (pelvis 0 → chest 1) with two arms of three bones from the chest's shoulders. */
+export function treeRig(): Rig {
+  const parents = [-1, 0, 1, 2, 3, 1, 5, 6];
+  const offsets = [0, 0, 0, 0, 1.3, 0, 0.55, 0.35, 0, 1.0, 0, 0, 0.85, 0, 0, -0.55, 0.35, 0, -1.0, 0, 0, -0.85, 0, 0];
+  const rotating = [0, 1, 2, 3, 5, 6];
+  const axes = new Map<number, V3>([[0, Y], [1, [0, 0, 1]], [2, [0, 0, 1]], [3, [0, 1, 0]], [5, [0, 0, 1]], [6, [0, 1, 0]]]);
+  const rest = new Map<number, V3>([[0, Y], [1, Y], [2, [1, 0, 0]], [3, [1, 0, 0]], [5, [-1, 0, 0]], [6, [-1, 0, 0]]]);
+  return { parents, offsets, rotating, axes, rest, effectors: [4, 7] };
+}
+
+export function rigOf(s: Pick<KinematicsState, 'rig' | 'joints'>): Rig {
+  return s.rig === 'tree' ? treeRig() : armRig(s.joints);
+}
+
+const DEG = Math.PI / 180;
+/** Hinge limits of the demo: ±120° (the base ±180°). */
+export const HINGE_RANGE = 120 * DEG;
+/** Ball limits of the demo: a 60° cone and ±45° of twist. */
+export const BALL_CONE = 60 * DEG;
+export const BALL_TWIST = 45 * DEG;
+
+/** The rig as a skeleton with `limits` on its rotating joints, in the rest pose. */
+export function skeleton(m: MathApi, rig: Rig, limits: Limits): InstanceType<MathApi['Skeleton']> {
+  const s = new m.Skeleton(rig.parents, rig.offsets);
+  for (const j of rig.rotating) {
+    if (limits === 'hinge') {
+      const range = j === 0 ? Math.PI : HINGE_RANGE;
+      s.setLimit(j, 'hinge', { axis: rig.axes.get(j)!, min: -range, max: range });
+    } else if (limits === 'ball') {
+      s.setLimit(j, 'ball', { axis: rig.rest.get(j)!, cone: BALL_CONE, twistMin: -BALL_TWIST, twistMax: BALL_TWIST });
+    }
+  }
+  return s;
+}
+
+/** Forward kinematics: each rotating joint turned by its angle (degrees) about its hinge axis. */
+export function forwardPose(m: MathApi, rig: Rig, anglesDeg: readonly number[]) {
+  const s = skeleton(m, rig, 'none');
+  rig.rotating.forEach((j, k) => s.setLocalRotation(j, m.quatFromAxisAngle(rig.axes.get(j)!, (anglesDeg[k] ?? 0) * DEG)));
+  return s;
+}
+
+/** The start pose of every solve: each rotating joint bent 12° about its hinge axis, or all straight (the singular pose). */
+export function startPose(m: MathApi, rig: Rig, s: Pick<KinematicsState, 'start' | 'limits'>) {
+  const sk = skeleton(m, rig, s.limits);
+  if (s.start === 'bent') for (const j of rig.rotating) sk.setLocalRotation(j, m.quatFromAxisAngle(rig.axes.get(j)!, (j === 0 ? 0 : 12) * DEG));
+  return sk;
+}
+
+export interface Solved {
+  method: Method;
+  /** 3 numbers per joint. */
+  positions: Float64Array;
+  rotations: Float64Array;
+  iterations: number;
+  error: number;
+  reached: boolean;
+  reachable: boolean;
+  /** The error before and after each iteration. */
+  history: Float64Array;
+}
+
+/** The targets of the state's rig: one for the arm, two for the tree. */
+export function targets(rig: Rig, s: Pick<KinematicsState, 'target' | 'target2'>): V3[] {
+  return rig.effectors.length === 2 ? [s.target, s.target2] : [s.target];
+}
+
+/**
+ * One solver from the start pose. The Jacobian methods take both hands of the tree at once; CCD and
+ * FABRIK take one effector per solve, so the tree's hands are solved in turn (the second undoes some of
+ * the first's work on the shared torso, which the demo shows), with iterations and errors summed over
+ * both and the error the larger of the two.
+ */
+export function solveWith(m: MathApi, rig: Rig, s: KinematicsState, method: Method): Solved {
+  const sk = startPose(m, rig, s);
+  const ts = targets(rig, s);
+  const options = { maxIterations: s.iterations, tolerance: 1e-4, damping: s.damping };
+  let result: { iterations: number; error: number; reached: boolean; reachable: boolean; history: Float64Array };
+  if (method === 'ccd' || method === 'fabrik') {
+    const runs = rig.effectors.map((e, k) => sk.solveIk(method, e, ts[k]!, options));
+    const history = Float64Array.from(runs.flatMap((r) => Array.from(r.history)));
+    // Each effector's error now, after both solves: a solve of no iterations only measures it.
+    const errors = rig.effectors.map((e, k) => sk.solveIk(method, e, ts[k]!, { ...options, maxIterations: 0 }).error);
+    const error = Math.max(...errors);
+    result = { iterations: runs.reduce((a, r) => a + r.iterations, 0), error, reached: error <= options.tolerance, reachable: runs.every((r) => r.reachable), history };
+  } else {
+    result = sk.solveIk(method, rig.effectors.length === 1 ? rig.effectors[0]! : rig.effectors, ts.flat(), options);
+  }
+  const out = { method, positions: sk.worldPositions(), rotations: sk.worldRotations(), ...result };
+  sk.free();
+  return out;
+}
+
+/** Every solver's answer, in METHODS's order. */
+export function solveAll(m: MathApi, rig: Rig, s: KinematicsState): Solved[] {
+  return METHODS.map((method) => solveWith(m, rig, s, method));
+}

@@ -1,0 +1,53 @@
+// The kinematics demo's state (slides 2–3): forward or inverse, the rig, the joint angles of forward
+// kinematics, and the solver, limits, start pose and targets of inverse kinematics.
+
+import { choice, int, num, numbers, readParams, triple, writeParams, type Schema } from '../../app/params';
+
+export type Mode = 'fk' | 'ik';
+export type RigKind = 'arm' | 'tree';
+export type Method = 'ccd' | 'fabrik' | 'jacobian-transpose' | 'dls';
+export type Limits = 'none' | 'hinge' | 'ball';
+export type Start = 'bent' | 'straight';
+
+export const METHODS: readonly Method[] = ['ccd', 'fabrik', 'jacobian-transpose', 'dls'];
+/** Joints with a slider at most (an arm of 3 to 8 joints). */
+export const MAX_JOINTS = 8;
+
+export interface KinematicsState {
+  mode: Mode;
+  rig: RigKind;
+  /** Rotating joints of the arm, 3–8 (the tree has its own). */
+  joints: number;
+  /** Forward kinematics: each rotating joint's angle about its hinge axis, degrees (`a=`, 8 numbers). */
+  angles: number[];
+  method: Method;
+  limits: Limits;
+  /** Inverse kinematics starts every solve from this pose: slightly bent, or straight (singular). */
+  start: Start;
+  /** The (first) end effector's target (`t1=`). */
+  target: [number, number, number];
+  /** The tree's second effector's target (`t2=`). */
+  target2: [number, number, number];
+  /** λ of damped least squares. */
+  damping: number;
+  /** Iterations at most per solve. */
+  iterations: number;
+}
+
+const SCHEMA: Schema<KinematicsState> = {
+  mode: choice<Mode>(['fk', 'ik'], 'ik'),
+  rig: choice<RigKind>(['arm', 'tree'], 'arm'),
+  joints: int(5, 3, MAX_JOINTS),
+  angles: numbers([30, 25, -40, 35, 20, -15, 10, 5], -180, 180, 1).at('a'),
+  method: choice<Method>(METHODS, 'fabrik'),
+  limits: choice<Limits>(['none', 'hinge', 'ball'], 'none'),
+  start: choice<Start>(['bent', 'straight'], 'bent'),
+  target: triple([2.2, 2.4, 1.0], -10, 10, 3).at('t1'),
+  target2: triple([-1.6, 2.2, 1.2], -10, 10, 3).at('t2'),
+  damping: num(0.1, 0, 2, 3),
+  iterations: int(100, 1, 1000),
+};
+
+export const DEFAULT_STATE: KinematicsState = readParams(SCHEMA, new URLSearchParams(), []);
+export const readState = (p: URLSearchParams, invalid: string[]): KinematicsState => readParams(SCHEMA, p, invalid);
+export const writeState = (s: KinematicsState): Record<string, string> => writeParams(SCHEMA, s);
