@@ -330,7 +330,7 @@ export class View3D {
     if (!this.renderer || !this.opts.handles) return;
     const rect = canvas.getBoundingClientRect();
     const p = unproject(this.renderer.viewProjection(), e.clientX - rect.left, e.clientY - rect.top, d.z, rect.width, rect.height);
-    if (p && p.every(Number.isFinite)) this.opts.handles.drag(d.index, p);
+    if (p?.every(Number.isFinite)) this.opts.handles.drag(d.index, p);
   }
 
   private bindInput(canvas: HTMLCanvasElement): void {
