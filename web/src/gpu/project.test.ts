@@ -30,7 +30,9 @@ test('unproject undoes project at the same depth', () => {
   for (const pt of [[0.3, -1.2, 0.7], [4, 2, -3], [-2, 0.5, 2]]) {
     const s = project(vp, pt, 640, 480);
     const back = unproject(vp, s.x, s.y, s.z, 640, 480)!;
-    back.forEach((v, i) => expect(v).toBeCloseTo(pt[i]!, 9));
+    back.forEach((v, i) => {
+      expect(v).toBeCloseTo(pt[i]!, 9);
+    });
   }
 });
 

@@ -33,7 +33,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
         const c = p.map((v) => Math.min(LIMIT, Math.max(-LIMIT, Number(v.toFixed(3))))) as [number, number, number];
         if (i === 0) state.target = c;
         else state.target2 = c;
-        targetSliders[i]?.forEach((sl, k) => sl.set(c[k]!));
+        targetSliders[i]?.forEach((sl, k) => { sl.set(c[k]!); });
         update();
       },
     },
@@ -103,7 +103,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
         if (r.method === state.method) continue;
         rig.parents.forEach((p, j) => { if (p >= 0) scene.segment(r.positions.subarray(3 * p, 3 * p + 3), r.positions.subarray(3 * j, 3 * j + 3), METHOD_COLORS[r.method]); });
       }
-      targets(rig, state).forEach((t) => scene.point(t, Colors.yellow, 0.13));
+      for (const t of targets(rig, state)) scene.point(t, Colors.yellow, 0.13);
       const yes = (b: boolean) => (b ? s('yes') : s('no'));
       const p = chosen.positions;
       const e = rig.effectors.map((j) => `(${fmt(p[3 * j]!, 3)}; ${fmt(p[3 * j + 1]!, 3)}; ${fmt(p[3 * j + 2]!, 3)})`).join(', ');

@@ -74,7 +74,9 @@ export function skeleton(m: MathApi, rig: Rig, limits: Limits): InstanceType<Mat
 /** Forward kinematics: each rotating joint turned by its angle (degrees) about its hinge axis. */
 export function forwardPose(m: MathApi, rig: Rig, anglesDeg: readonly number[]) {
   const s = skeleton(m, rig, 'none');
-  rig.rotating.forEach((j, k) => s.setLocalRotation(j, m.quatFromAxisAngle(rig.axes.get(j)!, (anglesDeg[k] ?? 0) * DEG)));
+  rig.rotating.forEach((j, k) => {
+    s.setLocalRotation(j, m.quatFromAxisAngle(rig.axes.get(j)!, (anglesDeg[k] ?? 0) * DEG));
+  });
   return s;
 }
 
