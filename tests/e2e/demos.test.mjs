@@ -42,7 +42,8 @@ describe('the page around the demos', () => {
       lis.map((li) => ({ name: li.dataset.technique, links: li.querySelectorAll('a').length, none: li.querySelectorAll('.none-yet').length })));
     assert.equal(techniques.length, 12);
     for (const t of techniques) assert.ok((t.links > 0) !== (t.none > 0), `${t.name}: needs demo links or "no demo yet"`);
-    assert.ok(techniques.find((t) => t.name === 'Motion capture').none === 1);
+    assert.ok(techniques.find((t) => t.name === 'Motion capture').links >= 1);
+    assert.ok(techniques.find((t) => t.name === 'Inverse kinematics').links >= 1);
     assert.ok(techniques.find((t) => t.name === 'Keyframing').links >= 1);
     await page.screenshot({ path: screenshotPath('index'), fullPage: true });
   });

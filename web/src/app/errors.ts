@@ -21,6 +21,24 @@ type Text = (arg: string, p: Params) => string;
 
 const n = (v: string | number | undefined) => (typeof v === 'number' ? fmtShort(v, 6) : String(v ?? ''));
 
+/** "line L, column C: " of a BVH error (nothing for a clip built from parts, line 0). */
+function at(p: Params, lang: 'pl' | 'en'): string {
+  if (!p.line) return '';
+  return lang === 'pl' ? `wiersz ${n(p.line)}, kolumna ${n(p.column)}: ` : `line ${n(p.line)}, column ${n(p.column)}: `;
+}
+
+/** What the BVH reader expected, in Polish (its keywords stay as the file writes them). */
+function expectedPl(v: Params[string]): string {
+  const words: Record<string, string> = {
+    'a number': 'liczby', 'a joint name': 'nazwy stawu', 'the end of the line': 'końca wiersza', 'a channel count': 'liczby kanałów',
+    'a channel count from 0 to 6': 'liczby kanałów od 0 do 6', 'a frame count': 'liczby klatek', 'a frame time': 'czasu klatki',
+    'a channel name': 'nazwy kanału', 'ROOT or MOTION': 'ROOT albo MOTION', 'JOINT, End Site or }': 'JOINT, End Site albo }',
+  };
+  const s = String(v ?? '');
+  return words[s] ?? s;
+}
+
+
 /**
  * The page's own words for the errors that carry a `code`: the JS API's (anim-wasm's `args::fail` and
  * anim-core's `AnimError::code`), the keyframe import's and the answer reader's. An error without a code,
@@ -41,6 +59,18 @@ const TEXTS: Record<string, { pl: Text; en: Text }> = {
   unreadable: { pl: (_a, p) => `nie rozumiem „${n(p.text)}”`, en: (_a, p) => `cannot read “${n(p.text)}”` },
   'json-too-large': { pl: (_a, p) => `tekst ma ${n(p.length)} znaków, więcej niż ${n(p.max)}`, en: (_a, p) => `the text has ${n(p.length)} characters, more than ${n(p.max)}` },
   'json-file-too-large': { pl: (_a, p) => `plik ma ${n(p.length)} bajtów, więcej niż ${n(p.max)}`, en: (_a, p) => `the file has ${n(p.length)} bytes, more than ${n(p.max)}` },
+  'file-too-large': { pl: (_a, p) => `plik ma ${n(p.length)} bajtów, więcej niż ${n(p.max)}`, en: (_a, p) => `the file has ${n(p.length)} bytes, more than ${n(p.max)}` },
+  'not-a-string': { pl: (a) => `${a} musi być tekstem`, en: (a) => `${a} must be a string` },
+  'bvh-expected': { pl: (_a, p) => `${at(p, 'pl')}oczekiwano ${expectedPl(p.expected)}, jest ${p.found === 'end of file' ? 'koniec pliku' : n(p.found)}`, en: (_a, p) => `${at(p, 'en')}expected ${n(p.expected)}, found ${n(p.found)}` },
+  'bvh-unknown-channel': { pl: (_a, p) => `${at(p, 'pl')}nieznany kanał „${n(p.found)}” (dozwolone: Xposition, Yposition, Zposition, Xrotation, Yrotation, Zrotation)`, en: (_a, p) => `${at(p, 'en')}unknown channel “${n(p.found)}” (expected Xposition, Yposition, Zposition, Xrotation, Yrotation or Zrotation)` },
+  'bvh-not-a-number': { pl: (_a, p) => `${at(p, 'pl')}oczekiwano liczby (w granicach ±1e12), jest „${n(p.found)}”`, en: (_a, p) => `${at(p, 'en')}expected a number (within ±1e12), found “${n(p.found)}”` },
+  'bvh-wrong-count': { pl: (_a, p) => `${at(p, 'pl')}w wierszu jest ${n(p.count)} wartości, a kanały hierarchii wymagają ${n(p.expected)}`, en: (_a, p) => `${at(p, 'en')}the row has ${n(p.count)} values, the hierarchy’s channels need ${n(p.expected)}` },
+  'bvh-no-motion': { pl: () => 'plik kończy się bez sekcji MOTION', en: () => 'the file ends without a MOTION section' },
+  'bvh-unbalanced': { pl: (_a, p) => `${at(p, 'pl')}nawiasy klamrowe nie tworzą par`, en: (_a, p) => `${at(p, 'en')}unbalanced braces` },
+  'bvh-too-many-joints': { pl: (_a, p) => `więcej niż ${n(p.max)} stawów`, en: (_a, p) => `more than ${n(p.max)} joints` },
+  'bvh-too-many-frames': { pl: (_a, p) => `więcej niż ${n(p.max)} klatek (lub wartości) ruchu`, en: (_a, p) => `more than ${n(p.max)} frames (or values) of motion` },
+  'bvh-frame-count': { pl: (_a, p) => `${at(p, 'pl')}„Frames:” podaje ${n(p.expected)}, a plik ma ${n(p.count)} wierszy ruchu`, en: (_a, p) => `${at(p, 'en')}Frames: says ${n(p.expected)}, the file has ${n(p.count)} rows of motion` },
+  'bvh-hierarchy': { pl: (_a, p) => `${at(p, 'pl')}hierarchia nie jest drzewem albo kanał powtarza się`, en: (_a, p) => `${at(p, 'en')}the hierarchy is not a tree, or a channel is listed twice` },
   'json-syntax': { pl: () => 'to nie jest poprawny JSON', en: () => 'this is not valid JSON' },
   'json-not-object': { pl: () => 'oczekiwano obiektu JSON', en: () => 'expected a JSON object' },
   'json-format': { pl: () => 'pole format musi mieć wartość "animation-basics-keyframes"', en: () => 'format must be "animation-basics-keyframes"' },

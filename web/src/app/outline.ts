@@ -21,7 +21,7 @@ export const OUTLINE: readonly OutlineSlide[] = [
     slide: 1, pl: 'Techniki pochodzące z animacji tradycyjnej', en: 'Techniques from traditional animation',
     techniques: [
       { pl: 'Klatka kluczowa (keyframing)', en: 'Keyframing', demos: ['keyframes', 'hermite', 'slerp'] },
-      { pl: 'Motion capture', en: 'Motion capture', demos: [] },
+      { pl: 'Motion capture', en: 'Motion capture', demos: ['mocap'] },
     ],
   },
   {

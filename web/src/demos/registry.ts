@@ -11,6 +11,7 @@ export const DEMOS: readonly DemoInfo[] = [
   { id: 'quaternions', title: 'demoQuat', card: 'demoQuatCard', slides: '13–16', load: () => import('./quaternions/index') },
   { id: 'quat-matrix', title: 'demoQuatMatrix', card: 'demoQuatMatrixCard', slides: '17', load: () => import('./quat-matrix/index') },
   { id: 'slerp', title: 'demoSlerp', card: 'demoSlerpCard', slides: '18', load: () => import('./slerp/index') },
+  { id: 'mocap', title: 'demoMocap', card: 'demoMocapCard', slides: '1, 12', load: () => import('./mocap/index') },
   { id: 'kinematics', title: 'demoKinematics', card: 'demoKinematicsCard', slides: '2–3', load: () => import('./kinematics/index') },
   { id: 'keyframes', title: 'demoKeyframes', card: 'demoKeyframesCard', slides: '1, 4–5, 18', load: () => import('./keyframes/index') },
 ];

@@ -156,6 +156,12 @@ export class View3D {
     }
   }
 
+  /** A new start pose (the scene changed size: another clip), and the camera put there. */
+  setCameraPose(pose: CameraPose): void {
+    (this.opts as { camera?: CameraPose }).camera = pose;
+    this.resetCamera();
+  }
+
   /** Puts the camera at the demo's start pose. */
   resetCamera(): void {
     this.camera((r) => this.applyCamera(r));

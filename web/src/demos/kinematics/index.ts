@@ -8,6 +8,7 @@ import { slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
 import { formula, math } from '../../ui/mathml';
 import { Plot } from '../../ui/plot';
+import { drawSkeleton, drawStick, placed } from '../skeleton-view';
 import { begin, fieldset, fmt, layout, plotCanvas, readout, view3d } from '../kit';
 import type { DemoContext } from '../types';
 import { BALL_CONE, HINGE_RANGE, forwardPose, rigOf, solveAll, targets, type Rig, type Solved } from './model';
@@ -53,15 +54,8 @@ export async function mount(ctx: DemoContext): Promise<void> {
 
   /** The bones, joint axes and (optionally) limits of one pose; other poses as thin lines. */
   function drawPose(scene: SceneBuilder, pos: Float64Array, rot: Float64Array, limits: boolean): void {
-    const at = (j: number) => [pos[3 * j]!, pos[3 * j + 1]!, pos[3 * j + 2]!];
-    rig.parents.forEach((p, j) => {
-      scene.body({ kind: 'sphere', position: at(j), scale: 0.07, rotation: rot.subarray(4 * j, 4 * j + 4), tint: Colors.yellow, axes: 4 });
-      if (p < 0) return;
-      const d = [pos[3 * j]! - pos[3 * p]!, pos[3 * j + 1]! - pos[3 * p + 1]!, pos[3 * j + 2]! - pos[3 * p + 2]!];
-      const length = m.quatNorm([0, ...d]);
-      // A zero-length bone has no direction to draw.
-      if (length > 1e-9) scene.body({ kind: 'bone', position: at(p), scale: length, rotation: m.quatFromTwoVectors([0, 1, 0], d), tint: [0.62, 0.66, 0.74] });
-    });
+    const at = (j: number) => placed(pos, j);
+    drawSkeleton(scene, m, rig.parents, pos, rot);
     if (!limits) return;
     for (const j of rig.rotating) {
       const p = rig.parents[j]!;
@@ -101,7 +95,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
       drawPose(scene, chosen.positions, chosen.rotations, state.limits !== 'none');
       for (const r of solved) {
         if (r.method === state.method) continue;
-        rig.parents.forEach((p, j) => { if (p >= 0) scene.segment(r.positions.subarray(3 * p, 3 * p + 3), r.positions.subarray(3 * j, 3 * j + 3), METHOD_COLORS[r.method]); });
+        drawStick(scene, rig.parents, r.positions, METHOD_COLORS[r.method]);
       }
       for (const t of targets(rig, state)) scene.point(t, Colors.yellow, 0.13);
       const yes = (b: boolean) => (b ? s('yes') : s('no'));

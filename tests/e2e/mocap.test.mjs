@@ -1,0 +1,72 @@
+// The mocap demo in the browser, on both backends: the bundled walk plays and scrubs; a BVH file picked
+// or dropped replaces it (counts in the readouts); a bad file is refused with its line in the page's
+// language and the clip shown stays; the jump to the largest slerp–Euler difference lands on the wrap.
+import { describe, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { canvasShot, framesDrawn, nextFrame, usePlayground } from './lib/app.mjs';
+import { differentFraction } from './lib/browser.mjs';
+
+const app = usePlayground();
+const count = (page, id) => page.locator(`[data-testid="${id}"]`).textContent();
+
+/** A small clip: a root and a two-bone arm, `frames` frames of a swing. */
+function arm(frames) {
+  const rows = Array.from({ length: frames }, (_, k) => `0 90 0 0 0 ${k * 3} ${k * 2} 0 0`).join('\n');
+  return `HIERARCHY\nROOT Base\n{\n\tOFFSET 0 0 0\n\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n\tJOINT Arm\n\t{\n\t\tOFFSET 0 40 0\n\t\tCHANNELS 3 Zrotation Xrotation Yrotation\n\t\tEnd Site\n\t\t{\n\t\t\tOFFSET 0 30 0\n\t\t}\n\t}\n}\nMOTION\nFrames: ${frames}\nFrame Time: 0.04\n${rows}\n`;
+}
+
+for (const backend of ['webgpu', 'webgl2']) {
+  describe(`mocap on ${backend}`, () => {
+    test('the bundled walk: counts, play moves the figure, a picked file replaces it', async () => {
+      const { page } = await app.open(`demo=mocap&backend=${backend}&lang=en`);
+      assert.equal(await count(page, 'mocap-joints'), '26');
+      assert.equal(await count(page, 'mocap-frames'), '120');
+      const before = await canvasShot(page, `mocap-${backend}-before`);
+      const frames = await framesDrawn(page);
+      await page.click('button.play');
+      await page.waitForFunction(() => Number(document.querySelector('[name="t"]').value) > 1.3);
+      await page.click('button.play');
+      await nextFrame(page, frames);
+      const after = await canvasShot(page, `mocap-${backend}-after`);
+      assert.ok(differentFraction(before, after, `mocap-${backend}`) > 0.003, 'playing did not move the figure');
+      await page.setInputFiles('input[name="bvh-file"]', { name: 'arm.bvh', mimeType: 'text/plain', buffer: Buffer.from(arm(50)) });
+      await page.waitForFunction(() => document.querySelector('[data-testid="mocap-frames"]').textContent === '50');
+      assert.equal(await count(page, 'mocap-joints'), '3');
+      assert.match(await page.locator('[data-value="mocap-message"]').textContent(), /Loaded: arm\.bvh/);
+    });
+  });
+}
+
+describe('mocap: files and the slide-12 argument', () => {
+  test('a bad file is refused with its line, in Polish, and the walk stays', async () => {
+    const { page } = await app.open('demo=mocap&backend=webgl2&lang=pl');
+    const bad = arm(5).replace('Zrotation Xrotation Yrotation\n\t\tEnd', 'Zrotation Qrotation Yrotation\n\t\tEnd');
+    await page.setInputFiles('input[name="bvh-file"]', { name: 'zly.bvh', mimeType: 'text/plain', buffer: Buffer.from(bad) });
+    await page.waitForFunction(() => /zly\.bvh/.test(document.querySelector('[data-value="mocap-message"]').textContent));
+    assert.equal(await page.locator('[data-value="mocap-message"]').textContent(), 'zly.bvh: wiersz 9, kolumna 24: nieznany kanał „Qrotation” (dozwolone: Xposition, Yposition, Zposition, Xrotation, Yrotation, Zrotation)');
+    assert.equal(await count(page, 'mocap-frames'), '120');
+    // A row too short is named too.
+    const short = arm(3).replace('0 90 0 0 0 3 2 0 0', '0 90 0 0 0 3 2 0');
+    await page.setInputFiles('input[name="bvh-file"]', { name: 'short.bvh', mimeType: 'text/plain', buffer: Buffer.from(short) });
+    await page.waitForFunction(() => /short\.bvh/.test(document.querySelector('[data-value="mocap-message"]').textContent));
+    assert.match(await page.locator('[data-value="mocap-message"]').textContent(), /wiersz 20, kolumna \d+: w wierszu jest 8 wartości, a kanały hierarchii wymagają 9/);
+  });
+
+  test('a file dropped on the 3D view is read', async () => {
+    const { page } = await app.open('demo=mocap&backend=webgl2&lang=en');
+    await page.evaluate((text) => {
+      const dt = new DataTransfer();
+      dt.items.add(new File([text], 'dropped.bvh', { type: 'text/plain' }));
+      document.querySelector('.view-host').dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
+    }, arm(7));
+    await page.waitForFunction(() => document.querySelector('[data-testid="mocap-frames"]').textContent === '7');
+  });
+
+  test('the jump to the largest difference lands between the frames where the hips\u2019 yaw wraps', async () => {
+    const { page } = await app.open('demo=mocap&backend=webgl2&lang=en&interp=euler');
+    await page.click('[data-action="to-peak"]');
+    await page.waitForFunction(() => Number(new URLSearchParams(location.search).get('t')) > 2);
+    const degrees = Number((await page.locator('[data-value="difference"]').textContent()).replace('°', ''));
+    assert.ok(degrees > 90, `slerp and Euler differ by ${degrees}° at the peak`);
+  });
+});

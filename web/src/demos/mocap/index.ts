@@ -1,0 +1,202 @@
+// The mocap demo (slide 1): a BVH recording — the bundled walk, or a file picked or dropped — played,
+// scrubbed and slowed, its poses between frames by slerp per joint, by interpolated Euler channels or
+// stepped, and how far those differ over the clip for a chosen joint. State in `state`; the clip and the
+// plot's numbers in `model`; drawing by View3D (bones, axes, trail) and Plot.
+
+import { errorText } from '../../app/errors';
+import { t as tr } from '../../app/i18n';
+import { Colors, SceneBuilder } from '../../gpu/scene';
+import { button, slider } from '../../ui/controls';
+import { h, replaceChildren } from '../../ui/dom';
+import { formula, math } from '../../ui/mathml';
+import { Plot } from '../../ui/plot';
+import { drawSkeleton, drawStick, placed } from '../skeleton-view';
+import { begin, fieldset, fmt, layout, plotCanvas, readout, view3d } from '../kit';
+import type { DemoContext } from '../types';
+import { checkFileSize, differences, frameAt, openClip, trail, type Clip } from './model';
+import { SPEEDS, readState, writeState, type Interp } from './state';
+import { S } from './strings';
+import WALK from './walk.bvh?raw';
+
+export async function mount(ctx: DemoContext): Promise<void> {
+  const L = (k: Parameters<typeof tr>[1]) => tr(ctx.page.lang, k);
+  const { m, s, state } = begin(ctx, S, readState);
+  let clip: Clip = openClip(m, WALK);
+  let source = s('sample');
+  let diff = differences(m, clip, 0);
+
+  const camera = () => ({ target: [0, 1.6, 0] as [number, number, number], azimuth: 0.6, elevation: 0.32, distance: 10, fit: Math.max(2.2, 0.85 * clip.extent) });
+  const { host, view } = view3d(ctx, s('threeLabel'), { camera: camera() });
+  const info = h('div', {});
+  const message = h('p', { class: 'note', role: 'status', 'data-value': 'mocap-message' }, source);
+  const values = h('div', {});
+  const peak = h('div', { class: 'row' });
+  const toPeak = button(s('toPeak'), () => undefined, { class: 'small', 'data-action': 'to-peak' });
+  const plot = new Plot(plotCanvas(s('plotLabel')), undefined, ctx.page.lang);
+  const jointSel = h('select', { name: 'joint', 'aria-label': s('joint') });
+
+  function clampState(): void {
+    state.time = Math.min(Math.max(0, state.time), clip.bvh.duration);
+    if (state.joint >= clip.names.length) state.joint = 0;
+  }
+
+  function fillJoints(): void {
+    replaceChildren(jointSel, ...clip.names.map((n, i) => (clip.tips[i] ? null : h('option', { value: String(i), selected: i === state.joint }, `${i}: ${n}`))));
+  }
+
+  function showInfo(): void {
+    replaceChildren(info, h('dl', { class: 'readout' },
+      h('dt', {}, s('joints')), h('dd', { 'data-testid': 'mocap-joints' }, String(clip.bvh.jointCount)),
+      h('dt', {}, s('frames')), h('dd', { 'data-testid': 'mocap-frames' }, String(clip.bvh.frameCount)),
+      h('dt', {}, s('frameTime')), h('dd', {}, `${fmt(clip.bvh.frameTime * 1000, 2)} ms`),
+      h('dt', {}, s('duration')), h('dd', {}, `${fmt(clip.bvh.duration, 3)} s`)));
+  }
+
+  function update(): void {
+    clampState();
+    const b = clip.bvh;
+    const interp = state.interp;
+    const other: Interp = interp === 'euler' ? 'slerp' : 'euler';
+    const look = { scale: clip.scale, origin: clip.origin, joint: 0.045, axes: 0.2, tips: (j: number) => clip.tips[j] === 1 };
+    const scene = new SceneBuilder();
+    const pos = b.worldPositions(state.time, interp);
+    drawSkeleton(scene, m, clip.parents, pos, b.worldRotations(state.time, interp), look);
+    drawStick(scene, clip.parents, b.worldPositions(state.time, other), Colors.purple, look);
+    if (state.trail) {
+      const pts = trail(clip, state.joint, state.time, interp);
+      scene.polyline(Array.from({ length: pts.length / 3 }, (_, k) => placed(pts, k, look)), Colors.orange);
+      scene.point(placed(pos, state.joint, look), Colors.orange, 0.07);
+    }
+    void view.then((v) => v.setScene(scene.build()));
+    const { frame, fraction } = frameAt(clip, state.time);
+    const q = b.worldRotations(state.time, interp).subarray(4 * state.joint, 4 * state.joint + 4);
+    const qOther = b.worldRotations(state.time, other).subarray(4 * state.joint, 4 * state.joint + 4);
+    replaceChildren(values, readout([
+      [s('time'), 'time', `${fmt(state.time, 3)} s`],
+      [s('frame'), 'frame', `${frame} + ${fmt(fraction, 3)}`],
+      [`${clip.names[state.joint]}: q`, 'q', Array.from(q, (v) => fmt(v, 4)).join('; ')],
+      ['slerp ↔ Euler', 'difference', `${fmt((m.rotationAngleBetween(q, qOther) * 180) / Math.PI, 3)}°`],
+    ]));
+    const k = diff.euler.indexOf(Math.max(...diff.euler));
+    replaceChildren(peak, readout([[s('peak'), 'peak', `${fmt(diff.euler[k] ?? 0, 2)}° (${fmt(diff.times[k] ?? 0, 3)} s)`]]), toPeak);
+    toPeak.onclick = () => {
+      state.time = diff.times[k] ?? 0;
+      timeSlider.set(Number(state.time.toFixed(3)));
+      update();
+    };
+    const top = Math.max(5, ...diff.euler, ...diff.step) * 1.1;
+    plot.draw({
+      x: [0, Math.max(b.duration, 1e-6)], y: [0, top], xLabel: 's', yLabel: '°',
+      series: [
+        { xs: diff.times, ys: diff.step, color: '#8b93a1', label: 'step', width: 1 },
+        { xs: diff.times, ys: diff.euler, color: '#b07be8', label: 'Euler', width: 2 },
+      ],
+      cursor: state.time,
+    });
+    ctx.setUrlState(writeState(state));
+  }
+
+  function useClip(next: Clip, label: string): void {
+    clip.bvh.free();
+    clip = next;
+    source = label;
+    state.time = 0;
+    state.joint = 0;
+    diff = differences(m, clip, 0);
+    timeSlider.setRange(clip.bvh.duration);
+    fillJoints();
+    showInfo();
+    void view.then((v) => v.setCameraPose(camera()));
+    update();
+  }
+
+  function load(text: string, name: string): void {
+    try {
+      const next = openClip(m, text);
+      useClip(next, `${s('loaded')}: ${name}`);
+      message.textContent = source;
+      message.classList.remove('error');
+    } catch (e) {
+      // The clip shown stays; the message says why the file was refused, in the page's language.
+      message.textContent = `${name}: ${errorText(e, ctx.page.lang)}`;
+      message.classList.add('error');
+    }
+  }
+
+  function loadFile(file: File | undefined): void {
+    if (!file) return;
+    try {
+      checkFileSize(file.size);
+    } catch (e) {
+      message.textContent = `${file.name}: ${errorText(e, ctx.page.lang)}`;
+      message.classList.add('error');
+      return;
+    }
+    file.text().then((t) => load(t, file.name), (e: unknown) => { message.textContent = errorText(e, ctx.page.lang); });
+  }
+
+  const fileIn = h('input', { type: 'file', accept: '.bvh,text/plain', name: 'bvh-file', 'aria-label': s('file') });
+  fileIn.addEventListener('change', () => {
+    const f = fileIn.files?.[0];
+    fileIn.value = '';
+    loadFile(f);
+  });
+  host.addEventListener('dragover', (e) => { e.preventDefault(); });
+  host.addEventListener('drop', (e) => {
+    e.preventDefault();
+    loadFile(e.dataTransfer?.files?.[0]);
+  });
+
+  const base = slider({ label: s('time'), name: 't', min: 0, max: clip.bvh.duration, step: 0.001, value: state.time, unit: 's', onInput: (v) => { state.time = v; update(); } });
+  const timeSlider = Object.assign(base, {
+    setRange(max: number) {
+      for (const el of base.element.querySelectorAll('input')) el.max = String(max);
+      base.set(0);
+    },
+  });
+  let playing = false;
+  let last = 0;
+  const play = button(L('play'), () => {
+    playing = !playing;
+    play.textContent = L(playing ? 'pause' : 'play');
+    play.setAttribute('aria-pressed', String(playing));
+    last = 0;
+    if (playing) requestAnimationFrame(tick);
+  }, { class: 'play', 'aria-pressed': 'false' });
+  function tick(now: number): void {
+    if (!playing || !play.isConnected) return;
+    const dt = last ? (now - last) / 1000 : 0;
+    last = now;
+    const d = clip.bvh.duration;
+    state.time = d > 0 ? (state.time + dt * state.speed) % d : 0;
+    timeSlider.set(Number(state.time.toFixed(3)));
+    update();
+    requestAnimationFrame(tick);
+  }
+  const speedSel = h('select', { name: 'speed', 'aria-label': s('speed') }, ...SPEEDS.map((v) => h('option', { value: String(v), selected: v === state.speed }, `${fmt(v, 2)}×`)));
+  speedSel.addEventListener('change', () => { state.speed = Number(speedSel.value); update(); });
+  const interpSel = h('select', { name: 'interp', 'aria-label': s('interp') }, ...(['slerp', 'euler', 'step'] as const).map((v) => h('option', { value: v, selected: v === state.interp }, s(v))));
+  interpSel.addEventListener('change', () => { state.interp = interpSel.value as Interp; update(); });
+  jointSel.addEventListener('change', () => { state.joint = Number(jointSel.value); diff = differences(m, clip, state.joint); update(); });
+  const trailBox = h('input', { type: 'checkbox', name: 'trail', checked: state.trail });
+  trailBox.addEventListener('change', () => { state.trail = trailBox.checked; update(); });
+
+  clampState();
+  if (state.joint !== 0) diff = differences(m, clip, state.joint);
+  fillJoints();
+  showInfo();
+  layout(ctx, L('demoMocap'), s('lead'), [
+    fieldset(s('clip'), message, h('label', { class: 'file' }, s('file'), ' ', fileIn), h('p', { class: 'caption' }, s('drop')), info),
+    fieldset(s('playback'), timeSlider.element, h('div', { class: 'row' }, play, h('label', {}, s('speed'), ' ', speedSel)), h('label', { class: 'row' }, s('interp'), ' ', interpSel), values),
+    fieldset(s('joint'), h('label', { class: 'row' }, s('joint'), ' ', jointSel), h('label', { class: 'row' }, trailBox, ' ', s('trailLabel'))),
+  ], [
+    host,
+    h('p', { class: 'caption' }, s('caption')),
+    h('figure', {}, plot.canvas, peak, h('figcaption', {}, s('plot'), ' ', s('wrapNote'))),
+    h('figure', {}, h('h2', {}, s('formulas')),
+      h('p', {}, s('channels')), math(formula('R = R_z(θ_1) · R_x(θ_2) · R_y(θ_3) ,  P = P_{parent} + W_{parent} · (o + t)')),
+      h('p', {}, s('between')), math(formula('q(u) = slerp(q_k , q_{k+1} , u)')), math(formula('q_{Euler}(u) = R((1 − u) θ_k + u θ_{k+1})'))),
+  ]);
+  update();
+  await view;
+}

@@ -1,0 +1,10 @@
+import { stateTests } from '../../app/state.testkit';
+import * as state from './state';
+
+stateTests('mocap', state, { time: 2.571, speed: 0.25, interp: 'euler', joint: 12, trail: false }, [
+  ['t=x', 't'],
+  ['speed=3', 'speed'],
+  ['interp=cubic', 'interp'],
+  ['joint=NaN', 'joint'],
+  ['trail=yes', 'trail'],
+]);
