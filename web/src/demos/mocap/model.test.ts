@@ -35,7 +35,9 @@ test('Euler channels and slerp agree on the frames and part most where the hips\
   // On a frame, every interpolation is the frame.
   const on = clip.bvh.worldRotations(10 * clip.bvh.frameTime, 'euler');
   const slerp = clip.bvh.worldRotations(10 * clip.bvh.frameTime, 'slerp');
-  on.forEach((v, i) => expect(Math.abs(v - slerp[i]!)).toBeLessThan(1e-12));
+  on.forEach((v, i) => {
+    expect(Math.abs(v - slerp[i]!)).toBeLessThan(1e-12);
+  });
 });
 
 test('a trail ends at the joint, frames and sample times are where they should be', () => {
