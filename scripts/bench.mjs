@@ -5,7 +5,10 @@
 //     three.js page with one lit airplane and axes; time to the first drawn frame, same pages;
 //   - frame time inside wasm for 1, 100, 10,000 bodies; wasm memory and JS heap after a warm-up and after
 //     10,000 frames, on both backends.
-// Writes target/bench/results.json and the table between the bench markers in README.md.
+//   - articulated bodies: BVH parsing and forward kinematics over a 30-joint, 10,000-frame capture vs
+//     three.js (BVHLoader, AnimationMixer + updateMatrixWorld), and the IK solvers side by side.
+// Writes target/bench/results.json and the tables between the bench markers in README.md.
+// `npm run bench -- kinematics` (or `core`) measures one group only and rewrites only its table.
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
@@ -47,10 +50,68 @@ async function pageLoad(context, url, distRoot, server, readySelector) {
   return { firstFrame, bytes, files };
 }
 
+/** Replaces the text between `<!-- name:start -->` and `<!-- name:end -->` in README.md. */
+function writeSection(name, body) {
+  const readme = readFileSync(join(ROOT, 'README.md'), 'utf8');
+  const marked = new RegExp(`<!-- ${name}:start -->[\\s\\S]*<!-- ${name}:end -->`);
+  if (!marked.test(readme)) throw new Error(`README.md has no <!-- ${name}:start --> … <!-- ${name}:end --> markers`);
+  writeFileSync(join(ROOT, 'README.md'), readme.replace(marked, `<!-- ${name}:start -->\n${body}\n<!-- ${name}:end -->`));
+}
+
+const fmtValue = (v) => (Math.abs(v) >= 100 ? v.toFixed(0) : Math.abs(v) >= 1 ? v.toFixed(2) : v.toPrecision(3));
+
+/** The articulated-bodies group: one page in Chromium, two tables (against three.js, and the IK solvers). */
+async function kinematicsGroup(context, benchSite) {
+  log('Measuring BVH, forward and inverse kinematics in Chromium (30 joints, 10,000 frames)…');
+  const page = await context.newPage();
+  await page.goto(`${benchSite.url}kinematics/index.html`);
+  await page.waitForSelector('body[data-ready="true"]', { timeout: 900_000 });
+  const k = await page.evaluate(() => window.__results);
+  await page.close();
+  if (k.error) throw new Error(`the kinematics bench page failed: ${k.error}`);
+  const parse = k.rows.find((r) => r.op === 'parse');
+  const fk = k.rows.find((r) => r.op === 'fk');
+  const rows = [
+    { name: `BVH parse, ${k.joints} joints × ${k.frames.toLocaleString('en')} frames (${(k.textBytes / 1e6).toFixed(1)} MB of text)`, ours: 'Bvh.parse (wasm)', peer: 'three BVHLoader.parse', ours_value: parse.ours, peer_value: parse.three, unit: 'ms', ratio: parse.three / parse.ours },
+    { name: `FK of all ${fk.joints} joints at 60 Hz over the clip (${fk.samples.toLocaleString('en')} poses, slerp)`, ours: 'Bvh.samplePositions (wasm)', peer: 'three AnimationMixer + updateMatrixWorld', ours_value: fk.ours, peer_value: fk.three, unit: 'ms', ratio: fk.three / fk.ours },
+  ];
+  const table = [
+    '| measurement | ours | peer | ours | peer | unit | ratio (> 1: ours better) |',
+    '|---|---|---|---:|---:|---|---:|',
+    ...rows.map((r) => `| ${r.name} | ${r.ours} | ${r.peer} | ${fmtValue(r.ours_value)} | ${fmtValue(r.peer_value)} | ${r.unit} | ${r.ratio.toFixed(2)} |`),
+    '',
+    `IK on one 8-joint chain (7 bones of 1), ${k.ik[0].targets} reachable targets, from the same bent start, at most 1,000 iterations, tolerance 1e-4:`,
+    '',
+    '| solver | mean iterations | reached | time per solve |',
+    '|---|---:|---:|---:|',
+    ...k.ik.map((r) => `| ${r.method} | ${r.meanIterations.toFixed(1)} | ${r.reached} / ${r.targets} | ${(r.msPerSolve * 1000).toFixed(0)} µs |`),
+  ].join('\n');
+  const header = `Measured ${new Date().toISOString().slice(0, 10)} by \`npm run bench\` on this machine (${process.arch}, headless Chromium): medians of 5 timed runs after a warm-up (IK: 3 after 1).`;
+  writeSection('bench-kinematics', `${header}\n\n${table}`);
+  process.stdout.write(`\n${header}\n\n${table}\n\n`);
+  return { rows, ik: k.ik };
+}
+
 main(async () => {
+  const only = process.argv.slice(2);
+  const want = (g) => only.length === 0 || only.includes(g);
   await setupTest();
   await buildSite();
   await run('Building the benchmark pages (bench/)', join(BIN, 'vite'), ['build', '--config', 'bench/vite.config.ts', '--logLevel', 'warn']);
+  if (!want('core')) {
+    const benchSite = await serve(join(ROOT, 'bench', 'dist'));
+    const context = await launch([...GPU_FLAGS, '--js-flags=--expose-gc']);
+    try {
+      const k = await kinematicsGroup(context, benchSite);
+      mkdirSync(join(ROOT, 'target', 'bench'), { recursive: true });
+      writeFileSync(join(ROOT, 'target', 'bench', 'kinematics.json'), JSON.stringify(k, null, 2));
+    } finally {
+      await context.close();
+      await benchSite.close();
+    }
+    log('wrote target/bench/kinematics.json and its table in README.md');
+    return;
+  }
   await run('Running the native benchmarks (criterion)', 'cargo', ['bench', '-p', 'anim-core', '--bench', 'batch', '--', '--warm-up-time', '1', '--measurement-time', '3']);
   const native = {
     slerp: criterion('slerp', 'anim-core batch'), glamSlerp: criterion('slerp', 'glam Quat__slerp'),
@@ -124,6 +185,10 @@ main(async () => {
       const span = `frames ${f.warmUp.toLocaleString('en')} → ${f.frames.toLocaleString('en')}`;
       add(`wasm memory, 100 moving bodies, ${span} (${b})`, `after ${f.frames.toLocaleString('en')} frames`, `after ${f.warmUp.toLocaleString('en')} frames`, f.memory.last.wasm / 1e6, f.memory.first.wasm / 1e6, 'MB', false);
       add(`JS heap after GC, 100 moving bodies, ${span} (${b})`, `after ${f.frames.toLocaleString('en')} frames`, `after ${f.warmUp.toLocaleString('en')} frames`, f.memory.last.heap / 1e6, f.memory.first.heap / 1e6, 'MB', false);
+    }
+    if (want('kinematics')) {
+      const k = await kinematicsGroup(context, benchSite);
+      writeFileSync(join(ROOT, 'target', 'bench', 'kinematics.json'), JSON.stringify(k, null, 2));
     }
   } finally {
     await context.close();
