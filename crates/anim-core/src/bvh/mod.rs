@@ -100,7 +100,9 @@ pub struct BvhJoint {
 }
 
 /// A parsed BVH file: the hierarchy in file order (parents before children) and the motion's values.
-#[derive(Clone, Debug, PartialEq)]
+///
+/// Two clips are equal when their hierarchy, frame time and values are (the cache below is not compared).
+#[derive(Clone, Debug)]
 pub struct Bvh {
     joints: Vec<BvhJoint>,
     frame_time: f64,
@@ -108,6 +110,18 @@ pub struct Bvh {
     /// Row after row, `channel_count` values each.
     values: Vec<f64>,
     channel_count: usize,
+    /// Every frame's local rotation of every joint (frame after frame), composed from the channels once,
+    /// on the first sampling by slerp or step: the playback's hot loop then only slerps.
+    rotations: std::sync::OnceLock<Vec<glam::DQuat>>,
+}
+
+impl PartialEq for Bvh {
+    fn eq(&self, other: &Self) -> bool {
+        self.joints == other.joints
+            && self.frame_time == other.frame_time
+            && self.frames == other.frames
+            && self.values == other.values
+    }
 }
 
 impl Bvh {
@@ -193,6 +207,6 @@ impl Bvh {
                 found: values.len().checked_rem(count).unwrap_or(values.len()),
             }));
         }
-        Ok(Self { joints, frame_time, frames, values, channel_count: count })
+        Ok(Self { joints, frame_time, frames, values, channel_count: count, rotations: Default::default() })
     }
 }

@@ -355,7 +355,7 @@ impl Bvh {
             .ok_or_else(|| s.error_at(&ft_token, BvhErrorKind::BadNumber(ft_token.text.to_owned())))?;
         let values = read_rows(&s, ft_token.line, frames, channel_count)?;
         let frames = values.len().checked_div(channel_count).unwrap_or(frames);
-        Ok(Self { joints, frame_time, frames, values, channel_count })
+        Ok(Self { joints, frame_time, frames, values, channel_count, rotations: Default::default() })
     }
 }
 

@@ -87,13 +87,23 @@ impl Bvh {
             return;
         };
         let (r0, r1) = (self.frame(k0), self.frame(k1));
-        for j in &self.joints {
+        let cached = if interp == FrameInterp::Euler { &[][..] } else { self.frame_rotations() };
+        let (q0, q1) =
+            if cached.is_empty() { (&[][..], &[][..]) } else { (&cached[k0 * n..][..n], &cached[k1 * n..][..n]) };
+        for (i, j) in self.joints.iter().enumerate() {
             let t0 = joint_translation(j, r0);
             let (q, t) = match interp {
-                FrameInterp::Step => (joint_rotation(j, r0), t0),
+                FrameInterp::Step => (q0[i], t0),
                 FrameInterp::Slerp => {
-                    let (a, b) = (joint_rotation(j, r0), joint_rotation(j, r1));
-                    (if u == 0.0 { a } else { slerp_shortest(a, b, u) }, t0.lerp(joint_translation(j, r1), u))
+                    let (a, b) = (q0[i], q1[i]);
+                    // On a frame, or a joint that does not turn (an end site): nothing to interpolate.
+                    let q = if u == 0.0 || a == b { a } else { slerp_shortest(a, b, u) };
+                    let t = if j.channels.iter().any(|c| !c.is_rotation()) {
+                        t0.lerp(joint_translation(j, r1), u)
+                    } else {
+                        t0
+                    };
+                    (q, t)
                 }
                 FrameInterp::Euler => {
                     let mut row = [0.0; 6];
@@ -109,6 +119,19 @@ impl Bvh {
             rotations.push(q);
             translations.push(t);
         }
+    }
+
+    /// Every frame's local rotations (frame after frame, a joint each), composed from the channels on
+    /// the first call and kept.
+    fn frame_rotations(&self) -> &[DQuat] {
+        self.rotations.get_or_init(|| {
+            let mut out = Vec::with_capacity(self.frames * self.joints.len());
+            for f in 0..self.frames {
+                let row = self.frame(f);
+                out.extend(self.joints.iter().map(|j| joint_rotation(j, row)));
+            }
+            out
+        })
     }
 
     /// The world pose (positions in the file's units, rotations) of every joint at `time`, into `pose`

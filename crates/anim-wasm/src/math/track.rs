@@ -22,10 +22,40 @@ pub fn sample_position_track(
     #[wasm_bindgen(unchecked_param_type = "'linear' | 'hermite' | 'catmull-rom' | 'ease-in-out'")] mode: JsValue,
     at: NumberArray,
 ) -> Result<Vec<f64>, JsValue> {
-    let t = times("times", &key_times)?;
-    let v = args::numbers("values", &values, 3 * t.len())?;
-    let g = args::numbers("tangents", &tangents, 3 * t.len())?;
-    let mode = match args::choice("mode", &mode, &["linear", "hermite", "catmull-rom", "ease-in-out"])? {
+    let track = position_track(&key_times, &values, &tangents, &mode)?;
+    let at = times("at", &at)?;
+    Ok(at.iter().flat_map(|&s| track.sample(s).to_array()).collect())
+}
+
+/// Each key's velocity (units per second, 3 numbers per key) as the track's `mode` sets it: the key's
+/// own tangent for `"hermite"`; `(p_{i+1} − p_{i−1}) / (t_{i+1} − t_{i−1})` for `"catmull-rom"` (one-sided
+/// at the ends); 0 for `"ease-in-out"` (and for `"linear"`, whose segments are straight lines, not Hermite
+/// curves). For `"hermite"`, `"catmull-rom"` and `"ease-in-out"` the track is the Hermite curve through the
+/// keys with these velocities: what a glTF `CUBICSPLINE` sampler holds as its in- and out-tangents.
+#[wasm_bindgen(js_name = positionTrackTangents)]
+pub fn position_track_tangents(
+    key_times: NumberArray,
+    values: NumberArray,
+    tangents: NumberArray,
+    #[wasm_bindgen(unchecked_param_type = "'linear' | 'hermite' | 'catmull-rom' | 'ease-in-out'")] mode: JsValue,
+) -> Result<Vec<f64>, JsValue> {
+    let track = position_track(&key_times, &values, &tangents, &mode)?;
+    let out: Vec<f64> = (0..track.keys().len()).flat_map(|i| track.key_velocity(i).to_array()).collect();
+    // A difference of values near ±1.8e308, or a tiny time step, passes f64's range.
+    args::finite("times, values", out)
+}
+
+/// A position track from the JS arguments (see [`sample_position_track`]).
+fn position_track(
+    key_times: &JsValue,
+    values: &JsValue,
+    tangents: &JsValue,
+    mode: &JsValue,
+) -> Result<PositionTrack, JsValue> {
+    let t = times("times", key_times)?;
+    let v = args::numbers("values", values, 3 * t.len())?;
+    let g = args::numbers("tangents", tangents, 3 * t.len())?;
+    let mode = match args::choice("mode", mode, &["linear", "hermite", "catmull-rom", "ease-in-out"])? {
         "linear" => PositionInterp::Linear,
         "hermite" => PositionInterp::Hermite,
         "catmull-rom" => PositionInterp::CatmullRom,
@@ -38,9 +68,7 @@ pub fn sample_position_track(
             tangent: DVec3::new(g[3 * i], g[3 * i + 1], g[3 * i + 2]),
         })
         .collect();
-    let track = PositionTrack::new(keys, mode).map_err(|e| args::core_error("times", e))?;
-    let at = times("at", &at)?;
-    Ok(at.iter().flat_map(|&s| track.sample(s).to_array()).collect())
+    PositionTrack::new(keys, mode).map_err(|e| args::core_error("times", e))
 }
 
 /// Orientations (flat, 4 numbers `w, x, y, z` per time) of an orientation track sampled at `at`. Keys:

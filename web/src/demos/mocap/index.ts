@@ -75,7 +75,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
       [s('time'), 'time', `${fmt(state.time, 3)} s`],
       [s('frame'), 'frame', `${frame} + ${fmt(fraction, 3)}`],
       [`${clip.names[state.joint]}: q`, 'q', Array.from(q, (v) => fmt(v, 4)).join('; ')],
-      ['slerp ↔ Euler', 'difference', `${fmt((m.rotationAngleBetween(q, qOther) * 180) / Math.PI, 3)}°`],
+      [`slerp ↔ ${s('eulerShort')}`, 'difference', `${fmt((m.rotationAngleBetween(q, qOther) * 180) / Math.PI, 3)}°`],
     ]));
     const k = diff.euler.indexOf(Math.max(...diff.euler));
     replaceChildren(peak, readout([[s('peak'), 'peak', `${fmt(diff.euler[k] ?? 0, 2)}° (${fmt(diff.times[k] ?? 0, 3)} s)`]]), toPeak);
@@ -88,8 +88,8 @@ export async function mount(ctx: DemoContext): Promise<void> {
     plot.draw({
       x: [0, Math.max(b.duration, 1e-6)], y: [0, top], xLabel: 's', yLabel: '°',
       series: [
-        { xs: diff.times, ys: diff.step, color: '#8b93a1', label: 'step', width: 1 },
-        { xs: diff.times, ys: diff.euler, color: '#b07be8', label: 'Euler', width: 2 },
+        { xs: diff.times, ys: diff.step, color: '#8b93a1', label: s('stepShort'), width: 1 },
+        { xs: diff.times, ys: diff.euler, color: '#b07be8', label: s('eulerShort'), width: 2 },
       ],
       cursor: state.time,
     });
