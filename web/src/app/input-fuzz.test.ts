@@ -13,6 +13,8 @@ import * as eulerTroubles from '../demos/euler-troubles/state';
 import * as follow from '../demos/follow/state';
 import * as hermite from '../demos/hermite/state';
 import * as keyframes from '../demos/keyframes/state';
+import * as kinematics from '../demos/kinematics/state';
+import * as mocap from '../demos/mocap/state';
 import { DEFAULT_ANIMATION, MAX_JSON_CHARS, fromJson, toJson, type Animation } from '../demos/keyframes/model';
 import * as orientation from '../demos/orientation/state';
 import * as quatMatrix from '../demos/quat-matrix/state';
@@ -30,7 +32,7 @@ interface StateModule {
   DEFAULT_STATE: unknown;
 }
 const keyframesModule: StateModule = { ...keyframes, DEFAULT_STATE: keyframes.readState(new URLSearchParams(), []) };
-const DEMOS: Record<string, StateModule> = { 'euler-troubles': eulerTroubles, follow, hermite, keyframes: keyframesModule, orientation, 'quat-matrix': quatMatrix, quaternions, slerp, ypr };
+const DEMOS: Record<string, StateModule> = { 'euler-troubles': eulerTroubles, follow, hermite, keyframes: keyframesModule, kinematics, mocap, orientation, 'quat-matrix': quatMatrix, quaternions, slerp, ypr };
 const PAGE_KEYS = ['demo', 'lang', 'backend', 'embed'];
 
 // Values: the demo's own good values, numbers malformed in every way a hand-edited link can be, markup,

@@ -216,6 +216,9 @@ function floats(doc: Json, buffers: Uint8Array[], index: unknown, type: string):
   return { data, count };
 }
 
+/** The largest glTF file the demo reads: 16 MB (an exported animation is about 15 kB). */
+export const MAX_GLTF_BYTES = 16 * 1024 * 1024;
+
 /** The most keys the keyframe demo holds. */
 export const MAX_GLTF_KEYS = 100;
 

@@ -13,6 +13,7 @@ import { errorText } from '../../app/errors';
 import type { DemoContext } from '../types';
 import { S } from './strings';
 import { readState, writeState } from './state';
+import { MAX_GLTF_BYTES, exportGltf, importGltf } from './gltf';
 import { MAX_JSON_CHARS, ORIENTATION_MODES, POSITION_MODES, checkFileSize, fromJson, segmentAt, sortKeys, timesDistinct, toJson, type Animation } from './model';
 
 export async function mount(ctx: DemoContext): Promise<void> {
@@ -244,6 +245,46 @@ export async function mount(ctx: DemoContext): Promise<void> {
     }
   };
   const loadB = button(s('load'), () => load(jsonIn.value), { 'data-action': 'import' });
+
+  // glTF 2.0: a download of the animation, and a file read back (see gltf.ts for what maps to what).
+  const gltfSampling = h('select', { name: 'gltf-sampling', 'aria-label': s('gltfSampling') },
+    h('option', { value: 'as-played' }, s('gltfAsPlayed')), h('option', { value: 'step' }, s('gltfStep')));
+  const gltfMessage = h('p', { class: 'note', role: 'status', 'data-value': 'gltf-message' });
+  const gltfOut = button(s('gltfExport'), () => {
+    const doc = exportGltf(m, anim, gltfSampling.value === 'step' ? 'step' : 'as-played');
+    const url = URL.createObjectURL(new Blob([JSON.stringify(doc)], { type: 'model/gltf+json' }));
+    const a = h('a', { href: url, download: 'keyframes.gltf' });
+    document.body.append(a);
+    a.click();
+    a.remove();
+    setTimeout(() => URL.revokeObjectURL(url), 10_000);
+    gltfMessage.textContent = anim.orientation === 'slerp' ? s('gltfExported') : `${s('gltfExported')} ${s('gltfNoSquad')}`;
+  }, { 'data-action': 'gltf-export' });
+  const gltfIn = h('input', { type: 'file', accept: '.gltf,.glb,model/gltf+json,model/gltf-binary', 'aria-label': s('gltfImport'), 'data-action': 'gltf-import' });
+  gltfIn.addEventListener('change', () => {
+    const file = gltfIn.files?.[0];
+    gltfIn.value = '';
+    if (!file) return;
+    const refuseGltf = (e: unknown) => { gltfMessage.textContent = `${s('importError')}${errorText(e, ctx.page.lang)}`; };
+    if (file.size > MAX_GLTF_BYTES) {
+      refuseGltf(Object.assign(new Error('too large'), { code: 'file-too-large', params: { length: file.size, max: MAX_GLTF_BYTES } }));
+      return;
+    }
+    file.arrayBuffer().then((buf) => {
+      try {
+        const { animation, notes } = importGltf(m, new Uint8Array(buf), anim.duration);
+        anim = animation;
+        selected = 0;
+        t = Math.min(t, anim.duration);
+        posSel.value = anim.position;
+        oriSel.value = anim.orientation;
+        gltfMessage.textContent = [s('imported'), ...notes.map((n) => s(n === 'step-as-linear' ? 'gltfStepRead' : n === 'other-channels' ? 'gltfOtherChannels' : 'gltfTangents'))].join(' ');
+        update();
+      } catch (e) {
+        refuseGltf(e);
+      }
+    }, refuseGltf);
+  });
   fileIn.addEventListener('change', () => {
     const file = fileIn.files?.[0];
     fileIn.value = '';
@@ -268,6 +309,9 @@ export async function mount(ctx: DemoContext): Promise<void> {
     h('div', { class: 'plots' },
       h('figure', {}, h('h2', {}, s('exportJson')), jsonOut),
       h('figure', {}, h('h2', {}, s('importJson')), jsonIn, h('div', { class: 'row' }, loadB, h('label', { class: 'file' }, s('importFile'), ' ', fileIn)))),
+    h('figure', {}, h('h2', {}, 'glTF 2.0'), h('p', {}, s('gltfNote')),
+      h('div', { class: 'row' }, h('label', {}, s('gltfSampling'), ' ', gltfSampling), gltfOut),
+      h('div', { class: 'row' }, h('label', { class: 'file' }, s('gltfImport'), ' ', gltfIn)), gltfMessage),
   ]);
   update();
   await view;
