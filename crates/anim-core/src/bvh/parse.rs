@@ -343,10 +343,24 @@ impl Bvh {
             }
         }
         s.expect("Frames:")?;
-        let (frames, frames_token) = s.count("a frame count")?;
-        if frames > limits.max_frames || frames.saturating_mul(channel_count) > limits.max_values {
+        let frames_token = s.expect_token("a frame count")?;
+        // Read as u64 (and any longer run of digits as "too many"): on wasm32 a usize stops at 4e9, and
+        // `Frames: 999999999999` must say "too many frames" there as natively, not "not a count".
+        let digits = !frames_token.text.is_empty() && frames_token.text.bytes().all(|b| b.is_ascii_digit());
+        let declared = match frames_token.text.parse::<u64>() {
+            Ok(n) => n,
+            Err(_) if digits => u64::MAX,
+            Err(_) => {
+                let found = quote(frames_token.text);
+                return Err(s.error_at(&frames_token, BvhErrorKind::Expected { expected: "a frame count", found }));
+            }
+        };
+        let too_many = declared > limits.max_frames as u64
+            || declared.saturating_mul(channel_count as u64) > limits.max_values as u64;
+        if too_many {
             return Err(s.error_at(&frames_token, BvhErrorKind::TooManyFrames(limits.max_frames)));
         }
+        let frames = declared as usize;
         s.expect("Frame")?;
         s.expect("Time:")?;
         let ft_token = s.expect_token("a frame time")?;
