@@ -27,7 +27,8 @@ for (const backend of ['webgpu', 'webgl2']) {
       const { page } = await app.open(`demo=slerp&lang=en&backend=${backend}`, { allow: LOSS_NOTES });
       await page.evaluate(() => globalThis.playground.views[0].loseForTests());
       const box = page.locator('.gpu-message[role="alert"]');
-      await box.waitFor({ timeout: 10_000 });
+      // Under load the device-lost callback can take seconds to arrive (a clean-clone run under a busy machine took over 10).
+      await box.waitFor({ timeout: 30_000 });
       assert.match(await box.textContent(), /The graphics device stopped drawing/);
       await box.locator('button', { hasText: 'Try again' }).click();
       await page.waitForSelector('canvas.view3d[data-backend]', { timeout: 30_000 });
