@@ -65,7 +65,8 @@ describe('Polish pages', () => {
       await ready(page);
       const text = await pageText(page);
       assert.deepEqual(englishWords(text), [], `English in the Polish page ${p}`);
-      const points = [...text.matchAll(/\d\.\d+/g)].map((m) => m[0]);
+      // A version name keeps its point in Polish too (glTF 2.0).
+      const points = [...text.replace(/glTF 2\.0/g, 'glTF').matchAll(/\d\.\d+/g)].map((m) => m[0]);
       assert.deepEqual(points, [], `${p}: numbers with a decimal point in Polish`);
       // A list of decimal-comma numbers separated by commas cannot be read: Polish lists use semicolons.
       const ambiguous = [...text.matchAll(/\d,\d+°?, -?\d+,\d/g)].map((m) => m[0]);

@@ -45,7 +45,7 @@ test('glTF import under generated files: a valid animation, or an Error the page
   );
   const out = fc.check(
     fc.property(file, (input) => {
-      let result;
+      let result: ReturnType<typeof importGltf>;
       try {
         result = importGltf(m, input, 6);
       } catch (e) {

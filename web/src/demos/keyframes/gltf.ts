@@ -271,7 +271,7 @@ export function importGltf(m: MathApi, input: string | Uint8Array, duration: num
     return [tr.values[o]!, tr.values[o + 1]!, tr.values[o + 2]!];
   };
   const tangent = (i: number): [number, number, number] => {
-    if (!tr || tr.per !== 3) return [0, 0, 0];
+    if (tr?.per !== 3) return [0, 0, 0];
     const inT = tr.values.subarray(9 * i, 9 * i + 3);
     const outT = tr.values.subarray(9 * i + 6, 9 * i + 9);
     if (inT.some((x, k) => Math.abs(x - outT[k]!) > 1e-6 * (1 + Math.abs(x)))) notes.push('in-out-tangents');

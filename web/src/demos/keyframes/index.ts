@@ -249,7 +249,8 @@ export async function mount(ctx: DemoContext): Promise<void> {
   // glTF 2.0: a download of the animation, and a file read back (see gltf.ts for what maps to what).
   const gltfSampling = h('select', { name: 'gltf-sampling', 'aria-label': s('gltfSampling') },
     h('option', { value: 'as-played' }, s('gltfAsPlayed')), h('option', { value: 'step' }, s('gltfStep')));
-  const gltfMessage = h('p', { class: 'note', role: 'status', 'data-value': 'gltf-message' });
+  // A div, not the import's p.note: each panel has its own status line.
+  const gltfMessage = h('div', { class: 'note', role: 'status', 'data-value': 'gltf-message' });
   const gltfOut = button(s('gltfExport'), () => {
     const doc = exportGltf(m, anim, gltfSampling.value === 'step' ? 'step' : 'as-played');
     const url = URL.createObjectURL(new Blob([JSON.stringify(doc)], { type: 'model/gltf+json' }));
