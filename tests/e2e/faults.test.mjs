@@ -25,7 +25,13 @@ for (const backend of ['webgpu', 'webgl2']) {
   describe(`GPU faults on ${backend}`, () => {
     test('device lost: the message with Retry, and Retry draws again', async () => {
       const { page } = await app.open(`demo=slerp&lang=en&backend=${backend}`, { allow: LOSS_NOTES });
-      await page.evaluate(() => globalThis.playground.views[0].loseForTests());
+      // The worst order: a frame drawn at once after the loss, before the device-lost callback has run;
+      // nothing else asks for a frame, so only the view's once-a-second check can notice.
+      await page.evaluate(() => {
+        const view = globalThis.playground.views[0];
+        view.loseForTests();
+        view.drawNowForTests();
+      });
       const box = page.locator('.gpu-message[role="alert"]');
       // Under load the device-lost callback can take seconds to arrive (a clean-clone run under a busy machine took over 10).
       await box.waitFor({ timeout: 30_000 });

@@ -111,10 +111,14 @@ impl CanvasRenderer {
     }
 
     /// For the fault-injection tests: destroys the device, as a driver reset or a GPU process crash
-    /// would lose it. The next `render` throws `device-lost`.
+    /// would lose it, and marks it lost at once. The next `render` throws `device-lost`. (wgpu's own
+    /// device-lost callback comes when the browser's GPU process answers, which on a busy machine was
+    /// seconds later in clean-clone runs; the test is about what the page does with a loss, so it does not
+    /// wait for that. The page's once-a-second check covers a real loss that arrives late.)
     #[wasm_bindgen(js_name = __loseDeviceForTests)]
     pub fn lose_device_for_tests(&self) {
         self.device.destroy();
+        self.lost.store(true, Ordering::Relaxed);
     }
 
     /// MSAA samples in use (1 or 4).

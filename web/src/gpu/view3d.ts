@@ -87,6 +87,13 @@ export class View3D {
     const view = new View3D(host, opts);
     VIEWS.push(view);
     document.addEventListener('visibilitychange', () => view.onVisibility());
+    // A device is lost asynchronously (wgpu's device-lost callback, WebGPU's `device.lost`): a page that
+    // is not redrawing would only learn of it at its next frame. Once a second, a shown view that has no
+    // frame pending asks; a lost one then draws, and the draw says so (one wasm call a second, no frame).
+    const watch = setInterval(() => {
+      if (!host.isConnected) clearInterval(watch);
+      else if (!document.hidden && view.renderer?.lost && !view.frameRequested) view.requestRender();
+    }, 1000);
     await view.start();
     return view;
   }
