@@ -86,8 +86,11 @@ export function readout(rows: [label: string | Node, key: string, value: string 
   return h('dl', { class: 'readout' }, ...rows.flatMap(([label, key, value]) => [h('dt', {}, label), h('dd', { 'data-value': key }, value)]));
 }
 
-/** Play/pause for a parameter in [0, 1] that loops every `seconds`. */
-export function player(ctx: DemoContext, seconds: number, get: () => number, set: (t: number) => void): HTMLButtonElement {
+/**
+ * Play/pause for a parameter in [0, 1] that loops every `seconds` (a number, or read on every frame where
+ * the loop's length changes while it plays: a clip loaded, a speed chosen); a length of 0 holds it at 0.
+ */
+export function player(ctx: DemoContext, seconds: number | (() => number), get: () => number, set: (t: number) => void): HTMLButtonElement {
   let playing = false;
   let last = 0;
   const L = (k: StringKey) => tr(ctx.page.lang, k);
@@ -102,7 +105,8 @@ export function player(ctx: DemoContext, seconds: number, get: () => number, set
     if (!playing || !b.isConnected) return;
     const dt = last ? (now - last) / 1000 : 0;
     last = now;
-    set((get() + dt / seconds) % 1);
+    const length = typeof seconds === 'number' ? seconds : seconds();
+    set(length > 0 ? (get() + dt / length) % 1 : 0);
     requestAnimationFrame(tick);
   }
   return b;

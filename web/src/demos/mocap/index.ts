@@ -11,7 +11,7 @@ import { h, replaceChildren } from '../../ui/dom';
 import { formula, math } from '../../ui/mathml';
 import { Plot } from '../../ui/plot';
 import { drawSkeleton, drawStick, placed } from '../skeleton-view';
-import { begin, fieldset, fmt, layout, plotCanvas, readout, view3d } from '../kit';
+import { begin, fieldset, fmt, layout, player, plotCanvas, readout, view3d } from '../kit';
 import type { DemoContext } from '../types';
 import { checkFileSize, differences, frameAt, openClip, trail, type Clip } from './model';
 import { SPEEDS, readState, writeState, type Interp } from './state';
@@ -154,25 +154,12 @@ export async function mount(ctx: DemoContext): Promise<void> {
       base.set(0);
     },
   });
-  let playing = false;
-  let last = 0;
-  const play = button(L('play'), () => {
-    playing = !playing;
-    play.textContent = L(playing ? 'pause' : 'play');
-    play.setAttribute('aria-pressed', String(playing));
-    last = 0;
-    if (playing) requestAnimationFrame(tick);
-  }, { class: 'play', 'aria-pressed': 'false' });
-  function tick(now: number): void {
-    if (!playing || !play.isConnected) return;
-    const dt = last ? (now - last) / 1000 : 0;
-    last = now;
-    const d = clip.bvh.duration;
-    state.time = d > 0 ? (state.time + dt * state.speed) % d : 0;
+  // The loop's length is the clip's at the chosen speed, read on every frame (both change while it plays).
+  const play = player(ctx, () => clip.bvh.duration / state.speed, () => (clip.bvh.duration > 0 ? state.time / clip.bvh.duration : 0), (u) => {
+    state.time = u * clip.bvh.duration;
     timeSlider.set(Number(state.time.toFixed(3)));
     update();
-    requestAnimationFrame(tick);
-  }
+  });
   const speedSel = h('select', { name: 'speed', 'aria-label': s('speed') }, ...SPEEDS.map((v) => h('option', { value: String(v), selected: v === state.speed }, `${fmt(v, 2)}×`)));
   speedSel.addEventListener('change', () => { state.speed = Number(speedSel.value); update(); });
   const interpSel = h('select', { name: 'interp', 'aria-label': s('interp') }, ...(['slerp', 'euler', 'step'] as const).map((v) => h('option', { value: v, selected: v === state.interp }, s(v))));
