@@ -8,7 +8,9 @@
 //   - articulated bodies: BVH parsing and forward kinematics over a 30-joint, 10,000-frame capture vs
 //     three.js (BVHLoader, AnimationMixer + updateMatrixWorld), and the IK solvers side by side.
 // Writes target/bench/results.json and the tables between the bench markers in README.md.
-// `npm run bench -- kinematics` (or `core`) measures one group only and rewrites only its table.
+// `npm run bench -- kinematics` (or `core`) measures one group only and rewrites only its table;
+// `npm run bench -- page` measures page weight and first frame alone, with each page's files, and prints them
+// (target/bench/page.json) without touching README.md.
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
@@ -92,12 +94,40 @@ async function kinematicsGroup(context, benchSite) {
   return { rows, ik: k.ik };
 }
 
+/** Page weight (gzip -9) and first frame of a few pages, each file listed: the quick loop for page weight. */
+async function pageGroup() {
+  const site = await serve(join(ROOT, 'web', 'dist'));
+  const context = await launch([...GPU_FLAGS, '--js-flags=--expose-gc']);
+  const out = [];
+  try {
+    for (const demo of ['slerp', 'kinematics', 'mocap']) {
+      for (const b of ['webgpu', 'webgl2']) {
+        const runs = [];
+        for (let i = 0; i < FIRST_FRAME_RUNS; i++) runs.push(await pageLoad(context, `${site.url}?demo=${demo}&backend=${b}&lang=en`, join(ROOT, 'web', 'dist'), site, 'main.demo[data-ready="true"]'));
+        const r = { demo, backend: b, kB: runs[0].bytes / 1000, firstFrameMs: median(runs.map((x) => x.firstFrame)), files: runs[0].files };
+        out.push(r);
+        process.stdout.write(`${demo} on ${b}: ${r.kB.toFixed(1)} kB gzip, first frame ${r.firstFrameMs.toFixed(0)} ms (median of ${FIRST_FRAME_RUNS})\n`);
+        for (const f of r.files) process.stdout.write(`    ${f}\n`);
+      }
+    }
+  } finally {
+    await context.close();
+    await site.close();
+  }
+  mkdirSync(join(ROOT, 'target', 'bench'), { recursive: true });
+  writeFileSync(join(ROOT, 'target', 'bench', 'page.json'), JSON.stringify(out, null, 2));
+}
+
 main(async () => {
   const only = process.argv.slice(2);
   const want = (g) => only.length === 0 || only.includes(g);
   await setupTest();
   await buildSite();
   await run('Building the benchmark pages (bench/)', join(BIN, 'vite'), ['build', '--config', 'bench/vite.config.ts', '--logLevel', 'warn']);
+  if (only.length === 1 && only[0] === 'page') {
+    await pageGroup();
+    return;
+  }
   if (!want('core')) {
     const benchSite = await serve(join(ROOT, 'bench', 'dist'));
     const context = await launch([...GPU_FLAGS, '--js-flags=--expose-gc']);

@@ -11,7 +11,7 @@ import { mkdirSync, readdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { setupTest } from './lib/setup.mjs';
 import { buildSite } from './build.mjs';
-import { MODULES } from './lib/wasm.mjs';
+import { MODULES, featureArgs } from './lib/wasm.mjs';
 import { BIN, ROOT, log, main, run } from './lib/run.mjs';
 import { HEADLESS_GPU_ARGS } from '../tests/e2e/lib/chrome-flags.mjs';
 
@@ -32,7 +32,7 @@ async function lint() {
     ...MODULES.map((m) => [
       `Linting the ${m.name} wasm module for wasm32 (cargo clippy)`,
       'cargo',
-      ['clippy', '-p', 'anim-wasm', '--target', 'wasm32-unknown-unknown', ...(m.features.length ? ['--features', m.features.join(',')] : []), '--', '-D', 'warnings'],
+      ['clippy', '-p', 'anim-wasm', '--target', 'wasm32-unknown-unknown', ...featureArgs(m), '--', '-D', 'warnings'],
     ]),
     ['Linting TypeScript and JavaScript (biome lint)', join(BIN, 'biome'), ['lint', '--error-on-warnings']],
   ];

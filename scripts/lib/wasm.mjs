@@ -5,12 +5,22 @@ import { existsSync, readFileSync, readdirSync, statSync, writeFileSync } from '
 import { join, relative } from 'node:path';
 import { ROOT, capture, log, run } from './run.mjs';
 
-/** The modules: the math API, and the renderer once per wgpu backend. */
+/**
+ * The modules and their cargo features (none given: the crate's defaults): the whole math API for course
+ * authors, the renderer once per wgpu backend with the math every page needs, and the articulated-body
+ * classes (`Skeleton`, `Bvh`) that only the kinematics and mocap demos load, beside their page's module.
+ */
 export const MODULES = [
   { name: 'math', outName: 'anim_math', features: [] },
-  { name: 'webgpu', outName: 'anim_render_webgpu', features: ['render-webgpu'] },
-  { name: 'webgl', outName: 'anim_render_webgl', features: ['render-webgl'] },
+  { name: 'webgpu', outName: 'anim_render_webgpu', features: ['math', 'render-webgpu'] },
+  { name: 'webgl', outName: 'anim_render_webgl', features: ['math', 'render-webgl'] },
+  { name: 'articulated', outName: 'anim_articulated', features: ['articulated'] },
 ];
+
+/** cargo's feature arguments for module `m`. */
+export function featureArgs(m) {
+  return m.features.length ? ['--no-default-features', '--features', m.features.join(',')] : [];
+}
 
 export const WASM_DIR = join(ROOT, 'web', 'src', 'wasm');
 
@@ -64,7 +74,7 @@ export async function buildWasm({ profile = 'release' } = {}) {
       continue;
     }
     const args = ['build', 'crates/anim-wasm', `--${profile}`, '--target', 'web', '--no-pack', '--out-dir', out, '--out-name', m.outName];
-    if (m.features.length) args.push('--', '--features', m.features.join(','));
+    if (m.features.length) args.push('--', ...featureArgs(m));
     await run(`Building the ${m.name} wasm module (${profile})`, 'wasm-pack', args);
     writeFileSync(stamp, hash);
     const size = statSync(join(out, `${m.outName}_bg.wasm`)).size;

@@ -1,5 +1,6 @@
 // The wasm the page runs: one module with the math API and the renderer for the chosen backend
-// (WebGPU, or WebGL2 where WebGPU is missing), or the small math-only module where neither exists.
+// (WebGPU, or WebGL2 where WebGPU is missing), or the math-only module where neither exists; and, for the
+// two demos of articulated bodies alone, a small module with `Skeleton` and `Bvh` beside it.
 // Each is downloaded at most once.
 
 import type { BackendChoice } from './params';
@@ -8,8 +9,14 @@ import { withFastCalls } from './fast-math';
 export type Backend = 'webgpu' | 'webgl2';
 type RenderModule = typeof import('../wasm/webgpu/anim_render_webgpu.js');
 type MathModule = typeof import('../wasm/math/anim_math.js');
-/** The JS math API (the same functions in every build). */
-export type MathApi = Omit<MathModule, 'default' | 'initSync'>;
+type ArticulatedModule = typeof import('../wasm/articulated/anim_articulated.js');
+/**
+ * The JS math API every page's module has. `Skeleton` and `Bvh` are only in the math-only module and the
+ * articulated one: see `loadArticulated`.
+ */
+export type MathApi = Omit<MathModule, 'default' | 'initSync' | 'Skeleton' | 'Bvh'>;
+/** The math API with the articulated-body classes (`loadArticulated`). */
+export type ArticulatedApi = MathApi & Pick<ArticulatedModule, 'Skeleton' | 'Bvh'>;
 export type CanvasRendererClass = RenderModule['CanvasRenderer'];
 
 const modules = new Map<string, Promise<unknown>>();
@@ -17,10 +24,10 @@ const modules = new Map<string, Promise<unknown>>();
  * Every module instantiated so far (a page has one; the set is small either way), with its wasm memory
  * (for the single-call fast path's scratch area).
  */
-const memories = new Map<MathApi, WebAssembly.Memory>();
+const memories = new Map<{ lastPanic(): string | undefined }, WebAssembly.Memory>();
 
 /** Records `m` once its init (`m.default(…)`) has resolved, and returns it. */
-async function instantiated<M extends MathApi>(m: M, init: Promise<{ memory: WebAssembly.Memory }>): Promise<M> {
+async function instantiated<M extends { lastPanic(): string | undefined }>(m: M, init: Promise<{ memory: WebAssembly.Memory }>): Promise<M> {
   memories.set(m, (await init).memory);
   return m;
 }
@@ -73,6 +80,25 @@ function loadMathOnly(): Promise<MathApi> {
     const m = await import('../wasm/math/anim_math.js');
     return instantiated(m, m.default());
   });
+}
+
+/**
+ * `Skeleton` and `Bvh`, from the articulated module (downloaded and instantiated on the first call). A demo
+ * that needs them calls this when its own code loads, so the download overlaps the render module's; its
+ * `mount` then joins them to the page's math with `withArticulated`. Their objects live in that module's
+ * memory and are freed there.
+ */
+export function loadArticulated(): Promise<Pick<ArticulatedModule, 'Skeleton' | 'Bvh'>> {
+  return once('articulated', async () => {
+    const m = await import('../wasm/articulated/anim_articulated.js');
+    await instantiated(m, m.default());
+    return { Skeleton: m.Skeleton, Bvh: m.Bvh };
+  });
+}
+
+/** The page's math API with the articulated classes. */
+export function withArticulated(math: MathApi, a: Pick<ArticulatedModule, 'Skeleton' | 'Bvh'>): ArticulatedApi {
+  return { ...math, ...a };
 }
 
 function hasWebGpu(): boolean {

@@ -1,15 +1,29 @@
 //! The JS math API (exported to JavaScript), one file per anim-core module. Each function checks its
-//! arguments ([`crate::args`]) and calls anim-core; nothing is computed here.
+//! arguments ([`crate::args`]) and calls anim-core; nothing is computed here. Feature `math` gives the
+//! quaternion, angle, curve, track and batch functions; feature `articulated` the `Skeleton` and `Bvh`
+//! classes (see Cargo.toml for which module has which).
 
+#[cfg(feature = "math")]
 mod batch;
+#[cfg(feature = "math")]
 mod buffer;
+#[cfg(feature = "articulated")]
 mod bvh;
+#[cfg(feature = "math")]
 mod euler;
+#[cfg(feature = "math")]
 mod follow;
+#[cfg(feature = "math")]
 mod hermite;
+#[cfg(feature = "math")]
 mod interp;
+#[cfg(feature = "math")]
 mod matrix;
+#[cfg(feature = "math")]
 mod quat;
+#[cfg(feature = "math")]
 mod scratch;
+#[cfg(feature = "articulated")]
 mod skeleton;
+#[cfg(feature = "math")]
 mod track;

@@ -5,6 +5,7 @@
 
 import { errorText } from '../../app/errors';
 import { t as tr } from '../../app/i18n';
+import { loadArticulated, withArticulated } from '../../app/runtime';
 import { Colors, SceneBuilder } from '../../gpu/scene';
 import { button, slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
@@ -18,9 +19,15 @@ import { SPEEDS, readState, writeState, type Interp } from './state';
 import { S } from './strings';
 import WALK from './walk.bvh?raw';
 
+/** `Skeleton` and `Bvh` come in a module of their own, its download started with this demo's code. */
+const articulated = loadArticulated();
+// A failed download is reported by `mount`, which awaits it; until then it is not an unhandled rejection.
+articulated.catch(() => undefined);
+
 export async function mount(ctx: DemoContext): Promise<void> {
   const L = (k: Parameters<typeof tr>[1]) => tr(ctx.page.lang, k);
-  const { m, s, state } = begin(ctx, S, readState);
+  const { m: pageMath, s, state } = begin(ctx, S, readState);
+  const m = withArticulated(pageMath, await articulated);
   let clip: Clip = openClip(m, WALK);
   let source = s('sample');
   let diff = differences(m, clip, 0);
