@@ -13,6 +13,8 @@
 //! - [`bvh`]: BioVision BVH motion capture, read, written and sampled (slide 1).
 //! - [`skeleton`]: joint trees and forward kinematics (slides 2–3); [`ik`]: inverse kinematics, four
 //!   solvers and joint limits.
+//! - [`rigid`]: rigid bodies, their orientation integrated three ways (explicit Euler on the matrix,
+//!   `q̇ = ½ωq` with and without renormalisation, the exponential map), the torque-free period.
 //! - [`batch`]: `f32` slice versions of the hot paths, for what the GPU draws.
 //!
 //! Conventions: `f64` everywhere a student reads a number; quaternions are [`glam::DQuat`] (glam stores
@@ -32,6 +34,7 @@ pub mod ik;
 pub mod interp;
 pub mod matrix;
 pub mod quat;
+pub mod rigid;
 pub mod skeleton;
 pub mod track;
 

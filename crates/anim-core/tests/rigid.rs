@@ -1,0 +1,277 @@
+//! Rigid bodies: what each orientation integrator does to `‖q‖`, `det R` and the energy, measured against
+//! closed forms (a spin about a principal axis, free fall) and the analytic torque-free period (Landau &
+//! Lifshitz §37, elliptic functions) of the Dzhanibekov flip. Edge tests are named after their edge.
+
+mod common;
+use anim_core::rigid::{Integrator, RigidBody, Stepped, cuboid_inertia, torque_free_period};
+use anim_core::{AnimError, DQuat, DVec3};
+
+common::browser!();
+
+const RENORM: Integrator = Integrator::QuaternionEuler { renormalize: true };
+const RAW: Integrator = Integrator::QuaternionEuler { renormalize: false };
+const ALL: [Integrator; 4] = [Integrator::MatrixEuler, RAW, RENORM, Integrator::ExponentialMap];
+
+/// A 1 × 2 × 3 box of mass 6 (principal moments 6.5, 5, 2.5: z smallest, y intermediate, x largest).
+fn racket(integrator: Integrator) -> RigidBody {
+    RigidBody::new(6.0, cuboid_inertia(6.0, DVec3::new(1.0, 2.0, 3.0)).unwrap(), integrator).unwrap()
+}
+
+/// Spinning mostly about the intermediate axis (y), slightly off it: the tennis-racket flip.
+fn tumbling(integrator: Integrator) -> RigidBody {
+    let mut b = racket(integrator);
+    b.set_state(DVec3::ZERO, DQuat::IDENTITY, DVec3::ZERO, DVec3::new(0.01, 4.0, 0.01)).unwrap();
+    b
+}
+
+fn run(b: &mut RigidBody, dt: f64, steps: usize) {
+    for _ in 0..steps {
+        assert_eq!(b.step(dt, DVec3::ZERO, DVec3::ZERO).unwrap(), Stepped::Ok);
+    }
+}
+
+/// Relative energy drift `max |E/E₀ − 1|` over `steps` steps.
+fn energy_drift(integrator: Integrator, dt: f64, steps: usize) -> f64 {
+    let mut b = tumbling(integrator);
+    let e0 = b.kinetic_energy();
+    let mut worst = 0.0f64;
+    for _ in 0..steps {
+        assert_eq!(b.step(dt, DVec3::ZERO, DVec3::ZERO).unwrap(), Stepped::Ok);
+        worst = worst.max((b.kinetic_energy() / e0 - 1.0).abs());
+    }
+    worst
+}
+
+fn run_with(b: &mut RigidBody, dt: f64, steps: usize, torque: DVec3) {
+    for _ in 0..steps {
+        assert_eq!(b.step(dt, DVec3::ZERO, torque).unwrap(), Stepped::Ok);
+    }
+}
+
+common::tests! {
+    fn cuboid_inertia_is_the_textbook_formula() {
+        let i = cuboid_inertia(6.0, DVec3::new(1.0, 2.0, 3.0)).unwrap();
+        assert_eq!(i, DVec3::new(6.0 * 13.0 / 12.0, 6.0 * 10.0 / 12.0, 6.0 * 5.0 / 12.0));
+    }
+
+    fn exponential_map_keeps_q_unit_over_10000_steps_without_renormalising() {
+        let mut b = tumbling(Integrator::ExponentialMap);
+        run(&mut b, 0.01, 10_000);
+        let n = b.quaternion_norm().unwrap();
+        assert!((n - 1.0).abs() < 1e-12, "‖q‖ − 1 = {:e}", n - 1.0);
+        let (ortho, det) = b.rotation_defect();
+        assert!(ortho < 1e-12 && (det - 1.0).abs() < 1e-12, "{ortho:e} {det}");
+    }
+
+    fn renormalised_quaternion_euler_keeps_q_unit() {
+        let mut b = tumbling(RENORM);
+        run(&mut b, 0.01, 10_000);
+        assert!((b.quaternion_norm().unwrap() - 1.0).abs() < 1e-14);
+    }
+
+    fn unrenormalised_quaternion_euler_grows_by_the_predicted_factor_each_step() {
+        // A spin about a principal axis: ω is constant while q stays on its great circle, and each Euler step
+        // q + ½Δt ω q has norm ‖q‖ √(1 + (|ω|Δt/2)²) (the increment is orthogonal to q). ω itself is computed
+        // with R = ‖q‖²R̂, so it grows as ‖q‖⁴: the prediction multiplies step by step.
+        let mut b = racket(RAW);
+        b.set_state(DVec3::ZERO, DQuat::IDENTITY, DVec3::ZERO, DVec3::new(0.0, 0.0, 2.0)).unwrap();
+        let (dt, mut predicted) = (0.01, 1.0f64);
+        for _ in 0..500 {
+            let w = b.angular_velocity().length();
+            predicted *= (1.0 + (0.5 * w * dt).powi(2)).sqrt();
+            assert_eq!(b.step(dt, DVec3::ZERO, DVec3::ZERO).unwrap(), Stepped::Ok);
+        }
+        let n = b.quaternion_norm().unwrap();
+        assert!((n / predicted - 1.0).abs() < 1e-12, "{n} vs {predicted}");
+        assert!(n > 1.002, "‖q‖ = {n}: the drift is there to see");
+    }
+
+    fn matrix_euler_leaves_so3_and_its_determinant_grows_each_step() {
+        // det(I + Δt[ω]×) = 1 + (|ω|Δt)²: each step multiplies det R by exactly that.
+        let mut b = tumbling(Integrator::MatrixEuler);
+        let mut det = 1.0f64;
+        for _ in 0..1000 {
+            let w = b.angular_velocity().length();
+            det *= 1.0 + (w * 0.01).powi(2);
+            assert_eq!(b.step(0.01, DVec3::ZERO, DVec3::ZERO).unwrap(), Stepped::Ok);
+        }
+        let (ortho, measured) = b.rotation_defect();
+        assert!((measured / det - 1.0).abs() < 1e-9, "det R {measured} vs {det}");
+        assert!(measured > 1.1 && ortho > 0.01, "det R = {measured}, max |RᵀR − I| = {ortho}");
+    }
+
+    fn energy_drift_over_10000_steps_per_integrator() {
+        let drift: Vec<f64> = ALL.iter().map(|&i| energy_drift(i, 0.001, 10_000)).collect();
+        eprintln!("energy drift over 10,000 steps of 1 ms (matrix, raw q, renormalised q, exp map): {drift:?}");
+        let [matrix, raw, renorm, exp] = drift[..] else { unreachable!() };
+        // The two that stay on SO(3): about 1% over ten seconds of a 4 rad/s tumble for Euler (first order),
+        // far less for the exponential map at its half step (second order).
+        assert!(renorm < 0.05 && exp < 1e-3 * renorm, "{renorm:e} {exp:e}");
+        // A growing ‖q‖ scales R = ‖q‖²R̂ and with it ω and E ∝ ‖q‖⁴: ten times the drift of the unit ones.
+        assert!(raw > 5.0 * exp, "{raw:e} vs {exp:e}");
+        // The matrix's columns grow only across ω (the Euler step is [ω]×R), and Rᵀ L with L ∥ ω barely
+        // changes: its energy drifts about as much as the renormalised Euler's (det R is where it shows).
+        assert!(matrix >= 0.99 * renorm, "{matrix:e} vs {renorm:e}");
+    }
+
+    fn energy_drift_is_first_order_for_euler_and_second_order_for_the_exponential_map() {
+        for (i, range) in [(RENORM, 1.6..2.5), (Integrator::ExponentialMap, 3.2..5.0)] {
+            let coarse = energy_drift(i, 0.002, 2_500);
+            let fine = energy_drift(i, 0.001, 5_000);
+            let ratio = coarse / fine;
+            assert!(range.contains(&ratio), "{i:?}: halving Δt divides the drift by {ratio}");
+        }
+    }
+
+    fn angular_momentum_is_kept_exactly_without_torque() {
+        for i in ALL {
+            let mut b = tumbling(i);
+            let l0 = b.angular_momentum();
+            // 300 steps: beyond about 600 the unrenormalised q runs away (‖q‖ grows faster as ω grows with it).
+            run(&mut b, 0.01, 300);
+            assert_eq!(b.angular_momentum(), l0, "{i:?}");
+        }
+    }
+
+    fn body_frame_momentum_keeps_its_length_only_on_so3() {
+        let mut exp = tumbling(Integrator::ExponentialMap);
+        let mut mat = tumbling(Integrator::MatrixEuler);
+        let l = exp.angular_momentum().length();
+        run(&mut exp, 0.01, 1000);
+        run(&mut mat, 0.01, 1000);
+        assert!((exp.body_angular_momentum().length() / l - 1.0).abs() < 1e-12);
+        assert!(mat.body_angular_momentum().length() / l - 1.0 > 0.01);
+    }
+
+    fn dzhanibekov_flips_at_the_analytic_period() {
+        // The intermediate axis's body-frame angular velocity changes sign twice a period; measured with the
+        // exponential map at Δt = 0.1 ms against T = 4K(k)/rate from the energy and momentum of the start.
+        // The start is 0.25% off the intermediate axis, near the separatrix (T → ∞ as log 1/(1 − k²)): only a
+        // second-order rule holds the energy close enough (L² − 2E I₂ is 1e-5 of L² here).
+        let mut b = tumbling(Integrator::ExponentialMap);
+        let period = torque_free_period(b.inertia(), b.kinetic_energy(), b.angular_momentum().length_squared()).unwrap();
+        let dt = 1e-4;
+        let (mut t, mut last, mut flips) = (0.0, b.body_angular_velocity().y, Vec::new());
+        while flips.len() < 5 {
+            assert_eq!(b.step(dt, DVec3::ZERO, DVec3::ZERO).unwrap(), Stepped::Ok);
+            t += dt;
+            let y = b.body_angular_velocity().y;
+            if y.signum() != last.signum() {
+                flips.push(t);
+            }
+            last = y;
+            assert!(t < 10.0 * period, "no flips by t = {t}");
+        }
+        let measured = flips[4] - flips[0];
+        eprintln!("Dzhanibekov: two periods measured {measured:.5} s, analytic {:.5} s", 2.0 * period);
+        assert!((measured / (2.0 * period) - 1.0).abs() < 5e-5, "{measured} vs {}", 2.0 * period);
+    }
+
+    fn torque_free_period_of_a_spin_near_the_largest_axis_uses_the_other_branch() {
+        // L² > 2E I₂ (near the largest axis) and L² < 2E I₂ (near the smallest): both finite and positive.
+        let i = DVec3::new(6.5, 5.0, 2.5);
+        for w in [DVec3::new(3.0, 0.5, 0.1), DVec3::new(0.1, 0.5, 3.0)] {
+            let (e, l2) = (0.5 * (i * w).dot(w), (i * w).length_squared());
+            let t = torque_free_period(i, e, l2).unwrap();
+            assert!(t.is_finite() && t > 0.0, "{w}: {t}");
+        }
+    }
+
+    fn torque_free_period_on_the_separatrix_is_none() {
+        let i = DVec3::new(6.5, 5.0, 2.5);
+        let w = DVec3::new(0.0, 2.0, 0.0);
+        assert_eq!(torque_free_period(i, 0.5 * (i * w).dot(w), (i * w).length_squared()), None);
+        assert_eq!(torque_free_period(DVec3::new(1.0, 1.0, 1.5), 1.0, 1.2), None, "equal moments");
+        assert_eq!(torque_free_period(i, 0.0, 0.0), None, "at rest");
+    }
+
+    fn spin_about_a_principal_axis_is_the_exact_rotation_for_the_exponential_map() {
+        let mut b = racket(Integrator::ExponentialMap);
+        let w = DVec3::new(0.0, 0.0, 3.0);
+        b.set_state(DVec3::ZERO, DQuat::IDENTITY, DVec3::ZERO, w).unwrap();
+        run(&mut b, 0.01, 1000);
+        let exact = DQuat::from_axis_angle(DVec3::Z, 3.0 * 10.0);
+        assert!(b.orientation().dot(exact).abs() > 1.0 - 1e-12, "{} vs {exact}", b.orientation());
+    }
+
+    fn free_fall_is_semi_implicit_euler_in_closed_form() {
+        // v_n = v₀ + n g Δt, x_n = x₀ + n v₀ Δt + g Δt² n(n+1)/2 (momentum first, then position).
+        let mut b = racket(RENORM);
+        let (x0, v0, g) = (DVec3::new(0.0, 10.0, 0.0), DVec3::new(1.0, 2.0, 0.0), DVec3::new(0.0, -9.81, 0.0));
+        b.set_state(x0, DQuat::IDENTITY, v0, DVec3::ZERO).unwrap();
+        let (dt, n) = (0.01, 300.0);
+        for _ in 0..300 {
+            assert_eq!(b.step(dt, g * b.mass(), DVec3::ZERO).unwrap(), Stepped::Ok);
+        }
+        let x = x0 + v0 * (n * dt) + g * (dt * dt * n * (n + 1.0) / 2.0);
+        assert!((b.position() - x).length() < 1e-10, "{} vs {x}", b.position());
+        assert!((b.velocity() - (v0 + g * (n * dt))).length() < 1e-10);
+    }
+
+    fn a_torque_changes_the_angular_momentum_by_its_impulse() {
+        let mut b = racket(Integrator::ExponentialMap);
+        let tau = DVec3::new(0.5, -1.0, 2.0);
+        run_with(&mut b, 0.01, 100, tau);
+        assert!((b.angular_momentum() - tau).length() < 1e-12, "{}", b.angular_momentum());
+    }
+
+    fn diverged_step_keeps_the_state_before_it() {
+        // Explicit Euler on the matrix with a large step: det R multiplies by 1 + (|ω|Δt)² a step while ω grows
+        // with R², so it leaves f64 within a few dozen steps.
+        let mut b = racket(Integrator::MatrixEuler);
+        b.set_state(DVec3::ZERO, DQuat::IDENTITY, DVec3::ZERO, DVec3::new(3.0, 20.0, 1.0)).unwrap();
+        for n in 0..10_000 {
+            let before = b.clone();
+            match b.step(0.1, DVec3::ZERO, DVec3::ZERO).unwrap() {
+                Stepped::Ok => {}
+                Stepped::Diverged => {
+                    assert_eq!(b, before, "the state is the one before the step");
+                    assert!(b.kinetic_energy().is_finite() && n > 2);
+                    return;
+                }
+            }
+        }
+        panic!("never diverged");
+    }
+
+    fn zero_angular_velocity_is_no_rotation() {
+        for i in ALL {
+            let mut b = racket(i);
+            run(&mut b, 0.01, 100);
+            assert_eq!(b.orientation(), DQuat::IDENTITY, "{i:?}");
+        }
+    }
+
+    fn bad_arguments_are_named() {
+        let name = |e: AnimError| match e {
+            AnimError::OutOfRange { name, .. } => name,
+            other => panic!("{other:?}"),
+        };
+        assert_eq!(name(RigidBody::new(0.0, DVec3::ONE, RENORM).unwrap_err()), "mass");
+        assert_eq!(name(RigidBody::new(1.0, DVec3::new(1.0, f64::NAN, 1.0), RENORM).unwrap_err()), "inertia.y");
+        assert_eq!(
+            name(RigidBody::new(1.0, DVec3::new(3.0, 1.0, 1.0), RENORM).unwrap_err()),
+            "inertia.x",
+            "triangle inequality"
+        );
+        assert_eq!(name(cuboid_inertia(1.0, DVec3::new(1.0, 0.0, 1.0)).unwrap_err()), "size.y");
+        let mut b = racket(RENORM);
+        assert_eq!(name(b.step(0.0, DVec3::ZERO, DVec3::ZERO).unwrap_err()), "dt");
+        assert_eq!(name(b.step(2.0, DVec3::ZERO, DVec3::ZERO).unwrap_err()), "dt");
+        assert_eq!(name(b.step(0.01, DVec3::new(f64::INFINITY, 0.0, 0.0), DVec3::ZERO).unwrap_err()), "force");
+        assert_eq!(
+            name(b.set_state(DVec3::ZERO, DQuat::IDENTITY, DVec3::ZERO, DVec3::splat(1e300)).unwrap_err()),
+            "angularVelocity"
+        );
+        assert_eq!(
+            b.set_state(DVec3::ZERO, DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0), DVec3::ZERO, DVec3::ZERO).unwrap_err(),
+            AnimError::ZeroQuaternion
+        );
+        assert_eq!(b, racket(RENORM), "refused calls change nothing");
+    }
+
+    fn a_thin_plate_meets_the_triangle_inequality_with_equality() {
+        let i = cuboid_inertia(2.0, DVec3::new(1.0, 3.0, 1e-9)).unwrap();
+        assert!(RigidBody::new(2.0, i, RENORM).is_ok(), "{i}");
+    }
+}
