@@ -7,14 +7,14 @@ import { ROOT, capture, log, run } from './run.mjs';
 
 /**
  * The modules and their cargo features (none given: the crate's defaults): the whole math API for course
- * authors, the renderer once per wgpu backend with the math every page needs, and the articulated-body
- * classes (`Skeleton`, `Bvh`) that only the kinematics and mocap demos load, beside their page's module.
+ * authors, the renderer once per wgpu backend with the math every page needs, and the classes of bodies
+ * (`Skeleton`, `Bvh`, `RigidBody`) that only the demos of bodies load, beside their page's module.
  */
 export const MODULES = [
   { name: 'math', outName: 'anim_math', features: [] },
   { name: 'webgpu', outName: 'anim_render_webgpu', features: ['math', 'render-webgpu'] },
   { name: 'webgl', outName: 'anim_render_webgl', features: ['math', 'render-webgl'] },
-  { name: 'articulated', outName: 'anim_articulated', features: ['articulated'] },
+  { name: 'bodies', outName: 'anim_bodies', features: ['articulated', 'dynamics'] },
 ];
 
 /** cargo's feature arguments for module `m`. */

@@ -1,6 +1,6 @@
 // The wasm the page runs: one module with the math API and the renderer for the chosen backend
 // (WebGPU, or WebGL2 where WebGPU is missing), or the math-only module where neither exists; and, for the
-// two demos of articulated bodies alone, a small module with `Skeleton` and `Bvh` beside it.
+// demos of bodies alone, a small module with `Skeleton`, `Bvh` and `RigidBody` beside it.
 // Each is downloaded at most once.
 
 import type { BackendChoice } from './params';
@@ -9,14 +9,16 @@ import { withFastCalls } from './fast-math';
 export type Backend = 'webgpu' | 'webgl2';
 type RenderModule = typeof import('../wasm/webgpu/anim_render_webgpu.js');
 type MathModule = typeof import('../wasm/math/anim_math.js');
-type ArticulatedModule = typeof import('../wasm/articulated/anim_articulated.js');
+type BodiesModule = typeof import('../wasm/bodies/anim_bodies.js');
+/** The classes of the bodies module. */
+export type Bodies = Pick<BodiesModule, 'Skeleton' | 'Bvh' | 'RigidBody'>;
 /**
- * The JS math API every page's module has. `Skeleton` and `Bvh` are only in the math-only module and the
- * articulated one: see `loadArticulated`.
+ * The JS math API every page's module has. `Skeleton`, `Bvh` and `RigidBody` are only in the math-only
+ * module and the bodies one: see `loadBodies`.
  */
-export type MathApi = Omit<MathModule, 'default' | 'initSync' | 'Skeleton' | 'Bvh'>;
-/** The math API with the articulated-body classes (`loadArticulated`). */
-export type ArticulatedApi = MathApi & Pick<ArticulatedModule, 'Skeleton' | 'Bvh'>;
+export type MathApi = Omit<MathModule, 'default' | 'initSync' | keyof Bodies>;
+/** The math API with the classes of bodies (`loadBodies`). */
+export type BodiesApi = MathApi & Bodies;
 export type CanvasRendererClass = RenderModule['CanvasRenderer'];
 
 const modules = new Map<string, Promise<unknown>>();
@@ -83,22 +85,22 @@ function loadMathOnly(): Promise<MathApi> {
 }
 
 /**
- * `Skeleton` and `Bvh`, from the articulated module (downloaded and instantiated on the first call). A demo
- * that needs them calls this when its own code loads, so the download overlaps the render module's; its
- * `mount` then joins them to the page's math with `withArticulated`. Their objects live in that module's
+ * `Skeleton`, `Bvh` and `RigidBody`, from the bodies module (downloaded and instantiated on the first call).
+ * A demo that needs them calls this when its own code loads, so the download overlaps the render module's;
+ * its `mount` then joins them to the page's math with `withBodies`. Their objects live in that module's
  * memory and are freed there.
  */
-export function loadArticulated(): Promise<Pick<ArticulatedModule, 'Skeleton' | 'Bvh'>> {
-  return once('articulated', async () => {
-    const m = await import('../wasm/articulated/anim_articulated.js');
+export function loadBodies(): Promise<Bodies> {
+  return once('bodies', async () => {
+    const m = await import('../wasm/bodies/anim_bodies.js');
     await instantiated(m, m.default());
-    return { Skeleton: m.Skeleton, Bvh: m.Bvh };
+    return { Skeleton: m.Skeleton, Bvh: m.Bvh, RigidBody: m.RigidBody };
   });
 }
 
-/** The page's math API with the articulated classes. */
-export function withArticulated(math: MathApi, a: Pick<ArticulatedModule, 'Skeleton' | 'Bvh'>): ArticulatedApi {
-  return { ...math, ...a };
+/** The page's math API with the classes of bodies. */
+export function withBodies(math: MathApi, b: Bodies): BodiesApi {
+  return { ...math, ...b };
 }
 
 function hasWebGpu(): boolean {

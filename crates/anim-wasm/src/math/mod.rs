@@ -1,7 +1,7 @@
 //! The JS math API (exported to JavaScript), one file per anim-core module. Each function checks its
 //! arguments ([`crate::args`]) and calls anim-core; nothing is computed here. Feature `math` gives the
 //! quaternion, angle, curve, track and batch functions; feature `articulated` the `Skeleton` and `Bvh`
-//! classes (see Cargo.toml for which module has which).
+//! classes, feature `dynamics` `RigidBody` (see Cargo.toml for which module has which).
 
 #[cfg(feature = "math")]
 mod batch;
@@ -21,6 +21,8 @@ mod interp;
 mod matrix;
 #[cfg(feature = "math")]
 mod quat;
+#[cfg(feature = "dynamics")]
+mod rigid;
 #[cfg(feature = "math")]
 mod scratch;
 #[cfg(feature = "articulated")]

@@ -3,7 +3,7 @@
 // `model`; numbers from anim-core; drawing by View3D (bones, joint axes, limits) and Plot (convergence).
 
 import { t as tr } from '../../app/i18n';
-import { loadArticulated, withArticulated } from '../../app/runtime';
+import { loadBodies, withBodies } from '../../app/runtime';
 import { Colors, SceneBuilder, type Rgb } from '../../gpu/scene';
 import { slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
@@ -17,9 +17,9 @@ import { METHODS, MAX_JOINTS, readState, writeState, type Method } from './state
 import { S } from './strings';
 
 /** `Skeleton` and `Bvh` come in a module of their own, its download started with this demo's code. */
-const articulated = loadArticulated();
+const bodies = loadBodies();
 // A failed download is reported by `mount`, which awaits it; until then it is not an unhandled rejection.
-articulated.catch(() => undefined);
+bodies.catch(() => undefined);
 
 const METHOD_COLORS: Record<Method, Rgb> = { ccd: Colors.blue, fabrik: Colors.orange, 'jacobian-transpose': Colors.purple, dls: [0.1, 0.62, 0.45] };
 const css = (c: Rgb) => `rgb(${c.map((v) => Math.round(255 * v ** (1 / 2.2))).join(',')})`; // pixels only
@@ -30,7 +30,7 @@ const SHORT: Record<Method, string> = { ccd: 'CCD', fabrik: 'FABRIK', 'jacobian-
 export async function mount(ctx: DemoContext): Promise<void> {
   const L = (k: Parameters<typeof tr>[1]) => tr(ctx.page.lang, k);
   const { m: pageMath, s, state } = begin(ctx, S, readState);
-  const m = withArticulated(pageMath, await articulated);
+  const m = withBodies(pageMath, await bodies);
   let rig: Rig = rigOf(state);
 
   const { host, view } = view3d(ctx, s('threeLabel'), {

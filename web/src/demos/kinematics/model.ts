@@ -2,7 +2,7 @@
 // the forward pose from joint angles, and every solver's answer from the same start pose. Pure: math
 // calls in, numbers out; no DOM.
 
-import type { ArticulatedApi } from '../../app/runtime';
+import type { BodiesApi } from '../../app/runtime';
 import type { KinematicsState, Limits, Method } from './state';
 import { METHODS } from './state';
 
@@ -58,7 +58,7 @@ export const BALL_CONE = 60 * DEG;
 export const BALL_TWIST = 45 * DEG;
 
 /** The rig as a skeleton with `limits` on its rotating joints, in the rest pose. */
-export function skeleton(m: ArticulatedApi, rig: Rig, limits: Limits): InstanceType<ArticulatedApi['Skeleton']> {
+export function skeleton(m: BodiesApi, rig: Rig, limits: Limits): InstanceType<BodiesApi['Skeleton']> {
   const s = new m.Skeleton(rig.parents, rig.offsets);
   for (const j of rig.rotating) {
     if (limits === 'hinge') {
@@ -72,7 +72,7 @@ export function skeleton(m: ArticulatedApi, rig: Rig, limits: Limits): InstanceT
 }
 
 /** Forward kinematics: each rotating joint turned by its angle (degrees) about its hinge axis. */
-export function forwardPose(m: ArticulatedApi, rig: Rig, anglesDeg: readonly number[]) {
+export function forwardPose(m: BodiesApi, rig: Rig, anglesDeg: readonly number[]) {
   const s = skeleton(m, rig, 'none');
   rig.rotating.forEach((j, k) => {
     s.setLocalRotation(j, m.quatFromAxisAngle(rig.axes.get(j)!, (anglesDeg[k] ?? 0) * DEG));
@@ -81,7 +81,7 @@ export function forwardPose(m: ArticulatedApi, rig: Rig, anglesDeg: readonly num
 }
 
 /** The start pose of every solve: each rotating joint bent 12° about its hinge axis, or all straight (the singular pose). */
-export function startPose(m: ArticulatedApi, rig: Rig, s: Pick<KinematicsState, 'start' | 'limits'>) {
+export function startPose(m: BodiesApi, rig: Rig, s: Pick<KinematicsState, 'start' | 'limits'>) {
   const sk = skeleton(m, rig, s.limits);
   if (s.start === 'bent') for (const j of rig.rotating) sk.setLocalRotation(j, m.quatFromAxisAngle(rig.axes.get(j)!, (j === 0 ? 0 : 12) * DEG));
   return sk;
@@ -111,7 +111,7 @@ export function targets(rig: Rig, s: Pick<KinematicsState, 'target' | 'target2'>
  * the first's work on the shared torso, which the demo shows), with iterations and errors summed over
  * both and the error the larger of the two.
  */
-export function solveWith(m: ArticulatedApi, rig: Rig, s: KinematicsState, method: Method): Solved {
+export function solveWith(m: BodiesApi, rig: Rig, s: KinematicsState, method: Method): Solved {
   const sk = startPose(m, rig, s);
   const ts = targets(rig, s);
   const options = { maxIterations: s.iterations, tolerance: 1e-4, damping: s.damping };
@@ -132,6 +132,6 @@ export function solveWith(m: ArticulatedApi, rig: Rig, s: KinematicsState, metho
 }
 
 /** Every solver's answer, in METHODS's order. */
-export function solveAll(m: ArticulatedApi, rig: Rig, s: KinematicsState): Solved[] {
+export function solveAll(m: BodiesApi, rig: Rig, s: KinematicsState): Solved[] {
   return METHODS.map((method) => solveWith(m, rig, s, method));
 }

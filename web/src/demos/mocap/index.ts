@@ -5,7 +5,7 @@
 
 import { errorText } from '../../app/errors';
 import { t as tr } from '../../app/i18n';
-import { loadArticulated, withArticulated } from '../../app/runtime';
+import { loadBodies, withBodies } from '../../app/runtime';
 import { Colors, SceneBuilder } from '../../gpu/scene';
 import { button, slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
@@ -20,14 +20,14 @@ import { S } from './strings';
 import WALK from './walk.bvh?raw';
 
 /** `Skeleton` and `Bvh` come in a module of their own, its download started with this demo's code. */
-const articulated = loadArticulated();
+const bodies = loadBodies();
 // A failed download is reported by `mount`, which awaits it; until then it is not an unhandled rejection.
-articulated.catch(() => undefined);
+bodies.catch(() => undefined);
 
 export async function mount(ctx: DemoContext): Promise<void> {
   const L = (k: Parameters<typeof tr>[1]) => tr(ctx.page.lang, k);
   const { m: pageMath, s, state } = begin(ctx, S, readState);
-  const m = withArticulated(pageMath, await articulated);
+  const m = withBodies(pageMath, await bodies);
   let clip: Clip = openClip(m, WALK);
   let source = s('sample');
   let diff = differences(m, clip, 0);

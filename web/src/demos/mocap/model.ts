@@ -2,10 +2,10 @@
 // in the scene, and what the plots need: a joint's trail, and how far apart the slerp, Euler-channel and
 // stepped poses of a joint are over the whole clip. Pure: math calls in, numbers out; no DOM.
 
-import type { ArticulatedApi } from '../../app/runtime';
+import type { BodiesApi } from '../../app/runtime';
 import type { Interp } from './state';
 
-type Bvh = ReturnType<ArticulatedApi['Bvh']['parse']>;
+type Bvh = ReturnType<BodiesApi['Bvh']['parse']>;
 
 /** The largest BVH file the demo reads: 64 MB (a 30-joint, 10,000-frame capture is about 14 MB). */
 export const MAX_FILE_BYTES = 64 * 1024 * 1024;
@@ -38,7 +38,7 @@ export function sampleTimes(duration: number, frames: number, most: number): num
 }
 
 /** Opens BVH text (throws the reader's Error, naming the line, for a bad file). */
-export function openClip(m: ArticulatedApi, text: string): Clip {
+export function openClip(m: BodiesApi, text: string): Clip {
   const bvh = m.Bvh.parse(text);
   const times = sampleTimes(bvh.duration, bvh.frameCount, 400);
   const all = bvh.samplePositions(times, 'step');
@@ -75,7 +75,7 @@ function rotationOf(clip: Clip, joint: number, time: number, interp: Interp): Fl
  * made by slerp per joint and the one made by interpolating the Euler channels (and by stepping).
  * The two agree on the frames; between them they differ most where a channel jumps (±180°).
  */
-export function differences(m: ArticulatedApi, clip: Clip, joint: number, most = 1200): { times: number[]; euler: number[]; step: number[] } {
+export function differences(m: BodiesApi, clip: Clip, joint: number, most = 1200): { times: number[]; euler: number[]; step: number[] } {
   const times = sampleTimes(clip.bvh.duration, clip.bvh.frameCount, most);
   const deg = 180 / Math.PI;
   const euler: number[] = [];
