@@ -67,11 +67,16 @@ pub enum Kind {
     /// An octahedral bone from the origin (its head, the joint) to `(0, 1, 0)` (its tail, the child
     /// joint), widest (0.1 across each way) a tenth of the way along, as Blender draws bones.
     Bone = 5,
+    /// A solid brick with edges 0.5, 1 and 1.5 along x, y and z (the rigid-body demo's box, principal
+    /// moments in the ratio 13 : 10 : 5), centred on the origin, its faces in pale tints of their axis's
+    /// colour (±x red, ±y green, ±z blue), the + faces darker, so that a flip reads at a glance.
+    Brick = 6,
 }
 
 impl Kind {
     /// Every kind, in the order of their numbers (the renderer's meshes are in this order too).
-    pub const ALL: [Kind; 6] = [Kind::Airplane, Kind::Camera, Kind::Ring, Kind::Sphere, Kind::Arrow, Kind::Bone];
+    pub const ALL: [Kind; 7] =
+        [Kind::Airplane, Kind::Camera, Kind::Ring, Kind::Sphere, Kind::Arrow, Kind::Bone, Kind::Brick];
 
     /// The kind with number `v`, or `None` for anything that is not one of them exactly.
     #[must_use]
@@ -299,6 +304,7 @@ impl InstanceSet {
         InstanceSet::Bodies(Kind::Sphere),
         InstanceSet::Bodies(Kind::Arrow),
         InstanceSet::Bodies(Kind::Bone),
+        InstanceSet::Bodies(Kind::Brick),
         InstanceSet::Axes,
         InstanceSet::UpArrows,
     ];
@@ -355,7 +361,7 @@ mod tests {
         let mut nan = good.clone();
         nan[16 + 5] = f32::NAN;
         assert_eq!(bodies_from_floats(&nan), Err(SceneDataError::NonFinite { record: 1, index: 5 }));
-        for kind in [6.0, -1.0, 0.5] {
+        for kind in [Kind::ALL.len() as f32, -1.0, 0.5] {
             let mut k = good.clone();
             k[16 + 12] = kind;
             assert_eq!(bodies_from_floats(&k), Err(SceneDataError::Kind { record: 1, kind }));

@@ -23,7 +23,7 @@ mod targets;
 pub use body::{BODY_FLOATS, Body, Kind, LINE_VERTEX_FLOATS, SceneDataError};
 pub use camera::OrbitCamera;
 pub use mesh::{
-    MeshVertex, airplane_mesh, axes_mesh, bone_mesh, camera_mesh, grid_lines, palette, ring_mesh, sphere_mesh,
-    up_arrow_mesh,
+    MeshVertex, airplane_mesh, axes_mesh, bone_mesh, brick_mesh, camera_mesh, grid_lines, palette, ring_mesh,
+    sphere_mesh, up_arrow_mesh,
 };
 pub use renderer::{Renderer, RendererOptions};

@@ -69,6 +69,26 @@ fn push_box(out: &mut Vec<MeshVertex>, lo: Vec3, hi: Vec3, color: [f32; 3]) {
     push_quad(out, [c(f, f, f), c(f, t, f), c(t, t, f), c(t, f, f)], color); // −z
 }
 
+/// The brick of [`crate::Kind::Brick`]: edges 0.5 × 1 × 1.5 centred on the origin, each pair of faces in
+/// its axis's colour mixed with white (the + face 45% colour, the − face 20%).
+pub fn brick_mesh() -> Vec<MeshVertex> {
+    let h = Vec3::new(0.25, 0.5, 0.75);
+    let c = |x: bool, y: bool, z: bool| {
+        Vec3::new(if x { h.x } else { -h.x }, if y { h.y } else { -h.y }, if z { h.z } else { -h.z })
+    };
+    let mix = |axis: [f32; 3], amount: f32| axis.map(|a| a * amount + palette::WHITE[0] * (1.0 - amount));
+    let (f, t) = (false, true);
+    let [x, y, z] = palette::AXES;
+    let mut m = Vec::with_capacity(36);
+    push_quad(&mut m, [c(t, f, f), c(t, t, f), c(t, t, t), c(t, f, t)], mix(x, 0.45)); // +x
+    push_quad(&mut m, [c(f, f, f), c(f, f, t), c(f, t, t), c(f, t, f)], mix(x, 0.2)); // −x
+    push_quad(&mut m, [c(f, t, f), c(f, t, t), c(t, t, t), c(t, t, f)], mix(y, 0.45)); // +y
+    push_quad(&mut m, [c(f, f, f), c(t, f, f), c(t, f, t), c(f, f, t)], mix(y, 0.2)); // −y
+    push_quad(&mut m, [c(f, f, t), c(t, f, t), c(t, t, t), c(f, t, t)], mix(z, 0.45)); // +z
+    push_quad(&mut m, [c(f, f, f), c(f, t, f), c(t, t, f), c(t, f, f)], mix(z, 0.2)); // −z
+    m
+}
+
 /// A four-sided pyramid with its square base (half-size `r`) centred at `base` facing −`dir`,
 /// its apex at `base + dir`. `dir` must be along a coordinate axis.
 fn push_pyramid(out: &mut Vec<MeshVertex>, base: Vec3, dir: Vec3, r: f32, color: [f32; 3]) {

@@ -83,6 +83,7 @@ impl Renderer {
             upload("anim-render sphere mesh", &mesh::sphere_mesh(24, 48)),
             upload("anim-render arrow mesh", &mesh::up_arrow_mesh()),
             upload("anim-render bone mesh", &mesh::bone_mesh()),
+            upload("anim-render brick mesh", &mesh::brick_mesh()),
             upload("anim-render body axes mesh", &mesh::axes_mesh(1.0)),
         ];
         let instances = GrowableBuffer::new(device, "anim-render instances", wgpu::BufferUsages::VERTEX, 64 * 64);

@@ -132,6 +132,41 @@ fn element_bones() {
     render("element-bones", &bodies(&list), &[], None, true);
 }
 
+/// Rigid bodies from anim-core after two seconds (steps of 20 ms) of the same tumble: the exponential map (left, a rotation),
+/// and explicit Euler on the matrix (right), drawn by its nearest rotation with the wireframe of the
+/// matrix as integrated around it (sheared and grown: off SO(3)).
+#[test]
+fn element_rigid_bricks() {
+    use anim_core::rigid::{Integrator, RigidBody, cuboid_inertia};
+    let mut list = Vec::new();
+    let mut lines = Vec::new();
+    for (integrator, x) in [(Integrator::ExponentialMap, -1.3f32), (Integrator::MatrixEuler, 1.3)] {
+        let mut b = RigidBody::new(1.0, cuboid_inertia(1.0, DVec3::new(0.5, 1.0, 1.5)).unwrap(), integrator).unwrap();
+        b.set_state(DVec3::ZERO, ypr(30.0, 20.0, 10.0), DVec3::ZERO, DVec3::new(1.0, 4.0, 0.5)).unwrap();
+        for _ in 0..100 {
+            let _ = b.step(0.02, DVec3::ZERO, DVec3::ZERO).unwrap();
+        }
+        list.push(body(Kind::Brick, b.orientation()).at([x, 0.0, 0.0]).with_axes(1.1));
+        let r = b.matrix();
+        let corner = |i: u32| {
+            let c = DVec3::new(
+                if i & 1 == 0 { -0.25 } else { 0.25 },
+                if i & 2 == 0 { -0.5 } else { 0.5 },
+                if i & 4 == 0 { -0.75 } else { 0.75 },
+            );
+            (r * c).as_vec3().to_array()
+        };
+        for (a, c) in [(0, 1), (2, 3), (4, 5), (6, 7), (0, 2), (1, 3), (4, 6), (5, 7), (0, 4), (1, 5), (2, 6), (3, 7)] {
+            let (mut p, mut q) = (corner(a), corner(c));
+            p[0] += x;
+            q[0] += x;
+            lines.push((vec![p, q], [0.95, 0.75, 0.1]));
+        }
+    }
+    let camera = OrbitCamera { distance: 7.0, ..OrbitCamera::default() };
+    render("element-rigid-bricks", &bodies(&list), &polylines(&lines), Some(camera), true);
+}
+
 /// Onion skin: ghost copies at sampled times along a slerp, and the trail of the nose.
 #[test]
 fn element_ghosts_and_trail() {

@@ -296,6 +296,8 @@ pub enum BodyKind {
     Arrow = 4,
     /// An octahedral bone from the origin to `(0, 1, 0)` (scale it by the bone's length).
     Bone = 5,
+    /// A 0.5 × 1 × 1.5 brick centred on the origin (the rigid-body demo's box).
+    Brick = 6,
 }
 
 // BodyKind must stay anim-render's Kind: a change to either fails to compile here.
@@ -307,7 +309,8 @@ const _: () = {
     assert!(BodyKind::Sphere as u32 == Kind::Sphere as u32);
     assert!(BodyKind::Arrow as u32 == Kind::Arrow as u32);
     assert!(BodyKind::Bone as u32 == Kind::Bone as u32);
-    assert!(Kind::ALL.len() == 6);
+    assert!(BodyKind::Brick as u32 == Kind::Brick as u32);
+    assert!(Kind::ALL.len() == 7);
 };
 
 /// Where each field of a body record is: offsets in floats, taken from anim-render's `Body` itself.

@@ -13,7 +13,7 @@ export const BODY_FLOATS = BODY_LAYOUT.floats;
 export const LINE_VERTEX_FLOATS = BODY_LAYOUT.lineVertexFloats;
 
 /** The kinds of body, as the render module's `BodyKind`. */
-export const Kind = { airplane: 0, camera: 1, ring: 2, sphere: 3, arrow: 4, bone: 5 } as const;
+export const Kind = { airplane: 0, camera: 1, ring: 2, sphere: 3, arrow: 4, bone: 5, brick: 6 } as const;
 export type KindName = keyof typeof Kind;
 
 export type Vec3 = readonly [number, number, number] | Float64Array | readonly number[];
