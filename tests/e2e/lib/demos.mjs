@@ -12,6 +12,7 @@ export const DEMOS = {
   keyframes: ['time', '4.5'],
   kinematics: ['t1-x', '-2.5'],
   mocap: ['t', '2.3'],
+  'rigid-body': ['t', '3'],
 };
 
 /** Sets the control `name` to `value` (a select's option or an input's value), firing its events. */

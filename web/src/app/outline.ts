@@ -28,7 +28,7 @@ export const OUTLINE: readonly OutlineSlide[] = [
     slide: 2, pl: 'Animacja modelowana', en: 'Modelled animation',
     techniques: [
       { pl: 'System cząstek (dym, płyn, tłum)', en: 'Particle systems (smoke, fluid, crowd)', demos: [] },
-      { pl: 'Bryła sztywna (rigid body): jej orientacja', en: 'Rigid body: its orientation', demos: ['orientation', 'ypr', 'euler-troubles', 'quaternions', 'quat-matrix'] },
+      { pl: 'Bryła sztywna (rigid body): jej orientacja', en: 'Rigid body: its orientation', demos: ['orientation', 'ypr', 'euler-troubles', 'quaternions', 'quat-matrix', 'rigid-body'] },
       { pl: 'Przegubowa bryła sztywna (articulated rigid body)', en: 'Articulated rigid body', demos: ['kinematics'] },
       { pl: 'Obiekty elastyczne', en: 'Elastic objects', demos: [] },
       { pl: 'Zmiana punktu widokowego kamery (camera viewpoint)', en: 'Camera viewpoint', demos: ['follow', 'orientation'] },

@@ -139,7 +139,7 @@ test('generated sessions: finite state, L kept without torque, the exponential m
           else {
             b.step(c.dt, c.n, c.f as number[] | undefined, c.tau as number[] | undefined);
             stepped++;
-            const noTorque = c.tau === undefined || (c.tau as number[]).every((x) => x === 0);
+            const noTorque = c.tau == null || (Array.isArray(c.tau) && c.tau.every((x) => x === 0));
             if (noTorque && !Array.from(b.angularMomentum()).every((x, i) => x === l0[i])) throw new Error('returned, but L changed without a torque');
           }
         } catch (e) {

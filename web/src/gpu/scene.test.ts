@@ -20,7 +20,7 @@ test('the record layout is the renderer\'s', () => {
 test('the kinds are the renderer\'s', () => {
   expect(Kind).toEqual({
     airplane: render.BodyKind.Airplane, camera: render.BodyKind.Camera, ring: render.BodyKind.Ring,
-    sphere: render.BodyKind.Sphere, arrow: render.BodyKind.Arrow, bone: render.BodyKind.Bone,
+    sphere: render.BodyKind.Sphere, arrow: render.BodyKind.Arrow, bone: render.BodyKind.Bone, brick: render.BodyKind.Brick,
   });
 });
 

@@ -132,7 +132,7 @@ export function mathInline(...c: Arg[]): M {
 }
 
 /** Names written upright, as one identifier: functions and operators of the slides. */
-const FUNCTIONS = new Set(['sin', 'cos', 'arccos', 'slerp', 'lerp', 'Tr', 'det', 'Rot']);
+const FUNCTIONS = new Set(['sin', 'cos', 'arccos', 'slerp', 'lerp', 'Tr', 'det', 'Rot', 'exp']);
 
 /**
  * A formula written in a compact linear notation, as MathML: single letters are variables (italic), known

@@ -20,9 +20,9 @@ fn integrator(name: &str) -> Integrator {
     }
 }
 
-/// A vector argument that may be left out (`undefined`: zero).
-fn optional_vector(name: &str, v: &JsValue) -> Result<DVec3, JsValue> {
-    if v.is_undefined() { Ok(DVec3::ZERO) } else { args::vector(name, v) }
+/// A vector argument that may be left out (`undefined` or `null`: zero).
+fn optional_vector(name: &str, v: Option<NumberArray>) -> Result<DVec3, JsValue> {
+    v.map_or(Ok(DVec3::ZERO), |v| args::vector(name, &v))
 }
 
 /// A solid box with its orientation integrated by one of three rules, for a page that shows what each does
@@ -93,8 +93,8 @@ impl RigidBody {
         &mut self,
         dt: f64,
         steps: f64,
-        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number> | undefined")] force: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number> | undefined")] torque: JsValue,
+        force: Option<NumberArray>,
+        torque: Option<NumberArray>,
     ) -> Result<u32, JsValue> {
         let dt = args::number("dt", dt)?;
         let steps = args::in_range("steps", steps, 1.0, MAX_STEPS)?;
@@ -106,8 +106,8 @@ impl RigidBody {
                 &[("value", ErrorParam::Number(steps))],
             ));
         }
-        let f = optional_vector("force", &force)?;
-        let tau = optional_vector("torque", &torque)?;
+        let f = optional_vector("force", force)?;
+        let tau = optional_vector("torque", torque)?;
         for n in 0..steps as u32 {
             let name = |e: &anim_core::AnimError| match e {
                 anim_core::AnimError::OutOfRange { name, .. } => *name,

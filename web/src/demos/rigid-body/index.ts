@@ -1,0 +1,197 @@
+// The rigid-body demo (slides 2, 13–18): a box spinning freely, its orientation integrated four ways side
+// by side — explicit Euler on the matrix, Euler on the quaternion with and without renormalisation, the
+// exponential map — with what each does to the energy, det R and ‖q‖, and the tennis-racket flip against
+// its closed-form period. State in `state`; the runs in `model` (numbers from anim-core's RigidBody);
+// drawing by View3D (bricks, the integrated matrix's edges, ω and L) and three Plots.
+
+import { t as tr } from '../../app/i18n';
+import { loadBodies, withBodies } from '../../app/runtime';
+import { Colors, SceneBuilder, type Rgb } from '../../gpu/scene';
+import { button, slider } from '../../ui/controls';
+import { h, replaceChildren } from '../../ui/dom';
+import { formula, math } from '../../ui/mathml';
+import { fmtExp, fmtList } from '../../ui/numbers';
+import { Plot } from '../../ui/plot';
+import { begin, fieldset, fmt, layout, player, plotCanvas, readout, view3d } from '../kit';
+import type { DemoContext } from '../types';
+import { INTEGRATORS, SIZE, flipInterval, log10Abs, sampleAt, simulate, type IntegratorName, type Runs } from './model';
+import { DURATION, STEPS_MS, readState, writeState, type SpinAxis } from './state';
+import { S } from './strings';
+
+/** `RigidBody` comes in a module of its own, its download started with this demo's code. */
+const bodies = loadBodies();
+// A failed download is reported by `mount`, which awaits it; until then it is not an unhandled rejection.
+bodies.catch(() => undefined);
+
+/** Each integrator's colour: in the plots (CSS) and for its box's tint and arrows in 3D (linear RGB). */
+const COLOR: Record<IntegratorName, { css: string; rgb: Rgb }> = {
+  'matrix-euler': { css: '#d9534f', rgb: [0.75, 0.1, 0.08] },
+  'quaternion-euler-unnormalized': { css: '#e39a2d', rgb: [0.85, 0.4, 0.03] },
+  'quaternion-euler': { css: '#4a90d9', rgb: [0.1, 0.3, 0.75] },
+  'exponential-map': { css: '#2e9e6b', rgb: [0.05, 0.45, 0.2] },
+};
+const SHORT: Record<IntegratorName, 'short_me' | 'short_qr' | 'short_qn' | 'short_ex'> = {
+  'matrix-euler': 'short_me',
+  'quaternion-euler-unnormalized': 'short_qr',
+  'quaternion-euler': 'short_qn',
+  'exponential-map': 'short_ex',
+};
+/** The boxes' x positions, left to right in INTEGRATORS' order. */
+const SPACING = 2.3;
+const EDGES = [[0, 1], [2, 3], [4, 5], [6, 7], [0, 2], [1, 3], [4, 6], [5, 7], [0, 4], [1, 5], [2, 6], [3, 7]] as const;
+
+export async function mount(ctx: DemoContext): Promise<void> {
+  const L = (k: Parameters<typeof tr>[1]) => tr(ctx.page.lang, k);
+  const { m: pageMath, s, state } = begin(ctx, S, readState);
+  const m = withBodies(pageMath, await bodies);
+  let runs: Runs = simulate(m, state);
+
+  const { host, view } = view3d(ctx, s('threeLabel'), { camera: { target: [0, 0, 0], azimuth: 0.3, elevation: 0.3, distance: 9, fit: 4.4 } });
+  const spinPlot = new Plot(plotCanvas(s('plotSpinLabel')), undefined, ctx.page.lang);
+  const energyPlot = new Plot(plotCanvas(s('plotEnergyLabel')), undefined, ctx.page.lang);
+  const detPlot = new Plot(plotCanvas(s('plotDetLabel')), undefined, ctx.page.lang);
+  const table = h('div', {});
+  const periodOut = h('div', {});
+  const values = h('div', {});
+  const notice = h('p', { class: 'note', role: 'status', 'data-value': 'rigid-notice' });
+
+  function drawScene(k: number): void {
+    const scene = new SceneBuilder();
+    runs.runs.forEach((r, i) => {
+      const x = (i - (INTEGRATORS.length - 1) / 2) * SPACING;
+      scene.body({ kind: 'brick', position: [x, 0, 0], rotation: r.orientation.subarray(4 * k, 4 * k + 4), tint: COLOR[r.integrator].rgb, tintAmount: 0.12, axes: 0.7 });
+      // The matrix as integrated, applied to the brick's corners (row-major: p = R c).
+      const R = r.matrix.subarray(9 * k, 9 * k + 9);
+      const corner = (c: number): [number, number, number] => {
+        const v = [c & 1 ? SIZE[0] / 2 : -SIZE[0] / 2, c & 2 ? SIZE[1] / 2 : -SIZE[1] / 2, c & 4 ? SIZE[2] / 2 : -SIZE[2] / 2];
+        return [x + R[0]! * v[0]! + R[1]! * v[1]! + R[2]! * v[2]!, R[3]! * v[0]! + R[4]! * v[1]! + R[5]! * v[2]!, R[6]! * v[0]! + R[7]! * v[1]! + R[8]! * v[2]!];
+      };
+      for (const [a, b] of EDGES) scene.segment(corner(a), corner(b), Colors.yellow);
+      // ω at 0.25 m per rad/s; L at 0.9 m per unit of its starting length (the same length for every box).
+      const w = r.omega.subarray(3 * k, 3 * k + 3);
+      const l = r.momentum.subarray(3 * k, 3 * k + 3);
+      const scale = 0.9 / (runs.momentum0 || 1);
+      scene.segment([x, 0, 0], [x + 0.25 * w[0]!, 0.25 * w[1]!, 0.25 * w[2]!], Colors.orange);
+      scene.segment([x, 0, 0], [x + scale * l[0]!, scale * l[1]!, scale * l[2]!], Colors.purple);
+    });
+    void view.then((v) => v.setScene(scene.build()));
+  }
+
+  /** Fixed decimals while readable, powers of ten beyond (a diverging run reaches 10¹²). */
+  const num = (v: number, digits: number) => (Math.abs(v) < 1e4 ? fmt(v, digits) : fmtExp(v, 3));
+
+  function drawTable(k: number): void {
+    const cell = (text: string, key?: string) => h('td', key ? { 'data-value': key } : {}, text);
+    const rows = runs.runs.map((r) => {
+      const status = r.divergedAt !== null && runs.times[k]! >= r.divergedAt ? `${s('diverged')} ${fmt(r.divergedAt, 2)} s` : s('ok');
+      return h('tr', { 'data-integrator': r.integrator },
+        h('th', { scope: 'row' }, h('span', { class: `swatch swatch-${r.integrator}`, 'aria-hidden': 'true' }), ' ', s(r.integrator)),
+        cell(fmtExp(r.energy[k]!, 2), 'energy'),
+        cell(num(r.det[k]!, 6), 'det'),
+        cell(Number.isNaN(r.qNorm[k]!) ? '—' : num(r.qNorm[k]!, 9), 'norm'),
+        cell(fmtExp(r.bodyMomentum[k]!, 2), 'body-momentum'),
+        cell(status, 'status'));
+    });
+    replaceChildren(table, h('table', { class: 'readout-table' },
+      h('caption', {}, `${s('table')} = ${fmt(runs.times[k]!, 2)} s`),
+      h('thead', {}, h('tr', {}, ...[s('method'), s('energy'), s('det'), s('norm'), s('bodyL'), s('status')].map((c) => h('th', { scope: 'col' }, c)))),
+      h('tbody', {}, ...rows)));
+  }
+
+  function drawPlots(): void {
+    const xs = runs.times;
+    const cursor = state.time;
+    // The scale of the run that stays right (the others may grow without bound before they diverge).
+    const exp = runs.runs.find((r) => r.integrator === 'exponential-map')!;
+    const spinMax = Math.max(...Array.from(exp.spinComponent, Math.abs)) * 1.3 || 1;
+    spinPlot.draw({
+      x: [0, DURATION], y: [-spinMax, spinMax], xLabel: 's', yLabel: 'rad/s', cursor,
+      series: runs.runs.map((r) => ({ xs, ys: r.spinComponent, color: COLOR[r.integrator].css, label: s(SHORT[r.integrator]), width: r.integrator === 'exponential-map' ? 2.5 : 1.5 })),
+    });
+    const percent = runs.runs.map((r) => Array.from(r.energy, (e) => 100 * e));
+    const top = Math.min(100, Math.max(0.01, 1.1 * Math.max(...percent.flat().filter(Number.isFinite).map(Math.abs))));
+    energyPlot.draw({
+      x: [0, DURATION], y: [-top, top], xLabel: 's', yLabel: '%', cursor,
+      series: runs.runs.map((r, i) => ({ xs, ys: percent[i]!, color: COLOR[r.integrator].css, label: s(SHORT[r.integrator]), width: 1.5 })),
+    });
+    detPlot.draw({
+      x: [0, DURATION], y: [-16, 2], xLabel: 's', yLabel: 'log₁₀', cursor,
+      series: runs.runs.map((r) => ({ xs, ys: Array.from(r.det, (d) => log10Abs(d - 1)), color: COLOR[r.integrator].css, label: s(SHORT[r.integrator]), width: 1.5 })),
+    });
+  }
+
+  function drawPeriod(): void {
+    const exp = runs.runs.find((r) => r.integrator === 'exponential-map')!;
+    const interval = flipInterval(exp);
+    replaceChildren(periodOut, readout([
+      [s('period'), 'period', runs.period === null ? s('steady') : `${fmt(runs.period, 3)} s`],
+      [s('measured'), 'measured-period', interval === null ? '—' : `${fmt(2 * interval, 3)} s`],
+    ]));
+    const diverged = runs.runs.filter((r) => r.divergedAt !== null);
+    notice.textContent = diverged.length ? `${diverged.map((r) => `${s(r.integrator)}: ${s('diverged')} ${fmt(r.divergedAt!, 2)} s`).join('; ')}. ${s('divergedNote')}` : '';
+    notice.hidden = diverged.length === 0;
+  }
+
+  /** Everything that depends on the moment shown. */
+  function show(): void {
+    const k = sampleAt(runs, state.time);
+    const exp = runs.runs.find((r) => r.integrator === 'exponential-map')!;
+    const q = exp.orientation.subarray(4 * k, 4 * k + 4);
+    const w = m.quatRotate(m.quatConj(q), exp.omega.subarray(3 * k, 3 * k + 3));
+    replaceChildren(values, readout([
+      [s('time'), 'time', `${fmt(runs.times[k]!, 2)} s`],
+      [s('qExp'), 'q', fmtList(q, 4)],
+      [s('omegaBody'), 'omega-body', fmtList(w, 3)],
+    ]));
+    drawScene(k);
+    drawTable(k);
+    drawPlots();
+    ctx.setUrlState(writeState(state));
+  }
+
+  /** A new start or step: the runs again. */
+  function rerun(): void {
+    runs = simulate(m, state);
+    drawPeriod();
+    show();
+  }
+
+  const axisSel = h('select', { name: 'axis', 'aria-label': s('axis') }, ...(['largest', 'intermediate', 'smallest'] as const).map((a) => h('option', { value: a, selected: a === state.axis }, s(a))));
+  axisSel.addEventListener('change', () => { state.axis = axisSel.value as SpinAxis; rerun(); });
+  const spin = slider({ label: s('spin'), name: 'spin', min: 0.5, max: 10, step: 0.1, value: state.spin, unit: 'rad/s', onInput: (v) => { state.spin = v; rerun(); } });
+  const tilt = slider({ label: s('tilt'), name: 'tilt', min: 0, max: 30, step: 0.1, value: state.tilt, unit: '°', onInput: (v) => { state.tilt = v; rerun(); } });
+  const dtSel = h('select', { name: 'dt', 'aria-label': s('step') }, ...STEPS_MS.map((v) => h('option', { value: String(v), selected: v === state.dt }, `${v} ms`)));
+  dtSel.addEventListener('change', () => { state.dt = Number(dtSel.value); rerun(); });
+  const timeSlider = slider({ label: s('time'), name: 't', min: 0, max: DURATION, step: 0.01, value: state.time, unit: 's', onInput: (v) => { state.time = v; show(); } });
+  const play = player(ctx, DURATION, () => state.time / DURATION, (u) => {
+    state.time = u * DURATION;
+    timeSlider.set(Number(state.time.toFixed(2)));
+    show();
+  });
+  const toStart = button(s('toStart'), () => { state.time = 0; timeSlider.set(0); show(); }, { class: 'small', 'data-action': 'to-start' });
+
+  layout(ctx, L('demoRigid'), s('lead'), [
+    fieldset(s('start'), h('label', { class: 'row' }, s('axis'), ' ', axisSel), spin.element, tilt.element, h('label', { class: 'row' }, s('step'), ' ', dtSel)),
+    fieldset(s('playback'), timeSlider.element, h('div', { class: 'row' }, play, toStart), values, periodOut),
+    notice,
+  ], [
+    host,
+    h('p', { class: 'caption' }, s('caption')),
+    table,
+    h('figure', {}, spinPlot.canvas, h('figcaption', {}, s('plotSpin'), ' ', s('dzhanibekovNote'))),
+    h('figure', {}, energyPlot.canvas, h('figcaption', {}, s('plotEnergy'))),
+    h('figure', {}, detPlot.canvas, h('figcaption', {}, s('plotDet'))),
+    h('figure', {}, h('h2', {}, s('formulas')),
+      h('p', {}, s('stateFormula')),
+      math(formula('ω = R I^{−1} R^T L ,  E = ½ L · ω ,  L ← L + τ Δt ,  P ← P + F Δt')),
+      h('p', {}, s('rules')),
+      math(formula('R ← R + Δt [ω]_{×} R')),
+      math(formula('q ← (q + ½ Δt ω q) / ‖q + ½ Δt ω q‖')),
+      math(formula('q ← exp(½ Δt ω_{½}) q = (cos(½ ‖ω‖ Δt) , sin(½ ‖ω‖ Δt) ω / ‖ω‖) q')),
+      h('p', {}, s('periodFormula')),
+      math(formula('T = 4 K(k) / √((I_3 − I_2)(L^2 − 2E I_1) / (I_1 I_2 I_3)) ,  k^2 = (I_2 − I_1)(2E I_3 − L^2) / ((I_3 − I_2)(L^2 − 2E I_1))'))),
+  ]);
+  drawPeriod();
+  show();
+  await view;
+}

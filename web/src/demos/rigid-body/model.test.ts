@@ -1,0 +1,60 @@
+// The rigid-body demo's runs on the real math module: the default start flips at the closed-form period,
+// each integrator does what the page says it does (the matrix leaves SO(3), the raw quaternion grows and
+// then diverges, the renormalised one and the exponential map stay unit), the stable axes do not flip,
+// and the start's ω has the asked speed and tilt.
+
+import { readFileSync } from 'node:fs';
+import { beforeAll, expect, test } from 'vitest';
+import init, * as m from '../../wasm/math/anim_math.js';
+import { AXIS_INDEX, flipInterval, sampleAt, simulate, startOmega } from './model';
+import { DEFAULT_STATE } from './state';
+
+beforeAll(async () => {
+  await init({ module_or_path: readFileSync(new URL('../../wasm/math/anim_math_bg.wasm', import.meta.url)) });
+});
+
+const byName = (runs: ReturnType<typeof simulate>, name: string) => runs.runs.find((r) => r.integrator === name)!;
+
+test('the default start: the exponential map flips at the closed-form period, the others do not keep it', () => {
+  const runs = simulate(m, { ...DEFAULT_STATE, dt: 2 });
+  const exp = byName(runs, 'exponential-map');
+  expect(runs.period).not.toBeNull();
+  expect(exp.flips.length).toBeGreaterThanOrEqual(2);
+  // A full period is two flips; the flips are found to the 10 ms between samples.
+  expect(Math.abs(2 * flipInterval(exp)! - runs.period!)).toBeLessThan(0.05);
+  expect(Math.max(...Array.from(exp.qNorm, (n) => Math.abs(n - 1)))).toBeLessThan(1e-12);
+  expect(Math.max(...Array.from(exp.energy, Math.abs))).toBeLessThan(1e-4);
+});
+
+test('each integrator strays as the page says', () => {
+  const runs = simulate(m, DEFAULT_STATE);
+  const last = runs.times.length - 1;
+  const matrix = byName(runs, 'matrix-euler');
+  expect(matrix.det[last]!).toBeGreaterThan(1.01);
+  expect(Number.isNaN(matrix.qNorm[0]!)).toBe(true);
+  const raw = byName(runs, 'quaternion-euler-unnormalized');
+  // Its ‖q‖ grows until the state passes 1e12 and the run stops there (the page says when).
+  expect(raw.divergedAt).not.toBeNull();
+  expect(raw.qNorm[sampleAt(runs, raw.divergedAt!)]!).toBeGreaterThan(10);
+  for (const name of ['quaternion-euler', 'exponential-map']) {
+    const r = byName(runs, name);
+    expect(r.divergedAt).toBeNull();
+    expect(Math.abs(r.det[last]! - 1)).toBeLessThan(1e-12);
+  }
+  for (const r of runs.runs) expect(r.orientation.every(Number.isFinite)).toBe(true);
+});
+
+test('about the largest and the smallest axes the box wobbles but never flips', () => {
+  for (const axis of ['largest', 'smallest'] as const) {
+    const runs = simulate(m, { ...DEFAULT_STATE, axis, tilt: 5, dt: 5 });
+    expect(byName(runs, 'exponential-map').flips).toEqual([]);
+  }
+});
+
+test('the start has the asked speed, tilted by the asked angle off its axis', () => {
+  for (const axis of ['largest', 'intermediate', 'smallest'] as const) {
+    const w = startOmega(m, { axis, spin: 3, tilt: 10 });
+    expect(Math.hypot(...w)).toBeCloseTo(3, 12);
+    expect(Math.acos(w[AXIS_INDEX[axis]]! / 3) * (180 / Math.PI)).toBeCloseTo(10, 10);
+  }
+});
