@@ -30,6 +30,14 @@ pub fn basis_derivative(u: f64) -> [f64; 4] {
     [6.0 * u * u - 6.0 * u, 3.0 * u * u - 4.0 * u + 1.0, 3.0 * u * u - 2.0 * u, 6.0 * u - 6.0 * u * u]
 }
 
+/// `[H0''(u), H1''(u), H2''(u), H3''(u)]`: `12u − 6`, `6u − 4`, `6u − 2`, `6 − 12u` (the accelerations an
+/// inverse-dynamics solve needs of an eased motion).
+#[inline]
+#[must_use]
+pub fn basis_second_derivative(u: f64) -> [f64; 4] {
+    [12.0 * u - 6.0, 6.0 * u - 4.0, 6.0 * u - 2.0, 6.0 - 12.0 * u]
+}
+
 /// The Hermite curve `q(u) = x0·H0(u) + v0·H1(u) + v1·H2(u) + x1·H3(u)` (slide 5): from `x0` with velocity
 /// `v0` at `u = 0` to `x1` with velocity `v1` at `u = 1`. Any `u` is accepted (outside `[0, 1]` the cubic
 /// extrapolates).
@@ -73,6 +81,23 @@ pub fn ease_in_velocity<P: Point>(p0: P, v0: P, p1: P, u0: f64, u1: f64, u: f64)
     }
     let [d0, d1, _, d3] = basis_derivative(s);
     Ok(p0 * (d0 / d) + v0 * d1 + p1 * (d3 / d))
+}
+
+/// The acceleration (per unit of `u`, squared) of [`ease_in`] inside `[u0, u1]`, zero outside it (where
+/// the object waits or has stopped): `p0·J0'' + (u1 − u0)·v0·J1'' + p1·J3''`, each `J_i'' = H_i''/(u1 − u0)²`.
+/// It jumps at both ends (from 0 to `(6(p1 − p0) − 4 v0 (u1 − u0))/(u1 − u0)²` at `u0`): a cubic has no
+/// continuous acceleration at a start from rest, which is what a torque plot of the motion shows.
+///
+/// # Errors
+/// [`AnimError::EmptyInterval`] when `u1 <= u0`.
+pub fn ease_in_acceleration<P: Point>(p0: P, v0: P, p1: P, u0: f64, u1: f64, u: f64) -> Result<P, AnimError> {
+    let d = interval(u0, u1)?;
+    let s = (u - u0) / d;
+    if !(0.0..=1.0).contains(&s) {
+        return Ok(p0 * 0.0);
+    }
+    let [a0, a1, _, a3] = basis_second_derivative(s);
+    Ok(p0 * (a0 / (d * d)) + v0 * (a1 / d) + p1 * (a3 / (d * d)))
 }
 
 fn interval(u0: f64, u1: f64) -> Result<f64, AnimError> {

@@ -15,6 +15,8 @@
 //!   solvers and joint limits.
 //! - [`rigid`]: rigid bodies, their orientation integrated three ways (explicit Euler on the matrix,
 //!   `q̇ = ½ωq` with and without renormalisation, the exponential map), the torque-free period.
+//! - [`dynamics`]: forward and inverse dynamics of a planar chain of links (a pendulum, an arm; slide 3),
+//!   and a motion eased as on slide 4 turned into torques and fed forward again.
 //! - [`batch`]: `f32` slice versions of the hot paths, for what the GPU draws.
 //!
 //! Conventions: `f64` everywhere a student reads a number; quaternions are [`glam::DQuat`] (glam stores
@@ -26,6 +28,7 @@
 
 pub mod batch;
 pub mod bvh;
+pub mod dynamics;
 pub mod error;
 pub mod euler;
 pub mod follow;
