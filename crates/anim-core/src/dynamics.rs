@@ -24,9 +24,9 @@ pub const MAX_LINKS: usize = 8;
 /// distance from its joint along the link) and its moment of inertia about that centre.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Link {
-    /// kg, positive.
+    /// kg, in `[1e-6, 1e6]`.
     pub mass: f64,
-    /// m, positive.
+    /// m, in `[1e-6, 1e6]`.
     pub length: f64,
     /// m from the joint, in `[0, length]`.
     pub com: f64,
@@ -71,19 +71,20 @@ impl PlanarChain {
     /// A chain of `links` (1 to [`MAX_LINKS`]) under gravity `g` (m/s², along −y; 0 for none).
     ///
     /// # Errors
-    /// [`AnimError::OutOfRange`] for no links or too many, a mass or length that is not positive and
-    /// finite, a centre of mass outside the link, a negative inertia, or a gravity that is not finite.
+    /// [`AnimError::OutOfRange`] for no links or too many, a mass or length outside `[1e-6, 1e6]`, a centre of mass outside the link, a negative inertia, or a gravity that is not finite.
     pub fn new(links: &[Link], gravity: f64) -> Result<Self, AnimError> {
         if links.is_empty() || links.len() > MAX_LINKS {
             return Err(AnimError::OutOfRange { name: "links", value: links.len() as f64, range: "1 to 8 links" });
         }
         for l in links {
-            let ok = |v: f64| v.is_finite() && v > 0.0 && v <= 1e6;
+            // From a milligram and a micrometre up: below, M's entries fall towards the subnormals and the
+            // accelerations it gives overflow.
+            let ok = |v: f64| v.is_finite() && (1e-6..=1e6).contains(&v);
             if !ok(l.mass) {
-                return Err(AnimError::OutOfRange { name: "mass", value: l.mass, range: "(0, 1e6]" });
+                return Err(AnimError::OutOfRange { name: "mass", value: l.mass, range: "[1e-6, 1e6]" });
             }
             if !ok(l.length) {
-                return Err(AnimError::OutOfRange { name: "length", value: l.length, range: "(0, 1e6]" });
+                return Err(AnimError::OutOfRange { name: "length", value: l.length, range: "[1e-6, 1e6]" });
             }
             if !(l.com.is_finite() && (0.0..=l.length).contains(&l.com)) {
                 return Err(AnimError::OutOfRange { name: "com", value: l.com, range: "[0, length]" });

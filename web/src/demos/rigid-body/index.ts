@@ -50,7 +50,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
   const spinPlot = new Plot(plotCanvas(s('plotSpinLabel')), undefined, ctx.page.lang);
   const energyPlot = new Plot(plotCanvas(s('plotEnergyLabel')), undefined, ctx.page.lang);
   const detPlot = new Plot(plotCanvas(s('plotDetLabel')), undefined, ctx.page.lang);
-  const table = h('div', {});
+  const table = h('div', { class: 'table-scroll' });
   const periodOut = h('div', {});
   const values = h('div', {});
   const notice = h('p', { class: 'note', role: 'status', 'data-value': 'rigid-notice' });
@@ -183,11 +183,11 @@ export async function mount(ctx: DemoContext): Promise<void> {
     h('figure', {}, detPlot.canvas, h('figcaption', {}, s('plotDet'))),
     h('figure', {}, h('h2', {}, s('formulas')),
       h('p', {}, s('stateFormula')),
-      math(formula('ω = R I^{−1} R^T L ,  E = ½ L · ω ,  L ← L + τ Δt ,  P ← P + F Δt')),
+      math(formula('ω = R I^{−1} R^T L ,  E = L · ω / 2 ,  L ← L + τ Δt ,  P ← P + F Δt')),
       h('p', {}, s('rules')),
       math(formula('R ← R + Δt [ω]_{×} R')),
-      math(formula('q ← (q + ½ Δt ω q) / ‖q + ½ Δt ω q‖')),
-      math(formula('q ← exp(½ Δt ω_{½}) q = (cos(½ ‖ω‖ Δt) , sin(½ ‖ω‖ Δt) ω / ‖ω‖) q')),
+      math(formula('q ← (q + Δt ω q / 2) / ‖q + Δt ω q / 2‖')),
+      math(formula('q ← exp(Δt ω_m / 2) q = (cos(‖ω_m‖ Δt / 2) , sin(‖ω_m‖ Δt / 2) ω_m / ‖ω_m‖) q')),
       h('p', {}, s('periodFormula')),
       math(formula('T = 4 K(k) / √((I_3 − I_2)(L^2 − 2E I_1) / (I_1 I_2 I_3)) ,  k^2 = (I_2 − I_1)(2E I_3 − L^2) / ((I_3 − I_2)(L^2 − 2E I_1))'))),
   ]);

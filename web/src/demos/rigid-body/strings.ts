@@ -48,7 +48,7 @@ export const S = strings(
     dzhanibekovNote: 'Obrót wokół osi o pośrednim momencie bezwładności jest niestabilny: najmniejsze odchylenie rośnie i bryła co pół okresu przewraca się o 180° (efekt Dżanibekowa, „twierdzenie o rakiecie tenisowej”). Wokół osi o największym i najmniejszym momencie ruch jest stabilny — tylko się kołysze. Metody pierwszego rzędu zmieniają energię, a przy osi pośredniej już 0,1% energii przesuwa ruch przez separatrysę: przewroty przychodzą za wcześnie, za późno albo wcale.',
     formulas: 'Wzory',
     stateFormula: 'Stan: położenie x, orientacja (R albo q), pęd P i moment pędu L; I — tensor bezwładności w układzie bryły:',
-    rules: 'Krok orientacji w każdej metodzie:',
+    rules: 'Krok orientacji w każdej metodzie (ω_m: ω w połowie kroku, z orientacji po pół kroku):',
     periodFormula: 'Okres dla I₁ < I₂ < I₃ i L² > 2E·I₂ (dla L² < 2E·I₂ zamienić I₁ z I₃); K — całka eliptyczna zupełna:',
   },
   {
@@ -98,7 +98,7 @@ export const S = strings(
     dzhanibekovNote: 'A spin about the axis of the intermediate moment of inertia is unstable: the smallest tilt grows and the box flips over by 180° every half period (the Dzhanibekov effect, the “tennis racket theorem”). About the axes of the largest and smallest moments the motion is stable — it only wobbles. First-order methods change the energy, and near the intermediate axis 0.1% of energy moves the motion across the separatrix: the flips come early, late or not at all.',
     formulas: 'Formulas',
     stateFormula: 'State: position x, orientation (R or q), momentum P and angular momentum L; I is the inertia tensor in the body frame:',
-    rules: 'Each method’s orientation step:',
+    rules: 'Each method’s orientation step (ω_m: ω at the half step, from the orientation half a step on):',
     periodFormula: 'The period for I₁ < I₂ < I₃ and L² > 2E·I₂ (for L² < 2E·I₂ swap I₁ and I₃); K is the complete elliptic integral:',
   },
 );

@@ -1,0 +1,203 @@
+//! `PlanarArm`: forward and inverse dynamics of a pendulum or an arm of uniform rods (anim-core's
+//! `dynamics`).
+
+use crate::args::{self, NumberArray};
+use anim_core::dynamics::{self, Link, PlanarChain};
+use anim_core::{AnimError, ErrorParam};
+use wasm_bindgen::prelude::*;
+
+/// The most steps one `simulate` or `easedMotion` call takes.
+const MAX_STEPS: f64 = 100_000.0;
+
+fn name_of(e: &AnimError, fallback: &'static str) -> &'static str {
+    match e {
+        AnimError::OutOfRange { name, .. } | AnimError::LengthMismatch { name, .. } => name,
+        _ => fallback,
+    }
+}
+
+fn err(e: AnimError, fallback: &'static str) -> JsValue {
+    let name = name_of(&e, fallback);
+    args::core_error(name, e)
+}
+
+fn set(o: &js_sys::Object, key: &str, v: JsValue) {
+    // Setting a property on a fresh plain object cannot fail.
+    let _ = js_sys::Reflect::set(o, &JsValue::from_str(key), &v);
+}
+
+fn f64s(v: &[f64]) -> JsValue {
+    js_sys::Float64Array::from(v).into()
+}
+
+/// A chain of uniform rods on hinges in the vertical plane (slide 3's forward and inverse dynamics): a
+/// pendulum with one link, an arm with two or more (at most 8). Joint 1's angle is link 1's from the +x
+/// axis, counter-clockwise; each further joint's is relative to the link before; gravity along −y.
+/// `M(θ) θ̈ + b(θ, θ̇) = τ`; inverse dynamics by Newton–Euler, forward by `M⁻¹(τ − b)`, steps by RK4.
+#[wasm_bindgen]
+pub struct PlanarArm {
+    inner: PlanarChain,
+}
+
+#[wasm_bindgen]
+impl PlanarArm {
+    /// Rods of `masses` (kg) and `lengths` (m), one each per link, under `gravity` (m/s², default 9.81).
+    #[wasm_bindgen(constructor)]
+    pub fn new(masses: NumberArray, lengths: NumberArray, gravity: Option<f64>) -> Result<PlanarArm, JsValue> {
+        let m = args::any_numbers("masses", &masses)?;
+        let l = args::numbers("lengths", &lengths, m.len())?;
+        let links: Vec<Link> = m.iter().zip(&l).map(|(&m, &l)| Link::rod(m, l)).collect();
+        let g = args::number("gravity", gravity.unwrap_or(9.81))?;
+        let inner = PlanarChain::new(&links, g).map_err(|e| {
+            let name = match name_of(&e, "masses") {
+                "length" | "com" => "lengths",
+                "gravity" => "gravity",
+                _ => "masses",
+            };
+            args::core_error(name, e)
+        })?;
+        Ok(PlanarArm { inner })
+    }
+
+    /// How many links (and joints).
+    #[wasm_bindgen(getter, js_name = linkCount)]
+    pub fn link_count(&self) -> usize {
+        self.inner.len()
+    }
+
+    /// The torques (N·m per joint) that give accelerations `qdd` at angles `q` and velocities `qd`.
+    #[wasm_bindgen(js_name = inverseDynamics)]
+    pub fn inverse_dynamics(&self, q: NumberArray, qd: NumberArray, qdd: NumberArray) -> Result<Vec<f64>, JsValue> {
+        let n = self.inner.len();
+        let (q, qd, qdd) = (args::numbers("q", &q, n)?, args::numbers("qd", &qd, n)?, args::numbers("qdd", &qdd, n)?);
+        self.inner.inverse_dynamics(&q, &qd, &qdd).map_err(|e| err(e, "q"))
+    }
+
+    /// The accelerations (rad/s² per joint) that torques `tau` give at angles `q` and velocities `qd`.
+    #[wasm_bindgen(js_name = forwardDynamics)]
+    pub fn forward_dynamics(&self, q: NumberArray, qd: NumberArray, tau: NumberArray) -> Result<Vec<f64>, JsValue> {
+        let n = self.inner.len();
+        let (q, qd, tau) = (args::numbers("q", &q, n)?, args::numbers("qd", &qd, n)?, args::numbers("tau", &tau, n)?);
+        self.inner.forward_dynamics(&q, &qd, &tau).map_err(|e| err(e, "q"))
+    }
+
+    /// The mass matrix `M(θ)`, `n × n` row-major.
+    #[wasm_bindgen(js_name = massMatrix)]
+    pub fn mass_matrix(&self, q: NumberArray) -> Result<Vec<f64>, JsValue> {
+        let q = args::numbers("q", &q, self.inner.len())?;
+        self.inner.mass_matrix(&q).map_err(|e| err(e, "q"))
+    }
+
+    /// `[T, V]`: kinetic and potential energy (J; V zero at the base's height).
+    pub fn energy(&self, q: NumberArray, qd: NumberArray) -> Result<Vec<f64>, JsValue> {
+        let n = self.inner.len();
+        let (q, qd) = (args::numbers("q", &q, n)?, args::numbers("qd", &qd, n)?);
+        let (t, v) = self.inner.energy(&q, &qd).map_err(|e| err(e, "q"))?;
+        Ok(vec![t, v])
+    }
+
+    /// The joints' and the tip's positions, `x, y` each, from the base at the origin.
+    #[wasm_bindgen(js_name = jointPositions)]
+    pub fn joint_positions(&self, q: NumberArray) -> Result<Vec<f64>, JsValue> {
+        let q = args::numbers("q", &q, self.inner.len())?;
+        Ok(self.inner.joint_positions(&q).map_err(|e| err(e, "q"))?.into_iter().flatten().collect())
+    }
+
+    /// `steps` RK4 steps of `dt` seconds from angles `q0` and velocities `qd0` under constant torques
+    /// `tau`: `{ angles, velocities, energy }`, the first two `n` numbers per time (`steps + 1` times, the
+    /// start included), `energy` `T + V` per time.
+    #[wasm_bindgen(unchecked_return_type = "{ angles: Float64Array; velocities: Float64Array; energy: Float64Array }")]
+    pub fn simulate(
+        &self,
+        q0: NumberArray,
+        qd0: NumberArray,
+        tau: NumberArray,
+        dt: f64,
+        steps: f64,
+    ) -> Result<js_sys::Object, JsValue> {
+        let n = self.inner.len();
+        let (mut q, mut qd, tau) =
+            (args::numbers("q0", &q0, n)?, args::numbers("qd0", &qd0, n)?, args::numbers("tau", &tau, n)?);
+        let dt = args::number("dt", dt)?;
+        let steps = whole("steps", steps)?;
+        let mut angles = Vec::with_capacity((steps + 1) * n);
+        let mut velocities = Vec::with_capacity((steps + 1) * n);
+        let mut energy = Vec::with_capacity(steps + 1);
+        for k in 0..=steps {
+            angles.extend_from_slice(&q);
+            velocities.extend_from_slice(&qd);
+            let (t, v) = self.inner.energy(&q, &qd).map_err(|e| err(e, "q0"))?;
+            energy.push(t + v);
+            if k < steps {
+                self.inner.step(&mut q, &mut qd, dt, |_| tau.clone()).map_err(|e| err(e, "dt"))?;
+                if !q.iter().chain(&qd).all(|x| x.is_finite() && x.abs() < 1e12) {
+                    return Err(args::fail(
+                        "dt",
+                        "diverged",
+                        format!("the motion left finite numbers at step {k}: make dt smaller"),
+                        &[("step", ErrorParam::Count(k))],
+                    ));
+                }
+            }
+        }
+        let o = js_sys::Object::new();
+        set(&o, "angles", f64s(&angles));
+        set(&o, "velocities", f64s(&velocities));
+        set(&o, "energy", f64s(&energy));
+        Ok(o)
+    }
+
+    /// Slide 4's ease-in from rest at `from` to rest at `to` (angles per joint) over `duration` seconds,
+    /// `samples` steps: `{ times, desired, torques, replayed, maxError }` — the desired angles, the torques
+    /// inverse dynamics gives for them, and the angles forward dynamics reaches from `from` under those
+    /// torques (RK4; `n` numbers per time). With `modelScale` ≠ 1 (default 1) the torques are computed for
+    /// an arm whose masses are that many times the real ones (an open-loop replay with a model error).
+    #[wasm_bindgen(
+        js_name = easedMotion,
+        unchecked_return_type = "{ times: Float64Array; desired: Float64Array; torques: Float64Array; replayed: Float64Array; maxError: number }"
+    )]
+    pub fn eased_motion(
+        &self,
+        from: NumberArray,
+        to: NumberArray,
+        duration: f64,
+        samples: f64,
+        model_scale: Option<f64>,
+    ) -> Result<js_sys::Object, JsValue> {
+        let n = self.inner.len();
+        let (from, to) = (args::numbers("from", &from, n)?, args::numbers("to", &to, n)?);
+        let duration = args::number("duration", duration)?;
+        let samples = whole("samples", samples)?;
+        let scale = args::in_range("modelScale", model_scale.unwrap_or(1.0), 0.1, 10.0)?;
+        let links: Vec<Link> = self
+            .inner
+            .links()
+            .iter()
+            .map(|l| Link { mass: l.mass * scale, inertia: l.inertia * scale, ..*l })
+            .collect();
+        let model = PlanarChain::new(&links, self.inner.gravity()).map_err(|e| args::core_error("modelScale", e))?;
+        let m = dynamics::eased_motion(&self.inner, &model, &from, &to, duration, samples)
+            .map_err(|e| err(e, "duration"))?;
+        let o = js_sys::Object::new();
+        set(&o, "times", f64s(&m.times));
+        set(&o, "desired", f64s(&m.desired));
+        set(&o, "torques", f64s(&m.torques));
+        set(&o, "replayed", f64s(&m.replayed));
+        set(&o, "maxError", JsValue::from_f64(m.max_error));
+        Ok(o)
+    }
+}
+
+/// A whole number of steps in `[1, 1e5]`.
+fn whole(name: &str, v: f64) -> Result<usize, JsValue> {
+    let v = args::in_range(name, v, 1.0, MAX_STEPS)?;
+    if v.fract() != 0.0 {
+        return Err(args::fail(
+            name,
+            "not-an-integer",
+            format!("{name} must be a whole number, got {v}"),
+            &[("value", ErrorParam::Number(v))],
+        ));
+    }
+    Ok(v as usize)
+}
