@@ -13,6 +13,7 @@ export const DEMOS = {
   kinematics: ['t1-x', '-2.5'],
   mocap: ['t', '2.3'],
   'rigid-body': ['t', '3'],
+  dynamics: ['t', '2.5'],
 };
 
 /** Sets the control `name` to `value` (a select's option or an input's value), firing its events. */

@@ -40,8 +40,8 @@ export const OUTLINE: readonly OutlineSlide[] = [
     techniques: [
       { pl: 'Kinematyka prosta', en: 'Forward kinematics', demos: ['kinematics'] },
       { pl: 'Kinematyka odwrotna', en: 'Inverse kinematics', demos: ['kinematics'] },
-      { pl: 'Dynamika prosta', en: 'Forward dynamics', demos: [] },
-      { pl: 'Dynamika odwrotna', en: 'Inverse dynamics', demos: [] },
+      { pl: 'Dynamika prosta', en: 'Forward dynamics', demos: ['dynamics'] },
+      { pl: 'Dynamika odwrotna', en: 'Inverse dynamics', demos: ['dynamics'] },
     ],
   },
 ];

@@ -74,6 +74,15 @@ export function triple(def: readonly [number, number, number], min: number, max:
   }, list.write);
 }
 
+/** Two numbers (a pair of joint angles), comma-separated, each clamped into [min, max]. */
+export function pair(def: readonly [number, number], min: number, max: number, digits = 2): Param<[number, number]> {
+  const list = numbers(def, min, max, digits);
+  return param<[number, number]>((p, key, invalid) => {
+    const v = list.read(p, key, invalid);
+    return [v[0] ?? def[0], v[1] ?? def[1]];
+  }, list.write);
+}
+
 /** One of `values`. */
 export function choice<T extends string>(values: readonly T[], def: T): Param<T> {
   return param((p, key, invalid) => {
