@@ -17,6 +17,8 @@
 //!   `q̇ = ½ωq` with and without renormalisation, the exponential map), the torque-free period.
 //! - [`dynamics`]: forward and inverse dynamics of a planar chain of links (a pendulum, an arm; slide 3),
 //!   and a motion eased as on slide 4 turned into torques and fed forward again.
+//! - [`elastic`]: mass–spring cloth and jelly with three integrators (explicit and semi-implicit Euler,
+//!   Verlet), pinned and dragged points, the ground.
 //! - [`batch`]: `f32` slice versions of the hot paths, for what the GPU draws.
 //!
 //! Conventions: `f64` everywhere a student reads a number; quaternions are [`glam::DQuat`] (glam stores
@@ -29,6 +31,7 @@
 pub mod batch;
 pub mod bvh;
 pub mod dynamics;
+pub mod elastic;
 pub mod error;
 pub mod euler;
 pub mod follow;

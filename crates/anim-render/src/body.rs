@@ -230,6 +230,18 @@ pub fn check_lines(data: &[f32]) -> Result<(), SceneDataError> {
     check_records(data, 2 * LINE_VERTEX_FLOATS)
 }
 
+/// Floats per vertex of the surface ([`crate::Renderer::set_surface`]): position, normal, linear RGB
+/// (a [`crate::MeshVertex`]).
+pub const SURFACE_VERTEX_FLOATS: usize = 9;
+
+/// `Ok` for a triangle list of [`SURFACE_VERTEX_FLOATS`] floats per vertex, every value finite.
+///
+/// # Errors
+/// A length that is not whole triangles, or a non-finite value.
+pub fn check_surface(data: &[f32]) -> Result<(), SceneDataError> {
+    check_records(data, 3 * SURFACE_VERTEX_FLOATS)
+}
+
 /// What an instance is drawn with: a body's own mesh, its axes, or its up arrow (the arrow mesh again).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Mesh {

@@ -5,7 +5,7 @@
 //! so the same scene renders offscreen in `cargo test` and on a page's canvas (WebGPU or WebGL2).
 //!
 //! The frame's data crosses in one call per kind as flat `f32` slices with a documented layout
-//! ([`Renderer::set_bodies`], [`Renderer::set_lines`], [`Renderer::set_camera`]); buffers only grow, so nothing is allocated per frame
+//! ([`Renderer::set_bodies`], [`Renderer::set_lines`], [`Renderer::set_surface`], [`Renderer::set_camera`]); buffers only grow, so nothing is allocated per frame
 //! once running.
 //!
 //! Coordinates are the lecture's: right-handed, y up; a body's nose points along its +z, its top along +y
@@ -20,7 +20,7 @@ mod pipelines;
 mod renderer;
 mod targets;
 
-pub use body::{BODY_FLOATS, Body, Kind, LINE_VERTEX_FLOATS, SceneDataError};
+pub use body::{BODY_FLOATS, Body, Kind, LINE_VERTEX_FLOATS, SURFACE_VERTEX_FLOATS, SceneDataError};
 pub use camera::OrbitCamera;
 pub use mesh::{
     MeshVertex, airplane_mesh, axes_mesh, bone_mesh, brick_mesh, camera_mesh, grid_lines, palette, ring_mesh,

@@ -1,7 +1,7 @@
 //! The renderer: `new / resize / set_* / render(&TextureView)`. The record it draws is in [`crate::body`],
 //! its pipelines in `pipelines`, its buffers in `buffer`, its render targets in `targets`.
 
-use crate::body::{self, Body, DrawList, Kind, LINE_VERTEX_FLOATS, Mesh, SceneDataError};
+use crate::body::{self, Body, DrawList, Kind, LINE_VERTEX_FLOATS, Mesh, SURFACE_VERTEX_FLOATS, SceneDataError};
 use crate::buffer::GrowableBuffer;
 use crate::camera::OrbitCamera;
 use crate::mesh::{self, MeshVertex};
@@ -51,6 +51,11 @@ pub struct Renderer {
     draws: DrawList,
     lines: GrowableBuffer,
     line_vertices: u32,
+    /// The surface (a cloth, a soft body): world-space triangles rewritten each frame, drawn lit with one
+    /// identity instance.
+    surface: GrowableBuffer,
+    surface_vertices: u32,
+    identity_instance: wgpu::Buffer,
     targets: Targets,
 }
 
@@ -88,6 +93,12 @@ impl Renderer {
         ];
         let instances = GrowableBuffer::new(device, "anim-render instances", wgpu::BufferUsages::VERTEX, 64 * 64);
         let lines = GrowableBuffer::new(device, "anim-render lines", wgpu::BufferUsages::VERTEX, 1024);
+        let surface = GrowableBuffer::new(device, "anim-render surface", wgpu::BufferUsages::VERTEX, 1024);
+        let identity_instance = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("anim-render surface instance"),
+            contents: bytemuck::bytes_of(&Body::new(Kind::Sphere)),
+            usage: wgpu::BufferUsages::VERTEX,
+        });
         let targets = targets::make_targets(device, options, width, height);
         Self {
             device: device.clone(),
@@ -102,6 +113,9 @@ impl Renderer {
             draws: DrawList::default(),
             lines,
             line_vertices: 0,
+            surface,
+            surface_vertices: 0,
+            identity_instance,
             targets,
         }
     }
@@ -164,6 +178,19 @@ impl Renderer {
         Ok(())
     }
 
+    /// Replaces the surface: world-space triangles (a cloth, a soft body), [`SURFACE_VERTEX_FLOATS`] floats
+    /// per vertex (position, normal, linear RGB), three vertices per triangle; lit like the bodies, from both
+    /// sides. An empty slice draws none.
+    ///
+    /// # Errors
+    /// A length that is not whole triangles, or a non-finite value; nothing changes then.
+    pub fn set_surface(&mut self, data: &[f32]) -> Result<(), SceneDataError> {
+        body::check_surface(data)?;
+        self.surface.write(&self.device, &self.queue, bytemuck::cast_slice(data));
+        self.surface_vertices = (data.len() / SURFACE_VERTEX_FLOATS) as u32;
+        Ok(())
+    }
+
     /// Shows or hides the ground grid and the world axes.
     pub fn set_show_grid(&mut self, show: bool) {
         self.show_grid = show;
@@ -217,6 +244,12 @@ impl Renderer {
             if self.line_vertices > 0 {
                 pass.set_vertex_buffer(0, self.lines.buffer.slice(..));
                 pass.draw(0..self.line_vertices, 0..1);
+            }
+            if self.surface_vertices > 0 {
+                pass.set_pipeline(&self.pipelines.mesh);
+                pass.set_vertex_buffer(0, self.surface.buffer.slice(..));
+                pass.set_vertex_buffer(1, self.identity_instance.slice(..));
+                pass.draw(0..self.surface_vertices, 0..1);
             }
             for (pipeline, draws) in
                 [(&self.pipelines.mesh, &self.draws.opaque), (&self.pipelines.translucent, &self.draws.translucent)]

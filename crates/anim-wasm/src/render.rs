@@ -155,6 +155,16 @@ impl CanvasRenderer {
         self.renderer.set_lines(data).map_err(|e| args::fail("lines", "bad-scene-data", format!("lines: {e}"), &[]))
     }
 
+    /// Replaces the surface (a cloth, a soft body): world-space triangles, `bodyLayout().surfaceVertexFloats`
+    /// floats per vertex (x, y, z, normal x, y, z, r, g, b linear), three vertices per triangle; an empty
+    /// array draws none. Throws (and keeps the previous surface) on a wrong length or a non-finite number.
+    #[wasm_bindgen(js_name = setSurface)]
+    pub fn set_surface(&mut self, data: &[f32]) -> Result<(), JsValue> {
+        self.renderer
+            .set_surface(data)
+            .map_err(|e| args::fail("surface", "bad-scene-data", format!("surface: {e}"), &[]))
+    }
+
     /// Shows or hides the ground grid and world axes.
     #[wasm_bindgen(js_name = setShowGrid)]
     pub fn set_show_grid(&mut self, show: bool) {
@@ -322,6 +332,9 @@ pub struct BodyLayout {
     /// Floats per line vertex (`setLines`).
     #[wasm_bindgen(js_name = lineVertexFloats)]
     pub line_vertex_floats: u32,
+    /// Floats per surface vertex (`setSurface`).
+    #[wasm_bindgen(js_name = surfaceVertexFloats)]
+    pub surface_vertex_floats: u32,
     /// Position x, y, z.
     pub position: u32,
     /// Scale.
@@ -351,6 +364,7 @@ pub fn body_layout() -> BodyLayout {
     BodyLayout {
         floats: anim_render::BODY_FLOATS as u32,
         line_vertex_floats: anim_render::LINE_VERTEX_FLOATS as u32,
+        surface_vertex_floats: anim_render::SURFACE_VERTEX_FLOATS as u32,
         position: at(core::mem::offset_of!(Body, position)),
         scale: at(core::mem::offset_of!(Body, scale)),
         rotation: at(core::mem::offset_of!(Body, rotation)),

@@ -1,0 +1,557 @@
+//! Elastic objects (slide 2) as mass–spring systems: a cloth sheet and a jelly cube, point masses joined by
+//! structural, shear and bending springs with damping, under gravity, above a ground, some points pinned.
+//!
+//! Forces on each point: gravity `m g`, air drag `−c_air v`, and for each spring between `a` and `b`
+//! (rest length `L`, stiffness `k`, damping `c`): `F_a = −(k (|d| − L) + c (v_a − v_b)·d̂) d̂`, `F_b = −F_a`,
+//! with `d = x_a − x_b`. Three integrators, each one force evaluation a step:
+//! - [`Integrator::ExplicitEuler`]: `x ← x + Δt v`, `v ← v + Δt a(x, v)` (both from the old state). For an
+//!   undamped spring it multiplies the energy by exactly `1 + ω²Δt²` each step: it always blows up, sooner as
+//!   the stiffness or `Δt` grows.
+//! - [`Integrator::SemiImplicitEuler`] (symplectic): `v ← v + Δt a(x, v)`, then `x ← x + Δt v` with the new
+//!   `v`. Its energy oscillates around the true value instead of growing; stable while `ω Δt < 2`.
+//! - [`Integrator::Verlet`] (Störmer–Verlet, positions only): `x ← 2x − x_prev + Δt² a(x, v)`, with
+//!   `v = (x − x_prev)/Δt` for the damping; the same stability bound, second order in the positions.
+//!
+//! A step that would leave the state non-finite or beyond [`MAX_COORDINATE`] is not taken
+//! ([`Stepped::Diverged`]): a page shows the blow-up and resets instead of drawing NaN.
+
+use glam::DVec3;
+
+/// The largest coordinate (m) a point may reach before a step reports [`Stepped::Diverged`].
+pub const MAX_COORDINATE: f64 = 1e6;
+/// The most points a system may have (a 64 × 64 cloth is 4,096; a 16³ jelly 4,096).
+pub const MAX_POINTS: usize = 65_536;
+
+/// How the points are advanced in time (see the module's documentation).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Integrator {
+    /// Position and velocity from the old state: energy grows by `1 + ω²Δt²` a step.
+    ExplicitEuler,
+    /// Velocity first, then position with the new velocity: symplectic.
+    SemiImplicitEuler,
+    /// Position Verlet: `x ← 2x − x_prev + Δt² a`.
+    Verlet,
+}
+
+/// What a step did.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[must_use]
+pub enum Stepped {
+    /// The state advanced.
+    Ok,
+    /// The step would have left the state non-finite or beyond [`MAX_COORDINATE`]; it was not taken.
+    Diverged,
+}
+
+/// The three families of springs, each with its own stiffness.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SpringKind {
+    /// Between neighbours along the grid's axes: resists stretching.
+    Structural,
+    /// Across the diagonals: resists shearing.
+    Shear,
+    /// Between points two apart along an axis: resists bending (folding).
+    Bend,
+}
+
+/// A spring between points `a` and `b`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Spring {
+    /// One end.
+    pub a: u32,
+    /// The other end.
+    pub b: u32,
+    /// Rest length (m).
+    pub rest: f64,
+    /// Which family (and so which stiffness) it belongs to.
+    pub kind: SpringKind,
+}
+
+/// The material: stiffness per family (N/m), damping along the springs (N·s/m) and air drag (N·s/m per
+/// point), gravity (m/s², along −y), and the ground's height (m; points stay above it).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Material {
+    /// Stiffness of structural, shear and bending springs.
+    pub stiffness: [f64; 3],
+    /// Damping along every spring.
+    pub damping: f64,
+    /// Drag on every point's velocity.
+    pub drag: f64,
+    /// Gravity.
+    pub gravity: f64,
+    /// The ground's height, or `None` for no ground.
+    pub ground: Option<f64>,
+}
+
+impl Default for Material {
+    fn default() -> Self {
+        // For points of a few grams (a 0.5 kg cloth of 16 × 16): spring damping and drag are integrated
+        // explicitly by every rule here, so their rates c/m times Δt must stay well under 2.
+        Self { stiffness: [400.0, 200.0, 40.0], damping: 0.01, drag: 0.002, gravity: 9.81, ground: Some(-2.0) }
+    }
+}
+
+/// Point masses and springs.
+#[derive(Clone, Debug)]
+pub struct SpringSystem {
+    x: Vec<DVec3>,
+    v: Vec<DVec3>,
+    /// Verlet's previous positions.
+    prev: Vec<DVec3>,
+    mass: f64,
+    pinned: Vec<bool>,
+    springs: Vec<Spring>,
+    material: Material,
+    integrator: Integrator,
+    /// Scratch: forces of the current step (kept to allocate nothing per step).
+    force: Vec<DVec3>,
+}
+
+/// Two systems are equal when their state, masses, springs, material and integrator are (the force
+/// scratch is not part of the state).
+impl PartialEq for SpringSystem {
+    fn eq(&self, o: &Self) -> bool {
+        self.x == o.x
+            && self.v == o.v
+            && self.prev == o.prev
+            && self.mass == o.mass
+            && self.pinned == o.pinned
+            && self.springs == o.springs
+            && self.material == o.material
+            && self.integrator == o.integrator
+    }
+}
+
+fn out_of_range(name: &'static str, value: f64, range: &'static str) -> crate::AnimError {
+    crate::AnimError::OutOfRange { name, value, range }
+}
+
+impl SpringSystem {
+    /// Points at `positions` (each of `mass` kg, at rest) joined by `springs`.
+    ///
+    /// # Errors
+    /// [`crate::AnimError::OutOfRange`] for no points or more than [`MAX_POINTS`], a position that is not
+    /// finite or beyond [`MAX_COORDINATE`], a mass outside `[1e-6, 1e6]`, a spring whose end is not a point
+    /// or whose ends coincide, or a material value that is negative or not finite.
+    pub fn new(
+        positions: &[DVec3],
+        mass: f64,
+        springs: &[Spring],
+        material: Material,
+        integrator: Integrator,
+    ) -> Result<Self, crate::AnimError> {
+        if positions.is_empty() || positions.len() > MAX_POINTS {
+            return Err(out_of_range("positions", positions.len() as f64, "1 to 65536 points"));
+        }
+        for p in positions {
+            for c in p.to_array() {
+                if !(c.is_finite() && c.abs() <= MAX_COORDINATE) {
+                    return Err(out_of_range("positions", c, "[-1e6, 1e6]"));
+                }
+            }
+        }
+        if !(mass.is_finite() && (1e-6..=1e6).contains(&mass)) {
+            return Err(out_of_range("mass", mass, "[1e-6, 1e6]"));
+        }
+        for s in springs {
+            let n = positions.len() as u32;
+            if s.a >= n || s.b >= n {
+                return Err(out_of_range("springs", f64::from(s.a.max(s.b)), "point indices"));
+            }
+            if !(s.rest.is_finite() && s.rest > 0.0) {
+                return Err(out_of_range("springs", s.rest, "a positive rest length"));
+            }
+        }
+        check_material(&material)?;
+        let n = positions.len();
+        Ok(Self {
+            x: positions.to_vec(),
+            v: vec![DVec3::ZERO; n],
+            prev: positions.to_vec(),
+            mass,
+            pinned: vec![false; n],
+            springs: springs.to_vec(),
+            material,
+            integrator,
+            force: vec![DVec3::ZERO; n],
+        })
+    }
+
+    /// A `n × n` cloth of side `size` (m) and total mass `mass`, starting flat (in the x–z plane, tilted a
+    /// little) at height `top` with the two corners of its first edge pinned, so that it falls and swings
+    /// down to hang from them; springs: structural to the 4 neighbours, shear across both diagonals,
+    /// bending two apart.
+    ///
+    /// # Errors
+    /// [`crate::AnimError::OutOfRange`] for `n` outside `2..=128`, a size or mass that is not positive, or a
+    /// bad material.
+    pub fn cloth(
+        n: usize,
+        size: f64,
+        mass: f64,
+        top: f64,
+        material: Material,
+        integrator: Integrator,
+    ) -> Result<Self, crate::AnimError> {
+        if !(2..=128).contains(&n) {
+            return Err(out_of_range("n", n as f64, "2 to 128"));
+        }
+        if !(size.is_finite() && size > 0.0 && size <= 1e3) {
+            return Err(out_of_range("size", size, "(0, 1000]"));
+        }
+        let h = size / (n - 1) as f64;
+        let index = |i: usize, j: usize| (j * n + i) as u32;
+        // A slight tilt (y falls with the row) so the sheet does not fall in an unstable flat balance.
+        let positions: Vec<DVec3> = (0..n * n)
+            .map(|k| {
+                let (i, j) = (k % n, k / n);
+                DVec3::new(i as f64 * h - 0.5 * size, top - j as f64 * h * 0.05, j as f64 * h)
+            })
+            .collect();
+        let mut springs = Vec::new();
+        let mut add = |a: u32, b: u32, kind: SpringKind, p: &[DVec3]| {
+            springs.push(Spring { a, b, rest: (p[a as usize] - p[b as usize]).length(), kind });
+        };
+        for j in 0..n {
+            for i in 0..n {
+                if i + 1 < n {
+                    add(index(i, j), index(i + 1, j), SpringKind::Structural, &positions);
+                }
+                if j + 1 < n {
+                    add(index(i, j), index(i, j + 1), SpringKind::Structural, &positions);
+                }
+                if i + 1 < n && j + 1 < n {
+                    add(index(i, j), index(i + 1, j + 1), SpringKind::Shear, &positions);
+                    add(index(i + 1, j), index(i, j + 1), SpringKind::Shear, &positions);
+                }
+                if i + 2 < n {
+                    add(index(i, j), index(i + 2, j), SpringKind::Bend, &positions);
+                }
+                if j + 2 < n {
+                    add(index(i, j), index(i, j + 2), SpringKind::Bend, &positions);
+                }
+            }
+        }
+        let mut s = Self::new(&positions, mass / (n * n) as f64, &springs, material, integrator)?;
+        s.pinned[index(0, 0) as usize] = true;
+        s.pinned[index(n - 1, 0) as usize] = true;
+        Ok(s)
+    }
+
+    /// A jelly cube of `n × n × n` points, edge `size` (m), total mass `mass`, its lowest corner at
+    /// `(−size/2, bottom, −size/2)`: structural springs to the 6 neighbours, shear across every face's and the
+    /// cube cell's diagonals, bending two apart.
+    ///
+    /// # Errors
+    /// As [`Self::cloth`], with `n` in `2..=16`.
+    pub fn jelly(
+        n: usize,
+        size: f64,
+        mass: f64,
+        bottom: f64,
+        material: Material,
+        integrator: Integrator,
+    ) -> Result<Self, crate::AnimError> {
+        if !(2..=16).contains(&n) {
+            return Err(out_of_range("n", n as f64, "2 to 16"));
+        }
+        if !(size.is_finite() && size > 0.0 && size <= 1e3) {
+            return Err(out_of_range("size", size, "(0, 1000]"));
+        }
+        let h = size / (n - 1) as f64;
+        let index = |i: usize, j: usize, k: usize| ((k * n + j) * n + i) as u32;
+        let positions: Vec<DVec3> = (0..n * n * n)
+            .map(|p| {
+                let (i, j, k) = (p % n, (p / n) % n, p / (n * n));
+                DVec3::new(i as f64 * h - 0.5 * size, bottom + j as f64 * h, k as f64 * h - 0.5 * size)
+            })
+            .collect();
+        let mut springs = Vec::new();
+        for k in 0..n {
+            for j in 0..n {
+                for i in 0..n {
+                    let a = index(i, j, k);
+                    // Every neighbour in the cube cell ahead (offsets in {0, 1}³ less the origin), and two
+                    // apart along each axis.
+                    for (di, dj, dk) in [
+                        (1, 0, 0),
+                        (0, 1, 0),
+                        (0, 0, 1),
+                        (1, 1, 0),
+                        (1, 0, 1),
+                        (0, 1, 1),
+                        (1, 1, 1),
+                        (1, -1, 0),
+                        (1, 0, -1),
+                        (0, 1, -1),
+                        (1, 1, -1),
+                        (1, -1, 1),
+                        (-1, 1, 1),
+                        (2, 0, 0),
+                        (0, 2, 0),
+                        (0, 0, 2),
+                    ] {
+                        let (bi, bj, bk) = (i as i64 + di, j as i64 + dj, k as i64 + dk);
+                        if bi < 0 || bj < 0 || bk < 0 || bi >= n as i64 || bj >= n as i64 || bk >= n as i64 {
+                            continue;
+                        }
+                        let b = index(bi as usize, bj as usize, bk as usize);
+                        let steps = di.abs() + dj.abs() + dk.abs();
+                        let kind = if di.abs() == 2 || dj.abs() == 2 || dk.abs() == 2 {
+                            SpringKind::Bend
+                        } else if steps == 1 {
+                            SpringKind::Structural
+                        } else {
+                            SpringKind::Shear
+                        };
+                        springs.push(Spring {
+                            a,
+                            b,
+                            rest: (positions[a as usize] - positions[b as usize]).length(),
+                            kind,
+                        });
+                    }
+                }
+            }
+        }
+        Self::new(&positions, mass / (n * n * n) as f64, &springs, material, integrator)
+    }
+
+    /// The number of points.
+    #[must_use]
+    pub fn len(&self) -> usize {
+        self.x.len()
+    }
+
+    /// Never true: a system has at least one point.
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.x.is_empty()
+    }
+
+    /// The points' positions.
+    #[must_use]
+    pub fn positions(&self) -> &[DVec3] {
+        &self.x
+    }
+
+    /// The points' velocities (Verlet: `(x − x_prev)/Δt` of the last step).
+    #[must_use]
+    pub fn velocities(&self) -> &[DVec3] {
+        &self.v
+    }
+
+    /// The springs.
+    #[must_use]
+    pub fn springs(&self) -> &[Spring] {
+        &self.springs
+    }
+
+    /// Whether point `i` is pinned (held where it is).
+    #[must_use]
+    pub fn is_pinned(&self, i: usize) -> bool {
+        self.pinned.get(i).copied().unwrap_or(false)
+    }
+
+    /// The material.
+    #[must_use]
+    pub fn material(&self) -> Material {
+        self.material
+    }
+
+    /// Changes the material (stiffness, damping, gravity, ground) from the next step on.
+    ///
+    /// # Errors
+    /// [`crate::AnimError::OutOfRange`] for a negative or non-finite value; nothing changes then.
+    pub fn set_material(&mut self, material: Material) -> Result<(), crate::AnimError> {
+        check_material(&material)?;
+        self.material = material;
+        Ok(())
+    }
+
+    /// Pins point `i` at `at` (it stays there, at rest: a dragged point), or releases it (`None`).
+    ///
+    /// # Errors
+    /// [`crate::AnimError::OutOfRange`] for an index that is not a point's or a position beyond
+    /// [`MAX_COORDINATE`].
+    pub fn pin(&mut self, i: usize, at: Option<DVec3>) -> Result<(), crate::AnimError> {
+        if i >= self.len() {
+            return Err(out_of_range("i", i as f64, "a point index"));
+        }
+        match at {
+            Some(p) => {
+                for c in p.to_array() {
+                    if !(c.is_finite() && c.abs() <= MAX_COORDINATE) {
+                        return Err(out_of_range("at", c, "[-1e6, 1e6]"));
+                    }
+                }
+                self.pinned[i] = true;
+                self.x[i] = p;
+                self.prev[i] = p;
+                self.v[i] = DVec3::ZERO;
+            }
+            None => self.pinned[i] = false,
+        }
+        Ok(())
+    }
+
+    fn accumulate_forces(&mut self) {
+        let m = self.material;
+        let g = DVec3::new(0.0, -m.gravity * self.mass, 0.0);
+        for (f, v) in self.force.iter_mut().zip(&self.v) {
+            *f = g - *v * m.drag;
+        }
+        for s in &self.springs {
+            let (a, b) = (s.a as usize, s.b as usize);
+            let d = self.x[a] - self.x[b];
+            let len = d.length();
+            // Coincident ends have no direction: the spring pushes nowhere this step (it cannot be at rest
+            // length 0, `new` refuses that, so the next step separates them through their neighbours).
+            if len <= 1e-12 {
+                continue;
+            }
+            let dir = d / len;
+            let k = m.stiffness[s.kind as usize];
+            let magnitude = k * (len - s.rest) + m.damping * (self.v[a] - self.v[b]).dot(dir);
+            let f = dir * magnitude;
+            self.force[a] -= f;
+            self.force[b] += f;
+        }
+    }
+
+    /// Advances by `dt` seconds.
+    ///
+    /// # Errors
+    /// [`crate::AnimError::OutOfRange`] for a `dt` outside `(0, 0.1]`. A blow-up is not an error of the
+    /// caller: it returns [`Stepped::Diverged`] and leaves the state as it was.
+    pub fn step(&mut self, dt: f64) -> Result<Stepped, crate::AnimError> {
+        if !(dt.is_finite() && dt > 0.0 && dt <= 0.1) {
+            return Err(out_of_range("dt", dt, "(0, 0.1]"));
+        }
+        let (x0, v0, p0) = (self.x.clone(), self.v.clone(), self.prev.clone());
+        self.accumulate_forces();
+        let inv_m = 1.0 / self.mass;
+        for i in 0..self.len() {
+            if self.pinned[i] {
+                continue;
+            }
+            let a = self.force[i] * inv_m;
+            match self.integrator {
+                Integrator::ExplicitEuler => {
+                    self.x[i] += self.v[i] * dt;
+                    self.v[i] += a * dt;
+                }
+                Integrator::SemiImplicitEuler => {
+                    self.v[i] += a * dt;
+                    self.x[i] += self.v[i] * dt;
+                }
+                Integrator::Verlet => {
+                    let next = self.x[i] * 2.0 - self.prev[i] + a * (dt * dt);
+                    self.prev[i] = self.x[i];
+                    self.v[i] = (next - self.x[i]) / dt;
+                    self.x[i] = next;
+                }
+            }
+        }
+        if let Some(ground) = self.material.ground {
+            for i in 0..self.len() {
+                if self.x[i].y < ground {
+                    // Inelastic contact with friction: the point is put back on the ground and loses its
+                    // downward and most of its sideways speed.
+                    self.x[i].y = ground;
+                    self.v[i] = DVec3::new(self.v[i].x * 0.5, self.v[i].y.max(0.0), self.v[i].z * 0.5);
+                    self.prev[i] = self.x[i] - self.v[i] * dt;
+                }
+            }
+        }
+        let ok = |p: &DVec3| p.is_finite() && p.abs().max_element() <= MAX_COORDINATE;
+        if self.x.iter().all(ok) && self.v.iter().all(|v| v.is_finite() && v.abs().max_element() <= MAX_COORDINATE / dt)
+        {
+            Ok(Stepped::Ok)
+        } else {
+            self.x = x0;
+            self.v = v0;
+            self.prev = p0;
+            Ok(Stepped::Diverged)
+        }
+    }
+
+    /// `(kinetic, spring, gravity)` energy (J; gravity's zero at y = 0).
+    #[must_use]
+    pub fn energy(&self) -> (f64, f64, f64) {
+        let kinetic: f64 = self.v.iter().map(|v| 0.5 * self.mass * v.length_squared()).sum();
+        let spring: f64 = self
+            .springs
+            .iter()
+            .map(|s| {
+                let stretch = (self.x[s.a as usize] - self.x[s.b as usize]).length() - s.rest;
+                0.5 * self.material.stiffness[s.kind as usize] * stretch * stretch
+            })
+            .sum();
+        let gravity: f64 = self.x.iter().map(|p| self.mass * self.material.gravity * p.y).sum();
+        (kinetic, spring, gravity)
+    }
+
+    /// The positions as `f32`, 3 per point, into `out` (resized), for the GPU.
+    pub fn positions_f32(&self, out: &mut Vec<f32>) {
+        out.clear();
+        out.extend(self.x.iter().flat_map(|p| p.as_vec3().to_array()));
+    }
+
+    /// The triangles of an `n × n` grid of these points (a cloth made by [`Self::cloth`]) with per-vertex
+    /// normals averaged over the faces around each point, as the renderer's surface (9 `f32` per vertex:
+    /// position, normal, `color`), into `out` (resized). Nothing is written unless the system has `n²` points.
+    pub fn grid_surface_f32(&self, n: usize, color: [f32; 3], out: &mut Vec<f32>) {
+        out.clear();
+        if n < 2 || n * n != self.len() {
+            return;
+        }
+        let at = |i: usize, j: usize| self.x[j * n + i];
+        let mut normals = vec![DVec3::ZERO; n * n];
+        for j in 0..n - 1 {
+            for i in 0..n - 1 {
+                // Two triangles a cell; their (area-weighted) normals summed into their corners.
+                for tri in [[(i, j), (i + 1, j), (i + 1, j + 1)], [(i, j), (i + 1, j + 1), (i, j + 1)]] {
+                    let [p, q, r] = tri.map(|(a, b)| at(a, b));
+                    let face = (q - p).cross(r - p);
+                    for (a, b) in tri {
+                        normals[b * n + a] += face;
+                    }
+                }
+            }
+        }
+        out.reserve(2 * (n - 1) * (n - 1) * 3 * 9);
+        for j in 0..n - 1 {
+            for i in 0..n - 1 {
+                for tri in [[(i, j), (i + 1, j), (i + 1, j + 1)], [(i, j), (i + 1, j + 1), (i, j + 1)]] {
+                    for (a, b) in tri {
+                        let p = at(a, b).as_vec3();
+                        let nrm = normals[b * n + a].normalize_or_zero().as_vec3();
+                        out.extend_from_slice(&[p.x, p.y, p.z, nrm.x, nrm.y, nrm.z, color[0], color[1], color[2]]);
+                    }
+                }
+            }
+        }
+    }
+}
+
+fn check_material(m: &Material) -> Result<(), crate::AnimError> {
+    for (name, v) in [
+        ("stiffness", m.stiffness[0]),
+        ("stiffness", m.stiffness[1]),
+        ("stiffness", m.stiffness[2]),
+        ("damping", m.damping),
+        ("drag", m.drag),
+        ("gravity", m.gravity),
+    ] {
+        if !(v.is_finite() && (0.0..=1e9).contains(&v)) {
+            return Err(out_of_range(name, v, "[0, 1e9]"));
+        }
+    }
+    if let Some(g) = m.ground
+        && !(g.is_finite() && g.abs() <= MAX_COORDINATE)
+    {
+        return Err(out_of_range("ground", g, "[-1e6, 1e6]"));
+    }
+    Ok(())
+}
