@@ -401,3 +401,20 @@ pub fn whole_items(name: &str, len: usize, per: usize, item: &str) -> Result<(),
         &[("per", ErrorParam::Count(per)), ("actual", ErrorParam::Count(len))],
     ))
 }
+
+/// `options[key]` as a number, or `None` when absent (undefined).
+pub fn option(options: &JsValue, key: &str) -> Result<Option<f64>, JsValue> {
+    if options.is_undefined() || options.is_null() {
+        return Ok(None);
+    }
+    if !options.is_object() {
+        return Err(fail("options", "not-an-object", "options must be an object", &[]));
+    }
+    let v = js_sys::Reflect::get(options, &JsValue::from_str(key)).unwrap_or(JsValue::UNDEFINED);
+    if v.is_undefined() {
+        return Ok(None);
+    }
+    let name = format!("options.{key}");
+    let x = v.as_f64().ok_or_else(|| fail(&name, "not-a-number", format!("{name} must be a number"), &[]))?;
+    number(&name, x).map(Some)
+}

@@ -38,7 +38,9 @@ test('forward dynamics undoes inverse dynamics', () => {
   const a = new m.PlanarArm([1.5, 0.7, 0.4], [1, 0.8, 0.5]);
   const [q, qd, qdd] = [[0.3, -1.1, 2], [0.5, -2, 1], [3, -4, 7]];
   const back = a.forwardDynamics(q, qd, a.inverseDynamics(q, qd, qdd));
-  back.forEach((v, i) => expect(v).toBeCloseTo(qdd[i]!, 9));
+  back.forEach((v, i) => {
+    expect(v).toBeCloseTo(qdd[i]!, 9);
+  });
   const mm = a.massMatrix(q);
   expect(mm[1]).toBe(mm[3]);
   a.free();

@@ -1,6 +1,7 @@
 // The wasm the page runs: one module with the math API and the renderer for the chosen backend
 // (WebGPU, or WebGL2 where WebGPU is missing), or the math-only module where neither exists; and, for the
-// demos of bodies alone, a small module with `Skeleton`, `Bvh`, `RigidBody` and `PlanarArm` beside it.
+// demos of bodies alone, a small module with `Skeleton`, `Bvh`, `RigidBody`, `PlanarArm` and `MassSpring`
+// beside it.
 // Each is downloaded at most once.
 
 import type { BackendChoice } from './params';
@@ -11,9 +12,10 @@ type RenderModule = typeof import('../wasm/webgpu/anim_render_webgpu.js');
 type MathModule = typeof import('../wasm/math/anim_math.js');
 type BodiesModule = typeof import('../wasm/bodies/anim_bodies.js');
 /** The classes of the bodies module. */
-export type Bodies = Pick<BodiesModule, 'Skeleton' | 'Bvh' | 'RigidBody' | 'PlanarArm'>;
+export type Bodies = Pick<BodiesModule, 'Skeleton' | 'Bvh' | 'RigidBody' | 'PlanarArm' | 'MassSpring'>;
 /**
- * The JS math API every page's module has. `Skeleton`, `Bvh`, `RigidBody` and `PlanarArm` are only in the math-only
+ * The JS math API every page's module has. The classes of bodies (`Skeleton`, `Bvh`, `RigidBody`, `PlanarArm`,
+ * `MassSpring`) are only in the math-only
  * module and the bodies one: see `loadBodies`.
  */
 export type MathApi = Omit<MathModule, 'default' | 'initSync' | keyof Bodies>;
@@ -85,7 +87,7 @@ function loadMathOnly(): Promise<MathApi> {
 }
 
 /**
- * `Skeleton`, `Bvh`, `RigidBody` and `PlanarArm`, from the bodies module (downloaded and instantiated on the first call).
+ * The classes of bodies, from the bodies module (downloaded and instantiated on the first call).
  * A demo that needs them calls this when its own code loads, so the download overlaps the render module's;
  * its `mount` then joins them to the page's math with `withBodies`. Their objects live in that module's
  * memory and are freed there.
@@ -94,7 +96,7 @@ export function loadBodies(): Promise<Bodies> {
   return once('bodies', async () => {
     const m = await import('../wasm/bodies/anim_bodies.js');
     await instantiated(m, m.default());
-    return { Skeleton: m.Skeleton, Bvh: m.Bvh, RigidBody: m.RigidBody, PlanarArm: m.PlanarArm };
+    return { Skeleton: m.Skeleton, Bvh: m.Bvh, RigidBody: m.RigidBody, PlanarArm: m.PlanarArm, MassSpring: m.MassSpring };
   });
 }
 

@@ -61,6 +61,8 @@ export class View3D {
   private canvas: HTMLCanvasElement | null = null;
   private bodies: Float32Array = new Float32Array(0);
   private lines: Float32Array = new Float32Array(0);
+  /** Lit world-space triangles (a cloth), `bodyLayout().surfaceVertexFloats` floats per vertex. */
+  private surface: Float32Array = new Float32Array(0);
   private frameRequested = false;
   private firstFrameDone = false;
   /** Frames presented so far, mirrored in the canvas's `data-frames` (tests wait on it, not on time). */
@@ -150,15 +152,17 @@ export class View3D {
   }
 
   /** Replaces the scene (see gpu/scene.ts for the layout) and schedules a frame. */
-  setScene(scene: { bodies: Float32Array; lines: Float32Array }): void {
+  setScene(scene: { bodies: Float32Array; lines: Float32Array; surface?: Float32Array }): void {
     this.bodies = scene.bodies;
     this.lines = scene.lines;
+    this.surface = scene.surface ?? new Float32Array(0);
     const summarize = this.opts.summarize;
     // Built only when the (throttled) region announces, not every frame of a playing demo.
     if (summarize) this.summary.set(() => summarize(scene.bodies));
     if (this.renderer) {
       this.renderer.setBodies(scene.bodies);
       this.renderer.setLines(scene.lines);
+      this.renderer.setSurface(this.surface);
       this.requestRender();
     }
   }
@@ -232,6 +236,7 @@ export class View3D {
     this.applyCamera(this.renderer);
     this.renderer.setBodies(this.bodies);
     this.renderer.setLines(this.lines);
+    this.renderer.setSurface(this.surface);
     this.requestRender();
   }
 

@@ -1,7 +1,7 @@
 //! The JS math API (exported to JavaScript), one file per anim-core module. Each function checks its
 //! arguments ([`crate::args`]) and calls anim-core; nothing is computed here. Feature `math` gives the
 //! quaternion, angle, curve, track and batch functions; feature `articulated` the `Skeleton` and `Bvh`
-//! classes, feature `dynamics` `RigidBody` and `PlanarArm` (see Cargo.toml for which module has which).
+//! classes, feature `dynamics` `RigidBody`, `PlanarArm` and `MassSpring` (see Cargo.toml for which module has which).
 
 #[cfg(feature = "math")]
 mod batch;
@@ -11,6 +11,8 @@ mod buffer;
 mod bvh;
 #[cfg(feature = "dynamics")]
 mod dynamics;
+#[cfg(feature = "dynamics")]
+mod elastic;
 #[cfg(feature = "math")]
 mod euler;
 #[cfg(feature = "math")]

@@ -22,23 +22,6 @@ pub(crate) fn index(name: &str, v: &JsValue, count: usize) -> Result<usize, JsVa
     Ok(x as usize)
 }
 
-/// `options[key]` as a number, or `None` when absent (undefined).
-pub(crate) fn option(options: &JsValue, key: &str) -> Result<Option<f64>, JsValue> {
-    if options.is_undefined() || options.is_null() {
-        return Ok(None);
-    }
-    if !options.is_object() {
-        return Err(args::fail("options", "not-an-object", "options must be an object", &[]));
-    }
-    let v = js_sys::Reflect::get(options, &JsValue::from_str(key)).unwrap_or(JsValue::UNDEFINED);
-    if v.is_undefined() {
-        return Ok(None);
-    }
-    let name = format!("options.{key}");
-    let x = v.as_f64().ok_or_else(|| args::fail(&name, "not-a-number", format!("{name} must be a number"), &[]))?;
-    args::number(&name, x).map(Some)
-}
-
 fn vec3s(v: &[f64]) -> Vec<DVec3> {
     v.chunks_exact(3).map(|c| DVec3::new(c[0], c[1], c[2])).collect()
 }
@@ -143,7 +126,7 @@ impl Skeleton {
             };
             args::vector("options.axis", &v)
         };
-        let num = |k: &str, default: f64| option(&options, k).map(|v| v.unwrap_or(default));
+        let num = |k: &str, default: f64| args::option(&options, k).map(|v| v.unwrap_or(default));
         let pi = std::f64::consts::PI;
         let limit = match kind {
             "free" => JointLimit::Free,
@@ -210,13 +193,13 @@ impl Skeleton {
         let goals: Vec<IkGoal> =
             effectors.iter().zip(vec3s(&t)).map(|(&e, target)| IkGoal { effector: e, target }).collect();
         let d = IkOptions::default();
-        let iterations = option(&options, "maxIterations")?.map_or(Ok(d.max_iterations as f64), |v| {
+        let iterations = args::option(&options, "maxIterations")?.map_or(Ok(d.max_iterations as f64), |v| {
             args::in_range("options.maxIterations", v, 0.0, ik::MAX_ITERATIONS as f64)
         })?;
         let opts = IkOptions {
             max_iterations: iterations as usize,
-            tolerance: option(&options, "tolerance")?.unwrap_or(d.tolerance),
-            damping: option(&options, "damping")?.unwrap_or(d.damping),
+            tolerance: args::option(&options, "tolerance")?.unwrap_or(d.tolerance),
+            damping: args::option(&options, "damping")?.unwrap_or(d.damping),
         };
         let report = ik::solve(&mut self.inner, method, &goals, &opts).map_err(|e| {
             let arg = match &e {

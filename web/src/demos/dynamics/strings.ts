@@ -2,7 +2,7 @@ import { strings } from '../../app/strings';
 
 export const S = strings(
   {
-    lead: 'Dynamika (slajd 3): ruch z sił. Dynamika prosta — dane momenty sił w stawach, szukany ruch: θ̈ = M(θ)⁻¹(τ − b(θ, θ̇)), całkowane krok po kroku. Dynamika odwrotna — dany ruch, szukane momenty, które go wywołają: τ = M(θ)θ̈ + b(θ, θ̇). Tu wahadło albo ramię z dwóch prętów w płaszczyźnie pionowej; w trybie odwrotnym ruch to łagodny start i stop z krzywej Hermite’a (slajd 4), a wyliczone momenty trafiają z powrotem do dynamiki prostej.',
+    lead: 'Dynamika (slajd 3): ruch z sił. Dynamika prosta — dane momenty sił w stawach, szukany ruch: θ̈ = M(θ)⁻¹(τ − b(θ, θ̇)), całkowane krok po kroku. Dynamika odwrotna — dany ruch, szukane momenty, które go wywołają: τ = M(θ)θ̈ + b(θ, θ̇). Tu wahadło albo ramię z dwóch prętów w płaszczyźnie pionowej; w trybie odwrotnym ruch to łagodne ruszenie i zatrzymanie z krzywej Hermite’a (slajd 4), a wyliczone momenty trafiają z powrotem do dynamiki prostej.',
     setup: 'Układ',
     mode: 'Tryb',
     forward: 'dynamika prosta: momenty → ruch',
@@ -11,9 +11,9 @@ export const S = strings(
     pendulum: 'wahadło (jeden pręt)',
     arm: 'ramię (dwa pręty)',
     rods: 'Pręty jednorodne: 2 kg i 1 m, 1 kg i 0,8 m; g = 9,81 m/s².',
-    startGroup: 'Start (w spoczynku)',
-    start1: 'θ₁ na starcie',
-    start2: 'θ₂ na starcie',
+    startGroup: 'Położenie początkowe (w spoczynku)',
+    start1: 'θ₁ na początku',
+    start2: 'θ₂ na początku',
     torqueGroup: 'Stałe momenty sił',
     torque1: 'τ₁',
     torque2: 'τ₂',
@@ -38,7 +38,7 @@ export const S = strings(
     caption: 'Pręty rysowane jak kości; osie x i y świata wyznaczają płaszczyznę ruchu. Kąt θ₁ mierzony od osi x przeciwnie do ruchu wskazówek zegara, θ₂ względem pierwszego pręta. W trybie odwrotnym fioletowe linie to ruch zadany, pręty — ruch odtworzony z wyliczonych momentów.',
     plotAngles: 'Kąty stawów w czasie (°): linie ciągłe — ruch, przerywane — ruch zadany (w trybie odwrotnym).',
     plotAnglesLabel: 'Wykres kątów stawów w czasie',
-    plotTorques: 'Momenty sił w stawach (N·m): w trybie odwrotnym to wynik dynamiki odwrotnej; skok na początku i końcu, bo kubiczny start z miejsca ma nieciągłe przyspieszenie.',
+    plotTorques: 'Momenty sił w stawach (N·m): w trybie odwrotnym to wynik dynamiki odwrotnej; skok na początku i końcu, bo ruszenie z miejsca po krzywej trzeciego stopnia ma nieciągłe przyspieszenie.',
     plotTorquesLabel: 'Wykres momentów sił w czasie',
     plotEnergy: 'Energia: zmiana E − E₀ (niebieska) i praca stałych momentów τ·(θ − θ₀) (pomarańczowa, przerywana). Są równe — co do błędu metody Rungego–Kutty 4. rzędu.',
     plotEnergyLabel: 'Wykres energii i pracy w czasie',
@@ -49,7 +49,7 @@ export const S = strings(
     formulas: 'Wzory',
     eom: 'Równania ruchu (M — macierz mas, b — siły Coriolisa, odśrodkowe i ciężkości):',
     twoLink: 'Dla dwóch prętów (masy m, długości l, środki mas c, momenty bezwładności I):',
-    ease: 'Ruch zadany w trybie odwrotnym: łagodny start i stop z krzywej Hermite’a (slajd 4) od θ_A do θ_B, s = t/T:',
+    ease: 'Ruch zadany w trybie odwrotnym: łagodne ruszenie i zatrzymanie z krzywej Hermite’a (slajd 4) od θ_A do θ_B, s = t/T:',
     numerics: 'Dynamika odwrotna rekurencyjnym algorytmem Newtona–Eulera; dynamika prosta przez rozkład Cholesky’ego macierzy M i metodę Rungego–Kutty 4. rzędu z krokiem 1 ms (w trybie odwrotnym T/1000).',
   },
   {

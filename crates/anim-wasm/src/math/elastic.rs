@@ -1,0 +1,219 @@
+//! `MassSpring`: a cloth or a jelly cube of point masses and springs (anim-core's `elastic`).
+
+use crate::args::option;
+use crate::args::{self, NumberArray};
+use anim_core::elastic::{self, Integrator, Material, SpringSystem, Stepped};
+use anim_core::{AnimError, ErrorParam};
+use wasm_bindgen::prelude::*;
+
+const INTEGRATORS: [&str; 3] = ["explicit-euler", "semi-implicit-euler", "verlet"];
+/// The most steps one `step` call takes.
+const MAX_STEPS: f64 = 100_000.0;
+
+fn integrator(name: &str) -> Integrator {
+    match name {
+        "explicit-euler" => Integrator::ExplicitEuler,
+        "semi-implicit-euler" => Integrator::SemiImplicitEuler,
+        _ => Integrator::Verlet,
+    }
+}
+
+fn err(e: AnimError) -> JsValue {
+    let name: &str = match &e {
+        AnimError::OutOfRange { name, .. } => name,
+        _ => "options",
+    };
+    let name = match name {
+        "stiffness" | "damping" | "drag" | "gravity" | "ground" => format!("options.{name}"),
+        other => other.to_string(),
+    };
+    args::core_error(&name, e)
+}
+
+/// `options` over `base`: `{ stiffness: number | [structural, shear, bend], damping, drag, gravity, ground }`
+/// (`ground: null` for none).
+fn material(options: &JsValue, base: Material) -> Result<Material, JsValue> {
+    let mut m = base;
+    if options.is_object() {
+        let stiffness = js_sys::Reflect::get(options, &JsValue::from_str("stiffness")).unwrap_or(JsValue::UNDEFINED);
+        if let Some(k) = stiffness.as_f64() {
+            m.stiffness = [k, 0.5 * k, 0.1 * k];
+        } else if !stiffness.is_undefined() {
+            let k = args::numbers("options.stiffness", &stiffness, 3)?;
+            m.stiffness = [k[0], k[1], k[2]];
+        }
+        let ground = js_sys::Reflect::get(options, &JsValue::from_str("ground")).unwrap_or(JsValue::UNDEFINED);
+        if ground.is_null() {
+            m.ground = None;
+        } else if let Some(g) = option(options, "ground")? {
+            m.ground = Some(g);
+        }
+    }
+    if let Some(v) = option(options, "damping")? {
+        m.damping = v;
+    }
+    if let Some(v) = option(options, "drag")? {
+        m.drag = v;
+    }
+    if let Some(v) = option(options, "gravity")? {
+        m.gravity = v;
+    }
+    Ok(m)
+}
+
+/// An elastic object (slide 2) as point masses and springs — structural, shear and bending, damped — under
+/// gravity above a ground, integrated by `"explicit-euler"` (energy ×(1 + ω²Δt²) a step: it blows up),
+/// `"semi-implicit-euler"` or `"verlet"` (symplectic: stable while ωΔt < 2). A step that would blow up is
+/// not taken (`step` says how many were). Positions in metres, y up.
+#[wasm_bindgen]
+pub struct MassSpring {
+    inner: SpringSystem,
+    /// The grid side of a cloth (its surface), or 0 for a jelly.
+    grid: usize,
+    scratch: Vec<f32>,
+}
+
+#[wasm_bindgen]
+impl MassSpring {
+    /// A cloth of `n × n` points (2–128), side `size` m, total `mass` kg, starting flat at height `top` with
+    /// the two corners of its first edge pinned; `options` as in `setMaterial`.
+    pub fn cloth(
+        n: f64,
+        size: f64,
+        mass: f64,
+        top: f64,
+        #[wasm_bindgen(unchecked_param_type = "'explicit-euler' | 'semi-implicit-euler' | 'verlet'")]
+        integrator_name: JsValue,
+        #[wasm_bindgen(
+            unchecked_param_type = "{ stiffness?: number | ArrayLike<number>; damping?: number; drag?: number; gravity?: number; ground?: number | null }"
+        )]
+        options: JsValue,
+    ) -> Result<MassSpring, JsValue> {
+        let n = count("n", n, 2.0, 128.0)?;
+        let chosen = args::choice("integrator", &integrator_name, &INTEGRATORS)?;
+        let m = material(&options, Material::default())?;
+        let (size, mass, top) = (args::number("size", size)?, args::number("mass", mass)?, args::number("top", top)?);
+        let inner = SpringSystem::cloth(n, size, mass, top, m, integrator(chosen)).map_err(err)?;
+        Ok(MassSpring { inner, grid: n, scratch: Vec::new() })
+    }
+
+    /// A jelly cube of `n³` points (2–16), edge `size` m, total `mass` kg, its bottom at height `bottom`.
+    pub fn jelly(
+        n: f64,
+        size: f64,
+        mass: f64,
+        bottom: f64,
+        #[wasm_bindgen(unchecked_param_type = "'explicit-euler' | 'semi-implicit-euler' | 'verlet'")]
+        integrator_name: JsValue,
+        #[wasm_bindgen(
+            unchecked_param_type = "{ stiffness?: number | ArrayLike<number>; damping?: number; drag?: number; gravity?: number; ground?: number | null }"
+        )]
+        options: JsValue,
+    ) -> Result<MassSpring, JsValue> {
+        let n = count("n", n, 2.0, 16.0)?;
+        let chosen = args::choice("integrator", &integrator_name, &INTEGRATORS)?;
+        let m = material(&options, Material::default())?;
+        let (size, mass, bottom) =
+            (args::number("size", size)?, args::number("mass", mass)?, args::number("bottom", bottom)?);
+        let inner = SpringSystem::jelly(n, size, mass, bottom, m, integrator(chosen)).map_err(err)?;
+        Ok(MassSpring { inner, grid: 0, scratch: Vec::new() })
+    }
+
+    /// How many points.
+    #[wasm_bindgen(getter, js_name = pointCount)]
+    pub fn point_count(&self) -> usize {
+        self.inner.len()
+    }
+
+    /// Changes the material from the next step: `{ stiffness: k | [structural, shear, bend] (N/m; one number
+    /// gives k, k/2, k/10), damping (N·s/m along each spring), drag (N·s/m per point), gravity (m/s²),
+    /// ground (m, or null) }`; what is left out stays.
+    #[wasm_bindgen(js_name = setMaterial)]
+    pub fn set_material(
+        &mut self,
+        #[wasm_bindgen(
+            unchecked_param_type = "{ stiffness?: number | ArrayLike<number>; damping?: number; drag?: number; gravity?: number; ground?: number | null }"
+        )]
+        options: JsValue,
+    ) -> Result<(), JsValue> {
+        let m = material(&options, self.inner.material())?;
+        self.inner.set_material(m).map_err(err)
+    }
+
+    /// `steps` steps of `dt` seconds (in `(0, 0.1]`). Returns how many it took: fewer when the next would
+    /// have blown up (the state is then the one before it).
+    pub fn step(&mut self, dt: f64, steps: f64) -> Result<u32, JsValue> {
+        let dt = args::number("dt", dt)?;
+        let steps = count("steps", steps, 1.0, MAX_STEPS)?;
+        for k in 0..steps {
+            if self.inner.step(dt).map_err(err)? == Stepped::Diverged {
+                return Ok(k as u32);
+            }
+        }
+        Ok(steps as u32)
+    }
+
+    /// Holds point `i` at `at` (`[x, y, z]`: a dragged point), or lets it go (`null`).
+    pub fn pin(&mut self, i: f64, at: Option<NumberArray>) -> Result<(), JsValue> {
+        let i = count("i", i, 0.0, (self.inner.len() - 1) as f64)?;
+        let at = at.map(|a| args::vector("at", &a)).transpose()?;
+        self.inner.pin(i, at).map_err(err)
+    }
+
+    /// Whether point `i` is held.
+    #[wasm_bindgen(js_name = isPinned)]
+    pub fn is_pinned(&self, i: f64) -> bool {
+        i >= 0.0 && i.fract() == 0.0 && self.inner.is_pinned(i as usize)
+    }
+
+    /// The positions, 3 `f32` per point (what the GPU draws).
+    pub fn positions(&mut self) -> Vec<f32> {
+        self.inner.positions_f32(&mut self.scratch);
+        self.scratch.clone()
+    }
+
+    /// The springs' ends, 2 point indices per spring.
+    pub fn springs(&self) -> Vec<u32> {
+        self.inner.springs().iter().flat_map(|s| [s.a, s.b]).collect()
+    }
+
+    /// Each spring's family: 0 structural, 1 shear, 2 bending.
+    #[wasm_bindgen(js_name = springKinds)]
+    pub fn spring_kinds(&self) -> Vec<u8> {
+        self.inner.springs().iter().map(|s| s.kind as u8).collect()
+    }
+
+    /// `[kinetic, spring, gravity]` energy (J; gravity's zero at y = 0).
+    pub fn energy(&self) -> Vec<f64> {
+        let (k, s, g) = self.inner.energy();
+        vec![k, s, g]
+    }
+
+    /// A cloth's surface for the renderer's `setSurface`: two triangles a cell, per-vertex normals, in
+    /// `color` (linear RGB); empty for a jelly.
+    pub fn surface(&mut self, color: NumberArray) -> Result<Vec<f32>, JsValue> {
+        let c = args::numbers("color", &color, 3)?;
+        let mut out = std::mem::take(&mut self.scratch);
+        self.inner.grid_surface_f32(self.grid, [c[0] as f32, c[1] as f32, c[2] as f32], &mut out);
+        let result = out.clone();
+        self.scratch = out;
+        Ok(result)
+    }
+}
+
+/// A whole number in `[lo, hi]`.
+fn count(name: &str, v: f64, lo: f64, hi: f64) -> Result<usize, JsValue> {
+    let v = args::in_range(name, v, lo, hi)?;
+    if v.fract() != 0.0 {
+        return Err(args::fail(
+            name,
+            "not-an-integer",
+            format!("{name} must be a whole number, got {v}"),
+            &[("value", ErrorParam::Number(v))],
+        ));
+    }
+    Ok(v as usize)
+}
+
+// The points a system may have, for the docs of `cloth` and `jelly`.
+const _: () = assert!(elastic::MAX_POINTS >= 128 * 128);
