@@ -30,7 +30,7 @@ export const OUTLINE: readonly OutlineSlide[] = [
       { pl: 'System cząstek (dym, płyn, tłum)', en: 'Particle systems (smoke, fluid, crowd)', demos: [] },
       { pl: 'Bryła sztywna (rigid body): jej orientacja', en: 'Rigid body: its orientation', demos: ['orientation', 'ypr', 'euler-troubles', 'quaternions', 'quat-matrix', 'rigid-body'] },
       { pl: 'Przegubowa bryła sztywna (articulated rigid body)', en: 'Articulated rigid body', demos: ['kinematics'] },
-      { pl: 'Obiekty elastyczne', en: 'Elastic objects', demos: [] },
+      { pl: 'Obiekty elastyczne', en: 'Elastic objects', demos: ['elastic'] },
       { pl: 'Zmiana punktu widokowego kamery (camera viewpoint)', en: 'Camera viewpoint', demos: ['follow', 'orientation'] },
       { pl: 'Inne: oświetlenie, chmury itd.', en: 'Others: lighting, clouds, etc.', demos: [] },
     ],

@@ -91,6 +91,17 @@ export function readout(rows: [label: string | Node, key: string, value: string 
  * the loop's length changes while it plays: a clip loaded, a speed chosen); a length of 0 holds it at 0.
  */
 export function player(ctx: DemoContext, seconds: number | (() => number), get: () => number, set: (t: number) => void): HTMLButtonElement {
+  return ticker(ctx, (dt) => {
+    const length = typeof seconds === 'number' ? seconds : seconds();
+    set(length > 0 ? (get() + dt / length) % 1 : 0);
+  });
+}
+
+/**
+ * Play/pause that calls `frame(dt)` on every animation frame while playing, `dt` the seconds since the
+ * last one (0 on the first): for a live simulation. Nothing plays until the button is pressed.
+ */
+export function ticker(ctx: DemoContext, frame: (dt: number) => void): HTMLButtonElement {
   let playing = false;
   let last = 0;
   const L = (k: StringKey) => tr(ctx.page.lang, k);
@@ -105,8 +116,7 @@ export function player(ctx: DemoContext, seconds: number | (() => number), get: 
     if (!playing || !b.isConnected) return;
     const dt = last ? (now - last) / 1000 : 0;
     last = now;
-    const length = typeof seconds === 'number' ? seconds : seconds();
-    set(length > 0 ? (get() + dt / length) % 1 : 0);
+    frame(dt);
     requestAnimationFrame(tick);
   }
   return b;

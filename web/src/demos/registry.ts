@@ -13,6 +13,7 @@ export const DEMOS: readonly DemoInfo[] = [
   { id: 'slerp', title: 'demoSlerp', card: 'demoSlerpCard', slides: '18', load: () => import('./slerp/index') },
   { id: 'mocap', title: 'demoMocap', card: 'demoMocapCard', slides: '1, 12', load: () => import('./mocap/index') },
   { id: 'rigid-body', title: 'demoRigid', card: 'demoRigidCard', slides: '2, 13–18', load: () => import('./rigid-body/index') },
+  { id: 'elastic', title: 'demoElastic', card: 'demoElasticCard', slides: '2', load: () => import('./elastic/index') },
   { id: 'dynamics', title: 'demoDynamics', card: 'demoDynamicsCard', slides: '3, 4', load: () => import('./dynamics/index') },
   { id: 'kinematics', title: 'demoKinematics', card: 'demoKinematicsCard', slides: '2–3', load: () => import('./kinematics/index') },
   { id: 'keyframes', title: 'demoKeyframes', card: 'demoKeyframesCard', slides: '1, 4–5, 18', load: () => import('./keyframes/index') },

@@ -116,6 +116,11 @@ export class View3D {
     return this.framesPresented;
   }
 
+  /** For the drag tests: where the draggable handles are now (world coordinates). */
+  handlePointsForTests(): readonly (readonly number[])[] {
+    return this.opts.handles?.points() ?? [];
+  }
+
   clientPointForTests(p: readonly number[]): { x: number; y: number } | null {
     if (!this.renderer || !this.canvas) return null;
     const rect = this.canvas.getBoundingClientRect();
