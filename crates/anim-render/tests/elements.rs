@@ -167,6 +167,30 @@ fn element_rigid_bricks() {
     render("element-rigid-bricks", &bodies(&list), &polylines(&lines), Some(camera), true);
 }
 
+/// A cloth from anim-core's mass–spring system 0.6 s into its fall from two pinned corners (Verlet),
+/// drawn as the renderer's surface: lit by its per-vertex normals, its underside in shade.
+#[test]
+fn element_cloth_surface() {
+    use anim_core::elastic::{Integrator, Material, SpringSystem};
+    let mut cloth = SpringSystem::cloth(16, 1.5, 0.5, 1.0, Material::default(), Integrator::Verlet).unwrap();
+    for _ in 0..600 {
+        assert_eq!(cloth.step(1e-3).unwrap(), anim_core::elastic::Stepped::Ok);
+    }
+    let mut surface = Vec::new();
+    cloth.grid_surface_f32(16, [0.75, 0.3, 0.2], &mut surface);
+    let gpu = gpu();
+    let mut r = new_renderer(&gpu, W, H);
+    r.set_surface(&surface).unwrap();
+    r.set_camera(OrbitCamera { distance: 6.0, elevation: 0.35, ..OrbitCamera::default() });
+    let px = render_rgba(&gpu, &mut r, W, H);
+    assert!(non_background_fraction(&px) > 0.05, "the cloth is missing");
+    assert_matches_reference(&gpu, "element-cloth", &px, W, H, TOL);
+    // A surface that is not whole triangles is refused and the last one kept.
+    assert!(r.set_surface(&surface[..surface.len() - 1]).is_err());
+    let again = render_rgba(&gpu, &mut r, W, H);
+    assert_eq!(px, again);
+}
+
 /// Onion skin: ghost copies at sampled times along a slerp, and the trail of the nose.
 #[test]
 fn element_ghosts_and_trail() {
