@@ -3,7 +3,7 @@
 //! Lifshitz §37, elliptic functions) of the Dzhanibekov flip. Edge tests are named after their edge.
 
 mod common;
-use anim_core::rigid::{Integrator, RigidBody, Stepped, cuboid_inertia, torque_free_period};
+use anim_core::rigid::{Ground, Integrator, RigidBody, Stepped, cuboid_inertia, torque_free_period};
 use anim_core::{AnimError, DQuat, DVec3};
 
 common::browser!();
@@ -46,6 +46,29 @@ fn run_with(b: &mut RigidBody, dt: f64, steps: usize, torque: DVec3) {
     for _ in 0..steps {
         assert_eq!(b.step(dt, DVec3::ZERO, torque).unwrap(), Stepped::Ok);
     }
+}
+
+const HALF: DVec3 = DVec3::new(0.5, 1.0, 1.5);
+const G: DVec3 = DVec3::new(0.0, -9.81, 0.0);
+
+/// Steps the racket under gravity with ground contact for `seconds`; the deepest any corner went below the
+/// ground (m), and the largest kinetic energy after `settle_after` seconds.
+fn drop_box(b: &mut RigidBody, ground: Ground, dt: f64, seconds: f64) -> f64 {
+    let mut deepest = 0.0f64;
+    for _ in 0..(seconds / dt).round() as usize {
+        assert_eq!(b.step(dt, G * b.mass(), DVec3::ZERO).unwrap(), Stepped::Ok);
+        let r = b.matrix();
+        for c in 0..8 {
+            let local = DVec3::new(
+                if c & 1 == 0 { -HALF.x } else { HALF.x },
+                if c & 2 == 0 { -HALF.y } else { HALF.y },
+                if c & 4 == 0 { -HALF.z } else { HALF.z },
+            );
+            deepest = deepest.max(ground.height - (b.position() + r * local).y);
+        }
+        b.collide_with_ground(HALF, ground).unwrap();
+    }
+    deepest
 }
 
 common::tests! {
@@ -273,5 +296,62 @@ common::tests! {
     fn a_thin_plate_meets_the_triangle_inequality_with_equality() {
         let i = cuboid_inertia(2.0, DVec3::new(1.0, 3.0, 1e-9)).unwrap();
         assert!(RigidBody::new(2.0, i, RENORM).is_ok(), "{i}");
+    }
+
+    fn a_box_dropped_flat_bounces_back_with_the_restitution() {
+        // Falling on its largest face (the y half-extent is 1, so the bottom is at y − 1), from 2 m up.
+        let mut b = racket(Integrator::ExponentialMap);
+        b.set_state(DVec3::new(0.0, 3.0, 0.0), DQuat::IDENTITY, DVec3::ZERO, DVec3::ZERO).unwrap();
+        let ground = Ground { height: 0.0, restitution: 0.5, friction: 0.5 };
+        let dt = 1e-3;
+        let mut before = 0.0;
+        for _ in 0..2000 {
+            let v = b.velocity().y;
+            assert_eq!(b.step(dt, G * b.mass(), DVec3::ZERO).unwrap(), Stepped::Ok);
+            let vy = b.velocity().y;
+            if b.collide_with_ground(HALF, ground).unwrap() > 0 {
+                before = vy.min(v);
+                break;
+            }
+        }
+        assert!(before < -5.0, "it fell: {before}");
+        // Sequential impulses over the four touching corners converge geometrically: 1e-5 after 32 passes.
+        common::close(b.velocity().y, -0.5 * before, 1e-4 * before.abs());
+        assert!(b.angular_velocity().length() < 1e-3, "a flat landing does not spin it: {}", b.angular_velocity());
+    }
+
+    fn a_tumbling_box_lands_and_comes_to_rest_on_a_face() {
+        let mut b = racket(Integrator::ExponentialMap);
+        b.set_state(DVec3::new(0.0, 4.0, 0.0), DQuat::from_euler(glam::EulerRot::XYZ, 0.4, 0.3, 0.2), DVec3::new(1.0, 0.0, 0.0), DVec3::new(2.0, 1.0, 3.0)).unwrap();
+        let ground = Ground { height: 0.0, restitution: 0.3, friction: 0.6 };
+        let deepest = drop_box(&mut b, ground, 1e-3, 6.0);
+        assert!(deepest < 0.03, "a corner went {deepest} m into the ground");
+        assert!(b.kinetic_energy() < 1e-4, "still moving: E = {}", b.kinetic_energy());
+        // At rest on a face: the centre is one of the half-extents above the ground.
+        let y = b.position().y;
+        assert!([0.5, 1.0, 1.5].iter().any(|h| (y - h).abs() < 0.01), "resting with its centre at {y}");
+    }
+
+    fn with_full_restitution_and_no_friction_a_flat_drop_keeps_its_energy() {
+        let mut b = racket(Integrator::ExponentialMap);
+        b.set_state(DVec3::new(0.0, 3.0, 0.0), DQuat::IDENTITY, DVec3::ZERO, DVec3::ZERO).unwrap();
+        let total = |b: &RigidBody| b.kinetic_energy() - b.mass() * G.y * b.position().y;
+        let e0 = total(&b);
+        let _ = drop_box(&mut b, Ground { height: 0.0, restitution: 1.0, friction: 0.0 }, 1e-4, 1.2);
+        assert!((total(&b) / e0 - 1.0).abs() < 0.01, "{} vs {e0}", total(&b));
+    }
+
+    fn ground_arguments_are_named() {
+        let mut b = racket(RENORM);
+        let ok = Ground { height: 0.0, restitution: 0.5, friction: 0.5 };
+        let name = |e: AnimError| match e {
+            AnimError::OutOfRange { name, .. } => name,
+            other => panic!("{other:?}"),
+        };
+        assert_eq!(name(b.collide_with_ground(DVec3::new(0.0, 1.0, 1.0), ok).unwrap_err()), "half.x");
+        assert_eq!(name(b.collide_with_ground(HALF, Ground { restitution: 1.5, ..ok }).unwrap_err()), "restitution");
+        assert_eq!(name(b.collide_with_ground(HALF, Ground { friction: -1.0, ..ok }).unwrap_err()), "friction");
+        assert_eq!(name(b.collide_with_ground(HALF, Ground { height: f64::NAN, ..ok }).unwrap_err()), "height");
+        assert_eq!(b.collide_with_ground(HALF, Ground { height: -10.0, ..ok }).unwrap(), 0, "far above the ground");
     }
 }

@@ -6,7 +6,7 @@
 //! the same motion, which must agree better as Δt shrinks).
 #![cfg(not(target_arch = "wasm32"))]
 
-use anim_core::rigid::{Integrator, RigidBody, Stepped, cuboid_inertia};
+use anim_core::rigid::{Ground, Integrator, RigidBody, Stepped, cuboid_inertia};
 use anim_core::{DQuat, DVec3};
 use rapier3d_f64::prelude as rp;
 
@@ -133,4 +133,56 @@ fn tumbling_box_agrees_as_the_step_shrinks() {
         assert!(gaps[2] < bound, "{gaps:?}");
         assert!(gaps[0] > 1.6 * gaps[1] && gaps[1] > 1.6 * gaps[2], "the gap shrinks with Δt: {gaps:?}");
     }
+}
+
+#[test]
+fn a_tilted_box_dropped_on_the_ground_comes_to_rest_on_the_same_face_as_in_rapier() {
+    // Dropped from 1.5 m, tilted 20° about x and 10° about z, no bounce, friction 0.6; 4 s at 1/120 s.
+    // Both must rest on the same face (the same body axis up) at the same height, to rapier's contact
+    // softness (it lets a resting box sink by a few millimetres).
+    let dt = 1.0 / 120.0;
+    let tilt = DQuat::from_euler(glam::EulerRot::XYZ, 20f64.to_radians(), 0.0, 10f64.to_radians());
+    let start = DVec3::new(0.0, 1.5 + SIZE.y / 2.0, 0.0);
+    let mut world = rp::PhysicsWorld { gravity: rp::Vector::new(0.0, -9.81, 0.0), ..Default::default() };
+    world.integration_parameters.dt = dt;
+    world.insert(
+        rp::RigidBodyBuilder::fixed().translation(rp::Vector::new(0.0, -0.5, 0.0)),
+        rp::ColliderBuilder::cuboid(20.0, 0.5, 20.0).friction(0.6).restitution(0.0),
+    );
+    let (handle, _) = world.insert(
+        rp::RigidBodyBuilder::dynamic().translation(v(start)).rotation(v(tilt.to_scaled_axis())).can_sleep(false),
+        rp::ColliderBuilder::cuboid(SIZE.x / 2.0, SIZE.y / 2.0, SIZE.z / 2.0)
+            .density(1.0)
+            .friction(0.6)
+            .restitution(0.0),
+    );
+    let mut b = RigidBody::new(MASS, cuboid_inertia(MASS, SIZE).unwrap(), Integrator::ExponentialMap).unwrap();
+    b.set_state(start, tilt, DVec3::ZERO, DVec3::ZERO).unwrap();
+    let ground = Ground { height: 0.0, restitution: 0.0, friction: 0.6 };
+    for _ in 0..480 {
+        world.step();
+        assert_eq!(b.step(dt, DVec3::new(0.0, -9.81 * MASS, 0.0), DVec3::ZERO).unwrap(), Stepped::Ok);
+        b.collide_with_ground(SIZE / 2.0, ground).unwrap();
+    }
+    let rb = &world.bodies[handle];
+    let r_q = {
+        let r = rb.rotation();
+        DQuat::from_xyzw(r.x, r.y, r.z, r.w)
+    };
+    let up = |q: DQuat| [DVec3::X, DVec3::Y, DVec3::Z].map(|a| (q * a).y.abs());
+    let (ours_up, theirs_up) = (up(b.orientation()), up(r_q));
+    let axis = |u: [f64; 3]| (0..3).max_by(|&i, &j| u[i].total_cmp(&u[j])).unwrap();
+    eprintln!(
+        "resting: ours y = {:.4} up axis {} ({:?}), rapier y = {:.4} up axis {} ({:?})",
+        b.position().y,
+        axis(ours_up),
+        ours_up,
+        rb.translation().y,
+        axis(theirs_up),
+        theirs_up
+    );
+    assert_eq!(axis(ours_up), axis(theirs_up), "a different face down");
+    assert!(ours_up[axis(ours_up)] > 0.999 && theirs_up[axis(theirs_up)] > 0.999, "both flat on a face");
+    assert!((b.position().y - rb.translation().y).abs() < 0.01, "{} vs {}", b.position().y, rb.translation().y);
+    assert!(b.kinetic_energy() < 1e-4);
 }
