@@ -476,6 +476,27 @@ impl SpringSystem {
         }
     }
 
+    /// The mass of each point (kg).
+    #[must_use]
+    pub fn point_mass(&self) -> f64 {
+        self.mass
+    }
+
+    /// An upper bound of the fastest vibration's angular frequency (rad/s): `√(2 max_i Σ_j k_ij / m)`, the
+    /// Gershgorin bound of the stiffness matrix (each spring's 3 × 3 block `k d̂ d̂ᵀ` has norm `k`, and a
+    /// row of blocks sums to at most twice a point's total stiffness). The symplectic integrators are
+    /// stable for `ω Δt < 2` (without damping), so this bound times `Δt` below 2 is enough.
+    #[must_use]
+    pub fn frequency_bound(&self) -> f64 {
+        let mut total = vec![0.0; self.len()];
+        for s in &self.springs {
+            let k = self.material.stiffness[s.kind as usize];
+            total[s.a as usize] += k;
+            total[s.b as usize] += k;
+        }
+        (2.0 * total.iter().fold(0.0f64, |a, &b| a.max(b)) / self.mass).sqrt()
+    }
+
     /// `(kinetic, spring, gravity)` energy (J; gravity's zero at y = 0).
     #[must_use]
     pub fn energy(&self) -> (f64, f64, f64) {

@@ -213,4 +213,15 @@ common::tests! {
         let coincident = Spring { a: 0, b: 1, rest: 0.0, kind: SpringKind::Bend };
         assert_eq!(name(SpringSystem::new(&[DVec3::ZERO, DVec3::X], 1.0, &[coincident], m, Integrator::Verlet).unwrap_err()), "springs");
     }
+
+    fn the_frequency_bound_is_above_the_oscillators_frequency_and_within_twice_it() {
+        // One spring to a pinned point: ω = √(k/m) = 10; the bound is √(2k/m) = 14.1.
+        let s = oscillator(100.0, 1.0, Integrator::Verlet);
+        let b = s.frequency_bound();
+        assert!((b - (200.0f64).sqrt()).abs() < 1e-12, "{b}");
+        // And the cloth that explicit Euler loses at 0.5 ms but the symplectic rules hold: bound·Δt < 2.
+        let cloth = SpringSystem::cloth(12, 1.0, 0.5, 1.0, Material { stiffness: [2000.0, 1000.0, 200.0], ..Material::default() }, Integrator::Verlet).unwrap();
+        assert!(cloth.frequency_bound() * 5e-4 < 2.0, "{}", cloth.frequency_bound() * 5e-4);
+        assert!((cloth.point_mass() - 0.5 / 144.0).abs() < 1e-15);
+    }
 }

@@ -14,7 +14,7 @@ export const DEMOS = {
   mocap: ['t', '2.3'],
   'rigid-body': ['t', '3'],
   dynamics: ['t', '2.5'],
-  elastic: ['k', '1200'],
+  elastic: ['body', 'jelly'],
 };
 
 /** Sets the control `name` to `value` (a select's option or an input's value), firing its events. */

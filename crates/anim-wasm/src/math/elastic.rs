@@ -183,6 +183,19 @@ impl MassSpring {
         self.inner.springs().iter().map(|s| s.kind as u8).collect()
     }
 
+    /// The mass of each point (kg).
+    #[wasm_bindgen(js_name = pointMass)]
+    pub fn point_mass(&self) -> f64 {
+        self.inner.point_mass()
+    }
+
+    /// An upper bound of the fastest vibration's angular frequency (rad/s), `√(2 max_i Σ_j k_ij / m)`: the
+    /// symplectic integrators are stable while it times `dt` stays below 2.
+    #[wasm_bindgen(js_name = frequencyBound)]
+    pub fn frequency_bound(&self) -> f64 {
+        self.inner.frequency_bound()
+    }
+
     /// `[kinetic, spring, gravity]` energy (J; gravity's zero at y = 0).
     pub fn energy(&self) -> Vec<f64> {
         let (k, s, g) = self.inner.energy();

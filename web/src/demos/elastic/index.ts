@@ -11,7 +11,7 @@ import { button, slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
 import { formula, math } from '../../ui/mathml';
 import { Plot } from '../../ui/plot';
-import { begin, fieldset, fmt, layout, plotCanvas, ticker, view3d } from '../kit';
+import { begin, fieldset, fmt, layout, plotCanvas, readout, ticker, view3d } from '../kit';
 import type { DemoContext } from '../types';
 import { CLOTH_N, HISTORY_SECONDS, INTEGRATORS, advance, clothHandles, start, total, type IntegratorName, type Sim } from './model';
 import { STEPS_MS, readState, writeState, type BodyKind } from './state';
@@ -58,6 +58,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
   });
   const plot = new Plot(plotCanvas(s('plotLabel')), undefined, ctx.page.lang);
   const table = h('div', { class: 'table-scroll' });
+  const numbers = h('div', {});
   const notice = h('p', { class: 'note', role: 'status', 'data-value': 'elastic-notice', hidden: true });
 
   function drawScene(): void {
@@ -121,10 +122,22 @@ export async function mount(ctx: DemoContext): Promise<void> {
     drawPlot();
   }
 
+  /** The step's numbers: a point's mass and the bound of ω·Δt that decides the symplectic rules' stability. */
+  function drawNumbers(): void {
+    const system = sims[0]!.system;
+    const bound = system.frequencyBound();
+    numbers.replaceChildren(readout([
+      [s('pointMass'), 'point-mass', `${fmt(1000 * system.pointMass(), 3)} g`],
+      [s('omegaBound'), 'omega-bound', `${fmt(bound, 0)} rad/s`],
+      [s('omegaDt'), 'omega-dt', fmt((bound * state.dt) / 1000, 3)],
+    ]));
+  }
+
   function restart(): void {
     for (const sim of sims) sim.system.free();
     sims = start(m, state);
     clock = 0;
+    drawNumbers();
     draw();
     ctx.setUrlState(writeState(state));
   }
@@ -153,7 +166,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
 
   layout(ctx, L('demoElastic'), s('lead'), [
     fieldset(s('body'), h('label', { class: 'row' }, s('body'), ' ', bodySel)),
-    fieldset(s('material'), stiffness.element, damping.element, h('label', { class: 'row' }, s('step'), ' ', dtSel)),
+    fieldset(s('material'), stiffness.element, damping.element, h('label', { class: 'row' }, s('step'), ' ', dtSel), numbers),
     fieldset(s('run'), h('div', { class: 'row' }, play, once, again), release),
     notice,
   ], [
@@ -169,6 +182,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
       h('p', { class: 'caption' }, s('semi-implicit-euler')), math(formula('v ← v + Δt a ,  x ← x + Δt v')),
       h('p', { class: 'caption' }, s('verlet')), math(formula('x ← 2x − x_{p} + Δt^2 a'))),
   ]);
+  drawNumbers();
   draw();
   ctx.setUrlState(writeState(state));
   await view;
