@@ -30,7 +30,7 @@ const VIEW = { width: 160, height: 120 };
 const BURST = 8;
 
 /** The demos with a player, and the control the player moves. */
-export const PLAYING = { slerp: 't', keyframes: 'time', follow: 'time', 'euler-troubles': 't', hermite: 'u', mocap: 't' };
+export const PLAYING = { slerp: 't', keyframes: 'time', follow: 'time', 'euler-troubles': 't', hermite: 'u', mocap: 't', 'rigid-body': 't', dynamics: 't' };
 
 /** Installs `window.__play(n)`: n frames as the player would make them; returns memory and frame times. */
 function installDriver(page, control) {
