@@ -90,6 +90,22 @@ test('a step that would diverge is not taken, and the count says so', () => {
   b.free();
 });
 
+test('with a floor the box lands and rests on it; the floor\'s arguments are named', () => {
+  const b = racket('exponential-map', [1, 2, 0.5]);
+  b.setGround(-3, 0.2, 0.8);
+  expect(b.step(1e-3, 5000, [0, -9.81 * 6, 0])).toBe(5000);
+  const y = b.position()[1]!;
+  expect([0.5, 1, 1.5].some((h) => Math.abs(y - (-3 + h)) < 0.01)).toBe(true);
+  expect(b.energy()).toBeLessThan(1e-3);
+  expect(thrown(() => b.setGround(0, 2)).argument).toBe('restitution');
+  expect(thrown(() => b.setGround(0, 0.5, -1)).argument).toBe('friction');
+  expect(thrown(() => b.setGround(Number.NaN)).argument).toBe('height');
+  b.setGround(null);
+  expect(b.step(1e-3, 100, [0, -9.81 * 6, 0])).toBe(100);
+  expect(b.position()[1]!).toBeLessThan(y);
+  b.free();
+});
+
 test('bad arguments throw an Error naming them, and change nothing', () => {
   expect(thrown(() => new m.RigidBody([1, 0, 1], 1, 'exponential-map')).argument).toBe('size');
   expect(thrown(() => new m.RigidBody([1, 1, 1], 0, 'exponential-map')).argument).toBe('mass');

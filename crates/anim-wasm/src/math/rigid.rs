@@ -1,7 +1,7 @@
 //! `RigidBody`: a box whose orientation is integrated three ways (anim-core's `rigid`).
 
 use crate::args::{self, NumberArray};
-use anim_core::rigid::{self, Integrator, Stepped};
+use anim_core::rigid::{self, Ground, Integrator, Stepped};
 use anim_core::{DVec3, ErrorParam};
 use wasm_bindgen::prelude::*;
 
@@ -37,6 +37,9 @@ fn optional_vector(name: &str, v: Option<NumberArray>) -> Result<DVec3, JsValue>
 #[wasm_bindgen]
 pub struct RigidBody {
     inner: rigid::RigidBody,
+    /// Half the box's edges, for the ground contact.
+    half: DVec3,
+    ground: Option<Ground>,
 }
 
 #[wasm_bindgen]
@@ -59,7 +62,7 @@ impl RigidBody {
             .map_err(|e| args::core_error(if mass > 0.0 { "size" } else { "mass" }, e))?;
         let inner =
             rigid::RigidBody::new(mass, inertia, integrator(chosen)).map_err(|e| args::core_error("size", e))?;
-        Ok(RigidBody { inner })
+        Ok(RigidBody { inner, half: size * 0.5, ground: None })
     }
 
     /// Sets position, orientation `[w, x, y, z]` (non-zero, normalised), linear and angular velocity (world
@@ -83,6 +86,28 @@ impl RigidBody {
             };
             args::core_error(name, e)
         })
+    }
+
+    /// A floor at `height` (m; `null` or left out: none) that every later step ends with: the box's corners
+    /// that reach it get impulses (sequential, accumulated per corner) with `restitution` in `[0, 1]`
+    /// (default 0.3; approaches under 0.2 m/s none) and Coulomb `friction` (default 0.6), and the box is
+    /// lifted out of it.
+    #[wasm_bindgen(js_name = setGround)]
+    pub fn set_ground(&mut self, height: Option<f64>, restitution: Option<f64>, friction: Option<f64>) -> Result<(), JsValue> {
+        let Some(h) = height else {
+            self.ground = None;
+            return Ok(());
+        };
+        let ground = Ground {
+            height: args::in_range("height", h, -1e12, 1e12)?,
+            restitution: args::in_range("restitution", restitution.unwrap_or(0.3), 0.0, 1.0)?,
+            friction: args::in_range("friction", friction.unwrap_or(0.6), 0.0, 10.0)?,
+        };
+        // Checked by a contact that finds nothing (the box far above), so the rules are anim-core's.
+        let mut probe = self.inner.clone();
+        probe.collide_with_ground(self.half, Ground { height: -1e12, ..ground }).map_err(|e| args::core_error("height", e))?;
+        self.ground = Some(ground);
+        Ok(())
     }
 
     /// Advances `steps` steps of `dt` seconds (in `(0, 1]`) under a constant world `force` at the centre of
@@ -116,6 +141,9 @@ impl RigidBody {
             match self.inner.step(dt, f, tau).map_err(|e| args::core_error(name(&e), e))? {
                 Stepped::Ok => {}
                 Stepped::Diverged => return Ok(n),
+            }
+            if let Some(g) = self.ground {
+                self.inner.collide_with_ground(self.half, g).map_err(|e| args::core_error("height", e))?;
             }
         }
         Ok(steps as u32)

@@ -58,21 +58,23 @@ export async function mount(ctx: DemoContext): Promise<void> {
   function drawScene(k: number): void {
     const scene = new SceneBuilder();
     runs.runs.forEach((r, i) => {
-      const x = (i - (INTEGRATORS.length - 1) / 2) * SPACING;
-      scene.body({ kind: 'brick', position: [x, 0, 0], rotation: r.orientation.subarray(4 * k, 4 * k + 4), tint: COLOR[r.integrator].rgb, tintAmount: 0.12, axes: 0.7 });
+      const p = r.position.subarray(3 * k, 3 * k + 3);
+      const x = (i - (INTEGRATORS.length - 1) / 2) * SPACING + p[0]!;
+      const [y, z] = [p[1]!, p[2]!];
+      scene.body({ kind: 'brick', position: [x, y, z], rotation: r.orientation.subarray(4 * k, 4 * k + 4), tint: COLOR[r.integrator].rgb, tintAmount: 0.12, axes: 0.7 });
       // The matrix as integrated, applied to the brick's corners (row-major: p = R c).
       const R = r.matrix.subarray(9 * k, 9 * k + 9);
       const corner = (c: number): [number, number, number] => {
         const v = [c & 1 ? SIZE[0] / 2 : -SIZE[0] / 2, c & 2 ? SIZE[1] / 2 : -SIZE[1] / 2, c & 4 ? SIZE[2] / 2 : -SIZE[2] / 2];
-        return [x + R[0]! * v[0]! + R[1]! * v[1]! + R[2]! * v[2]!, R[3]! * v[0]! + R[4]! * v[1]! + R[5]! * v[2]!, R[6]! * v[0]! + R[7]! * v[1]! + R[8]! * v[2]!];
+        return [x + R[0]! * v[0]! + R[1]! * v[1]! + R[2]! * v[2]!, y + R[3]! * v[0]! + R[4]! * v[1]! + R[5]! * v[2]!, z + R[6]! * v[0]! + R[7]! * v[1]! + R[8]! * v[2]!];
       };
       for (const [a, b] of EDGES) scene.segment(corner(a), corner(b), Colors.yellow);
       // ω at 0.25 m per rad/s; L at 0.9 m per unit of its starting length (the same length for every box).
       const w = r.omega.subarray(3 * k, 3 * k + 3);
       const l = r.momentum.subarray(3 * k, 3 * k + 3);
       const scale = 0.9 / (runs.momentum0 || 1);
-      scene.segment([x, 0, 0], [x + 0.25 * w[0]!, 0.25 * w[1]!, 0.25 * w[2]!], Colors.orange);
-      scene.segment([x, 0, 0], [x + scale * l[0]!, scale * l[1]!, scale * l[2]!], Colors.purple);
+      scene.segment([x, y, z], [x + 0.25 * w[0]!, y + 0.25 * w[1]!, z + 0.25 * w[2]!], Colors.orange);
+      scene.segment([x, y, z], [x + scale * l[0]!, y + scale * l[1]!, z + scale * l[2]!], Colors.purple);
     });
     void view.then((v) => v.setScene(scene.build()));
   }
@@ -160,6 +162,8 @@ export async function mount(ctx: DemoContext): Promise<void> {
   axisSel.addEventListener('change', () => { state.axis = axisSel.value as SpinAxis; rerun(); });
   const spin = slider({ label: s('spin'), name: 'spin', min: 0.5, max: 10, step: 0.1, value: state.spin, unit: 'rad/s', onInput: (v) => { state.spin = v; rerun(); } });
   const tilt = slider({ label: s('tilt'), name: 'tilt', min: 0, max: 30, step: 0.1, value: state.tilt, unit: '°', onInput: (v) => { state.tilt = v; rerun(); } });
+  const groundBox = h('input', { type: 'checkbox', name: 'ground', checked: state.ground });
+  groundBox.addEventListener('change', () => { state.ground = groundBox.checked; rerun(); });
   const dtSel = h('select', { name: 'dt', 'aria-label': s('step') }, ...STEPS_MS.map((v) => h('option', { value: String(v), selected: v === state.dt }, `${v} ms`)));
   dtSel.addEventListener('change', () => { state.dt = Number(dtSel.value); rerun(); });
   const timeSlider = slider({ label: s('time'), name: 't', min: 0, max: DURATION, step: 0.01, value: state.time, unit: 's', onInput: (v) => { state.time = v; show(); } });
@@ -171,7 +175,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
   const toStart = button(s('toStart'), () => { state.time = 0; timeSlider.set(0); show(); }, { class: 'small', 'data-action': 'to-start' });
 
   layout(ctx, L('demoRigid'), s('lead'), [
-    fieldset(s('start'), h('label', { class: 'row' }, s('axis'), ' ', axisSel), spin.element, tilt.element, h('label', { class: 'row' }, s('step'), ' ', dtSel)),
+    fieldset(s('start'), h('label', { class: 'row' }, s('axis'), ' ', axisSel), spin.element, tilt.element, h('label', { class: 'row' }, s('step'), ' ', dtSel), h('label', { class: 'row' }, groundBox, ' ', s('ground')), h('p', { class: 'caption' }, s('groundNote'))),
     fieldset(s('playback'), timeSlider.element, h('div', { class: 'row' }, play, toStart), values, periodOut),
     notice,
   ], [

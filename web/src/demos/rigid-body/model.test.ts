@@ -58,3 +58,18 @@ test('the start has the asked speed, tilted by the asked angle off its axis', ()
     expect(Math.acos(w[AXIS_INDEX[axis]]! / 3) * (180 / Math.PI)).toBeCloseTo(10, 10);
   }
 });
+
+test('with gravity and the floor the boxes fall, bounce and come to rest on it, with no closed-form period', () => {
+  const runs = simulate(m, { ...DEFAULT_STATE, ground: true, dt: 5 });
+  expect(runs.period).toBeNull();
+  const exp = byName(runs, 'exponential-map');
+  expect(exp.flips).toEqual([]);
+  const last = runs.times.length - 1;
+  const y = exp.position[3 * last + 1]!;
+  // Resting on a face: the centre one half-edge (0.25, 0.5 or 0.75 m) above the floor at −1.6 m.
+  expect([0.25, 0.5, 0.75].some((h) => Math.abs(y - (-1.6 + h)) < 0.02)).toBe(true);
+  expect(Math.min(...Array.from({ length: runs.times.length }, (_, k) => exp.position[3 * k + 1]!))).toBeGreaterThan(-1.6);
+  // Kinetic and potential energy: lost in the bounces, never gained.
+  expect(exp.energy[last]!).toBeLessThan(-0.1);
+  expect(Math.max(...Array.from(exp.energy))).toBeLessThan(1e-3);
+});

@@ -12,12 +12,18 @@ export const INTEGRATORS: readonly IntegratorName[] = ['matrix-euler', 'quaterni
 /** The box: edges 0.5, 1, 1.5 m along its x, y, z (the renderer's brick), 1 kg: I = (0.271, 0.208, 0.104) kg·m². */
 export const SIZE = [0.5, 1, 1.5] as const;
 export const MASS = 1;
+/** The floor's height (the renderer's grid) and the gravity of the ground mode. */
+export const FLOOR = -1.6;
+export const GRAVITY = 9.81;
+
 /** The body axis of each choice (0 x, 1 y, 2 z): moments in the ratio 13 : 10 : 5. */
 export const AXIS_INDEX: Record<SpinAxis, 0 | 1 | 2> = { largest: 0, intermediate: 1, smallest: 2 };
 
 /** One integrator's run. Per sample k: `orientation` 4 numbers (unit, w first), `matrix` 9 (row-major, as integrated). */
 export interface Run {
   integrator: IntegratorName;
+  /** The centre of mass, 3 numbers a sample. */
+  position: Float64Array;
   orientation: Float64Array;
   matrix: Float64Array;
   /** World ω and L, 3 numbers a sample. */
@@ -25,7 +31,7 @@ export interface Run {
   momentum: Float64Array;
   /** The body-frame ω along the spin axis, rad/s. */
   spinComponent: Float64Array;
-  /** E/E₀ − 1. */
+  /** E/E₀ − 1 (E kinetic, plus m g y with the floor). */
   energy: Float64Array;
   det: Float64Array;
   orthogonality: Float64Array;
@@ -35,7 +41,7 @@ export interface Run {
   bodyMomentum: Float64Array;
   /** When a step would have diverged (the state is frozen from then on), or null. */
   divergedAt: number | null;
-  /** Times the body-frame ω along the spin axis changed sign (the flips). */
+  /** Times the body-frame ω along the spin axis changed sign (the flips; none recorded with the floor). */
   flips: number[];
 }
 
@@ -72,7 +78,7 @@ export function sampleEvery(dtMs: number): number {
 }
 
 /** The runs of every integrator from the state's start, over `DURATION` seconds. */
-export function simulate(m: BodiesApi, s: Pick<RigidState, 'axis' | 'spin' | 'tilt' | 'dt'>, duration = DURATION): Runs {
+export function simulate(m: BodiesApi, s: Pick<RigidState, 'axis' | 'spin' | 'tilt' | 'dt' | 'ground'>, duration = DURATION): Runs {
   const every = sampleEvery(s.dt);
   const dt = s.dt / 1000;
   const perSample = Math.round(every / dt);
@@ -86,34 +92,40 @@ export function simulate(m: BodiesApi, s: Pick<RigidState, 'axis' | 'spin' | 'ti
     const b = new m.RigidBody(SIZE, MASS, integrator);
     try {
       b.setState([0, 0, 0], [1, 0, 0, 0], [0, 0, 0], omega0);
-      if (integrator === 'exponential-map') period = b.torqueFreePeriod() ?? null;
+      if (s.ground) b.setGround(FLOOR);
+      if (integrator === 'exponential-map' && !s.ground) period = b.torqueFreePeriod() ?? null;
+      const weight = s.ground ? [0, -GRAVITY * MASS, 0] : undefined;
+      const energy = () => b.energy() + (s.ground ? MASS * GRAVITY * b.position()[1]! : 0);
       // ‖L‖: the body-frame momentum's length at the start, where R = I exactly.
       const l0 = b.bodyMomentumNorm();
       momentum0 = l0;
-      const e0 = b.energy();
+      const e0 = energy();
       const r: Run = {
         integrator,
+        position: new Float64Array(3 * n),
         orientation: new Float64Array(4 * n), matrix: new Float64Array(9 * n), omega: new Float64Array(3 * n), momentum: new Float64Array(3 * n),
         spinComponent: new Float64Array(n), energy: new Float64Array(n), det: new Float64Array(n), orthogonality: new Float64Array(n),
         qNorm: new Float64Array(n), bodyMomentum: new Float64Array(n), divergedAt: null, flips: [],
       };
       for (let k = 0; k < n; k++) {
         if (k > 0 && r.divergedAt === null) {
-          const taken = b.step(dt, perSample);
+          const taken = b.step(dt, perSample, weight);
           if (taken < perSample) r.divergedAt = times[k - 1]! + taken * dt;
         }
+        r.position.set(b.position(), 3 * k);
         r.orientation.set(b.orientation(), 4 * k);
         r.matrix.set(b.matrix(), 9 * k);
         r.omega.set(b.angularVelocity(), 3 * k);
         r.momentum.set(b.angularMomentum(), 3 * k);
         r.spinComponent[k] = b.bodyAngularVelocity()[axis]!;
-        r.energy[k] = b.energy() / e0 - 1;
+        r.energy[k] = energy() / e0 - 1;
         const [ortho, det] = b.rotationDefect();
         r.orthogonality[k] = ortho!;
         r.det[k] = det!;
         r.qNorm[k] = b.quaternionNorm() ?? Number.NaN;
         r.bodyMomentum[k] = l0 > 0 ? b.bodyMomentumNorm() / l0 - 1 : 0;
-        if (k > 0 && Math.sign(r.spinComponent[k]!) !== Math.sign(r.spinComponent[k - 1]!) && r.spinComponent[k] !== 0) r.flips.push(times[k]!);
+        // Flips of the free motion only (a bounce on the floor turns the box any way).
+        if (!s.ground && k > 0 && Math.sign(r.spinComponent[k]!) !== Math.sign(r.spinComponent[k - 1]!) && r.spinComponent[k] !== 0) r.flips.push(times[k]!);
       }
       return r;
     } finally {

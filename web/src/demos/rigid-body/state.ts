@@ -2,7 +2,7 @@
 // fast, tilted how far off it), the time step every integrator takes, and the moment shown. The run itself
 // is not state: it is recomputed from these, the same every time (no randomness).
 
-import { choice, num, numberChoice, readParams, writeParams, type Schema } from '../../app/params';
+import { choice, flag, num, numberChoice, readParams, writeParams, type Schema } from '../../app/params';
 
 /** The principal axis the spin starts about: x has the largest moment, y the intermediate, z the smallest. */
 export type SpinAxis = 'largest' | 'intermediate' | 'smallest';
@@ -21,6 +21,8 @@ export interface RigidState {
   dt: number;
   /** The moment shown, seconds. */
   time: number;
+  /** Gravity and a floor: the boxes fall, bounce and come to rest (no longer torque-free). */
+  ground: boolean;
 }
 
 const SCHEMA: Schema<RigidState> = {
@@ -29,6 +31,7 @@ const SCHEMA: Schema<RigidState> = {
   tilt: num(5, 0, 30, 2),
   dt: numberChoice(STEPS_MS, 10),
   time: num(0, 0, DURATION, 2).at('t'),
+  ground: flag(false),
 };
 
 export const DEFAULT_STATE: RigidState = readParams(SCHEMA, new URLSearchParams(), []);
