@@ -93,7 +93,12 @@ impl RigidBody {
     /// (default 0.3; approaches under 0.2 m/s none) and Coulomb `friction` (default 0.6), and the box is
     /// lifted out of it.
     #[wasm_bindgen(js_name = setGround)]
-    pub fn set_ground(&mut self, height: Option<f64>, restitution: Option<f64>, friction: Option<f64>) -> Result<(), JsValue> {
+    pub fn set_ground(
+        &mut self,
+        height: Option<f64>,
+        restitution: Option<f64>,
+        friction: Option<f64>,
+    ) -> Result<(), JsValue> {
         let Some(h) = height else {
             self.ground = None;
             return Ok(());
@@ -105,7 +110,9 @@ impl RigidBody {
         };
         // Checked by a contact that finds nothing (the box far above), so the rules are anim-core's.
         let mut probe = self.inner.clone();
-        probe.collide_with_ground(self.half, Ground { height: -1e12, ..ground }).map_err(|e| args::core_error("height", e))?;
+        probe
+            .collide_with_ground(self.half, Ground { height: -1e12, ..ground })
+            .map_err(|e| args::core_error("height", e))?;
         self.ground = Some(ground);
         Ok(())
     }
