@@ -8,7 +8,8 @@
 //   - articulated bodies: BVH parsing and forward kinematics over a 30-joint, 10,000-frame capture vs
 //     three.js (BVHLoader, AnimationMixer + updateMatrixWorld), and the IK solvers side by side.
 // Writes target/bench/results.json and the tables between the bench markers in README.md.
-// `npm run bench -- kinematics` (or `core`) measures one group only and rewrites only its table;
+//   - elastic bodies: a 64 × 64 cloth's step per integrator, and against the same step in plain JavaScript.
+// `npm run bench -- kinematics` (or `bodies`, or `core`) measures one group only and rewrites only its table;
 // `npm run bench -- page` measures page weight and first frame alone, with each page's files, and prints them
 // (target/bench/page.json) without touching README.md.
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
@@ -118,6 +119,31 @@ async function pageGroup() {
   writeFileSync(join(ROOT, 'target', 'bench', 'page.json'), JSON.stringify(out, null, 2));
 }
 
+/** The elastic-bodies group: a 64 × 64 cloth's step per integrator in wasm, against the same step in plain JS. */
+async function bodiesGroup(context, benchSite) {
+  log('Measuring the 64 × 64 cloth step in Chromium…');
+  const page = await context.newPage();
+  await page.goto(`${benchSite.url}bodies/index.html`);
+  await page.waitForSelector('body[data-ready="true"]', { timeout: 600_000 });
+  const b = await page.evaluate(() => window.__results);
+  await page.close();
+  if (b.error) throw new Error(`the bodies bench page failed: ${b.error}`);
+  // ours reports positions as f32 (what the GPU draws): agreement to f32's resolution of a 1 m coordinate.
+  if (!(b.agreement < 1e-6)) throw new Error(`the JS peer does not compute the same cloth (${b.agreement} m apart)`);
+  const semi = b.rows.find((r) => r.integrator === 'semi-implicit-euler');
+  const table = [
+    `A ${b.n} × ${b.n} cloth (${b.points.toLocaleString('en')} points, ${b.springs.toLocaleString('en')} springs), time per step, median of 7 runs of ${b.steps} steps; the peer is the same semi-implicit step in plain JavaScript on Float64Arrays (its positions agree with ours to ${b.agreement.toExponential(0)} m after the run, our positions read as f32):`,
+    '',
+    '| integrator | ours (wasm) | plain JS | ratio (> 1: ours better) |',
+    '|---|---:|---:|---:|',
+    ...b.rows.map((r) => `| ${r.integrator} | ${(r.msPerStep * 1000).toFixed(0)} µs | ${r === semi ? `${(b.js * 1000).toFixed(0)} µs` : '—'} | ${r === semi ? (b.js / r.msPerStep).toFixed(2) : '—'} |`),
+  ].join('\n');
+  const header = `Measured ${new Date().toISOString().slice(0, 10)} by \`npm run bench\` on this machine (${process.arch}, headless Chromium).`;
+  writeSection('bench-bodies', `${header}\n\n${table}`);
+  process.stdout.write(`\n${header}\n\n${table}\n\n`);
+  return b;
+}
+
 main(async () => {
   const only = process.argv.slice(2);
   const want = (g) => only.length === 0 || only.includes(g);
@@ -132,14 +158,17 @@ main(async () => {
     const benchSite = await serve(join(ROOT, 'bench', 'dist'));
     const context = await launch([...GPU_FLAGS, '--js-flags=--expose-gc']);
     try {
-      const k = await kinematicsGroup(context, benchSite);
       mkdirSync(join(ROOT, 'target', 'bench'), { recursive: true });
-      writeFileSync(join(ROOT, 'target', 'bench', 'kinematics.json'), JSON.stringify(k, null, 2));
+      if (want('kinematics')) {
+        const k = await kinematicsGroup(context, benchSite);
+        writeFileSync(join(ROOT, 'target', 'bench', 'kinematics.json'), JSON.stringify(k, null, 2));
+      }
+      if (want('bodies')) writeFileSync(join(ROOT, 'target', 'bench', 'bodies.json'), JSON.stringify(await bodiesGroup(context, benchSite), null, 2));
     } finally {
       await context.close();
       await benchSite.close();
     }
-    log('wrote target/bench/kinematics.json and its table in README.md');
+    log('wrote target/bench/{kinematics,bodies}.json and their tables in README.md');
     return;
   }
   await run('Running the native benchmarks (criterion)', 'cargo', ['bench', '-p', 'anim-core', '--bench', 'batch', '--', '--warm-up-time', '1', '--measurement-time', '3']);
@@ -220,6 +249,7 @@ main(async () => {
       const k = await kinematicsGroup(context, benchSite);
       writeFileSync(join(ROOT, 'target', 'bench', 'kinematics.json'), JSON.stringify(k, null, 2));
     }
+    if (want('bodies')) writeFileSync(join(ROOT, 'target', 'bench', 'bodies.json'), JSON.stringify(await bodiesGroup(context, benchSite), null, 2));
   } finally {
     await context.close();
     await site.close();

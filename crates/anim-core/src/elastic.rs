@@ -105,10 +105,12 @@ pub struct SpringSystem {
     integrator: Integrator,
     /// Scratch: forces of the current step (kept to allocate nothing per step).
     force: Vec<DVec3>,
+    /// Scratch: the step's new positions, velocities and previous positions, swapped in when sound.
+    next: (Vec<DVec3>, Vec<DVec3>, Vec<DVec3>),
 }
 
-/// Two systems are equal when their state, masses, springs, material and integrator are (the force
-/// scratch is not part of the state).
+/// Two systems are equal when their state, masses, springs, material and integrator are (the scratch
+/// buffers are not part of the state).
 impl PartialEq for SpringSystem {
     fn eq(&self, o: &Self) -> bool {
         self.x == o.x
@@ -174,6 +176,7 @@ impl SpringSystem {
             material,
             integrator,
             force: vec![DVec3::ZERO; n],
+            next: (vec![DVec3::ZERO; n], vec![DVec3::ZERO; n], vec![DVec3::ZERO; n]),
         })
     }
 
@@ -428,50 +431,54 @@ impl SpringSystem {
         if !(dt.is_finite() && dt > 0.0 && dt <= 0.1) {
             return Err(out_of_range("dt", dt, "(0, 0.1]"));
         }
-        let (x0, v0, p0) = (self.x.clone(), self.v.clone(), self.prev.clone());
         self.accumulate_forces();
         let inv_m = 1.0 / self.mass;
+        // The step is written into the scratch buffers and swapped in only when it is sound: a blow-up
+        // leaves the state as it was, and a steady step copies and allocates nothing.
+        let ground = self.material.ground;
         for i in 0..self.len() {
-            if self.pinned[i] {
-                continue;
-            }
-            let a = self.force[i] * inv_m;
-            match self.integrator {
-                Integrator::ExplicitEuler => {
-                    self.x[i] += self.v[i] * dt;
-                    self.v[i] += a * dt;
+            let (x, v, prev) = (self.x[i], self.v[i], self.prev[i]);
+            let (mut nx, mut nv, mut np) = (x, v, prev);
+            if !self.pinned[i] {
+                let a = self.force[i] * inv_m;
+                match self.integrator {
+                    Integrator::ExplicitEuler => {
+                        nx = x + v * dt;
+                        nv = v + a * dt;
+                    }
+                    Integrator::SemiImplicitEuler => {
+                        nv = v + a * dt;
+                        nx = x + nv * dt;
+                    }
+                    Integrator::Verlet => {
+                        nx = x * 2.0 - prev + a * (dt * dt);
+                        np = x;
+                        nv = (nx - x) / dt;
+                    }
                 }
-                Integrator::SemiImplicitEuler => {
-                    self.v[i] += a * dt;
-                    self.x[i] += self.v[i] * dt;
-                }
-                Integrator::Verlet => {
-                    let next = self.x[i] * 2.0 - self.prev[i] + a * (dt * dt);
-                    self.prev[i] = self.x[i];
-                    self.v[i] = (next - self.x[i]) / dt;
-                    self.x[i] = next;
-                }
-            }
-        }
-        if let Some(ground) = self.material.ground {
-            for i in 0..self.len() {
-                if self.x[i].y < ground {
+                if let Some(g) = ground
+                    && nx.y < g
+                {
                     // Inelastic contact with friction: the point is put back on the ground and loses its
                     // downward and most of its sideways speed.
-                    self.x[i].y = ground;
-                    self.v[i] = DVec3::new(self.v[i].x * 0.5, self.v[i].y.max(0.0), self.v[i].z * 0.5);
-                    self.prev[i] = self.x[i] - self.v[i] * dt;
+                    nx.y = g;
+                    nv = DVec3::new(nv.x * 0.5, nv.y.max(0.0), nv.z * 0.5);
+                    np = nx - nv * dt;
                 }
             }
+            self.next.0[i] = nx;
+            self.next.1[i] = nv;
+            self.next.2[i] = np;
         }
         let ok = |p: &DVec3| p.is_finite() && p.abs().max_element() <= MAX_COORDINATE;
-        if self.x.iter().all(ok) && self.v.iter().all(|v| v.is_finite() && v.abs().max_element() <= MAX_COORDINATE / dt)
+        if self.next.0.iter().all(ok)
+            && self.next.1.iter().all(|v| v.is_finite() && v.abs().max_element() <= MAX_COORDINATE / dt)
         {
+            std::mem::swap(&mut self.x, &mut self.next.0);
+            std::mem::swap(&mut self.v, &mut self.next.1);
+            std::mem::swap(&mut self.prev, &mut self.next.2);
             Ok(Stepped::Ok)
         } else {
-            self.x = x0;
-            self.v = v0;
-            self.prev = p0;
             Ok(Stepped::Diverged)
         }
     }
