@@ -389,7 +389,7 @@ pub struct EasedMotion {
 /// # Errors
 /// [`AnimError::LengthMismatch`] for angles of the wrong length or a model with another number of links;
 /// [`AnimError::OutOfRange`] for a duration outside `(0, 600]`, `samples` outside `1..=100_000`, or angles
-/// that are not finite.
+/// that are not finite; `samples` also when the replay diverges (too long a step for the chain).
 pub fn eased_motion(
     chain: &PlanarChain,
     model: &PlanarChain,
@@ -452,6 +452,14 @@ pub fn eased_motion(
         if k < samples {
             // The torques are a function of time: RK4 samples them where it samples the state.
             chain.step(&mut q, &mut qd, dt, |h| torque(t + h))?;
+            // A stiff chain (a light link carrying heavy ones) with too few samples makes RK4 diverge.
+            if !q.iter().chain(&qd).all(|x| x.is_finite() && x.abs() <= 1e12) {
+                return Err(AnimError::OutOfRange {
+                    name: "samples",
+                    value: samples as f64,
+                    range: "enough for the replay to stay finite",
+                });
+            }
         }
     }
     Ok(out)

@@ -425,11 +425,11 @@ impl SpringSystem {
     /// Advances by `dt` seconds.
     ///
     /// # Errors
-    /// [`crate::AnimError::OutOfRange`] for a `dt` outside `(0, 0.1]`. A blow-up is not an error of the
+    /// [`crate::AnimError::OutOfRange`] for a `dt` outside `[1e-9, 0.1]`. A blow-up is not an error of the
     /// caller: it returns [`Stepped::Diverged`] and leaves the state as it was.
     pub fn step(&mut self, dt: f64) -> Result<Stepped, crate::AnimError> {
-        if !(dt.is_finite() && dt > 0.0 && dt <= 0.1) {
-            return Err(out_of_range("dt", dt, "(0, 0.1]"));
+        if !(dt.is_finite() && (1e-9..=0.1).contains(&dt)) {
+            return Err(out_of_range("dt", dt, "[1e-9, 0.1]"));
         }
         self.accumulate_forces();
         let inv_m = 1.0 / self.mass;
@@ -471,9 +471,8 @@ impl SpringSystem {
             self.next.2[i] = np;
         }
         let ok = |p: &DVec3| p.is_finite() && p.abs().max_element() <= MAX_COORDINATE;
-        if self.next.0.iter().all(ok)
-            && self.next.1.iter().all(|v| v.is_finite() && v.abs().max_element() <= MAX_COORDINATE / dt)
-        {
+        // Speeds within MAX_COORDINATE m/s too, so that the energy stays finite.
+        if self.next.0.iter().all(ok) && self.next.1.iter().all(ok) {
             std::mem::swap(&mut self.x, &mut self.next.0);
             std::mem::swap(&mut self.v, &mut self.next.1);
             std::mem::swap(&mut self.prev, &mut self.next.2);
