@@ -196,13 +196,7 @@ impl SpringSystem {
         material: Material,
         integrator: Integrator,
     ) -> Result<Self, crate::AnimError> {
-        if !(2..=128).contains(&n) {
-            return Err(out_of_range("n", n as f64, "2 to 128"));
-        }
-        if !(size.is_finite() && size > 0.0 && size <= 1e3) {
-            return Err(out_of_range("size", size, "(0, 1000]"));
-        }
-        let h = size / (n - 1) as f64;
+        let h = grid_spacing(n, 128, "2 to 128", size)?;
         let index = |i: usize, j: usize| (j * n + i) as u32;
         // A slight tilt (y falls with the row) so the sheet does not fall in an unstable flat balance.
         let positions: Vec<DVec3> = (0..n * n)
@@ -255,13 +249,7 @@ impl SpringSystem {
         material: Material,
         integrator: Integrator,
     ) -> Result<Self, crate::AnimError> {
-        if !(2..=16).contains(&n) {
-            return Err(out_of_range("n", n as f64, "2 to 16"));
-        }
-        if !(size.is_finite() && size > 0.0 && size <= 1e3) {
-            return Err(out_of_range("size", size, "(0, 1000]"));
-        }
-        let h = size / (n - 1) as f64;
+        let h = grid_spacing(n, 16, "2 to 16", size)?;
         let index = |i: usize, j: usize, k: usize| ((k * n + j) * n + i) as u32;
         let positions: Vec<DVec3> = (0..n * n * n)
             .map(|p| {
@@ -560,6 +548,17 @@ impl SpringSystem {
             }
         }
     }
+}
+
+/// The spacing of a grid of `n` points a side (2 to `most`) across `size` m (positive, at most 1 km).
+fn grid_spacing(n: usize, most: usize, range: &'static str, size: f64) -> Result<f64, crate::AnimError> {
+    if !(2..=most).contains(&n) {
+        return Err(out_of_range("n", n as f64, range));
+    }
+    if !(size.is_finite() && size > 0.0 && size <= 1e3) {
+        return Err(out_of_range("size", size, "(0, 1000]"));
+    }
+    Ok(size / (n - 1) as f64)
 }
 
 fn check_material(m: &Material) -> Result<(), crate::AnimError> {

@@ -418,3 +418,17 @@ pub fn option(options: &JsValue, key: &str) -> Result<Option<f64>, JsValue> {
     let x = v.as_f64().ok_or_else(|| fail(&name, "not-a-number", format!("{name} must be a number"), &[]))?;
     number(&name, x).map(Some)
 }
+
+/// A whole number in `[lo, hi]` (a count of steps, a grid size, an index), as `usize`.
+pub fn whole(name: &str, v: f64, lo: f64, hi: f64) -> Result<usize, JsValue> {
+    let v = in_range(name, v, lo, hi)?;
+    if v.fract() != 0.0 {
+        return Err(fail(
+            name,
+            "not-an-integer",
+            format!("{name} must be a whole number, got {v}"),
+            &[("value", ErrorParam::Number(v))],
+        ));
+    }
+    Ok(v as usize)
+}

@@ -6,6 +6,7 @@
 import { readFileSync } from 'node:fs';
 import fc from 'fast-check';
 import { beforeAll, expect, test } from 'vitest';
+import { named, thrown } from './api.testkit';
 import init, * as m from '../wasm/bodies/anim_bodies.js';
 
 const SEED = process.env.FUZZ_SEED ? Number(process.env.FUZZ_SEED) : Date.now() % 2 ** 31;
@@ -15,14 +16,6 @@ beforeAll(async () => {
   await init({ module_or_path: readFileSync(new URL('../wasm/bodies/anim_bodies_bg.wasm', import.meta.url)) });
 });
 
-function thrown(f: () => unknown): { argument?: string; code?: string; message: string } {
-  try {
-    f();
-  } catch (e) {
-    return e as { argument?: string; code?: string; message: string };
-  }
-  throw new Error('did not throw');
-}
 
 test('a horizontal arm is held by the weights times their lever arms; hanging, by nothing', () => {
   const a = new m.PlanarArm([2, 1], [1, 0.8]);
@@ -126,11 +119,3 @@ test('generated arms and calls: finite answers or an Error naming the argument',
   expect(out.failed ? `${JSON.stringify(out.counterexample)}: ${(out.errorInstance as Error | undefined)?.message}` : null, `seed ${SEED} (replay with FUZZ_SEED=${SEED})`).toBe(null);
   expect(answered).toBeGreaterThan(300);
 });
-
-function named(e: unknown): string | null {
-  if (e instanceof WebAssembly.RuntimeError) return `trapped: ${e.message}`;
-  if (!(e instanceof Error)) return `threw a non-Error ${String(e)}`;
-  const name = (e as Error & { argument?: unknown }).argument;
-  if (typeof name !== 'string' || !e.message.startsWith(name)) return `an Error that names no argument: ${e.message}`;
-  return null;
-}

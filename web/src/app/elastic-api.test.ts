@@ -6,6 +6,7 @@
 import { readFileSync } from 'node:fs';
 import fc from 'fast-check';
 import { beforeAll, expect, test } from 'vitest';
+import { named, thrown } from './api.testkit';
 import init, * as m from '../wasm/bodies/anim_bodies.js';
 
 const SEED = process.env.FUZZ_SEED ? Number(process.env.FUZZ_SEED) : Date.now() % 2 ** 31;
@@ -14,14 +15,6 @@ beforeAll(async () => {
   await init({ module_or_path: readFileSync(new URL('../wasm/bodies/anim_bodies_bg.wasm', import.meta.url)) });
 });
 
-function thrown(f: () => unknown): { argument?: string; message: string } {
-  try {
-    f();
-  } catch (e) {
-    return e as { argument?: string; message: string };
-  }
-  throw new Error('did not throw');
-}
 
 const ys = (p: Float32Array) => Array.from({ length: p.length / 3 }, (_, i) => p[3 * i + 1]!);
 
@@ -130,11 +123,3 @@ test('generated sessions: finite positions or an Error naming the argument', () 
   expect(out.failed ? `${JSON.stringify(out.counterexample)}: ${(out.errorInstance as Error | undefined)?.message}` : null, `seed ${SEED} (replay with FUZZ_SEED=${SEED})`).toBe(null);
   expect(stepped, "step calls that ran").toBeGreaterThan(40);
 });
-
-function named(e: unknown): string | null {
-  if (e instanceof WebAssembly.RuntimeError) return `trapped: ${e.message}`;
-  if (!(e instanceof Error)) return `threw a non-Error ${String(e)}`;
-  const name = (e as Error & { argument?: unknown }).argument;
-  if (typeof name !== 'string' || !e.message.startsWith(name.replace(/\[.*$/, ''))) return `an Error that names no argument: ${e.message}`;
-  return null;
-}

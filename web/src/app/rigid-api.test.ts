@@ -7,6 +7,7 @@
 import { readFileSync } from 'node:fs';
 import fc from 'fast-check';
 import { beforeAll, expect, test } from 'vitest';
+import { named, thrown } from './api.testkit';
 import init, * as m from '../wasm/bodies/anim_bodies.js';
 
 const SEED = process.env.FUZZ_SEED ? Number(process.env.FUZZ_SEED) : Date.now() % 2 ** 31;
@@ -24,14 +25,6 @@ function racket(integrator: 'matrix-euler' | 'quaternion-euler' | 'quaternion-eu
   return b;
 }
 
-function thrown(f: () => unknown): { argument?: string; code?: string; message: string } {
-  try {
-    f();
-  } catch (e) {
-    return e as { argument?: string; code?: string; message: string };
-  }
-  throw new Error('did not throw');
-}
 
 test('the tennis racket flips at the closed-form period', () => {
   const b = racket('exponential-map');
@@ -178,11 +171,3 @@ test('generated sessions: finite state, L kept without torque, the exponential m
   expect(out.failed ? `${JSON.stringify(out.counterexample)}: ${(out.errorInstance as Error | undefined)?.message}` : null, `seed ${SEED} (replay with FUZZ_SEED=${SEED})`).toBe(null);
   expect(stepped, 'step calls that ran').toBeGreaterThan(300);
 });
-
-function named(e: unknown): string | null {
-  if (e instanceof WebAssembly.RuntimeError) return `trapped: ${e.message}`;
-  if (!(e instanceof Error)) return `threw a non-Error ${String(e)}`;
-  const name = (e as Error & { argument?: unknown }).argument;
-  if (typeof name !== 'string' || !e.message.startsWith(name)) return `an Error that names no argument: ${e.message}`;
-  return null;
-}

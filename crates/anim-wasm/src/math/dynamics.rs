@@ -119,7 +119,7 @@ impl PlanarArm {
         let (mut q, mut qd, tau) =
             (args::numbers("q0", &q0, n)?, args::numbers("qd0", &qd0, n)?, args::numbers("tau", &tau, n)?);
         let dt = args::number("dt", dt)?;
-        let steps = whole("steps", steps)?;
+        let steps = args::whole("steps", steps, 1.0, MAX_STEPS)?;
         let mut angles = Vec::with_capacity((steps + 1) * n);
         let mut velocities = Vec::with_capacity((steps + 1) * n);
         let mut energy = Vec::with_capacity(steps + 1);
@@ -167,7 +167,7 @@ impl PlanarArm {
         let n = self.inner.len();
         let (from, to) = (args::numbers("from", &from, n)?, args::numbers("to", &to, n)?);
         let duration = args::number("duration", duration)?;
-        let samples = whole("samples", samples)?;
+        let samples = args::whole("samples", samples, 1.0, MAX_STEPS)?;
         let scale = args::in_range("modelScale", model_scale.unwrap_or(1.0), 0.1, 10.0)?;
         let links: Vec<Link> = self
             .inner
@@ -186,18 +186,4 @@ impl PlanarArm {
         set(&o, "maxError", JsValue::from_f64(m.max_error));
         Ok(o)
     }
-}
-
-/// A whole number of steps in `[1, 1e5]`.
-fn whole(name: &str, v: f64) -> Result<usize, JsValue> {
-    let v = args::in_range(name, v, 1.0, MAX_STEPS)?;
-    if v.fract() != 0.0 {
-        return Err(args::fail(
-            name,
-            "not-an-integer",
-            format!("{name} must be a whole number, got {v}"),
-            &[("value", ErrorParam::Number(v))],
-        ));
-    }
-    Ok(v as usize)
 }

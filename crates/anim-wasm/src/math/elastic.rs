@@ -2,8 +2,8 @@
 
 use crate::args::option;
 use crate::args::{self, NumberArray};
+use anim_core::AnimError;
 use anim_core::elastic::{self, Integrator, Material, SpringSystem, Stepped};
-use anim_core::{AnimError, ErrorParam};
 use wasm_bindgen::prelude::*;
 
 const INTEGRATORS: [&str; 3] = ["explicit-euler", "semi-implicit-euler", "verlet"];
@@ -61,6 +61,24 @@ fn material(options: &JsValue, base: Material) -> Result<Material, JsValue> {
     Ok(m)
 }
 
+/// The arguments `cloth` and `jelly` share, read in their order: the grid side (2 to `most`), the integrator,
+/// the material options, the size, the mass and the height (`top` or `bottom`).
+#[allow(clippy::type_complexity)] // one tuple of the six, read once each
+fn preset_args(
+    n: f64,
+    most: f64,
+    integrator_name: &JsValue,
+    options: &JsValue,
+    size: f64,
+    mass: f64,
+    height: (&str, f64),
+) -> Result<(usize, Integrator, Material, f64, f64, f64), JsValue> {
+    let n = args::whole("n", n, 2.0, most)?;
+    let chosen = integrator(args::choice("integrator", integrator_name, &INTEGRATORS)?);
+    let m = material(options, Material::default())?;
+    Ok((n, chosen, m, args::number("size", size)?, args::number("mass", mass)?, args::number(height.0, height.1)?))
+}
+
 /// An elastic object (slide 2) as point masses and springs — structural, shear and bending, damped — under
 /// gravity above a ground, integrated by `"explicit-euler"` (energy ×(1 + ω²Δt²) a step: it blows up),
 /// `"semi-implicit-euler"` or `"verlet"` (symplectic: stable while ωΔt < 2). A step that would blow up is
@@ -89,11 +107,9 @@ impl MassSpring {
         )]
         options: JsValue,
     ) -> Result<MassSpring, JsValue> {
-        let n = count("n", n, 2.0, 128.0)?;
-        let chosen = args::choice("integrator", &integrator_name, &INTEGRATORS)?;
-        let m = material(&options, Material::default())?;
-        let (size, mass, top) = (args::number("size", size)?, args::number("mass", mass)?, args::number("top", top)?);
-        let inner = SpringSystem::cloth(n, size, mass, top, m, integrator(chosen)).map_err(err)?;
+        let (n, chosen, m, size, mass, top) =
+            preset_args(n, 128.0, &integrator_name, &options, size, mass, ("top", top))?;
+        let inner = SpringSystem::cloth(n, size, mass, top, m, chosen).map_err(err)?;
         Ok(MassSpring { inner, grid: n, scratch: Vec::new() })
     }
 
@@ -110,12 +126,9 @@ impl MassSpring {
         )]
         options: JsValue,
     ) -> Result<MassSpring, JsValue> {
-        let n = count("n", n, 2.0, 16.0)?;
-        let chosen = args::choice("integrator", &integrator_name, &INTEGRATORS)?;
-        let m = material(&options, Material::default())?;
-        let (size, mass, bottom) =
-            (args::number("size", size)?, args::number("mass", mass)?, args::number("bottom", bottom)?);
-        let inner = SpringSystem::jelly(n, size, mass, bottom, m, integrator(chosen)).map_err(err)?;
+        let (n, chosen, m, size, mass, bottom) =
+            preset_args(n, 16.0, &integrator_name, &options, size, mass, ("bottom", bottom))?;
+        let inner = SpringSystem::jelly(n, size, mass, bottom, m, chosen).map_err(err)?;
         Ok(MassSpring { inner, grid: 0, scratch: Vec::new() })
     }
 
@@ -144,7 +157,7 @@ impl MassSpring {
     /// have blown up (the state is then the one before it).
     pub fn step(&mut self, dt: f64, steps: f64) -> Result<u32, JsValue> {
         let dt = args::number("dt", dt)?;
-        let steps = count("steps", steps, 1.0, MAX_STEPS)?;
+        let steps = args::whole("steps", steps, 1.0, MAX_STEPS)?;
         for k in 0..steps {
             if self.inner.step(dt).map_err(err)? == Stepped::Diverged {
                 return Ok(k as u32);
@@ -155,7 +168,7 @@ impl MassSpring {
 
     /// Holds point `i` at `at` (`[x, y, z]`: a dragged point), or lets it go (`null`).
     pub fn pin(&mut self, i: f64, at: Option<NumberArray>) -> Result<(), JsValue> {
-        let i = count("i", i, 0.0, (self.inner.len() - 1) as f64)?;
+        let i = args::whole("i", i, 0.0, (self.inner.len() - 1) as f64)?;
         let at = at.map(|a| args::vector("at", &a)).transpose()?;
         self.inner.pin(i, at).map_err(err)
     }
@@ -212,20 +225,6 @@ impl MassSpring {
         self.scratch = out;
         Ok(result)
     }
-}
-
-/// A whole number in `[lo, hi]`.
-fn count(name: &str, v: f64, lo: f64, hi: f64) -> Result<usize, JsValue> {
-    let v = args::in_range(name, v, lo, hi)?;
-    if v.fract() != 0.0 {
-        return Err(args::fail(
-            name,
-            "not-an-integer",
-            format!("{name} must be a whole number, got {v}"),
-            &[("value", ErrorParam::Number(v))],
-        ));
-    }
-    Ok(v as usize)
 }
 
 // The points a system may have, for the docs of `cloth` and `jelly`.

@@ -1,8 +1,8 @@
 //! `RigidBody`: a box whose orientation is integrated three ways (anim-core's `rigid`).
 
 use crate::args::{self, NumberArray};
+use anim_core::DVec3;
 use anim_core::rigid::{self, Ground, Integrator, Stepped};
-use anim_core::{DVec3, ErrorParam};
 use wasm_bindgen::prelude::*;
 
 /// The integrators by their JS names.
@@ -129,15 +129,7 @@ impl RigidBody {
         torque: Option<NumberArray>,
     ) -> Result<u32, JsValue> {
         let dt = args::number("dt", dt)?;
-        let steps = args::in_range("steps", steps, 1.0, MAX_STEPS)?;
-        if steps.fract() != 0.0 {
-            return Err(args::fail(
-                "steps",
-                "not-an-integer",
-                format!("steps must be a whole number, got {steps}"),
-                &[("value", ErrorParam::Number(steps))],
-            ));
-        }
+        let steps = args::whole("steps", steps, 1.0, MAX_STEPS)?;
         let f = optional_vector("force", force)?;
         let tau = optional_vector("torque", torque)?;
         for n in 0..steps as u32 {
