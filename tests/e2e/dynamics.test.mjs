@@ -6,16 +6,10 @@ import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { canvasShot, framesDrawn, nextFrame, usePlayground } from './lib/app.mjs';
 import { differentFraction } from './lib/browser.mjs';
+import { shownNumber } from './lib/demos.mjs';
 
 const app = usePlayground();
-/** A number as the page writes it (a decimal comma in Polish, a real minus, `a · 10ⁿ`). */
-function parse(text) {
-  const t = text.replace(/\u2212/g, '-').replace(',', '.').replace(/\s|J|°/g, '');
-  const sup = { '⁻': '-', '⁰': '0', '¹': '1', '²': '2', '³': '3', '⁴': '4', '⁵': '5', '⁶': '6', '⁷': '7', '⁸': '8', '⁹': '9' };
-  const m = t.match(/^(-?[\d.]+)·10([⁻⁰¹²³⁴⁵⁶⁷⁸⁹]+)$/);
-  return m ? Number(m[1]) * 10 ** Number([...m[2]].map((c) => sup[c]).join('')) : Number.parseFloat(t);
-}
-const value = async (page, key) => parse(await page.locator(`[data-value="${key}"]`).textContent());
+const value = async (page, key) => shownNumber(await page.locator(`[data-value="${key}"]`).textContent());
 
 for (const backend of ['webgpu', 'webgl2']) {
   describe(`dynamics on ${backend}`, () => {

@@ -6,15 +6,9 @@ import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { canvasShot, framesDrawn, nextFrame, usePlayground } from './lib/app.mjs';
 import { differentFraction } from './lib/browser.mjs';
+import { shownNumber } from './lib/demos.mjs';
 
 const app = usePlayground();
-/** A number as the page writes it (a decimal comma in Polish, a real minus, `a · 10ⁿ`). */
-function parse(text) {
-  const t = text.replace(/\u2212/g, '-').replace(',', '.').replace(/\s/g, '');
-  const sup = { '⁻': '-', '⁰': '0', '¹': '1', '²': '2', '³': '3', '⁴': '4', '⁵': '5', '⁶': '6', '⁷': '7', '⁸': '8', '⁹': '9' };
-  const m = t.match(/^(-?[\d.]+)·10([⁻⁰¹²³⁴⁵⁶⁷⁸⁹]+)$/);
-  return m ? Number(m[1]) * 10 ** Number([...m[2]].map((c) => sup[c]).join('')) : Number.parseFloat(t);
-}
 const cell = (page, integrator, key) => page.locator(`tr[data-integrator="${integrator}"] [data-value="${key}"]`).textContent();
 
 for (const backend of ['webgpu', 'webgl2']) {
@@ -22,7 +16,7 @@ for (const backend of ['webgpu', 'webgl2']) {
     test('four boxes tumble as time plays; the table follows the moment shown', async () => {
       const { page } = await app.open(`demo=rigid-body&backend=${backend}&lang=en`);
       assert.equal(await page.locator('tbody tr').count(), 4);
-      assert.equal(parse(await cell(page, 'matrix-euler', 'det')), 1);
+      assert.equal(shownNumber(await cell(page, 'matrix-euler', 'det')), 1);
       const before = await canvasShot(page, `rigid-${backend}-before`);
       const frames = await framesDrawn(page);
       await page.click('button.play');
@@ -31,9 +25,9 @@ for (const backend of ['webgpu', 'webgl2']) {
       await nextFrame(page, frames);
       const after = await canvasShot(page, `rigid-${backend}-after`);
       assert.ok(differentFraction(before, after, `rigid-${backend}`) > 0.003, 'playing did not move the boxes');
-      assert.ok(parse(await cell(page, 'matrix-euler', 'det')) > 1.001, 'explicit Euler on the matrix kept det R = 1');
-      assert.equal(parse(await cell(page, 'exponential-map', 'det')), 1);
-      assert.equal(parse(await cell(page, 'exponential-map', 'norm')), 1);
+      assert.ok(shownNumber(await cell(page, 'matrix-euler', 'det')) > 1.001, 'explicit Euler on the matrix kept det R = 1');
+      assert.equal(shownNumber(await cell(page, 'exponential-map', 'det')), 1);
+      assert.equal(shownNumber(await cell(page, 'exponential-map', 'norm')), 1);
     });
   });
 }
@@ -46,8 +40,8 @@ describe('rigid-body: the numbers the page states', () => {
     assert.match(notice, /metoda Eulera na kwaternionie, bez normalizacji: rozbiegła się w t = \d+,\d\d s/);
     assert.doesNotMatch(notice, /odwzorowanie wykładnicze/);
     assert.match(await cell(page, 'quaternion-euler-unnormalized', 'status'), /rozbiegła się/);
-    const period = parse((await page.locator('[data-value="period"]').textContent()).replace(' s', ''));
-    const measured = parse((await page.locator('[data-value="measured-period"]').textContent()).replace(' s', ''));
+    const period = shownNumber((await page.locator('[data-value="period"]').textContent()));
+    const measured = shownNumber((await page.locator('[data-value="measured-period"]').textContent()));
     assert.ok(Math.abs(measured / period - 1) < 0.01, `period ${period} s, measured ${measured} s`);
   });
 

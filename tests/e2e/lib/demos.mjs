@@ -26,3 +26,15 @@ export async function move(page, name, value) {
 
 /** The text of every readout on the page, joined. */
 export const readouts = (page) => page.$$eval('.readout', (els) => els.map((e) => e.textContent).join('|'));
+
+const SUPERSCRIPT = { '⁻': '-', '⁰': '0', '¹': '1', '²': '2', '³': '3', '⁴': '4', '⁵': '5', '⁶': '6', '⁷': '7', '⁸': '8', '⁹': '9' };
+
+/**
+ * A number as the page writes it (ui/numbers.ts): a decimal comma in Polish, a real minus, `a · 10ⁿ`, and a
+ * trailing unit of J, s or ° dropped.
+ */
+export function shownNumber(text) {
+  const t = text.replace(/\u2212/g, '-').replace(',', '.').replace(/\s/g, '').replace(/(J|s|°)$/, '');
+  const m = t.match(/^(-?[\d.]+)·10([⁻⁰¹²³⁴⁵⁶⁷⁸⁹]+)$/);
+  return m ? Number(m[1]) * 10 ** Number([...m[2]].map((c) => SUPERSCRIPT[c]).join('')) : Number.parseFloat(t);
+}
