@@ -19,6 +19,8 @@
 //!   and a motion eased as on slide 4 turned into torques and fed forward again.
 //! - [`elastic`]: mass–spring cloth and jelly with three integrators (explicit and semi-implicit Euler,
 //!   Verlet), pinned and dragged points, the ground.
+//! - [`particles`]: particle systems (an emitter with forces: smoke, a fountain), a position-based
+//!   fluid, a flock of boids; `f32` struct-of-arrays, seeded, `simd128` in wasm.
 //! - [`batch`]: `f32` slice versions of the hot paths, for what the GPU draws.
 //!
 //! Conventions: `f64` everywhere a student reads a number; quaternions are [`glam::DQuat`] (glam stores
@@ -39,6 +41,7 @@ pub mod hermite;
 pub mod ik;
 pub mod interp;
 pub mod matrix;
+pub mod particles;
 pub mod quat;
 pub mod rigid;
 pub mod skeleton;

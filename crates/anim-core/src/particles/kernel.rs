@@ -1,0 +1,217 @@
+//! The particle update: one fixed step of every live particle, on struct-of-arrays `f32` storage. The
+//! portable loop is the reference; in wasm with `simd128` four particles go through the same operations in
+//! the same order (no fused multiply–add in either), so both give the same numbers bit for bit (the
+//! particle tests run in both builds and compare runs).
+
+use glam::Vec3;
+
+/// The most attractors a system has (an unused one has strength 0).
+pub const MAX_ATTRACTORS: usize = 2;
+
+/// `1 / 2π`, for the sine's range reduction.
+const INV_TAU: f32 = 0.159_154_94;
+/// `π / 2`: `cos x = sin(x + π/2)`.
+const HALF_PI: f32 = core::f32::consts::FRAC_PI_2;
+
+/// Everything one step applies to every particle (the emitter's forces with the time-dependent parts —
+/// the gusting wind, the advected swirls — already evaluated for this step).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct StepForces {
+    pub dt: f32,
+    pub gravity: Vec3,
+    /// Buoyancy at birth (m/s² along +y); it fades linearly to 0 at the end of a particle's life.
+    pub buoyancy: f32,
+    /// The rate (1/s) at which a particle's velocity relaxes to the air's.
+    pub drag: f32,
+    /// The air's mean velocity this step (the wind with its gust).
+    pub air: Vec3,
+    /// Amplitude of the swirling air (m/s) and its wave number (1/m).
+    pub turbulence: f32,
+    pub wave: f32,
+    /// The swirls' phase offset, `−k · wind · t` (they drift with the wind).
+    pub shift: Vec3,
+    /// Attractors: positions, strengths (m³/s²; negative repels), squared softening lengths (m²).
+    pub attractor: [Vec3; MAX_ATTRACTORS],
+    pub strength: [f32; MAX_ATTRACTORS],
+    pub soft2: [f32; MAX_ATTRACTORS],
+    /// The ground's height (−∞ for none), restitution and the tangential speed kept at a bounce.
+    pub ground: f32,
+    pub restitution: f32,
+    pub keep: f32,
+}
+
+/// The particles' arrays, each of the live count.
+pub(crate) struct Lanes<'a> {
+    pub x: &'a mut [f32],
+    pub y: &'a mut [f32],
+    pub z: &'a mut [f32],
+    pub vx: &'a mut [f32],
+    pub vy: &'a mut [f32],
+    pub vz: &'a mut [f32],
+    pub age: &'a mut [f32],
+    pub inv_life: &'a [f32],
+}
+
+/// `sin x` to about 1e-3 with multiplications, additions and one rounding (what vectorises): `x` reduced
+/// to `r ∈ [−½, ½]` turns, a parabola through sin's zeros and peak, refined once (the classic
+/// `0.225 (y|y| − y) + y`). Good for the swirling air; never used where a student reads a number.
+#[inline(always)]
+pub(crate) fn sin_approx(x: f32) -> f32 {
+    let turns = x * INV_TAU;
+    let r = turns - turns.round_ties_even();
+    let y = 16.0 * r * (0.5 - r.abs());
+    0.225 * (y * y.abs() - y) + y
+}
+
+/// One particle, the reference form: forces, semi-implicit Euler, the ground, the age.
+#[inline(always)]
+fn one(f: &StepForces, l: &mut Lanes<'_>, i: usize) {
+    let (px, py, pz) = (l.x[i], l.y[i], l.z[i]);
+    let (mut vx, mut vy, mut vz) = (l.vx[i], l.vy[i], l.vz[i]);
+    let fresh = 1.0 - l.age[i] * l.inv_life[i];
+    // The air: the wind plus an Arnold–Beltrami–Childress flow (divergence-free swirls) carried by it.
+    let (sx, sy, sz) = (f.wave * px + f.shift.x, f.wave * py + f.shift.y, f.wave * pz + f.shift.z);
+    let ux = f.air.x + f.turbulence * (sin_approx(sz) + sin_approx(sy + HALF_PI));
+    let uy = f.air.y + f.turbulence * (sin_approx(sx) + sin_approx(sz + HALF_PI));
+    let uz = f.air.z + f.turbulence * (sin_approx(sy) + sin_approx(sx + HALF_PI));
+    let mut ax = f.gravity.x + f.drag * (ux - vx);
+    let mut ay = f.gravity.y + f.buoyancy * fresh + f.drag * (uy - vy);
+    let mut az = f.gravity.z + f.drag * (uz - vz);
+    for k in 0..MAX_ATTRACTORS {
+        let (dx, dy, dz) = (f.attractor[k].x - px, f.attractor[k].y - py, f.attractor[k].z - pz);
+        let d2 = dx * dx + dy * dy + dz * dz + f.soft2[k];
+        let s = f.strength[k] / (d2 * d2.sqrt());
+        ax += s * dx;
+        ay += s * dy;
+        az += s * dz;
+    }
+    vx += ax * f.dt;
+    vy += ay * f.dt;
+    vz += az * f.dt;
+    let (nx, mut ny, nz) = (px + vx * f.dt, py + vy * f.dt, pz + vz * f.dt);
+    // Below the ground: put back on it; a falling particle bounces (restitution) and loses tangential speed.
+    if ny < f.ground {
+        ny = f.ground;
+        if vy < 0.0 {
+            vy *= -f.restitution;
+        }
+        vx *= f.keep;
+        vz *= f.keep;
+    }
+    l.x[i] = nx;
+    l.y[i] = ny;
+    l.z[i] = nz;
+    l.vx[i] = vx;
+    l.vy[i] = vy;
+    l.vz[i] = vz;
+    l.age[i] += f.dt;
+}
+
+/// Advances every particle of `l` by one step of `f`.
+pub(crate) fn step(f: &StepForces, l: &mut Lanes<'_>) {
+    let n = l.x.len();
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    let start = simd::step(f, l);
+    #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+    let start = 0;
+    for i in start..n {
+        one(f, l, i);
+    }
+}
+
+/// [`step`] without the vectorised part (the reference it is tested against).
+pub(crate) fn step_portable(f: &StepForces, l: &mut Lanes<'_>) {
+    for i in 0..l.x.len() {
+        one(f, l, i);
+    }
+}
+
+/// The same step, four particles at a time in `simd128`.
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+mod simd {
+    use super::{HALF_PI, INV_TAU, Lanes, MAX_ATTRACTORS, StepForces};
+    use core::arch::wasm32::*;
+
+    #[inline(always)]
+    fn load(s: &[f32], at: usize) -> v128 {
+        assert!(at + 4 <= s.len());
+        // SAFETY: four floats from `at` are in bounds (checked above); v128_load has no alignment requirement.
+        unsafe { v128_load(s.as_ptr().add(at).cast()) }
+    }
+
+    #[inline(always)]
+    fn store(s: &mut [f32], at: usize, v: v128) {
+        assert!(at + 4 <= s.len());
+        // SAFETY: as in `load`, for writing.
+        unsafe { v128_store(s.as_mut_ptr().add(at).cast(), v) }
+    }
+
+    #[inline(always)]
+    fn sin4(x: v128) -> v128 {
+        let turns = f32x4_mul(x, f32x4_splat(INV_TAU));
+        let r = f32x4_sub(turns, f32x4_nearest(turns));
+        let y = f32x4_mul(f32x4_mul(f32x4_splat(16.0), r), f32x4_sub(f32x4_splat(0.5), f32x4_abs(r)));
+        f32x4_add(f32x4_mul(f32x4_splat(0.225), f32x4_sub(f32x4_mul(y, f32x4_abs(y)), y)), y)
+    }
+
+    /// Steps the particles in groups of four; returns where the scalar loop takes over.
+    pub(super) fn step(f: &StepForces, l: &mut Lanes<'_>) -> usize {
+        let n = l.x.len() / 4 * 4;
+        let s = f32x4_splat;
+        let (dt, drag, turb, wave) = (s(f.dt), s(f.drag), s(f.turbulence), s(f.wave));
+        let half_pi = s(HALF_PI);
+        let mut at = 0;
+        while at < n {
+            let (px, py, pz) = (load(l.x, at), load(l.y, at), load(l.z, at));
+            let (mut vx, mut vy, mut vz) = (load(l.vx, at), load(l.vy, at), load(l.vz, at));
+            let age = load(l.age, at);
+            let fresh = f32x4_sub(s(1.0), f32x4_mul(age, load(l.inv_life, at)));
+            let sx = f32x4_add(f32x4_mul(wave, px), s(f.shift.x));
+            let sy = f32x4_add(f32x4_mul(wave, py), s(f.shift.y));
+            let sz = f32x4_add(f32x4_mul(wave, pz), s(f.shift.z));
+            let ux = f32x4_add(s(f.air.x), f32x4_mul(turb, f32x4_add(sin4(sz), sin4(f32x4_add(sy, half_pi)))));
+            let uy = f32x4_add(s(f.air.y), f32x4_mul(turb, f32x4_add(sin4(sx), sin4(f32x4_add(sz, half_pi)))));
+            let uz = f32x4_add(s(f.air.z), f32x4_mul(turb, f32x4_add(sin4(sy), sin4(f32x4_add(sx, half_pi)))));
+            let mut ax = f32x4_add(s(f.gravity.x), f32x4_mul(drag, f32x4_sub(ux, vx)));
+            let mut ay = f32x4_add(
+                f32x4_add(s(f.gravity.y), f32x4_mul(s(f.buoyancy), fresh)),
+                f32x4_mul(drag, f32x4_sub(uy, vy)),
+            );
+            let mut az = f32x4_add(s(f.gravity.z), f32x4_mul(drag, f32x4_sub(uz, vz)));
+            for k in 0..MAX_ATTRACTORS {
+                let dx = f32x4_sub(s(f.attractor[k].x), px);
+                let dy = f32x4_sub(s(f.attractor[k].y), py);
+                let dz = f32x4_sub(s(f.attractor[k].z), pz);
+                let d2 = f32x4_add(
+                    f32x4_add(f32x4_add(f32x4_mul(dx, dx), f32x4_mul(dy, dy)), f32x4_mul(dz, dz)),
+                    s(f.soft2[k]),
+                );
+                let g = f32x4_div(s(f.strength[k]), f32x4_mul(d2, f32x4_sqrt(d2)));
+                ax = f32x4_add(ax, f32x4_mul(g, dx));
+                ay = f32x4_add(ay, f32x4_mul(g, dy));
+                az = f32x4_add(az, f32x4_mul(g, dz));
+            }
+            vx = f32x4_add(vx, f32x4_mul(ax, dt));
+            vy = f32x4_add(vy, f32x4_mul(ay, dt));
+            vz = f32x4_add(vz, f32x4_mul(az, dt));
+            let nx = f32x4_add(px, f32x4_mul(vx, dt));
+            let mut ny = f32x4_add(py, f32x4_mul(vy, dt));
+            let nz = f32x4_add(pz, f32x4_mul(vz, dt));
+            let below = f32x4_lt(ny, s(f.ground));
+            ny = v128_bitselect(s(f.ground), ny, below);
+            let falling = v128_and(below, f32x4_lt(vy, s(0.0)));
+            vy = v128_bitselect(f32x4_mul(s(-f.restitution), vy), vy, falling);
+            vx = v128_bitselect(f32x4_mul(vx, s(f.keep)), vx, below);
+            vz = v128_bitselect(f32x4_mul(vz, s(f.keep)), vz, below);
+            store(l.x, at, nx);
+            store(l.y, at, ny);
+            store(l.z, at, nz);
+            store(l.vx, at, vx);
+            store(l.vy, at, vy);
+            store(l.vz, at, vz);
+            store(l.age, at, f32x4_add(age, dt));
+            at += 4;
+        }
+        n
+    }
+}

@@ -1,0 +1,89 @@
+//! Particle systems (slide 2: "systemy cząsteczek" — smoke, fluid, crowd), in `f32` struct-of-arrays
+//! storage for what the GPU draws, each run reproducible from its seed ([`Rng`]).
+//!
+//! - [`ParticleSystem`] ([`emitter`]): an emitter and forces — gravity, buoyancy, drag towards a gusting,
+//!   swirling wind, attractors — and a ground with restitution; the presets [`smoke`] and [`fountain`].
+//!   Its update is the hot loop: `simd128` in wasm, the same numbers as the portable loop bit for bit.
+//! - [`Fluid`] ([`fluid`]): a position-based fluid in a 2D box (double density relaxation), a dam break.
+//! - [`Flock`] ([`crowd`]): boids — separation, alignment, cohesion, obstacle avoidance — each oriented
+//!   along its velocity by a quaternion.
+//!
+//! All three advance in fixed steps; [`ParticleSystem::advance`] runs an accumulator over wall time.
+
+pub mod crowd;
+pub mod emitter;
+pub mod fluid;
+mod grid;
+mod kernel;
+mod rng;
+
+pub use crowd::{Flock, FlockParams, orientation_along};
+pub use emitter::{Attractor, Emitter, Forces, Ground, ParticleSystem};
+pub use fluid::{Fluid, FluidParams};
+pub use kernel::MAX_ATTRACTORS;
+pub use rng::Rng;
+
+use glam::Vec3;
+
+/// The most particles an emitter's system may hold.
+pub const MAX_PARTICLES: usize = 1_000_000;
+/// The largest coordinate (m) a particle may reach; beyond it (or not finite) it is removed and counted.
+pub const MAX_COORDINATE: f32 = 1e6;
+/// Floats per drawn particle: position, diameter, linear RGBA (anim-render's particle instance).
+pub const INSTANCE_FLOATS: usize = 8;
+
+/// Smoke: born slowly on a small disc, rising by a buoyancy that fades as it cools, carried by a gusting
+/// wind along +x and spread by swirls, growing and fading out over 3–5 s. `rate` particles a second.
+#[must_use]
+pub fn smoke(rate: f32) -> (Emitter, Forces, Option<Ground>) {
+    let emitter = Emitter {
+        rate,
+        lifetime: [3.0, 5.0],
+        origin: Vec3::ZERO,
+        radius: 0.12,
+        direction: Vec3::Y,
+        cone: 0.25,
+        speed: [0.2, 0.5],
+        size: [0.05, 0.5],
+        color: [[0.62, 0.62, 0.66, 0.5], [0.85, 0.85, 0.9, 0.0]],
+    };
+    let forces = Forces {
+        gravity: Vec3::ZERO,
+        buoyancy: 1.2,
+        drag: 1.2,
+        wind: Vec3::new(0.5, 0.0, 0.0),
+        gust: 0.6,
+        turbulence: 0.3,
+        swirl: 0.35,
+        attractors: [None; MAX_ATTRACTORS],
+    };
+    (emitter, forces, Some(Ground { height: 0.0, restitution: 0.0, friction: 0.5 }))
+}
+
+/// A fountain of sparks: thrown up at 4–5 m/s within 12°, falling under gravity, bouncing on the ground
+/// with restitution 0.5, cooling from white-yellow to dark red over 2.5–3.5 s. `rate` particles a second.
+#[must_use]
+pub fn fountain(rate: f32) -> (Emitter, Forces, Option<Ground>) {
+    let emitter = Emitter {
+        rate,
+        lifetime: [2.5, 3.5],
+        origin: Vec3::new(0.0, 0.05, 0.0),
+        radius: 0.03,
+        direction: Vec3::Y,
+        cone: 0.21,
+        speed: [4.0, 5.0],
+        size: [0.035, 0.015],
+        color: [[1.0, 0.85, 0.45, 1.0], [0.6, 0.08, 0.02, 0.6]],
+    };
+    let forces = Forces {
+        gravity: Vec3::new(0.0, -9.81, 0.0),
+        buoyancy: 0.0,
+        drag: 0.05,
+        wind: Vec3::ZERO,
+        gust: 0.0,
+        turbulence: 0.0,
+        swirl: 1.0,
+        attractors: [None; MAX_ATTRACTORS],
+    };
+    (emitter, forces, Some(Ground { height: 0.0, restitution: 0.5, friction: 0.02 }))
+}
