@@ -18,7 +18,7 @@ const SOURCE = join(ROOT, 'node_modules', '@fontsource', 'noto-sans-math', 'file
 export const MATH_TEXT =
   ' !()*+,-./0123456789:;<=>?[]{}|~_' +
   'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz' +
-  '°±²³·ΔΣαβγθλπτφψω‖′…←→↦∈−√∘≈≡⊂⋅×⟨⟩ℚℝ';
+  '°±²³·ΔΣαβγθλπρστφψω‖′…←→↦∈−√∘≈≡⊂⋅×⟨⟩ℚℝ';
 
 /** The mathematical italic form of a Latin or Greek letter, or '' (h's is U+210E, outside the block). */
 export function italic(c) {

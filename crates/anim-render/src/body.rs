@@ -230,6 +230,25 @@ pub fn check_lines(data: &[f32]) -> Result<(), SceneDataError> {
     check_records(data, 2 * LINE_VERTEX_FLOATS)
 }
 
+/// Floats per particle ([`crate::Renderer::set_particles`]): centre `x, y, z`, diameter, linear RGBA (as
+/// anim-core's `particles::INSTANCE_FLOATS`).
+pub const PARTICLE_FLOATS: usize = 8;
+
+/// `Ok` for whole particles of [`PARTICLE_FLOATS`] floats, every value finite (one vectorised pass:
+/// 100,000 particles are checked every frame).
+///
+/// # Errors
+/// A length that is not whole particles, or a non-finite value.
+pub fn check_particles(data: &[f32]) -> Result<(), SceneDataError> {
+    if data.len() % PARTICLE_FLOATS != 0 {
+        return Err(SceneDataError::Length { floats: data.len(), record: PARTICLE_FLOATS });
+    }
+    match anim_core::batch::first_non_finite(data) {
+        Some(i) => Err(SceneDataError::NonFinite { record: i / PARTICLE_FLOATS, index: i % PARTICLE_FLOATS }),
+        None => Ok(()),
+    }
+}
+
 /// Floats per vertex of the surface ([`crate::Renderer::set_surface`]): position, normal, linear RGB
 /// (a [`crate::MeshVertex`]).
 pub const SURFACE_VERTEX_FLOATS: usize = 9;

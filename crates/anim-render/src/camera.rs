@@ -45,6 +45,14 @@ impl OrbitCamera {
         }
     }
 
+    /// The view's right and up directions in world coordinates (what camera-facing sprites are spanned
+    /// by): right `= (target − eye) × ŷ`, normalised, and up `= right × (target − eye)`, normalised.
+    pub fn billboard_axes(&self) -> (Vec3, Vec3) {
+        let forward = (self.target - self.eye()).normalize_or(Vec3::NEG_Z);
+        let right = forward.cross(Vec3::Y).normalize_or(Vec3::X);
+        (right, right.cross(forward).normalize_or(Vec3::Y))
+    }
+
     /// The eye position in world coordinates.
     pub fn eye(&self) -> Vec3 {
         let (sa, ca) = self.azimuth.sin_cos();

@@ -5,7 +5,8 @@
 //! so the same scene renders offscreen in `cargo test` and on a page's canvas (WebGPU or WebGL2).
 //!
 //! The frame's data crosses in one call per kind as flat `f32` slices with a documented layout
-//! ([`Renderer::set_bodies`], [`Renderer::set_lines`], [`Renderer::set_surface`], [`Renderer::set_camera`]); buffers only grow, so nothing is allocated per frame
+//! ([`Renderer::set_bodies`], [`Renderer::set_lines`], [`Renderer::set_surface`], [`Renderer::set_particles`],
+//! [`Renderer::set_camera`]); buffers only grow, so nothing is allocated per frame
 //! once running.
 //!
 //! Coordinates are the lecture's: right-handed, y up; a body's nose points along its +z, its top along +y
@@ -16,14 +17,16 @@ pub mod body;
 mod buffer;
 mod camera;
 mod mesh;
+mod particles;
 mod pipelines;
 mod renderer;
 mod targets;
 
-pub use body::{BODY_FLOATS, Body, Kind, LINE_VERTEX_FLOATS, SURFACE_VERTEX_FLOATS, SceneDataError};
+pub use body::{BODY_FLOATS, Body, Kind, LINE_VERTEX_FLOATS, PARTICLE_FLOATS, SURFACE_VERTEX_FLOATS, SceneDataError};
 pub use camera::OrbitCamera;
 pub use mesh::{
     MeshVertex, airplane_mesh, axes_mesh, bone_mesh, brick_mesh, camera_mesh, grid_lines, palette, ring_mesh,
     sphere_mesh, up_arrow_mesh,
 };
+pub use particles::ParticleStyle;
 pub use renderer::{Renderer, RendererOptions};

@@ -14,6 +14,8 @@ pub(crate) struct Globals {
     pub(crate) view_proj: [[f32; 4]; 4],
     pub(crate) light_dir: [f32; 4],
     pub(crate) params: [f32; 4],
+    pub(crate) right: [f32; 4],
+    pub(crate) up: [f32; 4],
 }
 
 pub(crate) struct Pipelines {
@@ -22,6 +24,9 @@ pub(crate) struct Pipelines {
     pub(crate) mesh: wgpu::RenderPipeline,
     pub(crate) translucent: wgpu::RenderPipeline,
     pub(crate) line: wgpu::RenderPipeline,
+    /// Kept for the particle pipelines, made on the first frame that has particles.
+    pub(crate) shader: wgpu::ShaderModule,
+    pub(crate) layout: wgpu::PipelineLayout,
 }
 
 impl Pipelines {
@@ -118,6 +123,6 @@ impl Pipelines {
         let lines_topology = wgpu::PrimitiveTopology::LineList;
         let line = pipeline("anim-render line pipeline", "vs_line", &[Some(line_layout)], lines_topology, false);
 
-        Self { globals, bind_group, mesh, translucent, line }
+        Self { globals, bind_group, mesh, translucent, line, shader, layout }
     }
 }

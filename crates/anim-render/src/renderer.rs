@@ -1,10 +1,13 @@
 //! The renderer: `new / resize / set_* / render(&TextureView)`. The record it draws is in [`crate::body`],
 //! its pipelines in `pipelines`, its buffers in `buffer`, its render targets in `targets`.
 
-use crate::body::{self, Body, DrawList, Kind, LINE_VERTEX_FLOATS, Mesh, SURFACE_VERTEX_FLOATS, SceneDataError};
+use crate::body::{
+    self, Body, DrawList, Kind, LINE_VERTEX_FLOATS, Mesh, PARTICLE_FLOATS, SURFACE_VERTEX_FLOATS, SceneDataError,
+};
 use crate::buffer::GrowableBuffer;
 use crate::camera::OrbitCamera;
 use crate::mesh::{self, MeshVertex};
+use crate::particles::{ParticleStyle, SpritePipelines};
 use crate::pipelines::{Globals, Pipelines};
 use crate::targets::{self, DEPTH_FORMAT, Targets};
 use glam::Vec3;
@@ -56,6 +59,11 @@ pub struct Renderer {
     surface: GrowableBuffer,
     surface_vertices: u32,
     identity_instance: wgpu::Buffer,
+    /// Particles (camera-facing sprites), their style, and their pipelines once a frame has had any.
+    particles: GrowableBuffer,
+    particle_count: u32,
+    particle_style: ParticleStyle,
+    sprites: Option<SpritePipelines>,
     targets: Targets,
 }
 
@@ -116,6 +124,10 @@ impl Renderer {
             surface,
             surface_vertices: 0,
             identity_instance,
+            particles: GrowableBuffer::new(device, "anim-render particles", wgpu::BufferUsages::VERTEX, 1024),
+            particle_count: 0,
+            particle_style: ParticleStyle::Soft,
+            sprites: None,
             targets,
         }
     }
@@ -191,6 +203,23 @@ impl Renderer {
         Ok(())
     }
 
+    /// Replaces the particles: [`PARTICLE_FLOATS`] floats each (centre `x, y, z`, diameter, linear RGBA),
+    /// drawn as camera-facing discs in `style`. An empty slice draws none. The buffer only grows: 100,000
+    /// particles a frame allocate nothing once running.
+    ///
+    /// # Errors
+    /// A length that is not whole particles, or a non-finite value; nothing changes then.
+    pub fn set_particles(&mut self, data: &[f32], style: ParticleStyle) -> Result<(), SceneDataError> {
+        body::check_particles(data)?;
+        self.particles.write(&self.device, &self.queue, bytemuck::cast_slice(data));
+        self.particle_count = (data.len() / PARTICLE_FLOATS) as u32;
+        self.particle_style = style;
+        if self.particle_count > 0 && self.sprites.is_none() {
+            self.sprites = Some(SpritePipelines::new(&self.device, &self.pipelines, self.options));
+        }
+        Ok(())
+    }
+
     /// Shows or hides the ground grid and the world axes.
     pub fn set_show_grid(&mut self, show: bool) {
         self.show_grid = show;
@@ -200,10 +229,13 @@ impl Renderer {
     pub fn render(&mut self, view: &wgpu::TextureView) {
         let (w, h) = (self.targets.width, self.targets.height);
         let srgb_target = self.options.color_format.is_srgb();
+        let (right, up) = self.camera.billboard_axes();
         let g = Globals {
             view_proj: self.camera.view_proj(w as f32 / h as f32).to_cols_array_2d(),
             light_dir: Vec3::new(0.45, 0.8, 0.55).normalize().extend(0.0).to_array(),
             params: [if srgb_target { 0.0 } else { 1.0 }, 0.0, 0.0, 0.0],
+            right: right.extend(0.0).to_array(),
+            up: up.extend(0.0).to_array(),
         };
         self.queue.write_buffer(&self.pipelines.globals, 0, bytemuck::bytes_of(&g));
         let clear = CLEAR_LINEAR.map(|c| if srgb_target { c } else { srgb_encode(c) });
@@ -251,6 +283,12 @@ impl Renderer {
                 pass.set_vertex_buffer(1, self.identity_instance.slice(..));
                 pass.draw(0..self.surface_vertices, 0..1);
             }
+            let sprites = self.sprites.as_ref().filter(|_| self.particle_count > 0);
+            if let Some(s) = sprites.filter(|_| self.particle_style == ParticleStyle::Solid) {
+                pass.set_pipeline(&s.solid);
+                pass.set_vertex_buffer(0, self.particles.buffer.slice(..));
+                pass.draw(0..6, 0..self.particle_count);
+            }
             for (pipeline, draws) in
                 [(&self.pipelines.mesh, &self.draws.opaque), (&self.pipelines.translucent, &self.draws.translucent)]
             {
@@ -268,6 +306,12 @@ impl Renderer {
                     pass.set_vertex_buffer(0, buffer.slice(..));
                     pass.draw(0..*count, d.first..d.first + d.count);
                 }
+            }
+            // Soft particles last: blended over everything, tested against the depth but not writing it.
+            if let Some(s) = sprites.filter(|_| self.particle_style == ParticleStyle::Soft) {
+                pass.set_pipeline(&s.soft);
+                pass.set_vertex_buffer(0, self.particles.buffer.slice(..));
+                pass.draw(0..6, 0..self.particle_count);
             }
         }
         self.queue.submit([encoder.finish()]);

@@ -191,6 +191,63 @@ fn element_cloth_surface() {
     assert_eq!(px, again);
 }
 
+/// Particles from anim-core: the smoke preset 3 s in (soft discs blended over the scene) beside the
+/// fountain preset 1.5 s in (its sparks over the ground), and the fluid's dam break 0.5 s in as lit
+/// solid drops (a second frame: one style a frame).
+#[test]
+fn element_particles() {
+    use anim_core::particles::{self, Fluid, FluidParams, INSTANCE_FLOATS, ParticleSystem};
+    use anim_render::ParticleStyle;
+    let mut all = Vec::new();
+    for (i, (e, f, g)) in [particles::smoke(1500.0), particles::fountain(1500.0)].into_iter().enumerate() {
+        let e =
+            anim_core::particles::Emitter { origin: e.origin + glam::Vec3::new(-1.2 + 2.4 * i as f32, 0.0, 0.0), ..e };
+        let mut s = ParticleSystem::new(20_000, 1.0 / 120.0, 4, e, f, g).unwrap();
+        for _ in 0..[360, 180][i] {
+            s.step();
+        }
+        let mut out = vec![0.0; s.len() * INSTANCE_FLOATS];
+        s.write_instances(&mut out).unwrap();
+        all.extend(out);
+    }
+    let gpu = gpu();
+    let mut r = new_renderer(&gpu, W, H);
+    r.set_particles(&all, ParticleStyle::Soft).unwrap();
+    r.set_camera(OrbitCamera {
+        target: glam::Vec3::new(0.0, 1.0, 0.0),
+        distance: 6.0,
+        elevation: 0.2,
+        ..OrbitCamera::default()
+    });
+    let px = render_rgba(&gpu, &mut r, W, H);
+    assert!(non_background_fraction(&px) > 0.03, "the particles are missing");
+    assert_matches_reference(&gpu, "element-particles", &px, W, H, TOL);
+    // Not whole particles, or a NaN: refused, the last ones kept.
+    assert!(r.set_particles(&all[..all.len() - 1], ParticleStyle::Soft).is_err());
+    let mut bad = all.clone();
+    bad[5] = f32::NAN;
+    assert!(r.set_particles(&bad, ParticleStyle::Soft).is_err());
+    assert_eq!(px, render_rgba(&gpu, &mut r, W, H));
+
+    let mut fluid = Fluid::dam_break(20, 30, 0.03, FluidParams::default(), 1.0 / 120.0, 1).unwrap();
+    for _ in 0..60 {
+        fluid.step();
+    }
+    let mut drops = vec![0.0; fluid.len() * INSTANCE_FLOATS];
+    fluid.write_instances(&mut drops).unwrap();
+    r.set_particles(&drops, ParticleStyle::Solid).unwrap();
+    r.set_camera(OrbitCamera {
+        target: glam::Vec3::new(0.0, 0.5, 0.0),
+        azimuth: 0.0,
+        elevation: 0.1,
+        distance: 3.2,
+        ..OrbitCamera::default()
+    });
+    let px = render_rgba(&gpu, &mut r, W, H);
+    assert!(non_background_fraction(&px) > 0.05, "the fluid is missing");
+    assert_matches_reference(&gpu, "element-fluid", &px, W, H, TOL);
+}
+
 /// Onion skin: ghost copies at sampled times along a slerp, and the trail of the nose.
 #[test]
 fn element_ghosts_and_trail() {

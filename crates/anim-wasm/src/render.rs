@@ -165,6 +165,25 @@ impl CanvasRenderer {
             .map_err(|e| args::fail("surface", "bad-scene-data", format!("surface: {e}"), &[]))
     }
 
+    /// Replaces the particles: `bodyLayout().particleFloats` floats each (x, y, z, diameter, r, g, b, a
+    /// linear; what `ParticleSystem.instances()` and `Fluid.instances()` give), drawn as camera-facing
+    /// discs, `"soft"` (blended, smoke and sparks) or `"solid"` (lit drops); an empty array draws none.
+    /// Throws (and keeps the previous particles) on a wrong length, a non-finite number or another style.
+    #[wasm_bindgen(js_name = setParticles)]
+    pub fn set_particles(
+        &mut self,
+        data: &[f32],
+        #[wasm_bindgen(unchecked_param_type = "'soft' | 'solid'")] style: JsValue,
+    ) -> Result<(), JsValue> {
+        let style = match args::choice("style", &style, &["soft", "solid"])? {
+            "solid" => anim_render::ParticleStyle::Solid,
+            _ => anim_render::ParticleStyle::Soft,
+        };
+        self.renderer
+            .set_particles(data, style)
+            .map_err(|e| args::fail("particles", "bad-scene-data", format!("particles: {e}"), &[]))
+    }
+
     /// Shows or hides the ground grid and world axes.
     #[wasm_bindgen(js_name = setShowGrid)]
     pub fn set_show_grid(&mut self, show: bool) {
@@ -335,6 +354,9 @@ pub struct BodyLayout {
     /// Floats per surface vertex (`setSurface`).
     #[wasm_bindgen(js_name = surfaceVertexFloats)]
     pub surface_vertex_floats: u32,
+    /// Floats per particle (`setParticles`).
+    #[wasm_bindgen(js_name = particleFloats)]
+    pub particle_floats: u32,
     /// Position x, y, z.
     pub position: u32,
     /// Scale.
@@ -365,6 +387,7 @@ pub fn body_layout() -> BodyLayout {
         floats: anim_render::BODY_FLOATS as u32,
         line_vertex_floats: anim_render::LINE_VERTEX_FLOATS as u32,
         surface_vertex_floats: anim_render::SURFACE_VERTEX_FLOATS as u32,
+        particle_floats: anim_render::PARTICLE_FLOATS as u32,
         position: at(core::mem::offset_of!(Body, position)),
         scale: at(core::mem::offset_of!(Body, scale)),
         rotation: at(core::mem::offset_of!(Body, rotation)),

@@ -27,7 +27,7 @@ export const OUTLINE: readonly OutlineSlide[] = [
   {
     slide: 2, pl: 'Animacja modelowana', en: 'Modelled animation',
     techniques: [
-      { pl: 'System cząstek (dym, płyn, tłum)', en: 'Particle systems (smoke, fluid, crowd)', demos: [] },
+      { pl: 'System cząstek (dym, płyn, tłum)', en: 'Particle systems (smoke, fluid, crowd)', demos: ['particles'] },
       { pl: 'Bryła sztywna (rigid body): jej orientacja', en: 'Rigid body: its orientation', demos: ['orientation', 'ypr', 'euler-troubles', 'quaternions', 'quat-matrix', 'rigid-body'] },
       { pl: 'Przegubowa bryła sztywna (articulated rigid body)', en: 'Articulated rigid body', demos: ['kinematics'] },
       { pl: 'Obiekty elastyczne', en: 'Elastic objects', demos: ['elastic'] },

@@ -1,7 +1,7 @@
 // The wasm the page runs: one module with the math API and the renderer for the chosen backend
 // (WebGPU, or WebGL2 where WebGPU is missing), or the math-only module where neither exists; and, for the
-// demos of bodies alone, a small module with `Skeleton`, `Bvh`, `RigidBody`, `PlanarArm` and `MassSpring`
-// beside it.
+// demos of bodies alone, a small module with `Skeleton`, `Bvh`, `RigidBody`, `PlanarArm`, `MassSpring` and
+// the particle systems (`ParticleSystem`, `Fluid`, `Flock`) beside it.
 // Each is downloaded at most once.
 
 import type { BackendChoice } from './params';
@@ -12,11 +12,11 @@ type RenderModule = typeof import('../wasm/webgpu/anim_render_webgpu.js');
 type MathModule = typeof import('../wasm/math/anim_math.js');
 type BodiesModule = typeof import('../wasm/bodies/anim_bodies.js');
 /** The classes of the bodies module. */
-export type Bodies = Pick<BodiesModule, 'Skeleton' | 'Bvh' | 'RigidBody' | 'PlanarArm' | 'MassSpring'>;
+export type Bodies = Pick<BodiesModule, 'Skeleton' | 'Bvh' | 'RigidBody' | 'PlanarArm' | 'MassSpring' | 'ParticleSystem' | 'Fluid' | 'Flock'>;
 /**
  * The JS math API every page's module has. The classes of bodies (`Skeleton`, `Bvh`, `RigidBody`, `PlanarArm`,
- * `MassSpring`) are only in the math-only
- * module and the bodies one: see `loadBodies`.
+ * `MassSpring`, `ParticleSystem`, `Fluid`, `Flock`) are only in the math-only module and the bodies one: see
+ * `loadBodies`.
  */
 export type MathApi = Omit<MathModule, 'default' | 'initSync' | keyof Bodies>;
 /** The math API with the classes of bodies (`loadBodies`). */
@@ -96,7 +96,7 @@ export function loadBodies(): Promise<Bodies> {
   return once('bodies', async () => {
     const m = await import('../wasm/bodies/anim_bodies.js');
     await instantiated(m, m.default());
-    return { Skeleton: m.Skeleton, Bvh: m.Bvh, RigidBody: m.RigidBody, PlanarArm: m.PlanarArm, MassSpring: m.MassSpring };
+    return { Skeleton: m.Skeleton, Bvh: m.Bvh, RigidBody: m.RigidBody, PlanarArm: m.PlanarArm, MassSpring: m.MassSpring, ParticleSystem: m.ParticleSystem, Fluid: m.Fluid, Flock: m.Flock };
   });
 }
 

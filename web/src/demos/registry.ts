@@ -12,6 +12,7 @@ export const DEMOS: readonly DemoInfo[] = [
   { id: 'quat-matrix', title: 'demoQuatMatrix', card: 'demoQuatMatrixCard', slides: '17', load: () => import('./quat-matrix/index') },
   { id: 'slerp', title: 'demoSlerp', card: 'demoSlerpCard', slides: '18', load: () => import('./slerp/index') },
   { id: 'mocap', title: 'demoMocap', card: 'demoMocapCard', slides: '1, 12', load: () => import('./mocap/index') },
+  { id: 'particles', title: 'demoParticles', card: 'demoParticlesCard', slides: '2', load: () => import('./particles/index') },
   { id: 'rigid-body', title: 'demoRigid', card: 'demoRigidCard', slides: '2, 13–18', load: () => import('./rigid-body/index') },
   { id: 'elastic', title: 'demoElastic', card: 'demoElasticCard', slides: '2', load: () => import('./elastic/index') },
   { id: 'dynamics', title: 'demoDynamics', card: 'demoDynamicsCard', slides: '3, 4', load: () => import('./dynamics/index') },

@@ -55,6 +55,9 @@ export interface DragHandles {
   radius?: number;
 }
 
+/** How particles are drawn: soft discs blended over the scene, or lit opaque drops. */
+export type ParticleStyle = 'soft' | 'solid';
+
 /** The 3D view of one demo. Create with [`View3D.mount`]; feed it bodies; it draws when asked. */
 export class View3D {
   private renderer: CanvasRenderer | null = null;
@@ -63,6 +66,13 @@ export class View3D {
   private lines: Float32Array = new Float32Array(0);
   /** Lit world-space triangles (a cloth), `bodyLayout().surfaceVertexFloats` floats per vertex. */
   private surface: Float32Array = new Float32Array(0);
+  /**
+   * Particles, `bodyLayout().particleFloats` floats each, and how they are drawn. Often a view over the
+   * bodies module's memory (`ParticleSystem.instances()`): handed to the renderer at once (which copies it
+   * into its own), and after a restart only if it is still attached.
+   */
+  private particles: Float32Array = new Float32Array(0);
+  private particleStyle: ParticleStyle = 'soft';
   private frameRequested = false;
   private firstFrameDone = false;
   /** Frames presented so far, mirrored in the canvas's `data-frames` (tests wait on it, not on time). */
@@ -157,10 +167,12 @@ export class View3D {
   }
 
   /** Replaces the scene (see gpu/scene.ts for the layout) and schedules a frame. */
-  setScene(scene: { bodies: Float32Array; lines: Float32Array; surface?: Float32Array }): void {
+  setScene(scene: { bodies: Float32Array; lines: Float32Array; surface?: Float32Array; particles?: Float32Array; particleStyle?: ParticleStyle }): void {
     this.bodies = scene.bodies;
     this.lines = scene.lines;
     this.surface = scene.surface ?? new Float32Array(0);
+    this.particles = scene.particles ?? new Float32Array(0);
+    this.particleStyle = scene.particleStyle ?? 'soft';
     const summarize = this.opts.summarize;
     // Built only when the (throttled) region announces, not every frame of a playing demo.
     if (summarize) this.summary.set(() => summarize(scene.bodies));
@@ -168,6 +180,7 @@ export class View3D {
       this.renderer.setBodies(scene.bodies);
       this.renderer.setLines(scene.lines);
       this.renderer.setSurface(this.surface);
+      this.renderer.setParticles(this.particles, this.particleStyle);
       this.requestRender();
     }
   }
@@ -242,6 +255,7 @@ export class View3D {
     this.renderer.setBodies(this.bodies);
     this.renderer.setLines(this.lines);
     this.renderer.setSurface(this.surface);
+    this.renderer.setParticles(this.particles, this.particleStyle);
     this.requestRender();
   }
 

@@ -10,6 +10,10 @@ pub const MAX_ATTRACTORS: usize = 2;
 
 /// `1 / 2π`, for the sine's range reduction.
 const INV_TAU: f32 = 0.159_154_94;
+/// Radians of swirl phase per 1/s of inverse lifetime: each particle sees the swirls shifted by its own
+/// (random) inverse lifetime times this, so particles born at one place spread apart instead of following
+/// one streamline (a 3–5 s lifetime spreads the phases over 5 rad). Still a divergence-free field for each.
+const PHASE_SPREAD: f32 = 37.0;
 /// `π / 2`: `cos x = sin(x + π/2)`.
 const HALF_PI: f32 = core::f32::consts::FRAC_PI_2;
 
@@ -70,7 +74,9 @@ fn one(f: &StepForces, l: &mut Lanes<'_>, i: usize) {
     let (mut vx, mut vy, mut vz) = (l.vx[i], l.vy[i], l.vz[i]);
     let fresh = 1.0 - l.age[i] * l.inv_life[i];
     // The air: the wind plus an Arnold–Beltrami–Childress flow (divergence-free swirls) carried by it.
-    let (sx, sy, sz) = (f.wave * px + f.shift.x, f.wave * py + f.shift.y, f.wave * pz + f.shift.z);
+    let phase = l.inv_life[i] * PHASE_SPREAD;
+    let (sx, sy, sz) =
+        (f.wave * px + f.shift.x + phase, f.wave * py + f.shift.y + phase, f.wave * pz + f.shift.z + phase);
     let ux = f.air.x + f.turbulence * (sin_approx(sz) + sin_approx(sy + HALF_PI));
     let uy = f.air.y + f.turbulence * (sin_approx(sx) + sin_approx(sz + HALF_PI));
     let uz = f.air.z + f.turbulence * (sin_approx(sy) + sin_approx(sx + HALF_PI));
@@ -129,7 +135,7 @@ pub(crate) fn step_portable(f: &StepForces, l: &mut Lanes<'_>) {
 /// The same step, four particles at a time in `simd128`.
 #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
 mod simd {
-    use super::{HALF_PI, INV_TAU, Lanes, MAX_ATTRACTORS, StepForces};
+    use super::{HALF_PI, INV_TAU, Lanes, MAX_ATTRACTORS, PHASE_SPREAD, StepForces};
     use core::arch::wasm32::*;
 
     #[inline(always)]
@@ -165,10 +171,12 @@ mod simd {
             let (px, py, pz) = (load(l.x, at), load(l.y, at), load(l.z, at));
             let (mut vx, mut vy, mut vz) = (load(l.vx, at), load(l.vy, at), load(l.vz, at));
             let age = load(l.age, at);
-            let fresh = f32x4_sub(s(1.0), f32x4_mul(age, load(l.inv_life, at)));
-            let sx = f32x4_add(f32x4_mul(wave, px), s(f.shift.x));
-            let sy = f32x4_add(f32x4_mul(wave, py), s(f.shift.y));
-            let sz = f32x4_add(f32x4_mul(wave, pz), s(f.shift.z));
+            let inv_life = load(l.inv_life, at);
+            let fresh = f32x4_sub(s(1.0), f32x4_mul(age, inv_life));
+            let phase = f32x4_mul(inv_life, s(PHASE_SPREAD));
+            let sx = f32x4_add(f32x4_add(f32x4_mul(wave, px), s(f.shift.x)), phase);
+            let sy = f32x4_add(f32x4_add(f32x4_mul(wave, py), s(f.shift.y)), phase);
+            let sz = f32x4_add(f32x4_add(f32x4_mul(wave, pz), s(f.shift.z)), phase);
             let ux = f32x4_add(s(f.air.x), f32x4_mul(turb, f32x4_add(sin4(sz), sin4(f32x4_add(sy, half_pi)))));
             let uy = f32x4_add(s(f.air.y), f32x4_mul(turb, f32x4_add(sin4(sx), sin4(f32x4_add(sz, half_pi)))));
             let uz = f32x4_add(s(f.air.z), f32x4_mul(turb, f32x4_add(sin4(sy), sin4(f32x4_add(sx, half_pi)))));

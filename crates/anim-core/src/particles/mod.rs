@@ -45,7 +45,7 @@ pub fn smoke(rate: f32) -> (Emitter, Forces, Option<Ground>) {
         cone: 0.25,
         speed: [0.2, 0.5],
         size: [0.05, 0.5],
-        color: [[0.62, 0.62, 0.66, 0.5], [0.85, 0.85, 0.9, 0.0]],
+        color: [[0.55, 0.55, 0.6, 0.05], [0.8, 0.8, 0.86, 0.0]],
     };
     let forces = Forces {
         gravity: Vec3::ZERO,
@@ -53,8 +53,8 @@ pub fn smoke(rate: f32) -> (Emitter, Forces, Option<Ground>) {
         drag: 1.2,
         wind: Vec3::new(0.5, 0.0, 0.0),
         gust: 0.6,
-        turbulence: 0.3,
-        swirl: 0.35,
+        turbulence: 0.55,
+        swirl: 0.4,
         attractors: [None; MAX_ATTRACTORS],
     };
     (emitter, forces, Some(Ground { height: 0.0, restitution: 0.0, friction: 0.5 }))

@@ -10,6 +10,9 @@ struct Globals {
     light_dir: vec4<f32>,
     // x: 1.0 when the target is not an sRGB format and the shader must encode, 0.0 otherwise.
     params: vec4<f32>,
+    // The camera's right and up directions, world space (the particles face the camera).
+    right: vec4<f32>,
+    up: vec4<f32>,
 };
 
 @group(0) @binding(0) var<uniform> globals: Globals;
@@ -85,4 +88,65 @@ fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
         rgb = srgb_encode(rgb);
     }
     return vec4<f32>(rgb, in.opacity);
+}
+
+// Particles: camera-facing squares, one instance each (centre xyz and diameter; linear RGBA), the corner
+// from the vertex index (no vertex buffer). `corner` runs over [−1, 1]²; outside the unit disc is cut.
+struct SpriteOut {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) corner: vec2<f32>,
+    @location(1) color: vec4<f32>,
+};
+
+@vertex
+fn vs_sprite(
+    @builtin(vertex_index) vi: u32,
+    @location(0) center_size: vec4<f32>,
+    @location(1) rgba: vec4<f32>,
+) -> SpriteOut {
+    var corners = array<vec2<f32>, 6>(
+        vec2<f32>(-1.0, -1.0), vec2<f32>(1.0, -1.0), vec2<f32>(1.0, 1.0),
+        vec2<f32>(-1.0, -1.0), vec2<f32>(1.0, 1.0), vec2<f32>(-1.0, 1.0),
+    );
+    let c = corners[vi % 6u];
+    let half = 0.5 * center_size.w;
+    let world = center_size.xyz + half * (c.x * globals.right.xyz + c.y * globals.up.xyz);
+    var out: SpriteOut;
+    out.clip = globals.view_proj * vec4<f32>(world, 1.0);
+    out.corner = c;
+    out.color = rgba;
+    return out;
+}
+
+fn encode(rgb: vec3<f32>) -> vec3<f32> {
+    let c = clamp(rgb, vec3<f32>(0.0), vec3<f32>(1.0));
+    if (globals.params.x > 0.5) {
+        return srgb_encode(c);
+    }
+    return c;
+}
+
+// Soft: a disc whose opacity falls off smoothly to its rim (smoke, blended over what is behind).
+@fragment
+fn fs_sprite_soft(in: SpriteOut) -> @location(0) vec4<f32> {
+    let r2 = dot(in.corner, in.corner);
+    if (r2 > 1.0) {
+        discard;
+    }
+    let fall = (1.0 - r2) * (1.0 - r2);
+    return vec4<f32>(encode(in.color.rgb), in.color.a * fall);
+}
+
+// Solid: a lit sphere's silhouette and normal (the fluid's drops), opaque, writing depth at the disc.
+@fragment
+fn fs_sprite_solid(in: SpriteOut) -> @location(0) vec4<f32> {
+    let r2 = dot(in.corner, in.corner);
+    if (r2 > 1.0) {
+        discard;
+    }
+    let toward = cross(globals.right.xyz, globals.up.xyz);
+    let n = in.corner.x * globals.right.xyz + in.corner.y * globals.up.xyz + sqrt(1.0 - r2) * toward;
+    let key = max(dot(n, globals.light_dir.xyz), 0.0);
+    let sky = 0.5 + 0.5 * n.y;
+    return vec4<f32>(encode(in.color.rgb * (0.18 + 0.72 * key + 0.22 * sky)), 1.0);
 }

@@ -1,7 +1,7 @@
 //! The JS math API (exported to JavaScript), one file per anim-core module. Each function checks its
 //! arguments ([`crate::args`]) and calls anim-core; nothing is computed here. Feature `math` gives the
 //! quaternion, angle, curve, track and batch functions; feature `articulated` the `Skeleton` and `Bvh`
-//! classes, feature `dynamics` `RigidBody`, `PlanarArm` and `MassSpring` (see Cargo.toml for which module has which).
+//! classes, feature `dynamics` `RigidBody`, `PlanarArm`, `MassSpring`, `ParticleSystem`, `Fluid` and `Flock` (see Cargo.toml for which module has which).
 
 #[cfg(feature = "math")]
 mod batch;
@@ -23,6 +23,8 @@ mod hermite;
 mod interp;
 #[cfg(feature = "math")]
 mod matrix;
+#[cfg(feature = "dynamics")]
+mod particles;
 #[cfg(feature = "math")]
 mod quat;
 #[cfg(feature = "dynamics")]
