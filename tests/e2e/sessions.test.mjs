@@ -29,8 +29,17 @@ const VIEW = { width: 160, height: 120 };
  */
 const BURST = 8;
 
-/** The demos with a player, and the control the player moves. */
-export const PLAYING = { slerp: 't', keyframes: 'time', follow: 'time', 'euler-troubles': 't', hermite: 'u', mocap: 't', 'rigid-body': 't', dynamics: 't' };
+/**
+ * The demos with a player, and the control the player moves; `step` for a live simulation, whose frame is
+ * its one-frame step button (the same model, scene and drawing as a played frame).
+ */
+export const PLAYING = { slerp: 't', keyframes: 'time', follow: 'time', 'euler-troubles': 't', hermite: 'u', mocap: 't', 'rigid-body': 't', dynamics: 't', elastic: 'step', particles: 'step' };
+/**
+ * Extra parameters per demo: the smoke of 1,000 particles, not 10,000 (every frame's path is the same —
+ * births, the update, the instances' view handed to the renderer — but SwiftShader blends each particle's
+ * pixels on the CPU: 10,000 cost 0.25 s a frame here).
+ */
+const QUERY = { particles: '&count=1000' };
 
 /** Installs `window.__play(n)`: n frames as the player would make them; returns memory and frame times. */
 function installDriver(page, control) {
@@ -39,9 +48,10 @@ function installDriver(page, control) {
     host.style.width = `${size.width}px`;
     host.style.height = `${size.height}px`;
     host.style.flex = 'none';
-    const input = document.querySelector(`input[type="range"][name="${name}"]`);
+    const stepButton = name === 'step' ? document.querySelector('[data-action="step"]') : null;
+    const input = stepButton ? null : document.querySelector(`input[type="range"][name="${name}"]`);
     const view = globalThis.playground.views[0];
-    const [min, max] = [Number(input.min), Number(input.max)];
+    const [min, max] = input ? [Number(input.min), Number(input.max)] : [0, 0];
     const channel = new MessageChannel();
     const yieldNow = () => new Promise((r) => {
       channel.port1.onmessage = () => r();
@@ -53,9 +63,12 @@ function installDriver(page, control) {
       const first = view.drawNowForTests();
       for (let k = 0; k < n; k++, frame++) {
         const t0 = performance.now();
-        // 300 frames a loop through the control's range, as a player at 60 Hz over 5 s.
-        input.value = String(min + ((frame % 300) / 300) * (max - min));
-        input.dispatchEvent(new Event('input', { bubbles: true }));
+        if (stepButton) stepButton.click();
+        else {
+          // 300 frames a loop through the control's range, as a player at 60 Hz over 5 s.
+          input.value = String(min + ((frame % 300) / 300) * (max - min));
+          input.dispatchEvent(new Event('input', { bubbles: true }));
+        }
         view.drawNowForTests();
         times.push(performance.now() - t0);
         if (k % BURST === BURST - 1) await yieldNow();
@@ -80,7 +93,7 @@ for (const backend of ['webgpu']) {
         // A small window: the page's own painting each frame (the software compositor of a CI machine)
         // is cheaper, and the demo's work per frame is the same.
         await page.setViewportSize({ width: 480, height: 360 });
-        await page.goto(`${app.url}?demo=${demo}&lang=en&backend=${backend}`);
+        await page.goto(`${app.url}?demo=${demo}&lang=en&backend=${backend}${QUERY[demo] ?? ''}`);
         await page.waitForSelector('main.demo[data-ready="true"]', { timeout: 30_000 });
         await installDriver(page, control);
         const cdp = await page.context().newCDPSession(page);

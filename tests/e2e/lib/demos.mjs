@@ -15,6 +15,7 @@ export const DEMOS = {
   'rigid-body': ['t', '3'],
   dynamics: ['t', '2.5'],
   elastic: ['body', 'jelly'],
+  particles: ['preset', 'fluid'],
 };
 
 /** Sets the control `name` to `value` (a select's option or an input's value), firing its events. */

@@ -1,0 +1,73 @@
+// The particles demo in the browser, on both backends: nothing moves until Play; playing, the smoke fills
+// (particles counted, none lost) and the picture changes; the fluid's drops and the crowd's airplanes draw;
+// the seed is in the link and the same link gives the same run; 100,000 particles play.
+import { describe, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { canvasShot, framesDrawn, nextFrame, usePlayground } from './lib/app.mjs';
+import { differentFraction } from './lib/browser.mjs';
+import { shownNumber } from './lib/demos.mjs';
+
+const app = usePlayground();
+const value = (page, key) => page.locator(`[data-value="${key}"]`).first().textContent();
+
+/** Plays until `count` shows at least `n`, then pauses and waits for the frame that shows it. */
+async function playUntil(page, n) {
+  const frames = await framesDrawn(page);
+  await page.click('button.play');
+  await page.waitForFunction((least) => Number.parseFloat(document.querySelector('[data-value="count"]').textContent.replace(/\s/g, '')) >= least, n, { timeout: 60_000 });
+  await page.click('button.play');
+  await nextFrame(page, frames);
+}
+
+for (const backend of ['webgpu', 'webgl2']) {
+  describe(`particles on ${backend}`, () => {
+    test('smoke: nothing plays until asked; playing, it fills, loses nothing, and the picture changes', async () => {
+      const { page } = await app.open(`demo=particles&backend=${backend}&lang=en`);
+      assert.equal(shownNumber(await value(page, 'count')), 0, 'nothing is born until Play');
+      const before = await canvasShot(page, `particles-${backend}-before`);
+      await playUntil(page, 3000);
+      const after = await canvasShot(page, `particles-${backend}-after`);
+      assert.ok(differentFraction(before, after, `particles-${backend}`) > 0.003, 'no smoke was drawn');
+      assert.equal(shownNumber(await value(page, 'lost')), 0);
+      assert.ok(shownNumber(await value(page, 'sim-time')) > 0.2);
+    });
+
+    test('the fluid draws its drops and the crowd its airplanes', async () => {
+      for (const preset of ['fluid', 'crowd']) {
+        const { page } = await app.open(`demo=particles&backend=${backend}&lang=en&preset=${preset}`);
+        const shot = await canvasShot(page, `particles-${backend}-${preset}`);
+        const empty = await (async () => {
+          const p = await app.open(`demo=particles&backend=${backend}&lang=en&preset=smoke`);
+          return canvasShot(p.page, `particles-${backend}-empty`);
+        })();
+        assert.ok(differentFraction(empty, shot, `particles-${backend}-${preset}`) > 0.01, `${preset}: nothing drawn beyond the empty smoke scene`);
+      }
+    });
+  });
+}
+
+describe('particles: the link, the seed, a hundred thousand', () => {
+  test('the seed is in the link, and the same link gives the same run', async () => {
+    const run = async () => {
+      const { page } = await app.open('demo=particles&backend=webgl2&lang=en&preset=fountain&seed=77');
+      for (let i = 0; i < 30; i++) await page.click('[data-action="step"]');
+      return { count: await value(page, 'count'), born: await value(page, 'born'), url: page.url() };
+    };
+    const a = await run();
+    const b = await run();
+    assert.equal(new URL(a.url).searchParams.get('seed'), '77');
+    assert.equal(a.count, b.count);
+    assert.ok(shownNumber(a.count) > 0);
+    const { page } = await app.open('demo=particles&backend=webgl2&lang=en&preset=fountain&seed=77');
+    await page.click('[data-action="seed"]');
+    assert.notEqual(new URL(page.url()).searchParams.get('seed'), '77', 'another seed is written to the link');
+  });
+
+  test('a system of 100,000 particles plays on WebGPU with none lost', async () => {
+    // Its rate fills 100,000 in 4 s; 5,000 alive is enough to show it plays (SwiftShader blends every
+    // particle's pixels on the CPU: a full one would take seconds a frame here).
+    const { page } = await app.open('demo=particles&backend=webgpu&lang=en&count=100000');
+    await playUntil(page, 5000);
+    assert.equal(shownNumber(await value(page, 'lost')), 0);
+  });
+});
