@@ -12,6 +12,6 @@ export default defineConfig({
     emptyOutDir: true,
     target: 'es2022',
     assetsInlineLimit: 0,
-    rollupOptions: { input: { three: `${root}three/index.html`, math: `${root}math/index.html`, frame: `${root}frame/index.html`, kinematics: `${root}kinematics/index.html`, bodies: `${root}bodies/index.html` } },
+    rollupOptions: { input: { three: `${root}three/index.html`, math: `${root}math/index.html`, frame: `${root}frame/index.html`, kinematics: `${root}kinematics/index.html`, bodies: `${root}bodies/index.html`, particles: `${root}particles/index.html` } },
   },
 });

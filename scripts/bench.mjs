@@ -9,7 +9,9 @@
 //     three.js (BVHLoader, AnimationMixer + updateMatrixWorld), and the IK solvers side by side.
 // Writes target/bench/results.json and the tables between the bench markers in README.md.
 //   - elastic bodies: a 64 × 64 cloth's step per integrator, and against the same step in plain JavaScript.
-// `npm run bench -- kinematics` (or `bodies`, or `core`) measures one group only and rewrites only its table;
+//   - particles: 100,000 particles' update in wasm vs plain JS and vs native (criterion), the frame time
+//     inside wasm for 100,000 on both backends, memory over 10,000 frames of a live 1,000-particle smoke.
+// `npm run bench -- kinematics` (or `bodies`, `particles`, or `core`) measures one group only and rewrites only its table;
 // `npm run bench -- page` measures page weight and first frame alone, with each page's files, and prints them
 // (target/bench/page.json) without touching README.md.
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
@@ -144,6 +146,55 @@ async function bodiesGroup(context, benchSite) {
   return b;
 }
 
+/** criterion's median for the particle step (100,000 particles an iteration), ns per particle. */
+function criterionParticles() {
+  const f = join(ROOT, 'target', 'criterion', 'particles', 'smoke step 100k', 'new', 'estimates.json');
+  if (!existsSync(f)) throw new Error(`criterion wrote no ${f}`);
+  return JSON.parse(readFileSync(f, 'utf8')).median.point_estimate / 100_000;
+}
+
+/**
+ * The particles group: the update of 100,000 particles in wasm against plain JS and against the same code
+ * natively (criterion), the frame time inside wasm for 100,000 on both backends, and memory over a long
+ * live run on both.
+ */
+async function particlesGroup(context, benchSite) {
+  await run('Running the native particle benchmark (criterion)', 'cargo', ['bench', '-p', 'anim-core', '--bench', 'particles', '--', '--warm-up-time', '1', '--measurement-time', '3']);
+  const nativeNs = criterionParticles();
+  const out = {};
+  for (const b of ['webgpu', 'webgl2']) {
+    log(`Measuring 100,000 particles in Chromium (${b})…`);
+    const page = await context.newPage();
+    await page.goto(`${benchSite.url}particles/index.html?backend=${b}&frames=10000`);
+    await page.waitForSelector('body[data-ready="true"]', { timeout: 900_000 });
+    const r = await page.evaluate(() => window.__results);
+    await page.close();
+    if (r.error) throw new Error(`the particles bench page failed on ${b}: ${r.error}`);
+    if (!(r.agreement < 1e-4)) throw new Error(`the JS peer does not compute the same particles (${r.agreement} m apart)`);
+    out[b] = r;
+  }
+  const g = out.webgpu;
+  const ns = (ms) => (ms * 1e6) / g.n;
+  const mb = (x) => (x / 1e6).toFixed(2);
+  const rows = [
+    `| update of ${g.n.toLocaleString('en')} particles a step (median of 7 runs of ${g.steps}) | wasm, simd128 | plain JS (Float32Array) | ${ns(g.wasmMsPerStep).toFixed(2)} ns | ${ns(g.jsMsPerStep).toFixed(2)} ns | ${(g.jsMsPerStep / g.wasmMsPerStep).toFixed(2)} | ≥ 3 |`,
+    `| the same update, wasm vs native | wasm, simd128 | the same code native (criterion) | ${ns(g.wasmMsPerStep).toFixed(2)} ns | ${nativeNs.toFixed(2)} ns | ${(nativeNs / ns(g.wasmMsPerStep)).toFixed(2)} | ≥ 0.5 (wasm within 2×) |`,
+    ...['webgpu', 'webgl2'].map((b) => `| frame in wasm, ${g.n.toLocaleString('en')} particles: step + setParticles + render (${b}, median of 30) | ours | one 60 Hz frame | ${out[b].frameMs.toFixed(2)} ms | 16.67 ms | ${(16.667 / out[b].frameMs).toFixed(2)} | ≥ 1 on a GPU |`),
+    ...['webgpu', 'webgl2'].map((b) => `| memory, a live 1,000-particle smoke, frames ${out[b].warmUp.toLocaleString('en')} → ${out[b].frames.toLocaleString('en')} (${b}) | wasm ${mb(out[b].memory.first.wasm)} → ${mb(out[b].memory.last.wasm)} MB | JS heap ${mb(out[b].memory.first.heap)} → ${mb(out[b].memory.last.heap)} MB | | | | flat |`),
+  ];
+  const table = [
+    `The peer is the same model in plain JavaScript on Float32Arrays — the same swirls with the same sine approximation, forces, ground and ageing — from the same state (positions agree with ours to ${g.agreement.toExponential(0)} m after 10 steps). Frame times are the CPU side inside wasm on the software adapters here (SwiftShader); a real GPU draws 100,000 soft particles well within a 60 Hz frame.`,
+    '',
+    '| measurement | ours | peer | ours | peer | ratio (> 1: ours better) | budget |',
+    '|---|---|---|---:|---:|---:|---|',
+    ...rows,
+  ].join('\n');
+  const header = `Measured ${new Date().toISOString().slice(0, 10)} by \`npm run bench\` on this machine (${process.arch}, headless Chromium).`;
+  writeSection('bench-particles', `${header}\n\n${table}`);
+  process.stdout.write(`\n${header}\n\n${table}\n\n`);
+  return { nativeNsPerParticle: nativeNs, ...out };
+}
+
 main(async () => {
   const only = process.argv.slice(2);
   const want = (g) => only.length === 0 || only.includes(g);
@@ -164,11 +215,12 @@ main(async () => {
         writeFileSync(join(ROOT, 'target', 'bench', 'kinematics.json'), JSON.stringify(k, null, 2));
       }
       if (want('bodies')) writeFileSync(join(ROOT, 'target', 'bench', 'bodies.json'), JSON.stringify(await bodiesGroup(context, benchSite), null, 2));
+      if (want('particles')) writeFileSync(join(ROOT, 'target', 'bench', 'particles.json'), JSON.stringify(await particlesGroup(context, benchSite), null, 2));
     } finally {
       await context.close();
       await benchSite.close();
     }
-    log('wrote target/bench/{kinematics,bodies}.json and their tables in README.md');
+    log('wrote target/bench/{kinematics,bodies,particles}.json and their tables in README.md');
     return;
   }
   await run('Running the native benchmarks (criterion)', 'cargo', ['bench', '-p', 'anim-core', '--bench', 'batch', '--', '--warm-up-time', '1', '--measurement-time', '3']);
@@ -250,6 +302,7 @@ main(async () => {
       writeFileSync(join(ROOT, 'target', 'bench', 'kinematics.json'), JSON.stringify(k, null, 2));
     }
     if (want('bodies')) writeFileSync(join(ROOT, 'target', 'bench', 'bodies.json'), JSON.stringify(await bodiesGroup(context, benchSite), null, 2));
+    if (want('particles')) writeFileSync(join(ROOT, 'target', 'bench', 'particles.json'), JSON.stringify(await particlesGroup(context, benchSite), null, 2));
   } finally {
     await context.close();
     await site.close();

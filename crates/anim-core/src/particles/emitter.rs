@@ -128,11 +128,11 @@ fn finite_vec(name: &'static str, v: Vec3) -> Result<(), AnimError> {
 
 impl Emitter {
     /// # Errors
-    /// A value out of its range, named: `rate` in `[0, 1e7]`, `lifetime` `0 < min ≤ max ≤ 1e4`, `radius`
+    /// A value out of its range, named: `rate` in `[0, 1e8]`, `lifetime` `0 < min ≤ max ≤ 1e4`, `radius`
     /// in `[0, 1e3]`, `direction` non-zero, `cone` in `[0, π]`, `speed` `0 ≤ min ≤ max ≤ 1e4`, `size` in
     /// `[0, 1e3]`, `color` in `[0, 1]`, `origin` within ±1e6.
     pub fn check(&self) -> Result<(), AnimError> {
-        within("rate", self.rate, 0.0, 1e7, "[0, 1e7]")?;
+        within("rate", self.rate, 0.0, 1e8, "[0, 1e8]")?;
         within("lifetime", self.lifetime[0], 1e-3, 1e4, "[0.001, 1e4]")?;
         within("lifetime", self.lifetime[1], self.lifetime[0], 1e4, "[lifetime min, 1e4]")?;
         finite_vec("origin", self.origin)?;
@@ -360,16 +360,17 @@ impl ParticleSystem {
             attractor: [Vec3::ZERO; MAX_ATTRACTORS],
             strength: [0.0; MAX_ATTRACTORS],
             soft2: [1.0; MAX_ATTRACTORS],
+            attractors: 0,
             ground: f32::NEG_INFINITY,
             restitution: 0.0,
             keep: 1.0,
         };
-        for (k, a) in self.forces.attractors.iter().enumerate() {
-            if let Some(a) = a {
-                f.attractor[k] = a.position;
-                f.strength[k] = a.strength;
-                f.soft2[k] = a.softening * a.softening;
-            }
+        for a in self.forces.attractors.iter().flatten() {
+            let k = f.attractors;
+            f.attractor[k] = a.position;
+            f.strength[k] = a.strength;
+            f.soft2[k] = a.softening * a.softening;
+            f.attractors += 1;
         }
         if let Some(g) = self.ground {
             f.ground = g.height;
@@ -415,16 +416,34 @@ impl ParticleSystem {
     /// Removes the particles past their life, beyond ±[`MAX_COORDINATE`] or not finite (swapping the last
     /// one in: the arrays stay dense).
     fn retire(&mut self) {
+        // A first pass without branches (it vectorises): in most steps of a long-lived system nobody goes.
+        let lanes = Lanes {
+            x: &mut self.x,
+            y: &mut self.y,
+            z: &mut self.z,
+            vx: &mut self.vx,
+            vy: &mut self.vy,
+            vz: &mut self.vz,
+            age: &mut self.age,
+            inv_life: &self.inv_life,
+        };
+        let due = kernel::count_gone(&lanes);
+        if due == 0 {
+            return;
+        }
         let mut i = 0;
         while i < self.x.len() {
-            let old = self.age[i] * self.inv_life[i] >= 1.0;
-            let inside = self.x[i].abs() <= MAX_COORDINATE
-                && self.y[i].abs() <= MAX_COORDINATE
-                && self.z[i].abs() <= MAX_COORDINATE
-                && self.vx[i].is_finite()
-                && self.vy[i].is_finite()
-                && self.vz[i].is_finite();
-            if old || !inside {
+            let (go, inside) = kernel::gone(
+                self.x[i],
+                self.y[i],
+                self.z[i],
+                self.vx[i],
+                self.vy[i],
+                self.vz[i],
+                self.age[i],
+                self.inv_life[i],
+            );
+            if go {
                 if !inside {
                     self.lost += 1;
                 }

@@ -3,6 +3,7 @@
 //! the same order (no fused multiply–add in either), so both give the same numbers bit for bit (the
 //! particle tests run in both builds and compare runs).
 
+use super::MAX_COORDINATE;
 use glam::Vec3;
 
 /// The most attractors a system has (an unused one has strength 0).
@@ -14,6 +15,11 @@ const INV_TAU: f32 = 0.159_154_94;
 /// (random) inverse lifetime times this, so particles born at one place spread apart instead of following
 /// one streamline (a 3–5 s lifetime spreads the phases over 5 rad). Still a divergence-free field for each.
 const PHASE_SPREAD: f32 = 37.0;
+/// `1.5 · 2²³`: `(x + ROUND) − ROUND` is `x` rounded to the nearest integer, ties to even, for
+/// `|x| < 2²²` (the sum's last bit is the units' place), with additions alone — which vectorise on every
+/// target (SSE2 has no rounding instruction). Beyond it the remainder is clamped to ±½ turn (a phase of
+/// 10⁶ turns and more is noise anyway).
+const ROUND: f32 = 12_582_912.0;
 /// `π / 2`: `cos x = sin(x + π/2)`.
 const HALF_PI: f32 = core::f32::consts::FRAC_PI_2;
 
@@ -38,6 +44,8 @@ pub(crate) struct StepForces {
     pub attractor: [Vec3; MAX_ATTRACTORS],
     pub strength: [f32; MAX_ATTRACTORS],
     pub soft2: [f32; MAX_ATTRACTORS],
+    /// How many of them are in use (the first ones): a system without attractors pays nothing for them.
+    pub attractors: usize,
     /// The ground's height (−∞ for none), restitution and the tangential speed kept at a bounce.
     pub ground: f32,
     pub restitution: f32,
@@ -56,13 +64,35 @@ pub(crate) struct Lanes<'a> {
     pub inv_life: &'a [f32],
 }
 
-/// `sin x` to about 1e-3 with multiplications, additions and one rounding (what vectorises): `x` reduced
-/// to `r ∈ [−½, ½]` turns, a parabola through sin's zeros and peak, refined once (the classic
+impl Lanes<'_> {
+    /// The particle count, after checking every array has it (which also lets the compiler drop the
+    /// loop's bounds checks, and so vectorise it natively).
+    fn same_length(&self) -> usize {
+        let n = self.x.len();
+        assert!(
+            [
+                self.y.len(),
+                self.z.len(),
+                self.vx.len(),
+                self.vy.len(),
+                self.vz.len(),
+                self.age.len(),
+                self.inv_life.len()
+            ]
+            .iter()
+            .all(|&k| k == n)
+        );
+        n
+    }
+}
+
+/// `sin x` to about 1e-3 with multiplications and additions (what vectorises): `x` reduced to `r ∈ [−½, ½]`
+/// turns, a parabola through sin's zeros and peak, refined once (the classic
 /// `0.225 (y|y| − y) + y`). Good for the swirling air; never used where a student reads a number.
 #[inline(always)]
 pub(crate) fn sin_approx(x: f32) -> f32 {
     let turns = x * INV_TAU;
-    let r = turns - turns.round_ties_even();
+    let r = (turns - ((turns + ROUND) - ROUND)).clamp(-0.5, 0.5);
     let y = 16.0 * r * (0.5 - r.abs());
     0.225 * (y * y.abs() - y) + y
 }
@@ -83,7 +113,7 @@ fn one(f: &StepForces, l: &mut Lanes<'_>, i: usize) {
     let mut ax = f.gravity.x + f.drag * (ux - vx);
     let mut ay = f.gravity.y + f.buoyancy * fresh + f.drag * (uy - vy);
     let mut az = f.gravity.z + f.drag * (uz - vz);
-    for k in 0..MAX_ATTRACTORS {
+    for k in 0..f.attractors {
         let (dx, dy, dz) = (f.attractor[k].x - px, f.attractor[k].y - py, f.attractor[k].z - pz);
         let d2 = dx * dx + dy * dy + dz * dz + f.soft2[k];
         let s = f.strength[k] / (d2 * d2.sqrt());
@@ -113,9 +143,38 @@ fn one(f: &StepForces, l: &mut Lanes<'_>, i: usize) {
     l.age[i] += f.dt;
 }
 
+/// Whether a particle goes (past its life, or not `inside`), and whether it is inside: every coordinate
+/// within ±[`MAX_COORDINATE`], every speed finite (NaN fails both). Non-short-circuit, to vectorise.
+#[allow(clippy::too_many_arguments)] // one particle's eight numbers
+#[inline(always)]
+pub(crate) fn gone(x: f32, y: f32, z: f32, vx: f32, vy: f32, vz: f32, age: f32, inv_life: f32) -> (bool, bool) {
+    let m = MAX_COORDINATE;
+    // `|v| ≤ f32::MAX` is false for ±∞ and NaN: finiteness by comparison.
+    let inside = (x.abs() <= m)
+        & (y.abs() <= m)
+        & (z.abs() <= m)
+        & (vx.abs() <= f32::MAX)
+        & (vy.abs() <= f32::MAX)
+        & (vz.abs() <= f32::MAX);
+    (!inside | (age * inv_life >= 1.0), inside)
+}
+
+/// How many particles of `l` are due to go ([`gone`]): a pass without branches, before the removal's.
+pub(crate) fn count_gone(l: &Lanes<'_>) -> usize {
+    let n = l.same_length();
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    let (start, mut due) = simd::count_gone(l);
+    #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+    let (start, mut due) = (0, 0);
+    for i in start..n {
+        due += usize::from(gone(l.x[i], l.y[i], l.z[i], l.vx[i], l.vy[i], l.vz[i], l.age[i], l.inv_life[i]).0);
+    }
+    due
+}
+
 /// Advances every particle of `l` by one step of `f`.
 pub(crate) fn step(f: &StepForces, l: &mut Lanes<'_>) {
-    let n = l.x.len();
+    let n = l.same_length();
     #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
     let start = simd::step(f, l);
     #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
@@ -127,7 +186,7 @@ pub(crate) fn step(f: &StepForces, l: &mut Lanes<'_>) {
 
 /// [`step`] without the vectorised part (the reference it is tested against).
 pub(crate) fn step_portable(f: &StepForces, l: &mut Lanes<'_>) {
-    for i in 0..l.x.len() {
+    for i in 0..l.same_length() {
         one(f, l, i);
     }
 }
@@ -135,7 +194,7 @@ pub(crate) fn step_portable(f: &StepForces, l: &mut Lanes<'_>) {
 /// The same step, four particles at a time in `simd128`.
 #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
 mod simd {
-    use super::{HALF_PI, INV_TAU, Lanes, MAX_ATTRACTORS, PHASE_SPREAD, StepForces};
+    use super::{HALF_PI, INV_TAU, Lanes, MAX_COORDINATE, PHASE_SPREAD, ROUND, StepForces};
     use core::arch::wasm32::*;
 
     #[inline(always)]
@@ -155,9 +214,39 @@ mod simd {
     #[inline(always)]
     fn sin4(x: v128) -> v128 {
         let turns = f32x4_mul(x, f32x4_splat(INV_TAU));
-        let r = f32x4_sub(turns, f32x4_nearest(turns));
+        let round = f32x4_sub(f32x4_add(turns, f32x4_splat(ROUND)), f32x4_splat(ROUND));
+        let r = f32x4_pmin(f32x4_pmax(f32x4_sub(turns, round), f32x4_splat(-0.5)), f32x4_splat(0.5));
         let y = f32x4_mul(f32x4_mul(f32x4_splat(16.0), r), f32x4_sub(f32x4_splat(0.5), f32x4_abs(r)));
         f32x4_add(f32x4_mul(f32x4_splat(0.225), f32x4_sub(f32x4_mul(y, f32x4_abs(y)), y)), y)
+    }
+
+    /// [`super::count_gone`] on groups of four: where the scalar loop takes over, and the count so far.
+    pub(super) fn count_gone(l: &Lanes<'_>) -> (usize, usize) {
+        let n = l.x.len() / 4 * 4;
+        let (m, big) = (f32x4_splat(MAX_COORDINATE), f32x4_splat(f32::MAX));
+        let mut count = i32x4_splat(0);
+        let mut at = 0;
+        while at < n {
+            let within = |v: v128, limit: v128| f32x4_le(f32x4_abs(v), limit);
+            let inside = v128_and(
+                v128_and(v128_and(within(load(l.x, at), m), within(load(l.y, at), m)), within(load(l.z, at), m)),
+                v128_and(
+                    v128_and(within(load(l.vx, at), big), within(load(l.vy, at), big)),
+                    within(load(l.vz, at), big),
+                ),
+            );
+            let old = f32x4_ge(f32x4_mul(load(l.age, at), load(l.inv_life, at)), f32x4_splat(1.0));
+            // A lane's mask is −1 where it goes: subtracting counts it.
+            count = i32x4_sub(count, v128_or(v128_not(inside), old));
+            at += 4;
+        }
+        let c = [
+            i32x4_extract_lane::<0>(count),
+            i32x4_extract_lane::<1>(count),
+            i32x4_extract_lane::<2>(count),
+            i32x4_extract_lane::<3>(count),
+        ];
+        (n, c.iter().map(|&k| k as usize).sum())
     }
 
     /// Steps the particles in groups of four; returns where the scalar loop takes over.
@@ -186,7 +275,7 @@ mod simd {
                 f32x4_mul(drag, f32x4_sub(uy, vy)),
             );
             let mut az = f32x4_add(s(f.gravity.z), f32x4_mul(drag, f32x4_sub(uz, vz)));
-            for k in 0..MAX_ATTRACTORS {
+            for k in 0..f.attractors {
                 let dx = f32x4_sub(s(f.attractor[k].x), px);
                 let dy = f32x4_sub(s(f.attractor[k].y), py);
                 let dz = f32x4_sub(s(f.attractor[k].z), pz);

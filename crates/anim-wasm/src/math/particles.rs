@@ -122,7 +122,7 @@ impl ParticleSystem {
         let (e, f, g) = if preset == "smoke" { particles::smoke(0.0) } else { particles::fountain(0.0) };
         let mean_life = 0.5 * (e.lifetime[0] + e.lifetime[1]);
         let rate = match rate {
-            Some(r) => args::in_range("rate", r, 0.0, 1e7)? as f32,
+            Some(r) => args::in_range("rate", r, 0.0, 1e8)? as f32,
             None => capacity as f32 / mean_life,
         };
         let dt = args::in_range("dt", dt.unwrap_or(1.0 / 120.0), 1e-5, 0.1)? as f32;
@@ -288,6 +288,18 @@ impl ParticleSystem {
     #[wasm_bindgen(js_name = kineticEnergy)]
     pub fn kinetic_energy(&self) -> f64 {
         self.inner.kinetic_energy()
+    }
+
+    /// Every live particle's state, 8 floats each (a copy): position x, y, z, velocity x, y, z, age and
+    /// lifetime (s), in the order of `instances()`.
+    pub fn state(&self) -> Vec<f32> {
+        let mut out = Vec::with_capacity(8 * self.inner.len());
+        for i in 0..self.inner.len() {
+            if let (Some((p, v, age)), Some(life)) = (self.inner.particle(i), self.inner.lifetime(i)) {
+                out.extend_from_slice(&[p.x, p.y, p.z, v.x, v.y, v.z, age, life]);
+            }
+        }
+        out
     }
 
     /// The live particles for the renderer's `setParticles`: 8 floats each (x, y, z, diameter, r, g, b, a),
