@@ -41,6 +41,10 @@ for (const backend of ['webgpu', 'webgl2']) {
           return canvasShot(p.page, `particles-${backend}-empty`);
         })();
         assert.ok(differentFraction(empty, shot, `particles-${backend}-${preset}`) > 0.01, `${preset}: nothing drawn beyond the empty smoke scene`);
+        // Only the controls of the chosen system show: the emitter's count and the crowd's agents each in their own.
+        assert.equal(await page.locator('select[name="count"]').isVisible(), false, `${preset}: the particle count shows`);
+        assert.equal(await page.locator('select[name="agents"]').isVisible(), preset === 'crowd');
+        assert.equal(await page.locator('input[name="viscosity"]').isVisible(), preset === 'fluid');
       }
     });
   });

@@ -29,8 +29,8 @@ const CAMERA: Record<Preset, CameraPose> = {
   fluid: { target: [0, 0.6, 0], azimuth: 0, elevation: 0.08, distance: 3.2, fit: 1.1 },
   crowd: { target: [0, 0, 0], azimuth: 0.6, elevation: 0.45, distance: 10, fit: 3.4 },
 };
-/** The agents' airplanes, scaled from the mesh's 2.4 m wingspan to about 12 cm. */
-const AGENT_SCALE = 0.05;
+/** The agents' airplanes, scaled from the mesh’s 2.4 m wingspan to about 17 cm. */
+const AGENT_SCALE = 0.07;
 
 /** The box's twelve edges (half sizes `hx, hy, hz` about `c`) as segments. */
 function box(scene: SceneBuilder, c: readonly number[], half: readonly number[], color: readonly [number, number, number]): void {
