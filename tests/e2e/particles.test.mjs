@@ -30,6 +30,8 @@ for (const backend of ['webgpu', 'webgl2']) {
       assert.ok(differentFraction(before, after, `particles-${backend}`) > 0.003, 'no smoke was drawn');
       assert.equal(shownNumber(await value(page, 'lost')), 0);
       assert.ok(shownNumber(await value(page, 'sim-time')) > 0.2);
+      // The view's text alternative follows the particles (throttled), not the emitter's marker sphere.
+      await page.waitForFunction(() => /^Smoke: \d+ particles moving/.test(document.querySelector('[data-value="view-summary"]').textContent));
     });
 
     test('the fluid draws its drops and the crowd its airplanes', async () => {

@@ -43,14 +43,18 @@ export function fieldset(legend: string, ...children: (HTMLElement | null)[]): H
   return h('fieldset', {}, h('legend', {}, legend), ...children);
 }
 
-/** A 3D view in a host element; resolves when it started (or showed why it could not). */
-export function view3d(ctx: DemoContext, label: string, opts: { camera?: CameraPose; grid?: boolean; tall?: boolean; handles?: DragHandles } = {}) {
+/**
+ * A 3D view in a host element; resolves when it started (or showed why it could not). Its text alternative
+ * names the scene's bodies and their orientations, or is `summarize`'s.
+ */
+export function view3d(ctx: DemoContext, label: string, opts: { camera?: CameraPose; grid?: boolean; tall?: boolean; handles?: DragHandles; summarize?: (bodies: Float32Array) => string } = {}) {
   const host = h('div', { class: opts.tall === false ? 'view-host short' : 'view-host' });
   const view = View3D.mount(host, {
     backends: ctx.backends,
     lang: ctx.page.lang,
     label,
-    summarize: (bodies) => summarizeBodies(bodies, ctx.page.lang, (q) => ctx.math.quatToYpr(q)),
+    // The text alternative: the demo's own where the bodies are not what the picture is about (particles).
+    summarize: opts.summarize ?? ((bodies) => summarizeBodies(bodies, ctx.page.lang, (q) => ctx.math.quatToYpr(q))),
     onFirstFrame: () => ctx.markReady(),
     ...(opts.camera ? { camera: opts.camera } : {}),
     ...(opts.grid === undefined ? {} : { grid: opts.grid }),

@@ -7,6 +7,7 @@
 import { t as tr } from '../../app/i18n';
 import { loadBodies, withBodies } from '../../app/runtime';
 import { BODY_LAYOUT, Colors, Kind, SceneBuilder } from '../../gpu/scene';
+import { summarizeBodies } from '../../gpu/summary';
 import type { CameraPose, View3D } from '../../gpu/view3d';
 import { button, slider, type Slider } from '../../ui/controls';
 import { h } from '../../ui/dom';
@@ -49,7 +50,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
   /** The crowd's body records, reused frame to frame (grown when the crowd is). */
   let agentRecords = new Float32Array(0);
 
-  const { host, view } = view3d(ctx, s('threeLabel'), { camera: CAMERA[state.preset] });
+  const { host, view } = view3d(ctx, s('threeLabel'), { camera: CAMERA[state.preset], summarize: (b) => summary(b) });
   /**
    * The view once started. The particles cross as a view of the bodies module's memory, which the next
    * call that allocates there may detach: they are handed over in the same turn they are read.
@@ -60,6 +61,26 @@ export async function mount(ctx: DemoContext): Promise<void> {
   const caption = h('p', { class: 'caption' });
   const plotCaption = h('figcaption', {});
   const formulas = h('div', {});
+
+  /** The view's text alternative (throttled by the view): what the particles are doing now. */
+  function summary(agents: Float32Array): string {
+    const fill = (key: 'summaryEmitter' | 'summaryFluid' | 'summaryCrowd', values: Record<string, string>) =>
+      s(key).replace(/\{(\w+)\}/g, (_, k: string) => values[k] ?? '');
+    if (sim.kind === 'crowd') {
+      const named = summarizeBodies(agents.subarray(agents.length - BODY_LAYOUT.floats), ctx.page.lang, (q) => m.quatToYpr(q));
+      return `${fill('summaryCrowd', { n: fmt(count(sim), 0), order: fmt(sim.flock.polarization(), 2) })} ${named}`;
+    }
+    const inst = sim.kind === 'emitter' ? sim.system.instances() : sim.fluid.instances();
+    let top = 0, far = 0, front = -Infinity;
+    for (let i = 0; i < inst.length; i += 8) {
+      top = Math.max(top, inst[i + 1]!);
+      far = Math.max(far, Math.abs(inst[i]!), Math.abs(inst[i + 2]!));
+      front = Math.max(front, inst[i]!);
+    }
+    if (sim.kind === 'fluid') return fill('summaryFluid', { n: fmt(count(sim), 0), top: fmt(top, 2), front: fmt(front, 2) });
+    const what = s(sim.preset);
+    return fill('summaryEmitter', { what: what.charAt(0).toUpperCase() + what.slice(1), n: fmt(count(sim), 0), top: fmt(top, 2), far: fmt(far, 2) });
+  }
 
   function drawScene(): void {
     if (!v3) return;

@@ -44,6 +44,9 @@ export const S = strings(
     formulas: 'Wzory',
     formulaEmitter: 'Krok każdej cząstki (półjawna metoda Eulera; t — jej wiek, T — czas życia, b — wyporność, c — opór, u — prędkość powietrza: wiatr w z porywami n(t) i wiry A):',
     formulaFluid: 'Podwójna relaksacja gęstości (Clavet, Beaudoin, Poulin 2005): gęstość i gęstość bliska z sąsiadów w promieniu h, ciśnienia, przesunięcie każdej pary wzdłuż łączącej je prostej, pół na każdą:',
+    summaryEmitter: '{what}: {n} cząstek w ruchu, najwyższa {top} m nad podłożem, najdalsza {far} m od osi.',
+    summaryFluid: 'Płyn: {n} cząstek, powierzchnia do {top} m nad dnem, czoło fali przy x = {front} m.',
+    summaryCrowd: 'Tłum: {n} agentów, uporządkowanie {order}. Ostatni agent —',
     formulaCrowd: 'Sterowanie agenta (d — wektor od sąsiada, v_m i x_m — średnia prędkość i położenie sąsiadów) i jego orientacja:',
   },
   {
@@ -89,6 +92,9 @@ export const S = strings(
     formulas: 'Formulas',
     formulaEmitter: 'Each particle’s step (semi-implicit Euler; t its age, T its lifetime, b buoyancy, c drag, u the air’s velocity: the wind w with gusts n(t) and swirls A):',
     formulaFluid: 'Double density relaxation (Clavet, Beaudoin, Poulin 2005): the density and near-density from the neighbours within h, the pressures, and each pair moved apart along its line, half each:',
+    summaryEmitter: '{what}: {n} particles moving, the highest {top} m above the ground, the farthest {far} m from the axis.',
+    summaryFluid: 'Fluid: {n} particles, the surface up to {top} m above the floor, the wave’s front at x = {front} m.',
+    summaryCrowd: 'Crowd: {n} agents, order {order}. The last agent —',
     formulaCrowd: 'An agent’s steering (d the vector from a neighbour, v_m and x_m its neighbours’ mean velocity and position) and its orientation:',
   },
 );
