@@ -109,6 +109,7 @@ test('bad arguments throw an Error naming them', () => {
   expect(thrown(() => p.setForces({ attractors: [1, 2, 3] as never })).argument).toBe('options.attractors');
   expect(thrown(() => p.setGround({ restitution: 2 })).argument).toBe('options.restitution');
   expect(thrown(() => p.advance(Number.NaN)).argument).toBe('seconds');
+  expect(thrown(() => p.advance(-0.01)).argument).toBe('seconds');
   expect(thrown(() => p.step(0)).argument).toBe('steps');
   p.free();
   expect(thrown(() => m.Fluid.damBreak(500, 500, 0.03, 1, {})).argument).toBe('count');

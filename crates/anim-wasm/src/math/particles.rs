@@ -231,11 +231,11 @@ impl ParticleSystem {
         self.inner.set_ground(Some(g)).map_err(err)
     }
 
-    /// Runs the fixed steps that `seconds` of wall time owe (the rest carried to the next call), at most 16;
-    /// returns how many it took.
+    /// Runs the fixed steps that `seconds` (finite, not negative) of wall time owe (the rest carried to the
+    /// next call), at most 16; returns how many it took.
     pub fn advance(&mut self, seconds: f64) -> Result<u32, JsValue> {
-        let s = args::number("seconds", seconds)?;
-        let taken = self.inner.advance(s.max(0.0)).map_err(err)?;
+        let s = args::in_range("seconds", seconds, 0.0, f64::MAX)?;
+        let taken = self.inner.advance(s).map_err(err)?;
         debug_assert!(taken <= MAX_STEPS_PER_ADVANCE);
         Ok(taken as u32)
     }
