@@ -19,7 +19,7 @@ export const S = strings(
     attractor: 'siła przyciągania punktu nad fontanną',
     viscosity: 'lepkość σ',
     stiffness: 'sztywność k',
-    separation: 'rozdzielność (unikanie zbyt bliskich)',
+    separation: 'separacja (unikanie zbyt bliskich)',
     alignment: 'wyrównanie (kierunek sąsiadów)',
     cohesion: 'spójność (środek sąsiadów)',
     run: 'Symulacja',
