@@ -9,9 +9,10 @@
 //     three.js (BVHLoader, AnimationMixer + updateMatrixWorld), and the IK solvers side by side.
 // Writes target/bench/results.json and the tables between the bench markers in README.md.
 //   - elastic bodies: a 64 × 64 cloth's step per integrator, and against the same step in plain JavaScript.
+//   - long sessions: every demo that plays, 10,000 frames on WebGPU, memory before and after.
 //   - particles: 100,000 particles' update in wasm vs plain JS and vs native (criterion), the frame time
 //     inside wasm for 100,000 on both backends, memory over 10,000 frames of a live 1,000-particle smoke.
-// `npm run bench -- kinematics` (or `bodies`, `particles`, or `core`) measures one group only and rewrites only its table;
+// `npm run bench -- kinematics` (or `bodies`, `particles`, `sessions`, or `core`) measures one group only and rewrites only its table;
 // `npm run bench -- page` measures page weight and first frame alone, with each page's files, and prints them
 // (target/bench/page.json) without touching README.md.
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
@@ -195,6 +196,41 @@ async function particlesGroup(context, benchSite) {
   return { nativeNsPerParticle: nativeNs, ...out };
 }
 
+/**
+ * The long-sessions group: every demo that plays, 10,000 frames after its warm-up on WebGPU (the test plays
+ * 2,000), driven as the test drives it (tests/e2e/lib/sessions.mjs); wasm memory and the JS heap before and
+ * after, and the frame time of the first and last 250 frames.
+ */
+async function sessionsGroup(context) {
+  const { PLAYING, playSession } = await import('../tests/e2e/lib/sessions.mjs');
+  const site = await serve(join(ROOT, 'web', 'dist'));
+  const FRAMES = 10_000;
+  const rows = [];
+  try {
+    for (const demo of Object.keys(PLAYING)) {
+      log(`Playing ${demo} for ${FRAMES.toLocaleString('en')} frames (webgpu)…`);
+      const page = await context.newPage();
+      const r = await playSession(page, site.url, demo, 'webgpu', FRAMES);
+      await page.close();
+      rows.push({ demo, ...r });
+    }
+  } finally {
+    await site.close();
+  }
+  const mb = (x) => (x / 1e6).toFixed(2);
+  const table = [
+    `Every demo that plays, ${FRAMES.toLocaleString('en')} frames on WebGPU after its warm-up (frames as fast as the page draws, in bursts of 8 between yields; the live simulations through their one-step button; the particles as a 1,000-spark fountain), memory after a forced garbage collection:`,
+    '',
+    '| demo | warm-up frames | wasm memory (MB) | JS heap (MB) | frame, first 250 → last 250 (ms) | presented |',
+    '|---|---:|---|---|---|---:|',
+    ...rows.map((r) => `| ${r.demo} | ${r.warmFrames.toLocaleString('en')} | ${mb(r.wasmBefore)} → ${mb(r.wasmAfter)} | ${mb(r.heapBefore)} → ${mb(r.heapAfter)} | ${r.firstMs.toFixed(2)} → ${r.lastMs.toFixed(2)} | ${r.presented.toLocaleString('en')} |`),
+  ].join('\n');
+  const header = `Measured ${new Date().toISOString().slice(0, 10)} by \`npm run bench\` on this machine (${process.arch}, headless Chromium, SwiftShader).`;
+  writeSection('bench-sessions', `${header}\n\n${table}`);
+  process.stdout.write(`\n${header}\n\n${table}\n\n`);
+  return rows;
+}
+
 main(async () => {
   const only = process.argv.slice(2);
   const want = (g) => only.length === 0 || only.includes(g);
@@ -216,11 +252,12 @@ main(async () => {
       }
       if (want('bodies')) writeFileSync(join(ROOT, 'target', 'bench', 'bodies.json'), JSON.stringify(await bodiesGroup(context, benchSite), null, 2));
       if (want('particles')) writeFileSync(join(ROOT, 'target', 'bench', 'particles.json'), JSON.stringify(await particlesGroup(context, benchSite), null, 2));
+      if (want('sessions')) writeFileSync(join(ROOT, 'target', 'bench', 'sessions.json'), JSON.stringify(await sessionsGroup(context), null, 2));
     } finally {
       await context.close();
       await benchSite.close();
     }
-    log('wrote target/bench/{kinematics,bodies,particles}.json and their tables in README.md');
+    log('wrote target/bench/{kinematics,bodies,particles,sessions}.json and their tables in README.md');
     return;
   }
   await run('Running the native benchmarks (criterion)', 'cargo', ['bench', '-p', 'anim-core', '--bench', 'batch', '--', '--warm-up-time', '1', '--measurement-time', '3']);
@@ -303,6 +340,7 @@ main(async () => {
     }
     if (want('bodies')) writeFileSync(join(ROOT, 'target', 'bench', 'bodies.json'), JSON.stringify(await bodiesGroup(context, benchSite), null, 2));
     if (want('particles')) writeFileSync(join(ROOT, 'target', 'bench', 'particles.json'), JSON.stringify(await particlesGroup(context, benchSite), null, 2));
+    if (want('sessions')) writeFileSync(join(ROOT, 'target', 'bench', 'sessions.json'), JSON.stringify(await sessionsGroup(context), null, 2));
   } finally {
     await context.close();
     await site.close();

@@ -1,0 +1,101 @@
+// Long sessions of the demos that play, shared by the test (2,000 frames, tests/e2e/sessions.test.mjs) and
+// the benchmark (10,000 frames, `npm run bench -- sessions`): each frame, the demo's time control is moved as
+// its player moves it (or a live simulation's one-step button pressed), its model, math, plots and scene run,
+// and the scene is drawn at once; a yield to the event loop after each burst of frames. Wasm memory (every
+// module's) and the JS heap are read after a forced garbage collection.
+import { warmUp } from './warm-up.mjs';
+
+export const MB = 1e6;
+/** Warm-up in chunks until wasm memory stood still for two chunks (WebGL2's fence backlog settles; see memory.test.mjs). */
+export const WARM_UP = { chunk: 100, min: 300, max: 3000, still: 2 };
+/**
+ * The 3D view's size while playing, CSS px: small, so that the software rasteriser of a CI machine
+ * (SwiftShader) is not what the test waits for; every other part of a frame (the demo's model, math,
+ * plots and scene, the renderer's encoding and presenting) is the same at any size.
+ */
+export const VIEW = { width: 160, height: 120 };
+
+/**
+ * Frames drawn between two yields to the event loop. A page's animation loop yields after every frame;
+ * here the page's compositing of each yield (software, on a CI machine, about 25 ms) would be most of the
+ * test's time, so frames come in bursts. The bursts keep what matters for memory: wgpu's GL backend frees
+ * a frame's staging memory when it sees the frame's fence signalled, which it can only see from the event
+ * loop, so at most a burst of frames is ever in flight.
+ */
+export const BURST = 8;
+
+/**
+ * The demos with a player, and the control the player moves; `step` for a live simulation, whose frame is
+ * its one-frame step button (the same model, scene and drawing as a played frame).
+ */
+export const PLAYING = { slerp: 't', keyframes: 'time', follow: 'time', 'euler-troubles': 't', hermite: 'u', mocap: 't', 'rigid-body': 't', dynamics: 't', elastic: 'step', particles: 'step' };
+/**
+ * Extra parameters per demo: the particles' fountain of 1,000 sparks (every frame's path is the same as the
+ * smoke's of 100,000 — births, deaths, the update, the instances' view handed to the renderer — but
+ * SwiftShader blends each particle's pixels on the CPU: 10,000 smoke particles cost 0.25 s a frame here, a
+ * spark is a pixel or two).
+ */
+export const QUERY = { particles: '&preset=fountain&count=1000' };
+
+/** Installs `window.__play(n)`: n frames as the player would make them; returns memory and frame times. */
+export function installDriver(page, control) {
+  return page.evaluate(([name, size, BURST]) => {
+    const host = document.querySelector('.view-host');
+    host.style.width = `${size.width}px`;
+    host.style.height = `${size.height}px`;
+    host.style.flex = 'none';
+    const stepButton = name === 'step' ? document.querySelector('[data-action="step"]') : null;
+    const input = stepButton ? null : document.querySelector(`input[type="range"][name="${name}"]`);
+    const view = globalThis.playground.views[0];
+    const [min, max] = input ? [Number(input.min), Number(input.max)] : [0, 0];
+    const channel = new MessageChannel();
+    const yieldNow = () => new Promise((r) => {
+      channel.port1.onmessage = () => r();
+      channel.port2.postMessage(0);
+    });
+    let frame = 0;
+    window.__play = async (n) => {
+      const times = [];
+      const first = view.drawNowForTests();
+      for (let k = 0; k < n; k++, frame++) {
+        const t0 = performance.now();
+        if (stepButton) stepButton.click();
+        else {
+          // 300 frames a loop through the control's range, as a player at 60 Hz over 5 s.
+          input.value = String(min + ((frame % 300) / 300) * (max - min));
+          input.dispatchEvent(new Event('input', { bubbles: true }));
+        }
+        view.drawNowForTests();
+        times.push(performance.now() - t0);
+        if (k % BURST === BURST - 1) await yieldNow();
+      }
+      const presented = view.drawNowForTests() - first;
+      const mean = (xs) => xs.reduce((a, b) => a + b, 0) / Math.max(1, xs.length);
+      return { wasmBytes: globalThis.playground.wasmBytes(), presented, firstMs: mean(times.slice(0, 250)), lastMs: mean(times.slice(-250)), canvas: document.querySelector('canvas.view3d').width };
+    };
+  }, [control, VIEW, BURST]);
+}
+
+/**
+ * Opens `demo` on `backend` in `page` (served at `url`), warms it up until wasm memory stands still, then plays
+ * `frames` frames; resolves to memory before and after (wasm bytes, JS heap after a forced GC), the frames
+ * presented and the mean frame time of the first and last 250.
+ */
+export async function playSession(page, url, demo, backend, frames) {
+  // A small window: the page's own painting each frame (the software compositor of a CI machine) is
+  // cheaper, and the demo's work per frame is the same.
+  await page.setViewportSize({ width: 480, height: 360 });
+  await page.goto(`${url}?demo=${demo}&lang=en&backend=${backend}${QUERY[demo] ?? ''}`);
+  await page.waitForSelector('main.demo[data-ready="true"]', { timeout: 30_000 });
+  await installDriver(page, PLAYING[demo]);
+  const cdp = await page.context().newCDPSession(page);
+  const heap = async () => {
+    await cdp.send('HeapProfiler.collectGarbage');
+    return (await cdp.send('Runtime.getHeapUsage')).usedSize;
+  };
+  const { last: warm, frames: warmFrames } = await warmUp((k) => page.evaluate((n) => window.__play(n), k), WARM_UP);
+  const heapBefore = await heap();
+  const run = await page.evaluate((n) => window.__play(n), frames);
+  const heapAfter = await heap();
+  return { warmFrames, wasmBefore: warm.wasmBytes, wasmAfter: run.wasmBytes, heapBefore, heapAfter, presented: run.presented, firstMs: run.firstMs, lastMs: run.lastMs };
+}
