@@ -206,6 +206,20 @@ async function sessionsGroup(context) {
   const site = await serve(join(ROOT, 'web', 'dist'));
   const FRAMES = 10_000;
   const rows = [];
+  const mb = (x) => (x / 1e6).toFixed(2);
+  const header = `Measured ${new Date().toISOString().slice(0, 10)} by \`npm run bench\` on this machine (${process.arch}, headless Chromium, SwiftShader).`;
+  /** The table of the demos played so far (rewritten after each, so that a stopped run keeps what it measured). */
+  const write = (done) => {
+    const table = [
+      `Every demo that plays, ${FRAMES.toLocaleString('en')} frames on WebGPU after its warm-up (frames as fast as the page draws, in bursts of 8 between yields; the live simulations through their one-step button; the particles as a 1,000-spark fountain), memory after a forced garbage collection${done ? '' : ` (so far: ${rows.length} of ${Object.keys(PLAYING).length} demos)`}:`,
+      '',
+      '| demo | warm-up frames | wasm memory (MB) | JS heap (MB) | frame, first 250 → last 250 (ms) | presented |',
+      '|---|---:|---|---|---|---:|',
+      ...rows.map((r) => `| ${r.demo} | ${r.warmFrames.toLocaleString('en')} | ${mb(r.wasmBefore)} → ${mb(r.wasmAfter)} | ${mb(r.heapBefore)} → ${mb(r.heapAfter)} | ${r.firstMs.toFixed(2)} → ${r.lastMs.toFixed(2)} | ${r.presented.toLocaleString('en')} |`),
+    ].join('\n');
+    writeSection('bench-sessions', `${header}\n\n${table}`);
+    return table;
+  };
   try {
     for (const demo of Object.keys(PLAYING)) {
       log(`Playing ${demo} for ${FRAMES.toLocaleString('en')} frames (webgpu)…`);
@@ -213,21 +227,12 @@ async function sessionsGroup(context) {
       const r = await playSession(page, site.url, demo, 'webgpu', FRAMES);
       await page.close();
       rows.push({ demo, ...r });
+      write(false);
     }
   } finally {
     await site.close();
   }
-  const mb = (x) => (x / 1e6).toFixed(2);
-  const table = [
-    `Every demo that plays, ${FRAMES.toLocaleString('en')} frames on WebGPU after its warm-up (frames as fast as the page draws, in bursts of 8 between yields; the live simulations through their one-step button; the particles as a 1,000-spark fountain), memory after a forced garbage collection:`,
-    '',
-    '| demo | warm-up frames | wasm memory (MB) | JS heap (MB) | frame, first 250 → last 250 (ms) | presented |',
-    '|---|---:|---|---|---|---:|',
-    ...rows.map((r) => `| ${r.demo} | ${r.warmFrames.toLocaleString('en')} | ${mb(r.wasmBefore)} → ${mb(r.wasmAfter)} | ${mb(r.heapBefore)} → ${mb(r.heapAfter)} | ${r.firstMs.toFixed(2)} → ${r.lastMs.toFixed(2)} | ${r.presented.toLocaleString('en')} |`),
-  ].join('\n');
-  const header = `Measured ${new Date().toISOString().slice(0, 10)} by \`npm run bench\` on this machine (${process.arch}, headless Chromium, SwiftShader).`;
-  writeSection('bench-sessions', `${header}\n\n${table}`);
-  process.stdout.write(`\n${header}\n\n${table}\n\n`);
+  process.stdout.write(`\n${header}\n\n${write(true)}\n\n`);
   return rows;
 }
 
