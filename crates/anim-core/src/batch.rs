@@ -122,7 +122,7 @@ fn slerp_block(a: &[f32], b: &[f32], t: [f32; BLOCK], out: &mut [f32]) {
 
 /// The wasm `simd128` form of the slerp block and the finiteness scan (see `batch/simd.rs`).
 #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
-mod simd;
+pub(crate) mod simd;
 #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
 use simd::{all_finite, slerp_block};
 

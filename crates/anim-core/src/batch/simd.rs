@@ -6,15 +6,17 @@
 use super::{BLOCK, SERIES_TERMS, U, V};
 use core::arch::wasm32::*;
 
+/// Four floats of `s` from `at` (also the particle kernel's).
 #[inline(always)]
-fn load(s: &[f32], at: usize) -> v128 {
+pub(crate) fn load(s: &[f32], at: usize) -> v128 {
     assert!(at + 4 <= s.len());
     // SAFETY: four floats from `at` are in bounds (checked above); v128_load has no alignment requirement.
     unsafe { v128_load(s.as_ptr().add(at).cast()) }
 }
 
+/// Writes four floats into `s` from `at` (also the particle kernel's).
 #[inline(always)]
-fn store(s: &mut [f32], at: usize, v: v128) {
+pub(crate) fn store(s: &mut [f32], at: usize, v: v128) {
     assert!(at + 4 <= s.len());
     // SAFETY: as in `load`, for writing.
     unsafe { v128_store(s.as_mut_ptr().add(at).cast(), v) }

@@ -6,7 +6,7 @@
 //! velocity with its `+y` as close to the world's up as that allows (no roll: wings level).
 
 use super::grid::Grid;
-use super::{MAX_COORDINATE, Rng};
+use super::{MAX_COORDINATE, Rng, within};
 use crate::AnimError;
 use glam::{Mat3, Quat, Vec3};
 
@@ -60,10 +60,6 @@ impl Default for FlockParams {
             ],
         }
     }
-}
-
-fn within(name: &'static str, v: f32, lo: f32, hi: f32, range: &'static str) -> Result<(), AnimError> {
-    if v >= lo && v <= hi { Ok(()) } else { Err(AnimError::OutOfRange { name, value: f64::from(v), range }) }
 }
 
 impl FlockParams {

@@ -4,7 +4,7 @@
 //! swirls), attractors; bounced by the ground; their size and colour interpolated over their life.
 
 use super::kernel::{self, Lanes, MAX_ATTRACTORS, StepForces};
-use super::{INSTANCE_FLOATS, MAX_COORDINATE, MAX_PARTICLES, Rng};
+use super::{INSTANCE_FLOATS, MAX_COORDINATE, MAX_PARTICLES, Rng, out_of_range, within};
 use crate::AnimError;
 use glam::Vec3;
 
@@ -108,15 +108,6 @@ pub struct ParticleSystem {
     owed: f32,
     born: u64,
     lost: u64,
-}
-
-fn out_of_range(name: &'static str, value: f32, range: &'static str) -> AnimError {
-    AnimError::OutOfRange { name, value: f64::from(value), range }
-}
-
-/// `Ok` when `lo ≤ v ≤ hi` (and `v` is not NaN).
-fn within(name: &'static str, v: f32, lo: f32, hi: f32, range: &'static str) -> Result<(), AnimError> {
-    if v >= lo && v <= hi { Ok(()) } else { Err(out_of_range(name, v, range)) }
 }
 
 fn finite_vec(name: &'static str, v: Vec3) -> Result<(), AnimError> {

@@ -10,7 +10,7 @@
 //! positions directly, so the step is stable at frame-sized Δt where an explicit SPH would need 1/20 of it.
 
 use super::grid::Grid;
-use super::{MAX_COORDINATE, Rng};
+use super::{MAX_COORDINATE, Rng, out_of_range, within};
 use crate::AnimError;
 use glam::Vec3;
 
@@ -69,14 +69,6 @@ pub struct Fluid {
     grid: Grid,
     dt: f32,
     time: f64,
-}
-
-fn out_of_range(name: &'static str, value: f32, range: &'static str) -> AnimError {
-    AnimError::OutOfRange { name, value: f64::from(value), range }
-}
-
-fn within(name: &'static str, v: f32, lo: f32, hi: f32, range: &'static str) -> Result<(), AnimError> {
-    if v >= lo && v <= hi { Ok(()) } else { Err(out_of_range(name, v, range)) }
 }
 
 impl FluidParams {

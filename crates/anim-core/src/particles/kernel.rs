@@ -195,21 +195,8 @@ pub(crate) fn step_portable(f: &StepForces, l: &mut Lanes<'_>) {
 #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
 mod simd {
     use super::{HALF_PI, INV_TAU, Lanes, MAX_COORDINATE, PHASE_SPREAD, ROUND, StepForces};
+    use crate::batch::simd::{load, store};
     use core::arch::wasm32::*;
-
-    #[inline(always)]
-    fn load(s: &[f32], at: usize) -> v128 {
-        assert!(at + 4 <= s.len());
-        // SAFETY: four floats from `at` are in bounds (checked above); v128_load has no alignment requirement.
-        unsafe { v128_load(s.as_ptr().add(at).cast()) }
-    }
-
-    #[inline(always)]
-    fn store(s: &mut [f32], at: usize, v: v128) {
-        assert!(at + 4 <= s.len());
-        // SAFETY: as in `load`, for writing.
-        unsafe { v128_store(s.as_mut_ptr().add(at).cast(), v) }
-    }
 
     #[inline(always)]
     fn sin4(x: v128) -> v128 {

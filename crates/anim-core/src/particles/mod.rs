@@ -23,7 +23,18 @@ pub use fluid::{Fluid, FluidParams};
 pub use kernel::MAX_ATTRACTORS;
 pub use rng::Rng;
 
+use crate::AnimError;
 use glam::Vec3;
+
+/// The error for parameter `name` of value `value` outside `range` (the three systems' checks).
+fn out_of_range(name: &'static str, value: f32, range: &'static str) -> AnimError {
+    AnimError::OutOfRange { name, value: f64::from(value), range }
+}
+
+/// `Ok` when `lo ≤ v ≤ hi` (and `v` is not NaN), else [`out_of_range`].
+fn within(name: &'static str, v: f32, lo: f32, hi: f32, range: &'static str) -> Result<(), AnimError> {
+    if v >= lo && v <= hi { Ok(()) } else { Err(out_of_range(name, v, range)) }
+}
 
 /// The most particles an emitter's system may hold.
 pub const MAX_PARTICLES: usize = 1_000_000;
