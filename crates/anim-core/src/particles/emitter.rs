@@ -309,10 +309,9 @@ impl ParticleSystem {
         self.step_with(kernel::step_portable);
     }
 
-    fn step_with(&mut self, update: fn(&StepForces, &mut Lanes<'_>)) {
-        self.emit();
-        let f = self.step_forces();
-        let mut lanes = Lanes {
+    /// The particles' arrays as the kernel takes them.
+    fn lanes(&mut self) -> Lanes<'_> {
+        Lanes {
             x: &mut self.x,
             y: &mut self.y,
             z: &mut self.z,
@@ -321,8 +320,13 @@ impl ParticleSystem {
             vz: &mut self.vz,
             age: &mut self.age,
             inv_life: &self.inv_life,
-        };
-        update(&f, &mut lanes);
+        }
+    }
+
+    fn step_with(&mut self, update: fn(&StepForces, &mut Lanes<'_>)) {
+        self.emit();
+        let f = self.step_forces();
+        update(&f, &mut self.lanes());
         self.time += f64::from(self.dt);
         self.retire();
     }
@@ -408,17 +412,7 @@ impl ParticleSystem {
     /// one in: the arrays stay dense).
     fn retire(&mut self) {
         // A first pass without branches (it vectorises): in most steps of a long-lived system nobody goes.
-        let lanes = Lanes {
-            x: &mut self.x,
-            y: &mut self.y,
-            z: &mut self.z,
-            vx: &mut self.vx,
-            vy: &mut self.vy,
-            vz: &mut self.vz,
-            age: &mut self.age,
-            inv_life: &self.inv_life,
-        };
-        let due = kernel::count_gone(&lanes);
+        let due = kernel::count_gone(&self.lanes());
         if due == 0 {
             return;
         }
