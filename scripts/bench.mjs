@@ -9,7 +9,8 @@
 //     three.js (BVHLoader, AnimationMixer + updateMatrixWorld), and the IK solvers side by side.
 // Writes target/bench/results.json and the tables between the bench markers in README.md.
 //   - elastic bodies: a 64 × 64 cloth's step per integrator, and against the same step in plain JavaScript.
-//   - long sessions: every demo that plays, 10,000 frames on WebGPU, memory before and after.
+//   - long sessions: every demo that plays, 10,000 frames on each backend, memory before and after
+//     (`npm run bench -- sessions [demo…] [backend]` plays only the sessions named).
 //   - particles: 100,000 particles' update in wasm vs plain JS and vs native (criterion), the frame time
 //     inside wasm for 100,000 on both backends, memory over 10,000 frames of a live 1,000-particle smoke.
 // `npm run bench -- kinematics` (or `bodies`, `particles`, `sessions`, or `core`) measures one group only and rewrites only its table;
@@ -197,43 +198,58 @@ async function particlesGroup(context, benchSite) {
 }
 
 /**
- * The long-sessions group: every demo that plays, 10,000 frames after its warm-up on WebGPU (the test plays
- * 2,000), driven as the test drives it (tests/e2e/lib/sessions.mjs); wasm memory and the JS heap before and
- * after, and the frame time of the first and last 250 frames.
+ * The long-sessions group: every demo that plays, 10,000 frames after its warm-up on each backend (the test
+ * plays 2,000), driven as the test drives it (tests/e2e/lib/sessions.mjs); wasm memory and the JS heap before
+ * and after, and the frame time of the first and last 250 frames. `filters` (demo or backend names, e.g.
+ * `npm run bench -- sessions webgl2 mocap`) limit the run to the sessions they name; the table keeps the rows
+ * of earlier runs that this one did not play (target/bench/sessions.json), each with its date.
  */
-async function sessionsGroup(context) {
+async function sessionsGroup(context, filters) {
   const { PLAYING, playSession } = await import('../tests/e2e/lib/sessions.mjs');
+  const BACKENDS = ['webgpu', 'webgl2'];
+  const demos = Object.keys(PLAYING).filter((d) => !filters.some((f) => f in PLAYING) || filters.includes(d));
+  const backends = BACKENDS.filter((b) => !filters.some((f) => BACKENDS.includes(f)) || filters.includes(b));
   const site = await serve(join(ROOT, 'web', 'dist'));
   const FRAMES = 10_000;
-  const rows = [];
+  const saved = join(ROOT, 'target', 'bench', 'sessions.json');
+  const key = (r) => `${r.backend} ${r.demo}`;
+  const earlier = existsSync(saved) ? JSON.parse(readFileSync(saved, 'utf8')).filter((r) => r.backend && r.date) : [];
+  const rows = new Map(earlier.map((r) => [key(r), r]));
   const mb = (x) => (x / 1e6).toFixed(2);
-  const header = `Measured ${new Date().toISOString().slice(0, 10)} by \`npm run bench\` on this machine (${process.arch}, headless Chromium, SwiftShader).`;
-  /** The table of the demos played so far (rewritten after each, so that a stopped run keeps what it measured). */
-  const write = (done) => {
+  const order = (a, b) => BACKENDS.indexOf(a.backend) - BACKENDS.indexOf(b.backend) || Object.keys(PLAYING).indexOf(a.demo) - Object.keys(PLAYING).indexOf(b.demo);
+  const header = `Measured by \`npm run bench\` on this machine (${process.arch}, headless Chromium, SwiftShader), each row on its date.`;
+  /** The table of the sessions played so far (rewritten after each, so that a stopped run keeps what it measured). */
+  const write = () => {
+    const all = [...rows.values()].sort(order);
+    const total = BACKENDS.length * Object.keys(PLAYING).length;
     const table = [
-      `Every demo that plays, ${FRAMES.toLocaleString('en')} frames on WebGPU after its warm-up (frames as fast as the page draws, in bursts of 8 between yields; the live simulations through their one-step button; the particles as a 1,000-spark fountain), memory after a forced garbage collection${done ? '' : ` (so far: ${rows.length} of ${Object.keys(PLAYING).length} demos)`}:`,
+      `Every demo that plays, ${FRAMES.toLocaleString('en')} frames on each backend after its warm-up (frames as fast as the page draws, in bursts of 8, after each burst a yield until the GPU has finished them; the live simulations through their one-step button; the particles as a 1,000-spark fountain), memory after a forced garbage collection${all.length === total ? '' : ` (so far: ${all.length} of ${total} sessions)`}:`,
       '',
-      '| demo | warm-up frames | wasm memory (MB) | JS heap (MB) | frame, first 250 → last 250 (ms) | presented |',
-      '|---|---:|---|---|---|---:|',
-      ...rows.map((r) => `| ${r.demo} | ${r.warmFrames.toLocaleString('en')} | ${mb(r.wasmBefore)} → ${mb(r.wasmAfter)} | ${mb(r.heapBefore)} → ${mb(r.heapAfter)} | ${r.firstMs.toFixed(2)} → ${r.lastMs.toFixed(2)} | ${r.presented.toLocaleString('en')} |`),
+      '| backend | demo | date | warm-up frames | wasm memory (MB) | JS heap (MB) | frame, first 250 → last 250 (ms) | presented |',
+      '|---|---|---|---:|---|---|---|---:|',
+      ...all.map((r) => `| ${r.backend} | ${r.demo} | ${r.date} | ${r.warmFrames.toLocaleString('en')} | ${mb(r.wasmBefore)} → ${mb(r.wasmAfter)} | ${mb(r.heapBefore)} → ${mb(r.heapAfter)} | ${r.firstMs.toFixed(2)} → ${r.lastMs.toFixed(2)} | ${r.presented.toLocaleString('en')} |`),
     ].join('\n');
     writeSection('bench-sessions', `${header}\n\n${table}`);
+    mkdirSync(join(ROOT, 'target', 'bench'), { recursive: true });
+    writeFileSync(saved, JSON.stringify(all, null, 2));
     return table;
   };
   try {
-    for (const demo of Object.keys(PLAYING)) {
-      log(`Playing ${demo} for ${FRAMES.toLocaleString('en')} frames (webgpu)…`);
-      const page = await context.newPage();
-      const r = await playSession(page, site.url, demo, 'webgpu', FRAMES);
-      await page.close();
-      rows.push({ demo, ...r });
-      write(false);
+    for (const backend of backends) {
+      for (const demo of demos) {
+        log(`Playing ${demo} for ${FRAMES.toLocaleString('en')} frames (${backend})…`);
+        const page = await context.newPage();
+        const r = await playSession(page, site.url, demo, backend, FRAMES);
+        await page.close();
+        rows.set(`${backend} ${demo}`, { backend, demo, date: new Date().toISOString().slice(0, 10), ...r });
+        write();
+      }
     }
   } finally {
     await site.close();
   }
-  process.stdout.write(`\n${header}\n\n${write(true)}\n\n`);
-  return rows;
+  process.stdout.write(`\n${header}\n\n${write()}\n\n`);
+  return [...rows.values()].sort(order);
 }
 
 main(async () => {
@@ -257,7 +273,7 @@ main(async () => {
       }
       if (want('bodies')) writeFileSync(join(ROOT, 'target', 'bench', 'bodies.json'), JSON.stringify(await bodiesGroup(context, benchSite), null, 2));
       if (want('particles')) writeFileSync(join(ROOT, 'target', 'bench', 'particles.json'), JSON.stringify(await particlesGroup(context, benchSite), null, 2));
-      if (want('sessions')) writeFileSync(join(ROOT, 'target', 'bench', 'sessions.json'), JSON.stringify(await sessionsGroup(context), null, 2));
+      if (want('sessions')) await sessionsGroup(context, only.filter((a) => a !== 'sessions'));
     } finally {
       await context.close();
       await benchSite.close();
@@ -345,7 +361,7 @@ main(async () => {
     }
     if (want('bodies')) writeFileSync(join(ROOT, 'target', 'bench', 'bodies.json'), JSON.stringify(await bodiesGroup(context, benchSite), null, 2));
     if (want('particles')) writeFileSync(join(ROOT, 'target', 'bench', 'particles.json'), JSON.stringify(await particlesGroup(context, benchSite), null, 2));
-    if (want('sessions')) writeFileSync(join(ROOT, 'target', 'bench', 'sessions.json'), JSON.stringify(await sessionsGroup(context), null, 2));
+    if (want('sessions')) await sessionsGroup(context, only.filter((a) => a !== 'sessions'));
   } finally {
     await context.close();
     await site.close();

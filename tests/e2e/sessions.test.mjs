@@ -1,4 +1,4 @@
-// Long sessions: every demo that plays is played on WebGPU for 2,000 frames after a warm-up, driven as
+// Long sessions: every demo that plays is played on WebGPU and on WebGL2 for 2,000 frames after a warm-up, driven as
 // fast as the page can draw: each frame, the demo's time control is moved as its player moves it, its
 // model, math, plots and scene run, and the scene is drawn at once; a yield to the event loop after each
 // burst of frames. Wasm memory (every module's) and the JS heap, measured after a forced garbage collection,
@@ -11,12 +11,12 @@ import { MB, PLAYING, playSession } from './lib/sessions.mjs';
 const app = usePlayground();
 const FRAMES = 2000;
 
-// WebGL2 is not played here. Driven faster than the display (bursts of frames between yields), wgpu's GL
-// backend keeps as many frames' staging memory as are in flight, and on a software rasteriser that number
-// drifts with the pace (2 to 15 MB over 2,000 frames of the keyframes demo in bursts of 8); yielding after
-// every frame keeps it flat, but costs the page's compositing per frame (about 35 ms here: 80 s per demo).
-// memory.test.mjs guards WebGL2 that way, on the renderer with 100 moving bodies.
-for (const backend of ['webgpu']) {
+// Both backends. On WebGL2, wgpu's GL backend keeps each frame's staging memory until it sees the frame's
+// fence signalled, which it can only see from the event loop: the driver yields after each burst until the
+// GPU has finished the burst (lib/sessions.mjs), as a display-paced page never gets ahead of the GPU. Without
+// that wait, memory drifted with the software rasteriser's pace (2 to 15 MB over 2,000 frames of the keyframes
+// demo); with it, it stands still from the first chunk of the warm-up.
+for (const backend of ['webgpu', 'webgl2']) {
   describe(`long sessions on ${backend}`, () => {
     for (const demo of Object.keys(PLAYING)) {
       test(`${demo}: ${FRAMES} frames after a warm-up grow wasm memory and the JS heap by at most 1 MB`, async () => {

@@ -56,30 +56,39 @@ pub enum AnimError {
     },
 }
 
-impl fmt::Display for AnimError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+impl AnimError {
+    /// The English message, with every number written by `num`: `Display` passes Rust's shortest
+    /// round-trip formatting; the wasm bindings pass JavaScript's `String(x)` (the same digits), so that
+    /// Rust's float formatting, about 7 kB of gzipped wasm, is not in the modules every page downloads.
+    #[must_use]
+    pub fn describe(&self, num: &dyn Fn(f64) -> String) -> String {
         match self {
             Self::ZeroQuaternion => {
-                write!(f, "the quaternion is zero (norm below {:e})", crate::quat::ZERO_NORM_EPSILON)
+                format!("the quaternion is zero (norm below {})", num(crate::quat::ZERO_NORM_EPSILON))
             }
-            Self::ZeroVector => write!(f, "the vector has zero length"),
-            Self::ParallelVectors => write!(f, "the two directions are parallel, so they fix no plane"),
-            Self::NotARotation { orthogonality_error, determinant } => write!(
-                f,
-                "the matrix is not a rotation (max |MᵀM − I| = {orthogonality_error:.3e}, det = {determinant:.6})"
+            Self::ZeroVector => "the vector has zero length".into(),
+            Self::ParallelVectors => "the two directions are parallel, so they fix no plane".into(),
+            Self::NotARotation { orthogonality_error, determinant } => format!(
+                "the matrix is not a rotation (max |MᵀM − I| = {}, det = {})",
+                num(*orthogonality_error),
+                num(*determinant)
             ),
             Self::EmptyInterval { u0, u1 } => {
-                write!(f, "the interval [{u0}, {u1}] is empty: u1 must be greater than u0")
+                format!("the interval [{}, {}] is empty: u1 must be greater than u0", num(*u0), num(*u1))
             }
-            Self::OutOfRange { name, value, range } => {
-                write!(f, "{name} = {value} is outside {range}")
-            }
+            Self::OutOfRange { name, value, range } => format!("{name} = {} is outside {range}", num(*value)),
             Self::LengthMismatch { name, expected, actual } => {
-                write!(f, "{name} has length {actual}, expected {expected}")
+                format!("{name} has length {actual}, expected {expected}")
             }
-            Self::BadKeys(why) => write!(f, "bad keys: {why}"),
-            Self::BadSkeleton { joint, why } => write!(f, "joint {joint}: {why}"),
+            Self::BadKeys(why) => format!("bad keys: {why}"),
+            Self::BadSkeleton { joint, why } => format!("joint {joint}: {why}"),
         }
+    }
+}
+
+impl fmt::Display for AnimError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.describe(&|x| x.to_string()))
     }
 }
 

@@ -169,7 +169,9 @@ impl OrientationTrack {
         }
         let times: Vec<f64> = keys.iter().map(|k| k.time).collect();
         let (controls_out, controls_in) = squad_controls(&times, &qs);
-        let angles = qs.iter().map(|q| euler::quat_to_ypr(*q).expect("normalised above")).collect();
+        // Each key is unit (normalised above), so this never fails; `?` rather than `expect`, which would
+        // format the error's numbers (Rust's float formatting in every wasm module).
+        let angles = qs.iter().map(|q| euler::quat_to_ypr(*q)).collect::<Result<_, _>>()?;
         Ok(Self { times, keys: qs, controls_out, controls_in, angles, interp })
     }
 

@@ -185,15 +185,25 @@ pub enum SceneDataError {
     },
 }
 
-impl core::fmt::Display for SceneDataError {
-    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+impl SceneDataError {
+    /// The English message, with the one number that is not a count (a body's kind) written by `num`:
+    /// `Display` passes Rust's formatting; the wasm bindings pass JavaScript's `String(x)`, so that Rust's
+    /// float formatting is not in the modules every page downloads.
+    #[must_use]
+    pub fn describe(&self, num: &dyn Fn(f64) -> String) -> String {
         match self {
-            Self::Length { floats, record } => write!(f, "{floats} floats is not a multiple of {record}"),
-            Self::NonFinite { record, index } => write!(f, "item {record}, float {index} is not a finite number"),
+            Self::Length { floats, record } => format!("{floats} floats is not a multiple of {record}"),
+            Self::NonFinite { record, index } => format!("item {record}, float {index} is not a finite number"),
             Self::Kind { record, kind } => {
-                write!(f, "body {record} has kind {kind}, not one of 0–{}", Kind::ALL.len() - 1)
+                format!("body {record} has kind {}, not one of 0–{}", num(f64::from(*kind)), Kind::ALL.len() - 1)
             }
         }
+    }
+}
+
+impl core::fmt::Display for SceneDataError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(&self.describe(&|x| x.to_string()))
     }
 }
 

@@ -52,7 +52,21 @@ pub fn fail(argument: &str, code: &str, message: impl AsRef<str>, params: &[(&st
 /// The JS `Error` for anim-core's error `e` about argument `name`: `"<name>: <e>"`, with `e`'s code and
 /// parameters.
 pub fn core_error(name: &str, e: AnimError) -> JsValue {
-    fail(name, e.code(), format!("{name}: {e}"), &e.params())
+    fail(name, e.code(), format!("{name}: {}", e.describe(&num)), &e.params())
+}
+
+/// `x` as JavaScript writes it (`String(x)`: the shortest digits that read back as `x`; `NaN`, `Infinity`).
+/// Every message quotes its numbers through this (or [`nums`]), never through Rust's float formatting
+/// (`{}` of an `f32`/`f64`), which would put about 7 kB of gzipped wasm into every module for the sake of
+/// error messages alone.
+pub fn num(x: f64) -> String {
+    js_sys::Number::from(x).to_string_with_radix(10).map(String::from).unwrap_or_default()
+}
+
+/// Numbers as `[a, b, c]`, each by [`num`].
+pub fn nums(xs: &[f64]) -> String {
+    let items: Vec<String> = xs.iter().map(|&x| num(x)).collect();
+    format!("[{}]", items.join(", "))
 }
 
 /// A finite number.
@@ -63,7 +77,7 @@ pub fn number(name: &str, v: f64) -> Result<f64, JsValue> {
         Err(fail(
             name,
             "not-finite",
-            format!("{name} must be a finite number, got {v}"),
+            format!("{name} must be a finite number, got {}", num(v)),
             &[("value", ErrorParam::Number(v))],
         ))
     }
@@ -135,9 +149,9 @@ pub fn nonzero_quaternion(name: &str, v: &JsValue) -> Result<DQuat, JsValue> {
             name,
             e.code(),
             format!(
-                "{name} must be a non-zero quaternion, got {:?} (norm below {:e})",
-                quat::to_wxyz(q),
-                quat::ZERO_NORM_EPSILON
+                "{name} must be a non-zero quaternion, got {} (norm below {})",
+                nums(&quat::to_wxyz(q)),
+                num(quat::ZERO_NORM_EPSILON)
             ),
             &e.params(),
         )),
@@ -292,7 +306,7 @@ pub fn in_range(name: &str, v: f64, lo: f64, hi: f64) -> Result<f64, JsValue> {
     Err(fail(
         name,
         "out-of-range",
-        format!("{name} must lie in [{lo}, {hi}], got {v}"),
+        format!("{name} must lie in [{}, {}], got {}", num(lo), num(hi), num(v)),
         &[("value", ErrorParam::Number(v)), ("min", ErrorParam::Number(lo)), ("max", ErrorParam::Number(hi))],
     ))
 }
@@ -326,7 +340,7 @@ pub fn not_finite_at(name: &str, i: usize, v: f64) -> JsValue {
     fail(
         &format!("{name}[{i}]"),
         "not-finite",
-        format!("{name}[{i}] must be a finite number, got {v}"),
+        format!("{name}[{i}] must be a finite number, got {}", num(v)),
         &[("index", ErrorParam::Count(i)), ("value", ErrorParam::Number(v))],
     )
 }
@@ -344,8 +358,10 @@ pub fn batch_components(name: &str, d: &[f32]) -> Result<(), JsValue> {
         &format!("{name}[{i}]"),
         "out-of-range",
         format!(
-            "{name}[{i}] must lie in [{:e}, {max:e}] (products of larger components overflow 32-bit floats), got {x:e}",
-            -max
+            "{name}[{i}] must lie in [{}, {}] (products of larger components overflow 32-bit floats), got {}",
+            num(-max),
+            num(max),
+            num(x)
         ),
         &[
             ("index", ErrorParam::Count(i)),
@@ -367,7 +383,7 @@ pub fn fractions(name: &str, ts: &[f32]) -> Result<(), JsValue> {
     Err(fail(
         &format!("{name}[{i}]"),
         "out-of-range",
-        format!("{name}[{i}] must lie in [0, 1], got {t}"),
+        format!("{name}[{i}] must lie in [0, 1], got {}", num(t)),
         &[
             ("index", ErrorParam::Count(i)),
             ("value", ErrorParam::Number(t)),
@@ -426,7 +442,7 @@ pub fn whole(name: &str, v: f64, lo: f64, hi: f64) -> Result<usize, JsValue> {
         return Err(fail(
             name,
             "not-an-integer",
-            format!("{name} must be a whole number, got {v}"),
+            format!("{name} must be a whole number, got {}", num(v)),
             &[("value", ErrorParam::Number(v))],
         ));
     }

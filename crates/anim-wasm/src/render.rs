@@ -121,6 +121,17 @@ impl CanvasRenderer {
         self.lost.store(true, Ordering::Relaxed);
     }
 
+    /// For the long-session tests, which draw frames faster than a display would: polls the device once
+    /// (without blocking) and says whether every submitted frame has finished on the GPU, so that wgpu has
+    /// freed their staging memory. On WebGL2 a frame's fence can only be seen signalled after the page has
+    /// returned to the event loop, so a driver yields until this is `true` after each burst of frames, as a
+    /// page's animation loop, one frame per display refresh, never gets ahead of the GPU. On WebGPU the
+    /// browser frees that memory itself and this is always `true`.
+    #[wasm_bindgen(js_name = __gpuIdleForTests)]
+    pub fn gpu_idle_for_tests(&self) -> bool {
+        self.device.poll(wgpu::PollType::Poll).is_ok_and(|s| s.is_queue_empty())
+    }
+
     /// MSAA samples in use (1 or 4).
     #[wasm_bindgen(getter, js_name = sampleCount)]
     pub fn sample_count(&self) -> u32 {
@@ -145,14 +156,18 @@ impl CanvasRenderer {
     /// length, a non-finite number or an unknown kind.
     #[wasm_bindgen(js_name = setBodies)]
     pub fn set_bodies(&mut self, data: &[f32]) -> Result<(), JsValue> {
-        self.renderer.set_bodies(data).map_err(|e| args::fail("bodies", "bad-scene-data", format!("bodies: {e}"), &[]))
+        self.renderer
+            .set_bodies(data)
+            .map_err(|e| args::fail("bodies", "bad-scene-data", format!("bodies: {}", e.describe(&args::num)), &[]))
     }
 
     /// Replaces the world-space lines: a line list, `bodyLayout().lineVertexFloats` floats per vertex
     /// (x, y, z, r, g, b), two vertices per segment. Throws (and keeps the previous lines) on a wrong length or a non-finite number.
     #[wasm_bindgen(js_name = setLines)]
     pub fn set_lines(&mut self, data: &[f32]) -> Result<(), JsValue> {
-        self.renderer.set_lines(data).map_err(|e| args::fail("lines", "bad-scene-data", format!("lines: {e}"), &[]))
+        self.renderer
+            .set_lines(data)
+            .map_err(|e| args::fail("lines", "bad-scene-data", format!("lines: {}", e.describe(&args::num)), &[]))
     }
 
     /// Replaces the surface (a cloth, a soft body): world-space triangles, `bodyLayout().surfaceVertexFloats`
@@ -162,7 +177,7 @@ impl CanvasRenderer {
     pub fn set_surface(&mut self, data: &[f32]) -> Result<(), JsValue> {
         self.renderer
             .set_surface(data)
-            .map_err(|e| args::fail("surface", "bad-scene-data", format!("surface: {e}"), &[]))
+            .map_err(|e| args::fail("surface", "bad-scene-data", format!("surface: {}", e.describe(&args::num)), &[]))
     }
 
     /// Replaces the particles: `bodyLayout().particleFloats` floats each (x, y, z, diameter, r, g, b, a
@@ -179,9 +194,9 @@ impl CanvasRenderer {
             "solid" => anim_render::ParticleStyle::Solid,
             _ => anim_render::ParticleStyle::Soft,
         };
-        self.renderer
-            .set_particles(data, style)
-            .map_err(|e| args::fail("particles", "bad-scene-data", format!("particles: {e}"), &[]))
+        self.renderer.set_particles(data, style).map_err(|e| {
+            args::fail("particles", "bad-scene-data", format!("particles: {}", e.describe(&args::num)), &[])
+        })
     }
 
     /// Shows or hides the ground grid and world axes.
@@ -232,7 +247,7 @@ impl CanvasRenderer {
             return Err(args::fail(
                 "factor",
                 "not-positive",
-                format!("factor must be a positive finite number, got {factor}"),
+                format!("factor must be a positive finite number, got {}", args::num(f64::from(factor))),
                 &[("value", anim_core::ErrorParam::Number(f64::from(factor)))],
             ));
         }

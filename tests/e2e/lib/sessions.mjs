@@ -18,11 +18,16 @@ export const VIEW = { width: 160, height: 120 };
 /**
  * Frames drawn between two yields to the event loop. A page's animation loop yields after every frame;
  * here the page's compositing of each yield (software, on a CI machine, about 25 ms) would be most of the
- * test's time, so frames come in bursts. The bursts keep what matters for memory: wgpu's GL backend frees
- * a frame's staging memory when it sees the frame's fence signalled, which it can only see from the event
- * loop, so at most a burst of frames is ever in flight.
+ * test's time, so frames come in bursts. After each burst the driver yields until the GPU has finished
+ * every frame submitted (`gpuIdleForTests`, for at most `SETTLE_MS`): wgpu's GL backend frees a
+ * frame's staging memory when it sees the frame's fence signalled, which it can only see from the event
+ * loop, so without waiting, a driver faster than the software GPU keeps a drifting number of frames in
+ * flight (2 to 15 MB over 2,000 frames of the keyframes demo on WebGL2); with it, at most a burst.
+ * A display-paced page is in the same place: one frame per refresh never gets ahead of the GPU.
  */
 export const BURST = 8;
+/** The longest a driver waits for the GPU after a burst, ms (a GPU that never finishes is then driven on). */
+export const SETTLE_MS = 2000;
 
 /**
  * The demos with a player, and the control the player moves; `step` for a live simulation, whose frame is
@@ -39,7 +44,7 @@ export const QUERY = { particles: '&preset=fountain&count=1000' };
 
 /** Installs `window.__play(n)`: n frames as the player would make them; returns memory and frame times. */
 export function installDriver(page, control) {
-  return page.evaluate(([name, size, BURST]) => {
+  return page.evaluate(([name, size, BURST, SETTLE_MS]) => {
     const host = document.querySelector('.view-host');
     host.style.width = `${size.width}px`;
     host.style.height = `${size.height}px`;
@@ -67,13 +72,17 @@ export function installDriver(page, control) {
         }
         view.drawNowForTests();
         times.push(performance.now() - t0);
-        if (k % BURST === BURST - 1) await yieldNow();
+        if (k % BURST === BURST - 1) {
+          await yieldNow();
+          const until = performance.now() + SETTLE_MS;
+          while (!view.gpuIdleForTests() && performance.now() < until) await new Promise((r) => setTimeout(r, 0));
+        }
       }
       const presented = view.drawNowForTests() - first;
       const mean = (xs) => xs.reduce((a, b) => a + b, 0) / Math.max(1, xs.length);
       return { wasmBytes: globalThis.playground.wasmBytes(), presented, firstMs: mean(times.slice(0, 250)), lastMs: mean(times.slice(-250)), canvas: document.querySelector('canvas.view3d').width };
     };
-  }, [control, VIEW, BURST]);
+  }, [control, VIEW, BURST, SETTLE_MS]);
 }
 
 /**

@@ -1,6 +1,6 @@
 // The four wasm builds export what app/runtime.ts expects of them: the render modules every page loads leave
-// out the classes of bodies (their weight is those demos' alone), the bodies module has those classes and
-// nothing of the math API, and the math-only module has everything.
+// out the classes of bodies (their weight is those demos' alone) and the batch paths (no page calls them),
+// the bodies module has those classes and nothing of the math API, and the math-only module has everything.
 
 import { readFileSync } from 'node:fs';
 import { expect, test } from 'vitest';
@@ -11,14 +11,16 @@ function exportsOf(file: string): Set<string> {
 }
 
 const BODIES = ['Skeleton', 'Bvh', 'RigidBody', 'PlanarArm', 'MassSpring', 'ParticleSystem', 'Fluid', 'Flock'];
+const BATCH = ['slerpBatch', 'nlerpBatch', 'quatMulBatch', 'quatToMat3Batch', 'QuatBuffer'];
 const math = exportsOf('math/anim_math.d.ts');
 const bodies = exportsOf('bodies/anim_bodies.d.ts');
 
-test('the render modules leave out the classes of bodies and have the rest of the math API', () => {
+test('the render modules leave out the classes of bodies and the batch paths, and have the rest of the math API', () => {
   for (const file of ['webgpu/anim_render_webgpu.d.ts', 'webgl/anim_render_webgl.d.ts']) {
     const render = exportsOf(file);
     expect(BODIES.filter((n) => render.has(n)), file).toEqual([]);
-    expect([...math].filter((n) => !BODIES.includes(n) && !render.has(n)), file).toEqual([]);
+    expect(BATCH.filter((n) => render.has(n)), file).toEqual([]);
+    expect([...math].filter((n) => !BODIES.includes(n) && !BATCH.includes(n) && !render.has(n)), file).toEqual([]);
     expect(render.has('CanvasRenderer'), file).toBe(true);
   }
 });
@@ -29,7 +31,8 @@ test('the bodies module has Skeleton, Bvh, RigidBody, PlanarArm, MassSpring and 
   expect([...bodies].filter((n) => !BODIES.includes(n) && !['lastPanic', 'start', '__panicForTests', 'initSync'].includes(n))).toEqual([]);
 });
 
-test('the math-only module has the classes of bodies too (course authors import it alone)', () => {
+test('the math-only module has the classes of bodies and the batch paths too (course authors import it alone)', () => {
   expect(BODIES.filter((n) => !math.has(n))).toEqual([]);
+  expect(BATCH.filter((n) => !math.has(n))).toEqual([]);
   expect(math.size).toBeGreaterThan(60);
 });

@@ -108,7 +108,7 @@ describe('QuatBuffer', () => {
     expect(() => O.slerpInto(A, B, 1.25)).toThrow(/^t must lie in \[0, 1\], got 1\.25$/);
     expect(() => O.slerpInto(A, B, new Float32Array([0, 1, -0.5, 0]))).toThrow(/^t\[2\] must lie in \[0, 1\], got -0\.5$/);
     A.view[2] = 3e18;
-    expect(() => O.mulInto(A, B)).toThrow(/^a\.view\[2\] must lie in \[-1\.15\d*e18, 1\.15\d*e18\] \(products of larger components overflow 32-bit floats\)/);
+    expect(() => O.mulInto(A, B)).toThrow(/^a\.view\[2\] must lie in \[-115\d{16}, 115\d{16}\] \(products of larger components overflow 32-bit floats\), got 29\d{17}$/);
     A.view[2] = 0;
     expect(Array.from(O.view)).toEqual(before);
     for (const [bad, what] of [[new Float32Array(16), 'a Float32Array'], [null, 'null'], [undefined, 'undefined'], [{ id: 1e9 }, 'a Object'], [3, 'number']] as const) {

@@ -126,6 +126,15 @@ export class View3D {
     return this.framesPresented;
   }
 
+  /**
+   * For the long-session tests: whether the GPU has finished every frame submitted so far (see the
+   * renderer's `__gpuIdleForTests`); a driver that draws in bursts yields until it is, as a display-paced
+   * page never gets ahead of the GPU. True without a renderer.
+   */
+  gpuIdleForTests(): boolean {
+    return this.renderer?.__gpuIdleForTests() ?? true;
+  }
+
   /** For the drag tests: where the draggable handles are now (world coordinates). */
   handlePointsForTests(): readonly (readonly number[])[] {
     return this.opts.handles?.points() ?? [];

@@ -6,6 +6,8 @@ export interface TestHooks {
   loseForTests(): void;
   /** Draws the current scene at once (not on the next animation frame); the frames presented so far. */
   drawNowForTests(): number;
+  /** Whether the GPU has finished every frame submitted so far (a burst-driving test yields until it has). */
+  gpuIdleForTests(): boolean;
   /** Where world point `p` is on the page (client pixels), for a test that drags a handle; null before the renderer runs. */
   clientPointForTests(p: readonly number[]): { x: number; y: number } | null;
 }

@@ -126,7 +126,7 @@ impl QuatBuffer {
             return Err(args::fail(
                 "n",
                 "bad-count",
-                format!("n must be a whole number from 1 to {MAX_LEN}, got {n}"),
+                format!("n must be a whole number from 1 to {}, got {}", args::num(MAX_LEN), args::num(n)),
                 &[("value", ErrorParam::Number(n)), ("max", ErrorParam::Number(MAX_LEN))],
             ));
         }

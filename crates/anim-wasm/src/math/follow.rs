@@ -84,7 +84,7 @@ pub fn follow_target(
         return Err(args::fail(
             "period",
             "not-positive",
-            format!("period must be positive, got {period}"),
+            format!("period must be positive, got {}", args::num(period)),
             &[("value", ErrorParam::Number(period))],
         ));
     }

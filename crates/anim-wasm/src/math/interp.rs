@@ -53,7 +53,7 @@ pub fn angular_speed(samples: NumberArray, dt: f64) -> Result<Vec<f64>, JsValue>
         return Err(args::fail(
             "dt",
             "not-positive",
-            format!("dt must be positive, got {dt}"),
+            format!("dt must be positive, got {}", args::num(dt)),
             &[("value", ErrorParam::Number(dt))],
         ));
     }

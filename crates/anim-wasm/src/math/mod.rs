@@ -1,11 +1,11 @@
 //! The JS math API (exported to JavaScript), one file per anim-core module. Each function checks its
 //! arguments ([`crate::args`]) and calls anim-core; nothing is computed here. Feature `math` gives the
-//! quaternion, angle, curve, track and batch functions; feature `articulated` the `Skeleton` and `Bvh`
+//! quaternion, angle, curve and track functions; feature `batch` the batch paths and `QuatBuffer`; feature `articulated` the `Skeleton` and `Bvh`
 //! classes, feature `dynamics` `RigidBody`, `PlanarArm`, `MassSpring`, `ParticleSystem`, `Fluid` and `Flock` (see Cargo.toml for which module has which).
 
-#[cfg(feature = "math")]
+#[cfg(feature = "batch")]
 mod batch;
-#[cfg(feature = "math")]
+#[cfg(feature = "batch")]
 mod buffer;
 #[cfg(feature = "articulated")]
 mod bvh;

@@ -15,7 +15,7 @@ pub(crate) fn index(name: &str, v: &JsValue, count: usize) -> Result<usize, JsVa
         return Err(args::fail(
             name,
             "out-of-range",
-            format!("{name} = {x} is not a joint index in [0, {count})"),
+            format!("{name} = {} is not a joint index in [0, {count})", args::num(x)),
             &[("value", ErrorParam::Number(x)), ("range", ErrorParam::Text("[0, jointCount)"))],
         ));
     }
@@ -65,7 +65,7 @@ impl Skeleton {
                 return Err(args::fail(
                     &format!("parents[{i}]"),
                     "bad-skeleton",
-                    format!("parents[{i}] = {x}: a parent must be -1 or an earlier joint's index"),
+                    format!("parents[{i}] = {}: a parent must be -1 or an earlier joint's index", args::num(x)),
                     &[("joint", ErrorParam::Count(i))],
                 ));
             }
