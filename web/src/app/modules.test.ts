@@ -36,3 +36,14 @@ test('the math-only module has the classes of bodies and the batch paths too (co
   expect(BATCH.filter((n) => !math.has(n))).toEqual([]);
   expect(math.size).toBeGreaterThan(60);
 });
+
+/** Whether a build links Rust's float printers (their panic locations name `core/src/num/flt2dec`). */
+function formatsFloats(file: string): boolean {
+  return readFileSync(new URL(`../wasm/${file}`, import.meta.url)).includes('num/flt2dec/');
+}
+
+test('the WebGPU render module has no Rust float formatting (messages print numbers through JavaScript)', () => {
+  // The control: the bodies module writes BVH files, so it has the printers, and the check can see them.
+  expect(formatsFloats('bodies/anim_bodies_bg.wasm')).toBe(true);
+  expect(formatsFloats('webgpu/anim_render_webgpu_bg.wasm')).toBe(false);
+});
