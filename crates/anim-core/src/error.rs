@@ -145,3 +145,34 @@ impl AnimError {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every variant that quotes numbers, with values whose digits are easy to spot.
+    fn with_numbers() -> [AnimError; 4] {
+        [
+            AnimError::ZeroQuaternion,
+            AnimError::NotARotation { orthogonality_error: 0.123_456_7, determinant: 0.25 },
+            AnimError::EmptyInterval { u0: 2.5, u1: 1.5 },
+            AnimError::OutOfRange { name: "alpha", value: 1.75, range: "[0, 1]" },
+        ]
+    }
+
+    #[test]
+    fn describe_prints_every_number_through_the_printer_it_is_given() {
+        for e in with_numbers() {
+            let text = e.describe(&|_| "N".into());
+            assert!(!text.chars().any(|c| c.is_ascii_digit() && !"01".contains(c)), "{text}");
+            assert!(text.contains('N'), "{text}");
+            assert_eq!(e.describe(&|x| x.to_string()), e.to_string());
+        }
+    }
+
+    #[test]
+    fn display_writes_the_shortest_digits_that_read_back() {
+        let e = AnimError::NotARotation { orthogonality_error: 0.123_456_7, determinant: 0.25 };
+        assert_eq!(e.to_string(), "the matrix is not a rotation (max |MᵀM − I| = 0.1234567, det = 0.25)");
+    }
+}
