@@ -59,7 +59,7 @@ pub enum AnimError {
 impl AnimError {
     /// The English message, with every number written by `num`: `Display` passes Rust's shortest
     /// round-trip formatting; the wasm bindings pass JavaScript's `String(x)` (the same digits), so that
-    /// Rust's float formatting, about 7 kB of gzipped wasm, is not in the modules every page downloads.
+    /// Rust's float formatting, about 11 kB of gzipped wasm, is not in the modules every page downloads.
     #[must_use]
     pub fn describe(&self, num: &dyn Fn(f64) -> String) -> String {
         match self {

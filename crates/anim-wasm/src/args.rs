@@ -57,7 +57,7 @@ pub fn core_error(name: &str, e: AnimError) -> JsValue {
 
 /// `x` as JavaScript writes it (`String(x)`: the shortest digits that read back as `x`; `NaN`, `Infinity`).
 /// Every message quotes its numbers through this (or [`nums`]), never through Rust's float formatting
-/// (`{}` of an `f32`/`f64`), which would put about 7 kB of gzipped wasm into every module for the sake of
+/// (`{}` of an `f32`/`f64`), which would put about 11 kB of gzipped wasm into the render modules for the sake of
 /// error messages alone.
 pub fn num(x: f64) -> String {
     js_sys::Number::from(x).to_string_with_radix(10).map(String::from).unwrap_or_default()
