@@ -207,7 +207,8 @@ async function particlesGroup(context, benchSite) {
 async function sessionsGroup(context, filters) {
   const { PLAYING, playSession } = await import('../tests/e2e/lib/sessions.mjs');
   const BACKENDS = ['webgpu', 'webgl2'];
-  const demos = Object.keys(PLAYING).filter((d) => !filters.some((f) => f in PLAYING) || filters.includes(d));
+  const DEMOS = Object.keys(PLAYING);
+  const demos = DEMOS.filter((d) => !filters.some((f) => f in PLAYING) || filters.includes(d));
   const backends = BACKENDS.filter((b) => !filters.some((f) => BACKENDS.includes(f)) || filters.includes(b));
   const site = await serve(join(ROOT, 'web', 'dist'));
   const FRAMES = 10_000;
@@ -216,12 +217,12 @@ async function sessionsGroup(context, filters) {
   const earlier = existsSync(saved) ? JSON.parse(readFileSync(saved, 'utf8')).filter((r) => r.backend && r.date) : [];
   const rows = new Map(earlier.map((r) => [key(r), r]));
   const mb = (x) => (x / 1e6).toFixed(2);
-  const order = (a, b) => BACKENDS.indexOf(a.backend) - BACKENDS.indexOf(b.backend) || Object.keys(PLAYING).indexOf(a.demo) - Object.keys(PLAYING).indexOf(b.demo);
+  const order = (a, b) => BACKENDS.indexOf(a.backend) - BACKENDS.indexOf(b.backend) || DEMOS.indexOf(a.demo) - DEMOS.indexOf(b.demo);
   const header = `Measured by \`npm run bench\` on this machine (${process.arch}, headless Chromium, SwiftShader), each row on its date.`;
   /** The table of the sessions played so far (rewritten after each, so that a stopped run keeps what it measured). */
   const write = () => {
     const all = [...rows.values()].sort(order);
-    const total = BACKENDS.length * Object.keys(PLAYING).length;
+    const total = BACKENDS.length * DEMOS.length;
     const table = [
       `Every demo that plays, ${FRAMES.toLocaleString('en')} frames on each backend after its warm-up (frames as fast as the page draws, in bursts of 8, after each burst a yield until the GPU has finished them; the live simulations through their one-step button; the particles as a 1,000-spark fountain), memory after a forced garbage collection${all.length === total ? '' : ` (so far: ${all.length} of ${total} sessions)`}:`,
       '',
@@ -241,7 +242,8 @@ async function sessionsGroup(context, filters) {
         const page = await context.newPage();
         const r = await playSession(page, site.url, demo, backend, FRAMES);
         await page.close();
-        rows.set(`${backend} ${demo}`, { backend, demo, date: new Date().toISOString().slice(0, 10), ...r });
+        const row = { backend, demo, date: new Date().toISOString().slice(0, 10), ...r };
+        rows.set(key(row), row);
         write();
       }
     }

@@ -156,18 +156,14 @@ impl CanvasRenderer {
     /// length, a non-finite number or an unknown kind.
     #[wasm_bindgen(js_name = setBodies)]
     pub fn set_bodies(&mut self, data: &[f32]) -> Result<(), JsValue> {
-        self.renderer
-            .set_bodies(data)
-            .map_err(|e| args::fail("bodies", "bad-scene-data", format!("bodies: {}", e.describe(&args::num)), &[]))
+        self.renderer.set_bodies(data).map_err(|e| bad_scene_data("bodies", &e))
     }
 
     /// Replaces the world-space lines: a line list, `bodyLayout().lineVertexFloats` floats per vertex
     /// (x, y, z, r, g, b), two vertices per segment. Throws (and keeps the previous lines) on a wrong length or a non-finite number.
     #[wasm_bindgen(js_name = setLines)]
     pub fn set_lines(&mut self, data: &[f32]) -> Result<(), JsValue> {
-        self.renderer
-            .set_lines(data)
-            .map_err(|e| args::fail("lines", "bad-scene-data", format!("lines: {}", e.describe(&args::num)), &[]))
+        self.renderer.set_lines(data).map_err(|e| bad_scene_data("lines", &e))
     }
 
     /// Replaces the surface (a cloth, a soft body): world-space triangles, `bodyLayout().surfaceVertexFloats`
@@ -175,9 +171,7 @@ impl CanvasRenderer {
     /// array draws none. Throws (and keeps the previous surface) on a wrong length or a non-finite number.
     #[wasm_bindgen(js_name = setSurface)]
     pub fn set_surface(&mut self, data: &[f32]) -> Result<(), JsValue> {
-        self.renderer
-            .set_surface(data)
-            .map_err(|e| args::fail("surface", "bad-scene-data", format!("surface: {}", e.describe(&args::num)), &[]))
+        self.renderer.set_surface(data).map_err(|e| bad_scene_data("surface", &e))
     }
 
     /// Replaces the particles: `bodyLayout().particleFloats` floats each (x, y, z, diameter, r, g, b, a
@@ -194,9 +188,7 @@ impl CanvasRenderer {
             "solid" => anim_render::ParticleStyle::Solid,
             _ => anim_render::ParticleStyle::Soft,
         };
-        self.renderer.set_particles(data, style).map_err(|e| {
-            args::fail("particles", "bad-scene-data", format!("particles: {}", e.describe(&args::num)), &[])
-        })
+        self.renderer.set_particles(data, style).map_err(|e| bad_scene_data("particles", &e))
     }
 
     /// Shows or hides the ground grid and world axes.
@@ -322,6 +314,11 @@ impl CanvasRenderer {
 /// A GPU failure as a JS `Error` with a code (`"no-adapter"`, `"device-lost"`, …) for the page's message.
 fn fail_gpu(code: &str, message: String) -> JsValue {
     args::fail("gpu", code, message, &[])
+}
+
+/// The `bad-scene-data` error about argument `argument` (`"<argument>: <e>"`, its number printed by JS).
+fn bad_scene_data(argument: &str, e: &anim_render::SceneDataError) -> JsValue {
+    args::fail(argument, "bad-scene-data", format!("{argument}: {}", e.describe(&args::num)), &[])
 }
 
 /// The kinds of body in a body record (anim-render's `Kind`, same numbers).
