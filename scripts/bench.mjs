@@ -161,7 +161,7 @@ function criterionParticles() {
  * live run on both.
  */
 async function particlesGroup(context, benchSite) {
-  await run('Running the native particle benchmark (criterion)', 'cargo', ['bench', '-p', 'anim-core', '--bench', 'particles', '--', '--warm-up-time', '1', '--measurement-time', '3']);
+  await run('Running the native particle benchmark (criterion)', 'cargo', ['bench', '-p', 'anim-oracles', '--bench', 'particles', '--', '--warm-up-time', '1', '--measurement-time', '3']);
   const nativeNs = criterionParticles();
   const out = {};
   for (const b of ['webgpu', 'webgl2']) {
@@ -283,7 +283,7 @@ main(async () => {
     log('wrote target/bench/{kinematics,bodies,particles,sessions}.json and their tables in README.md');
     return;
   }
-  await run('Running the native benchmarks (criterion)', 'cargo', ['bench', '-p', 'anim-core', '--bench', 'batch', '--', '--warm-up-time', '1', '--measurement-time', '3']);
+  await run('Running the native benchmarks (criterion)', 'cargo', ['bench', '-p', 'anim-oracles', '--bench', 'batch', '--', '--warm-up-time', '1', '--measurement-time', '3']);
   const native = {
     slerp: criterion('slerp', 'anim-core batch'), glamSlerp: criterion('slerp', 'glam Quat__slerp'),
     nlerp: criterion('nlerp', 'anim-core batch'), glamNlerp: criterion('nlerp', 'glam Quat__lerp'),

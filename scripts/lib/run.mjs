@@ -15,7 +15,8 @@ export function toolPath() {
 
 // NODEVICE_SELECT=1 turns off Mesa's device-select layer, which otherwise prints "XDG_RUNTIME_DIR is
 // invalid" for every Vulkan instance that native wgpu (cargo test) creates on a machine without a session.
-export const env = () => ({ ...process.env, PATH: toolPath(), NODEVICE_SELECT: '1' });
+/** The environment every command runs in, with `extra` variables set over it. */
+export const env = (extra = {}) => ({ ...process.env, PATH: toolPath(), NODEVICE_SELECT: '1', ...extra });
 
 export function log(msg) {
   process.stdout.write(`\x1b[1m[playground]\x1b[0m ${msg}\n`);
@@ -47,13 +48,14 @@ export function heartbeat(say, { first = 20_000, every = 30_000 } = {}) {
 
 /**
  * Runs a command with inherited output. `what` names the step; when it runs longer than 20 s a line
- * says it is still going, then every 30 s. Rejects with the step's name on a non-zero exit.
+ * says it is still going, then every 30 s. Rejects with the step's name on a non-zero exit. `opts.env`
+ * holds the variables to set over `env()` (not a whole environment).
  */
 export function run(what, cmd, args, opts = {}) {
   const started = Date.now();
   log(`${what}…`);
   return new Promise((resolve, reject) => {
-    const child = spawn(cmd, args, { stdio: 'inherit', env: env(), cwd: ROOT, ...opts });
+    const child = spawn(cmd, args, { stdio: 'inherit', cwd: ROOT, ...opts, env: env(opts.env) });
     const stop = heartbeat((secs) => log(`  still ${what.charAt(0).toLowerCase() + what.slice(1)} (${secs} s)`));
     child.on('error', (e) => {
       stop();

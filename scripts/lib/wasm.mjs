@@ -1,4 +1,4 @@
-// Builds the three wasm modules with wasm-pack into web/src/wasm/, skipping a module whose inputs
+// Builds the four wasm modules with wasm-pack into web/src/wasm/, skipping a module whose inputs
 // (see inputsHash) have not changed since it was built.
 import { createHash } from 'node:crypto';
 import { existsSync, readFileSync, readdirSync, statSync, writeFileSync } from 'node:fs';
@@ -11,11 +11,22 @@ import { ROOT, capture, log, run } from './run.mjs';
  * (`Skeleton`, `Bvh`, `RigidBody`) that only the demos of bodies load, beside their page's module.
  */
 export const MODULES = [
-  { name: 'math', outName: 'anim_math', features: [] },
-  { name: 'webgpu', outName: 'anim_render_webgpu', features: ['math', 'render-webgpu'] },
-  { name: 'webgl', outName: 'anim_render_webgl', features: ['math', 'render-webgl'] },
-  { name: 'bodies', outName: 'anim_bodies', features: ['articulated', 'dynamics'] },
+  { name: 'math', outName: 'anim_math', features: [], lane: 'a' },
+  { name: 'webgpu', outName: 'anim_render_webgpu', features: ['math', 'render-webgpu'], lane: 'a' },
+  { name: 'webgl', outName: 'anim_render_webgl', features: ['math', 'render-webgl'], lane: 'b' },
+  { name: 'bodies', outName: 'anim_bodies', features: ['articulated', 'dynamics'], lane: 'a' },
 ];
+
+/**
+ * The modules are built in two lanes side by side, each with a cargo target folder of its own (cargo locks
+ * a target folder for the whole build, so two builds in one folder would take turns): the end of a release
+ * build — LTO into one codegen unit, then wasm-opt — runs on one core, and two lanes keep both cores of a
+ * small machine busy. The WebGL2 module (wgpu-core, its GL backend and naga: measured on 2 cores from
+ * nothing, 127 s) is a lane of its own; the other three (52 s, 42 s and 18 s one after another, sharing glam,
+ * wasm-bindgen and js-sys) the other.
+ */
+export const LANES = ['a', 'b'];
+export const laneTargetDir = (lane) => join(ROOT, 'target', `wasm-${lane}`);
 
 /** cargo's feature arguments for module `m`. */
 export function featureArgs(m) {
@@ -64,20 +75,34 @@ export function toolVersions() {
   };
 }
 
-/** Builds every module whose inputs changed; `profile` is `release` (optimised, wasm-opt) or `dev`. */
+/**
+ * Builds every module whose inputs changed, the two lanes side by side; `profile` is `release` (optimised,
+ * wasm-opt) or `dev`. Rejects once both lanes have finished, naming every module that failed.
+ */
 export async function buildWasm({ profile = 'release' } = {}) {
   const hash = `${profile}:${inputsHash()}`;
-  for (const m of MODULES) {
-    const out = join(WASM_DIR, m.name);
-    const stamp = join(out, '.inputs-hash');
-    if (existsSync(stamp) && readFileSync(stamp, 'utf8') === hash && existsSync(join(out, `${m.outName}_bg.wasm`))) {
-      continue;
+  const lane = async (name) => {
+    const failed = [];
+    for (const m of MODULES.filter((x) => x.lane === name)) {
+      const out = join(WASM_DIR, m.name);
+      const stamp = join(out, '.inputs-hash');
+      if (existsSync(stamp) && readFileSync(stamp, 'utf8') === hash && existsSync(join(out, `${m.outName}_bg.wasm`))) {
+        continue;
+      }
+      const args = ['build', 'crates/anim-wasm', `--${profile}`, '--target', 'web', '--no-pack', '--out-dir', out, '--out-name', m.outName];
+      if (m.features.length) args.push('--', ...featureArgs(m));
+      try {
+        await run(`Building the ${m.name} wasm module (${profile})`, 'wasm-pack', args, { env: { CARGO_TARGET_DIR: laneTargetDir(name) } });
+      } catch (e) {
+        failed.push(e.message);
+        continue;
+      }
+      writeFileSync(stamp, hash);
+      const size = statSync(join(out, `${m.outName}_bg.wasm`)).size;
+      log(`  ${m.outName}_bg.wasm: ${(size / 1024).toFixed(1)} KiB`);
     }
-    const args = ['build', 'crates/anim-wasm', `--${profile}`, '--target', 'web', '--no-pack', '--out-dir', out, '--out-name', m.outName];
-    if (m.features.length) args.push('--', ...featureArgs(m));
-    await run(`Building the ${m.name} wasm module (${profile})`, 'wasm-pack', args);
-    writeFileSync(stamp, hash);
-    const size = statSync(join(out, `${m.outName}_bg.wasm`)).size;
-    log(`  ${m.outName}_bg.wasm: ${(size / 1024).toFixed(1)} KiB`);
-  }
+    return failed;
+  };
+  const failed = (await Promise.all(LANES.map(lane))).flat();
+  if (failed.length) throw new Error(failed.join('; '));
 }

@@ -1,40 +1,12 @@
-// Accessibility, checked by axe-core (through @axe-core/playwright, pinned) against WCAG 2.1 A and AA on
-// the index and on every demo, in Polish and English, on its own page and in embed mode: zero violations.
-// A violation is printed with its rule, its help text and the elements it found, so that the fix is clear.
+// Accessibility beyond axe-core (whose WCAG 2.1 A/AA rules, and the 24 px touch targets, run in the audit,
+// lib/audit.mjs): every demo operated by keyboard only, under prefers-reduced-motion (nothing draws by
+// itself); the 3D view's words for screen readers; forced colours.
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { AxeBuilder } from '@axe-core/playwright';
 import { ready, settled, usePlayground } from './lib/app.mjs';
 import { DEMOS } from './lib/demos.mjs';
 
 const app = usePlayground();
-const TAGS = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa'];
-
-/** The violations axe finds on `page`, as readable lines (empty when there are none). */
-async function violations(page) {
-  const result = await new AxeBuilder({ page }).withTags(TAGS).analyze();
-  return result.violations.map((v) => `${v.id} (${v.impact}): ${v.help} — ${v.nodes.map((n) => n.target.join(' ')).slice(0, 5).join('; ')}`);
-}
-
-describe('axe-core, WCAG 2.1 A and AA', () => {
-  for (const lang of ['pl', 'en']) {
-    test(`the index (${lang})`, async () => {
-      const { page } = await app.page();
-      await page.goto(`${app.url}?lang=${lang}`);
-      await page.waitForSelector('.cards a[data-demo]');
-      assert.deepEqual(await violations(page), []);
-    });
-    for (const demo of Object.keys(DEMOS)) {
-      for (const embed of [false, true]) {
-        test(`${demo} (${lang}${embed ? ', embedded' : ''})`, async () => {
-          const { page } = await app.open(`demo=${demo}&lang=${lang}&backend=webgl2${embed ? '&embed=1' : ''}`);
-          assert.deepEqual(await violations(page), []);
-        });
-      }
-    }
-  }
-});
-
 /** Presses Tab until the focused element matches `selector` (at most 300 times): reachable by keyboard. */
 async function tabTo(page, selector) {
   for (let i = 0; i < 300; i++) {
@@ -44,10 +16,20 @@ async function tabTo(page, selector) {
   throw new Error(`${selector} is not reachable with Tab`);
 }
 
-describe('every demo operated with the keyboard only', () => {
+describe('every demo operated with the keyboard only, with reduced motion asked for', () => {
   for (const demo of Object.keys(DEMOS)) {
-    test(`${demo}: a control moved by keys changes the numbers, and the 3D view orbits by keys`, async () => {
-      const { page } = await app.open(`demo=${demo}&lang=en&backend=webgl2`);
+    test(`${demo}: nothing draws by itself; a control moved by keys changes the numbers, and the 3D view orbits by keys`, async () => {
+      const { page } = await app.page();
+      await page.emulateMedia({ reducedMotion: 'reduce' });
+      await page.goto(`${app.url}?demo=${demo}&lang=en&backend=webgl2`);
+      // Ready, fonts in, layout settled: a frame for a late resize (the math font swapping in) is not motion.
+      await ready(page);
+      await page.evaluate(() => document.fonts.ready);
+      await settled(page);
+      assert.equal(await page.evaluate(() => matchMedia('(prefers-reduced-motion: reduce)').matches), true);
+      const still = await page.locator('canvas.view3d').first().getAttribute('data-frames');
+      await page.waitForTimeout(600);
+      assert.equal(await page.locator('canvas.view3d').first().getAttribute('data-frames'), still, `${demo} drew by itself`);
       const before = await page.$$eval('.readout', (els) => els.map((e) => e.textContent).join('|'));
       const url = page.url();
       if (demo === 'hermite') {
@@ -111,23 +93,6 @@ describe('the 3D view in words, motion and colour preferences', () => {
     assert.match(await page.locator('[data-value="view-summary"]').textContent(), /^Samolot: odchylenie 40°, pochylenie/);
   });
 
-  test('prefers-reduced-motion: no demo draws a frame by itself', async () => {
-    for (const demo of Object.keys(DEMOS)) {
-      const { page } = await app.page();
-      await page.emulateMedia({ reducedMotion: 'reduce' });
-      await page.goto(`${app.url}?demo=${demo}&lang=en&backend=webgl2`);
-      // Ready, fonts in, layout settled: a frame for a late resize (the math font swapping in) is not motion.
-      await ready(page);
-      await page.evaluate(() => document.fonts.ready);
-      await settled(page);
-      assert.equal(await page.evaluate(() => matchMedia('(prefers-reduced-motion: reduce)').matches), true);
-      const frames = await page.locator('canvas.view3d').first().getAttribute('data-frames');
-      await page.waitForTimeout(600);
-      assert.equal(await page.locator('canvas.view3d').first().getAttribute('data-frames'), frames, `${demo} drew by itself`);
-      await page.close();
-    }
-  });
-
   test('forced colours: plots draw their words and lines in the system text colour, controls keep borders', async () => {
     const { page } = await app.page();
     await page.emulateMedia({ forcedColors: 'active' });
@@ -146,18 +111,5 @@ describe('the 3D view in words, motion and colour preferences', () => {
     });
     assert.ok(found > 50, `only ${found} pixels in the system text colour ${ink}`);
     assert.notEqual(await page.evaluate(() => getComputedStyle(document.querySelector('button')).borderStyle), 'none');
-  });
-
-  test('touch targets: every control of every demo is at least 24 × 24 px', async () => {
-    for (const demo of Object.keys(DEMOS)) {
-      const { page } = await app.open(`demo=${demo}&lang=en&backend=webgl2`);
-      const small = await page.$$eval('button, input, select, summary, textarea, [tabindex], header a', (els) =>
-        els.filter((e) => e.offsetParent !== null).map((e) => {
-          const r = e.getBoundingClientRect();
-          return { what: `${e.tagName.toLowerCase()}${e.getAttribute('name') ? `[name=${e.getAttribute('name')}]` : ''}`, w: Math.round(r.width), h: Math.round(r.height) };
-        }).filter((x) => x.w < 24 || x.h < 24));
-      assert.deepEqual(small, [], demo);
-      await page.close();
-    }
   });
 });

@@ -25,7 +25,6 @@ for (const backend of ['webgpu', 'webgl2']) {
         const afterShot = await canvasShot(page, `${demo}-${backend}-after`);
         const changed = differentFraction(before, afterShot, `${demo}-${backend}`);
         assert.ok(changed > 0.003, `${demo}: moving ${control} changed only ${(changed * 100).toFixed(2)}% of the pixels`);
-        await page.screenshot({ path: screenshotPath(`page-${demo}-${backend}`), fullPage: true });
       });
     }
   });
@@ -35,6 +34,7 @@ describe('the page around the demos', () => {
   test('the index lists every demo', async () => {
     const { page } = await app.page();
     await page.goto(`${app.url}?lang=en`);
+    await page.waitForSelector('main.index[data-ready="true"]');
     const ids = await page.$$eval('.cards a[data-demo]', (as) => as.map((a) => a.dataset.demo));
     assert.deepEqual(ids.sort(), Object.keys(DEMOS).sort());
     // The lecture's map: every technique of slides 1–3 links to its demos or says it has none yet.

@@ -1,24 +1,14 @@
 // The particles demo in the browser, on both backends: nothing moves until Play; playing, the smoke fills
 // (particles counted, none lost) and the picture changes; the fluid's drops and the crowd's airplanes draw;
-// the seed is in the link and the same link gives the same run; 100,000 particles play.
+// the seed is in the link and the same link gives the same run. 100,000 particles: tests/soak/particles.test.mjs.
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { canvasShot, framesDrawn, nextFrame, usePlayground } from './lib/app.mjs';
+import { canvasShot, usePlayground } from './lib/app.mjs';
+import { playUntil, value } from './lib/particles.mjs';
 import { differentFraction } from './lib/browser.mjs';
 import { shownNumber } from './lib/demos.mjs';
 
 const app = usePlayground();
-const value = (page, key) => page.locator(`[data-value="${key}"]`).first().textContent();
-
-/** Plays until `count` shows at least `n`, then pauses and waits for the frame that shows it. */
-async function playUntil(page, n) {
-  const frames = await framesDrawn(page);
-  await page.click('button.play');
-  await page.waitForFunction((least) => Number.parseFloat(document.querySelector('[data-value="count"]').textContent.replace(/\s/g, '')) >= least, n, { timeout: 60_000 });
-  await page.click('button.play');
-  await nextFrame(page, frames);
-}
-
 for (const backend of ['webgpu', 'webgl2']) {
   describe(`particles on ${backend}`, () => {
     test('smoke: nothing plays until asked; playing, it fills, loses nothing, and the picture changes', async () => {
@@ -52,7 +42,7 @@ for (const backend of ['webgpu', 'webgl2']) {
   });
 }
 
-describe('particles: the link, the seed, a hundred thousand', () => {
+describe('particles: the link and the seed', () => {
   test('the seed is in the link, and the same link gives the same run', async () => {
     const run = async () => {
       const { page } = await app.open('demo=particles&backend=webgl2&lang=en&preset=fountain&seed=77');
@@ -67,13 +57,5 @@ describe('particles: the link, the seed, a hundred thousand', () => {
     const { page } = await app.open('demo=particles&backend=webgl2&lang=en&preset=fountain&seed=77');
     await page.click('[data-action="seed"]');
     assert.notEqual(new URL(page.url()).searchParams.get('seed'), '77', 'another seed is written to the link');
-  });
-
-  test('a system of 100,000 particles plays on WebGPU with none lost', async () => {
-    // Its rate fills 100,000 in 4 s; 5,000 alive is enough to show it plays (SwiftShader blends every
-    // particle's pixels on the CPU: a full one would take seconds a frame here).
-    const { page } = await app.open('demo=particles&backend=webgpu&lang=en&count=100000');
-    await playUntil(page, 5000);
-    assert.equal(shownNumber(await value(page, 'lost')), 0);
   });
 });

@@ -1,15 +1,13 @@
 // The page's own security: the built site ships a Content-Security-Policy (scripts from itself plus
-// 'wasm-unsafe-eval', no inline script or style, no other origin), every demo runs under it with no
-// violation and no request outside the served origin, and it still works embedded in an iframe on
-// another origin.
+// 'wasm-unsafe-eval', no inline script or style, no other origin), and it is in force. Every page of every
+// browser test runs under it: a violation is a console error, and a request to another origin a problem
+// (lib/browser.mjs), either of which fails the test that caused it. A demo embedded from another origin:
+// tests/soak/embed.test.mjs.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
+import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { DIST, ready, usePlayground } from './lib/app.mjs';
-import { DEMOS } from './lib/demos.mjs';
-import { serve } from './lib/server.mjs';
+import { DIST, usePlayground } from './lib/app.mjs';
 
 const app = usePlayground();
 
@@ -49,46 +47,4 @@ test('the policy is in force: an inline style and an inline script are refused',
   assert.deepEqual(ran, { inline: false, styled: false });
   const v = await page.evaluate(() => window.__violations);
   assert.ok(v.some((x) => x.startsWith('style-src')) && v.some((x) => x.startsWith('script-src')), `violations seen: ${v.join(', ')}`);
-});
-
-for (const backend of ['webgpu', 'webgl2']) {
-  test(`${backend}: the index and every demo run under the policy, with no request to another origin`, async () => {
-    const { page } = await app.page();
-    await page.addInitScript(WATCH);
-    const foreign = [];
-    const origin = new URL(app.url).origin;
-    page.on('request', (r) => {
-      const u = new URL(r.url());
-      if (u.origin !== origin && u.protocol !== 'data:') foreign.push(r.url());
-    });
-    await page.goto(`${app.url}?lang=pl`);
-    await page.waitForSelector('main.index[data-ready="true"]');
-    for (const demo of Object.keys(DEMOS)) {
-      await page.goto(`${app.url}?demo=${demo}&backend=${backend}`);
-      await ready(page);
-      assert.deepEqual(await page.evaluate(() => window.__violations), [], `${demo}: policy violations`);
-    }
-    assert.deepEqual(foreign, [], 'requests outside the served origin');
-  });
-}
-
-test('embedded in an iframe on another origin, a demo loads, draws and obeys the policy', async () => {
-  // The course site: another port is another origin.
-  const site = mkdtempSync(join(tmpdir(), 'course-site-'));
-  writeFileSync(join(site, 'index.html'), `<!doctype html><html lang="en"><head><link rel="icon" href="data:,"></head><body><iframe title="slerp" width="900" height="560" src="${app.url}?demo=slerp&embed=1&lang=pl"></iframe></body></html>`);
-  const course = await serve(site);
-  try {
-    const { page } = await app.page();
-    await page.addInitScript(WATCH);
-    await page.goto(`${course.url}index.html`);
-    const frame = page.frameLocator('iframe');
-    await frame.locator('main.demo[data-ready="true"]').waitFor({ timeout: 30_000 });
-    const inner = page.frames().find((f) => f.url().startsWith(app.url));
-    assert.ok(inner, 'no frame from the playground');
-    assert.notEqual(new URL(inner.url()).origin, new URL(course.url).origin);
-    await inner.waitForFunction(() => Number(document.querySelector('canvas.view3d')?.dataset.frames ?? 0) > 0, null, { timeout: 10_000 });
-    assert.deepEqual(await inner.evaluate(() => window.__violations), []);
-  } finally {
-    await course.close();
-  }
 });

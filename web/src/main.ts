@@ -10,6 +10,7 @@ import { VIEWS } from './gpu/views';
 import { button } from './ui/controls';
 import { h, replaceChildren } from './ui/dom';
 import { setNumberLanguage } from './ui/numbers';
+import { keepScrollBoxesFocusable } from './ui/scroll-boxes';
 
 const app = document.getElementById('app') as HTMLElement;
 const page: PageParams = readPageParams(location.search, navigator.languages ?? [navigator.language]);
@@ -19,6 +20,7 @@ let demoState: Record<string, string> = {};
 document.documentElement.lang = page.lang;
 setNumberLanguage(page.lang);
 document.body.classList.toggle('embed', page.embed);
+keepScrollBoxesFocusable(app);
 
 function href(changes: Partial<Pick<PageParams, 'demo' | 'lang'>>, state: Record<string, string> = {}): string {
   return writePageParams({ ...page, ...changes }, state);

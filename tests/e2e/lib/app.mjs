@@ -12,7 +12,8 @@ export const DIST = join(import.meta.dirname, '..', '..', '..', 'web', 'dist');
 /**
  * Registers the file's hooks; the returned object's fields are set once `before` has run. After each
  * test, every page it opened through `app.page` / `app.open` is closed, and the test fails when any of
- * them logged a console error or threw, except for messages matching that page's `allow` patterns.
+ * them logged a console error, threw or asked another origin for anything, except for messages matching
+ * that page's `allow` patterns.
  */
 export function usePlayground() {
   const pages = [];
@@ -22,9 +23,12 @@ export function usePlayground() {
     get url() {
       return app.server.url;
     },
-    /** A new tracked page in `context` (default: the file's browser). */
-    async page({ context = app.context, allow = [] } = {}) {
-      const p = await openPage(context);
+    /**
+     * A new tracked page in `context` (default: the file's browser); requests may go to the playground's
+     * server and to the `origins` given (another server the test started).
+     */
+    async page({ context = app.context, allow = [], origins = [] } = {}) {
+      const p = await openPage(context, { origins: [new URL(app.server.url).origin, ...origins] });
       pages.push({ ...p, allow });
       return p;
     },

@@ -32,14 +32,26 @@ export async function launch(flags = GPU_FLAGS) {
   });
 }
 
-/** A new page whose console errors and uncaught exceptions are collected in `problems`. */
-export async function openPage(context) {
+/**
+ * A new page whose console errors, uncaught exceptions and requests to any origin but `origins` (the
+ * servers the test started; data:, blob: and about: URLs are the page's own) are collected in `problems`.
+ * The playground is one static folder: a font, a script or a beacon from anywhere else is a fault, which
+ * this makes every page of every test check. With no `origins`, requests are not checked.
+ */
+export async function openPage(context, { origins = null } = {}) {
   const page = await context.newPage();
   const problems = [];
   page.on('console', (m) => {
     if (m.type() === 'error') problems.push(`console.error: ${m.text()}`);
   });
   page.on('pageerror', (e) => problems.push(`uncaught: ${e.message}`));
+  if (origins) {
+    page.on('request', (r) => {
+      const u = new URL(r.url());
+      if (['data:', 'blob:', 'about:'].includes(u.protocol)) return;
+      if (!origins.includes(u.origin)) problems.push(`a request to another origin: ${r.url()} (only ${origins.join(', ')} is served)`);
+    });
+  }
   return { page, problems };
 }
 

@@ -3,9 +3,33 @@
 // its player moves it (or a live simulation's one-step button pressed), its model, math, plots and scene run,
 // and the scene is drawn at once; a yield to the event loop after each burst of frames. Wasm memory (every
 // module's) and the JS heap are read after a forced garbage collection.
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
 import { warmUp } from './warm-up.mjs';
 
+/** The init script that counts the GPU objects a page holds (`__gpuObjects()`, lib/gpu-objects.js). */
+export const GPU_OBJECTS = readFileSync(join(import.meta.dirname, 'gpu-objects.js'), 'utf8');
+
+/**
+ * How many more GPU objects of one kind a page may hold after a run than before it: the frames a backend
+ * keeps in flight (a burst), not one a frame.
+ */
+export const GPU_OBJECT_SLACK = 32;
+
+/** The kinds of GPU object whose live count grew by more than the slack from `before` to `after`. */
+export function gpuObjectGrowth(before, after) {
+  return Object.keys(after)
+    .filter((k) => after[k] - (before[k] ?? 0) > GPU_OBJECT_SLACK)
+    .map((k) => `${k} ${before[k] ?? 0} → ${after[k]}`);
+}
+
 export const MB = 1e6;
+/**
+ * The most wasm memory or JS heap a long run may gain a frame, bytes: 1 MB over the 2,000 frames of a soak
+ * run, 0.5 MB over the 1,000 of the default tier's (the same power: a leak of 500 bytes a frame fails
+ * either; the growth measured over 2,000 frames here is 0.03–0.18 MB of JS heap, no wasm memory).
+ */
+export const LEAK_BYTES_PER_FRAME = 500;
 /** Warm-up in chunks until wasm memory stood still for two chunks (WebGL2's fence backlog settles; see memory.test.mjs). */
 export const WARM_UP = { chunk: 100, min: 300, max: 3000, still: 2 };
 /**
@@ -34,6 +58,13 @@ export const SETTLE_MS = 2000;
  * its one-frame step button (the same model, scene and drawing as a played frame).
  */
 export const PLAYING = { slerp: 't', keyframes: 'time', follow: 'time', 'euler-troubles': 't', hermite: 'u', mocap: 't', 'rigid-body': 't', dynamics: 't', elastic: 'step', particles: 'step' };
+/**
+ * The default tier's long session on each backend (tests/e2e/sessions.test.mjs): the two cheapest to play
+ * here (frames of 3–7 ms), one demo on each so that two demos' frame paths are played long. Every other
+ * (demo, backend) plays in the soak tier (tests/soak/sessions.test.mjs).
+ */
+export const DEFAULT_TIER_SESSIONS = { webgpu: 'euler-troubles', webgl2: 'follow' };
+
 /**
  * Extra parameters per demo: the particles' fountain of 1,000 sparks (every frame's path is the same as the
  * smoke's of 100,000 — births, deaths, the update, the instances' view handed to the renderer — but
@@ -86,6 +117,25 @@ export function installDriver(page, control) {
 }
 
 /**
+ * Plays `demo` on `backend` for `frames` frames after a warm-up, in a page of `app` (lib/app.mjs), and
+ * asserts what the long-session tests assert: nearly every frame presented, wasm memory and the JS heap
+ * grown by at most LEAK_BYTES_PER_FRAME a frame, the GPU objects held by at most a burst's; prints the numbers.
+ */
+export async function assertFlatSession(app, demo, backend, frames) {
+  const { page } = await app.page();
+  const r = await playSession(page, app.url, demo, backend, frames);
+  const mb = (x) => (x / MB).toFixed(2);
+  const where = `${demo} on ${backend}`;
+  const limit = LEAK_BYTES_PER_FRAME * frames;
+  if (r.presented < frames * 0.9) throw new Error(`${where}: only ${r.presented} of ${frames} frames were presented`);
+  if (r.wasmAfter - r.wasmBefore > limit) throw new Error(`${where}: wasm memory ${mb(r.wasmBefore)} → ${mb(r.wasmAfter)} MB over ${frames} frames (at most ${limit / MB} MB)`);
+  if (r.heapAfter - r.heapBefore > limit) throw new Error(`${where}: JS heap ${mb(r.heapBefore)} → ${mb(r.heapAfter)} MB over ${frames} frames (at most ${limit / MB} MB)`);
+  const grown = gpuObjectGrowth(r.gpuBefore, r.gpuAfter);
+  if (grown.length) throw new Error(`${where}: GPU objects held grew over ${frames} frames: ${grown.join(', ')}`);
+  process.stdout.write(`# ${backend} ${demo}: warm-up ${r.warmFrames} frames; wasm ${mb(r.wasmBefore)} → ${mb(r.wasmAfter)} MB, JS heap ${mb(r.heapBefore)} → ${mb(r.heapAfter)} MB over ${frames} frames; GPU objects ${JSON.stringify(r.gpuBefore)} → ${JSON.stringify(r.gpuAfter)}; frame ${r.firstMs.toFixed(2)} ms (first 250) → ${r.lastMs.toFixed(2)} ms (last 250)\n`);
+}
+
+/**
  * Opens `demo` on `backend` in `page` (served at `url`), warms it up until wasm memory stands still, then plays
  * `frames` frames; resolves to memory before and after (wasm bytes, JS heap after a forced GC), the frames
  * presented and the mean frame time of the first and last 250.
@@ -94,6 +144,7 @@ export async function playSession(page, url, demo, backend, frames) {
   // A small window: the page's own painting each frame (the software compositor of a CI machine) is
   // cheaper, and the demo's work per frame is the same.
   await page.setViewportSize({ width: 480, height: 360 });
+  await page.addInitScript(GPU_OBJECTS);
   await page.goto(`${url}?demo=${demo}&lang=en&backend=${backend}${QUERY[demo] ?? ''}`);
   await page.waitForSelector('main.demo[data-ready="true"]', { timeout: 30_000 });
   await installDriver(page, PLAYING[demo]);
@@ -102,9 +153,17 @@ export async function playSession(page, url, demo, backend, frames) {
     await cdp.send('HeapProfiler.collectGarbage');
     return (await cdp.send('Runtime.getHeapUsage')).usedSize;
   };
+  // After a forced collection, and a task later (when the finalizers of collected objects have run).
+  const objects = async () => {
+    await cdp.send('HeapProfiler.collectGarbage');
+    await page.evaluate(() => new Promise((r) => setTimeout(r, 0)));
+    return page.evaluate(() => globalThis.__gpuObjects());
+  };
   const { last: warm, frames: warmFrames } = await warmUp((k) => page.evaluate((n) => window.__play(n), k), WARM_UP);
   const heapBefore = await heap();
+  const gpuBefore = await objects();
   const run = await page.evaluate((n) => window.__play(n), frames);
   const heapAfter = await heap();
-  return { warmFrames, wasmBefore: warm.wasmBytes, wasmAfter: run.wasmBytes, heapBefore, heapAfter, presented: run.presented, firstMs: run.firstMs, lastMs: run.lastMs };
+  const gpuAfter = await objects();
+  return { warmFrames, wasmBefore: warm.wasmBytes, wasmAfter: run.wasmBytes, heapBefore, heapAfter, gpuBefore, gpuAfter, presented: run.presented, firstMs: run.firstMs, lastMs: run.lastMs };
 }

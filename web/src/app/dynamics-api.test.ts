@@ -8,8 +8,8 @@ import fc from 'fast-check';
 import { beforeAll, expect, test } from 'vitest';
 import { named, thrown } from './api.testkit';
 import init, * as m from '../wasm/bodies/anim_bodies.js';
+import { SEED, runs } from './fuzz.testkit';
 
-const SEED = process.env.FUZZ_SEED ? Number(process.env.FUZZ_SEED) : Date.now() % 2 ** 31;
 const G = 9.81;
 
 beforeAll(async () => {
@@ -114,8 +114,8 @@ test('generated arms and calls: finite answers or an Error naming the argument',
       if (m.lastPanic() !== undefined) throw new Error('a panic was recorded');
       return true;
     }),
-    { numRuns: 1_000, seed: SEED },
+    { numRuns: runs(1_000), seed: SEED },
   );
   expect(out.failed ? `${JSON.stringify(out.counterexample)}: ${(out.errorInstance as Error | undefined)?.message}` : null, `seed ${SEED} (replay with FUZZ_SEED=${SEED})`).toBe(null);
-  expect(answered).toBeGreaterThan(300);
+  expect(answered).toBeGreaterThan(runs(300));
 });

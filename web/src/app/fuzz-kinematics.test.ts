@@ -8,8 +8,8 @@ import fc from 'fast-check';
 import { beforeAll, expect, test } from 'vitest';
 import init, * as m from '../wasm/math/anim_math.js';
 import { makeBvh } from './bvh.testkit';
+import { SEED, runs } from './fuzz.testkit';
 
-const SEED = process.env.FUZZ_SEED ? Number(process.env.FUZZ_SEED) : Date.now() % 2 ** 31;
 
 beforeAll(async () => {
   await init({ module_or_path: readFileSync(new URL('../wasm/math/anim_math_bg.wasm', import.meta.url)) });
@@ -92,7 +92,7 @@ test('Skeleton under generated trees and calls: unit rotations, bone lengths kep
       if (m.lastPanic() !== undefined) throw new Error('a panic was recorded');
       return true;
     }),
-    { numRuns: 3_000, seed: SEED },
+    { numRuns: runs(3_000), seed: SEED },
   );
   expect(out.failed ? `${JSON.stringify(out.counterexample)}: ${(out.errorInstance as Error | undefined)?.message}` : null, `seed ${SEED} (replay with FUZZ_SEED=${SEED})`).toBe(null);
 });
@@ -130,7 +130,7 @@ test('Bvh.parse under truncated, mutated and random files: a clip that samples f
       if (m.lastPanic() !== undefined) throw new Error('a panic was recorded');
       return true;
     }),
-    { numRuns: 3_000, seed: SEED },
+    { numRuns: runs(3_000), seed: SEED },
   );
   expect(out.failed ? `${JSON.stringify(out.counterexample)?.slice(0, 400)}: ${(out.errorInstance as Error | undefined)?.message}` : null, `seed ${SEED} (replay with FUZZ_SEED=${SEED})`).toBe(null);
 });

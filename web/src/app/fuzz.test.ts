@@ -2,7 +2,7 @@
 // ±Infinity, ±1e308, subnormals, −0, every typed-array kind, null, undefined, strings, objects, sparse
 // arrays. Each call either returns finite numbers that keep the function's contract, or throws an Error
 // that names the argument; afterwards the module still answers a known call correctly and no panic was
-// recorded. 100,000 calls a run, from a seed printed on failure (set FUZZ_SEED to replay one).
+// recorded. 100,000 calls a run at full count (10,000 in `npm test`), from a seed printed on failure (set FUZZ_SEED to replay one).
 
 import { readFileSync } from 'node:fs';
 import fc from 'fast-check';
@@ -10,6 +10,7 @@ import { beforeAll, expect, test } from 'vitest';
 import init, * as m from '../wasm/math/anim_math.js';
 import { FAST_FUNCTIONS, withFastCalls } from './fast-math';
 import type { MathApi } from './runtime';
+import { SEED, runs } from './fuzz.testkit';
 
 let fast: MathApi;
 beforeAll(async () => {
@@ -17,8 +18,8 @@ beforeAll(async () => {
   fast = withFastCalls(m, wasm.memory);
 });
 
-const CALLS = 100_000;
-const SEED = process.env.FUZZ_SEED ? Number(process.env.FUZZ_SEED) : Date.now() % 2 ** 31;
+/** The full count (the soak tier); `npm test` makes a tenth of it (fuzz.testkit). */
+const CALLS = runs(100_000);
 
 const dts = readFileSync(new URL('../wasm/math/anim_math.d.ts', import.meta.url), 'utf8');
 /** Exported functions and their parameter counts, from the generated .d.ts (the same list api-docs checks). */
@@ -110,7 +111,7 @@ function healthy(): boolean {
 
 test(`${CALLS.toLocaleString('en')} generated calls over every function: finite results that keep the contract, or an Error naming the argument`, () => {
   expect(FUNCTIONS.length).toBeGreaterThan(60);
-  const runs = Math.ceil(CALLS / FUNCTIONS.length);
+  const perFunction = Math.ceil(CALLS / FUNCTIONS.length);
   const failures: string[] = [];
   for (const { name, arity } of FUNCTIONS) {
     const f = (m as unknown as Record<string, (...a: unknown[]) => unknown>)[name]!;
@@ -132,7 +133,7 @@ test(`${CALLS.toLocaleString('en')} generated calls over every function: finite 
       if (!healthy()) throw new Error('the module answers i·j wrongly afterwards, or recorded a panic');
       return true;
     });
-    const out = fc.check(property, { numRuns: runs, seed: SEED, endOnFailure: true });
+    const out = fc.check(property, { numRuns: perFunction, seed: SEED, endOnFailure: true });
     if (out.failed) {
       const args = (out.counterexample?.[0] ?? []) as unknown[];
       failures.push(`${name}(${args.map((a) => (Array.isArray(a) ? JSON.stringify(a) : ArrayBuffer.isView(a) ? `${a.constructor.name}[${Array.from(a as Float64Array)}]` : typeof a === 'string' ? JSON.stringify(a) : String(a))).join(', ')}): ${(out.errorInstance as Error | undefined)?.message ?? "the property failed"}`);
@@ -176,7 +177,7 @@ test('QuatBuffer under generated sizes, contents and arguments: a finite result,
       if (!healthy()) throw new Error('the module answers i·j wrongly afterwards, or recorded a panic');
       return true;
     }),
-    { numRuns: 5_000, seed: SEED },
+    { numRuns: runs(5_000), seed: SEED },
   );
   expect(out.failed ? `${JSON.stringify(out.counterexample)}: ${(out.errorInstance as Error | undefined)?.message}` : null, `seed ${SEED} (replay with FUZZ_SEED=${SEED})`).toBe(null);
 });
@@ -199,7 +200,7 @@ test('the fast single-call path under generated arguments: the same numbers, bit
       fc.property(fc.array(argument, { minLength: arity, maxLength: arity }), (args) => {
         expect(outcome(() => quick(...args))).toEqual(outcome(() => slow(...args)));
       }),
-      { numRuns: 2_000, seed: SEED },
+      { numRuns: runs(2_000), seed: SEED },
     );
     if (out.failed) failures.push(`${name}: ${JSON.stringify(out.counterexample)} ${(out.errorInstance as Error | undefined)?.message}`);
   }

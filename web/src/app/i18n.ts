@@ -16,7 +16,7 @@ const pl = {
   noGpuBody:
     'Ta przeglądarka nie udostępnia ani WebGPU, ani WebGL2, więc widoku 3D nie da się narysować. Liczby i wzory poniżej działają dalej. Spróbuj aktualnej przeglądarki Chrome, Edge, Firefox lub Safari albo włącz akcelerację sprzętową.',
   gpuErrorTitle: 'Błąd grafiki',
-  gpuLostBody: 'Karta graficzna przestała rysować (reset sterownika, uśpienie, zbyt wiele kart). „Spróbuj ponownie” zaczyna rysowanie od nowa.',
+  gpuLostBody: 'Karta graficzna przestała rysować (ponowne uruchomienie sterownika, uśpienie, zbyt wiele kart). „Spróbuj ponownie” zaczyna rysowanie od nowa.',
   retry: 'Spróbuj ponownie',
   errorTitle: 'Coś poszło nie tak',
   outlineTitle: 'Plan wykładu i demonstracje',

@@ -23,8 +23,8 @@ import * as slerp from '../demos/slerp/state';
 import * as ypr from '../demos/ypr/state';
 import { errorText } from './errors';
 import { readPageParams } from './params';
+import { SEED, runs } from './fuzz.testkit';
 
-const SEED = process.env.FUZZ_SEED ? Number(process.env.FUZZ_SEED) : Date.now() % 2 ** 31;
 
 interface StateModule {
   readState(p: URLSearchParams, invalid: string[]): unknown;
@@ -105,7 +105,7 @@ for (const [demo, mod] of Object.entries(DEMOS)) {
         expect(['pl', 'en']).toContain(page.lang);
         expect(page.demo === null || /^[a-z][a-z0-9-]{0,31}$/.test(page.demo)).toBe(true);
       }),
-      { numRuns: 2_000, seed: SEED },
+      { numRuns: runs(2_000), seed: SEED },
     );
     expect(out.failed ? `${JSON.stringify(out.counterexample)?.slice(0, 300)}: ${(out.errorInstance as Error | undefined)?.message}` : null, `seed ${SEED} (replay with FUZZ_SEED=${SEED})`).toBe(null);
   });
@@ -163,7 +163,7 @@ test('keyframe import: 3,000 generated files (random text and bytes, JSON of any
   const bytes = fc.uint8Array({ maxLength: 200 }).map((b) => new TextDecoder('utf-8', { fatal: false }).decode(b));
   const out = fc.check(
     fc.property(fc.oneof(fc.string({ maxLength: 80 }), bytes, fc.json(), mutated), (text) => importOutcome(text)),
-    { numRuns: 3_000, seed: SEED },
+    { numRuns: runs(3_000), seed: SEED },
   );
   expect(out.failed ? `${JSON.stringify(out.counterexample)?.slice(0, 300)}: ${(out.errorInstance as Error | undefined)?.message}` : null, `seed ${SEED} (replay with FUZZ_SEED=${SEED})`).toBe(null);
 });

@@ -10,8 +10,8 @@ import fc from 'fast-check';
 import { beforeAll, expect, test } from 'vitest';
 import { named, thrown } from './api.testkit';
 import init, * as m from '../wasm/bodies/anim_bodies.js';
+import { SEED, runs } from './fuzz.testkit';
 
-const SEED = process.env.FUZZ_SEED ? Number(process.env.FUZZ_SEED) : Date.now() % 2 ** 31;
 
 beforeAll(async () => {
   await init({ module_or_path: readFileSync(new URL('../wasm/bodies/anim_bodies_bg.wasm', import.meta.url)) });
@@ -171,10 +171,10 @@ test('generated sessions: finite instances or an Error naming the argument', () 
       if (m.lastPanic() !== undefined) throw new Error('a panic was recorded');
       return true;
     }),
-    { numRuns: 1_000, seed: SEED },
+    { numRuns: runs(1_000), seed: SEED },
   );
   expect(out.failed ? `${JSON.stringify(out.counterexample)}: ${(out.errorInstance as Error | undefined)?.message}` : null, `seed ${SEED} (replay with FUZZ_SEED=${SEED})`).toBe(null);
-  expect(stepped, 'step calls that ran').toBeGreaterThan(100);
+  expect(stepped, 'step calls that ran').toBeGreaterThan(runs(100));
 });
 
 test('generated fluids and flocks: finite instances and poses, or an Error naming the argument', () => {
@@ -215,8 +215,8 @@ test('generated fluids and flocks: finite instances and poses, or an Error namin
       if (m.lastPanic() !== undefined) throw new Error('a panic was recorded');
       return true;
     }),
-    { numRuns: 500, seed: SEED },
+    { numRuns: runs(500), seed: SEED },
   );
   expect(out.failed ? `${JSON.stringify(out.counterexample)}: ${(out.errorInstance as Error | undefined)?.message}` : null, `seed ${SEED} (replay with FUZZ_SEED=${SEED})`).toBe(null);
-  expect(ran, 'steps that ran').toBeGreaterThan(50);
+  expect(ran, 'steps that ran').toBeGreaterThan(runs(50));
 });

@@ -9,8 +9,8 @@ import fc from 'fast-check';
 import { beforeAll, expect, test } from 'vitest';
 import { named, thrown } from './api.testkit';
 import init, * as m from '../wasm/bodies/anim_bodies.js';
+import { SEED, runs } from './fuzz.testkit';
 
-const SEED = process.env.FUZZ_SEED ? Number(process.env.FUZZ_SEED) : Date.now() % 2 ** 31;
 
 beforeAll(async () => {
   await init({ module_or_path: readFileSync(new URL('../wasm/bodies/anim_bodies_bg.wasm', import.meta.url)) });
@@ -166,8 +166,8 @@ test('generated sessions: finite state, L kept without torque, the exponential m
       if (m.lastPanic() !== undefined) throw new Error('a panic was recorded');
       return true;
     }),
-    { numRuns: 2_000, seed: SEED },
+    { numRuns: runs(2_000), seed: SEED },
   );
   expect(out.failed ? `${JSON.stringify(out.counterexample)}: ${(out.errorInstance as Error | undefined)?.message}` : null, `seed ${SEED} (replay with FUZZ_SEED=${SEED})`).toBe(null);
-  expect(stepped, 'step calls that ran').toBeGreaterThan(300);
+  expect(stepped, 'step calls that ran').toBeGreaterThan(runs(300));
 });

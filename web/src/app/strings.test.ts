@@ -5,6 +5,7 @@ import { expect, test } from 'vitest';
 import { PAGE_TABLES } from './i18n';
 import type { Strings } from './strings';
 import { DEMOS } from '../demos/registry';
+import { englishWords } from '../../../tests/lib/polish-words.mjs';
 
 const modules = import.meta.glob<{ S: Strings<string> }>('../demos/*/strings.ts', { eager: true });
 
@@ -26,6 +27,14 @@ test('every demo has its strings in a strings.ts', () => {
 for (const [where, t] of tables) {
   test(`${where}: the same keys in Polish and English`, () => {
     expect(Object.keys(t.en).sort()).toEqual(Object.keys(t.pl).sort());
+  });
+
+  // Every Polish string, shown or not (an error, a note for one case): the browser audit reads only what
+  // a page shows by default.
+  test(`${where}: no English word in a Polish string`, () => {
+    // `{name}` is a placeholder the page fills with a number or a word of the same language.
+    const english = Object.entries(t.pl).flatMap(([k, v]) => englishWords(v.replace(/\{\w+\}/g, ' ')).map((w) => `${k}: “${w}” in ${v}`));
+    expect(english).toEqual([]);
   });
 
   test(`${where}: no Polish string left in English`, () => {

@@ -10,8 +10,8 @@ import { errorText } from '../../app/errors';
 import init, * as m from '../../wasm/math/anim_math.js';
 import { exportGltf, importGltf } from './gltf';
 import { DEFAULT_ANIMATION, fromJson, toJson } from './model';
+import { SEED, runs } from '../../app/fuzz.testkit';
 
-const SEED = process.env.FUZZ_SEED ? Number(process.env.FUZZ_SEED) : Date.now() % 2 ** 31;
 
 beforeAll(async () => {
   await init({ module_or_path: readFileSync(new URL('../../wasm/math/anim_math_bg.wasm', import.meta.url)) });
@@ -60,7 +60,7 @@ test('glTF import under generated files: a valid animation, or an Error the page
       fromJson(toJson(result.animation));
       return true;
     }),
-    { numRuns: 3_000, seed: SEED },
+    { numRuns: runs(3_000), seed: SEED },
   );
   expect(out.failed ? `${String(out.counterexample).slice(0, 300)}: ${(out.errorInstance as Error | undefined)?.message}` : null, `seed ${SEED} (replay with FUZZ_SEED=${SEED})`).toBe(null);
 });

@@ -1,12 +1,9 @@
 //! Interpolation: lerp, nlerp, slerp (slide 18), their endpoints, speed and edge cases.
 
-mod common;
+use crate::common::*;
 use anim_core::interp::{self, SLERP_PARALLEL_EPSILON};
 use anim_core::{DQuat, quat};
-use common::*;
 use std::f64::consts::{FRAC_PI_2, PI};
-
-browser!();
 
 const I: DQuat = DQuat::from_xyzw(1.0, 0.0, 0.0, 0.0);
 const ONE: DQuat = DQuat::IDENTITY;

@@ -1,5 +1,5 @@
 //! Criterion benchmarks of the batch paths against glam's own per-element calls on the same data.
-//! `cargo bench -p anim-core` prints ns per element; the bench command of the playground compares these
+//! `cargo bench -p anim-oracles` prints ns per element; the bench command of the playground compares these
 //! with the same work in wasm.
 
 use anim_core::batch;

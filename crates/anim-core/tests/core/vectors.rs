@@ -1,15 +1,12 @@
 //! The vectors of tests/vectors/vectors.json (computed in plain Python, independently of anim-core; the
 //! TypeScript tests read the same file through the JS API).
 
-mod common;
+use crate::common::*;
 use anim_core::{DMat3, DQuat, euler, interp, matrix, quat};
-use common::*;
 use serde_json::Value;
 
-browser!();
-
 fn vectors() -> Value {
-    serde_json::from_str(include_str!("../../../tests/vectors/vectors.json")).expect("vectors.json parses")
+    serde_json::from_str(include_str!("../../../../tests/vectors/vectors.json")).expect("vectors.json parses")
 }
 
 fn nums(v: &Value) -> Vec<f64> {

@@ -1,13 +1,10 @@
 //! BVH: reading (CRLF, tabs, any channel order), the channel composition checked against nalgebra,
 //! writing and reading back, sampling between frames, and every error the reader names.
 
-mod common;
+use crate::common::*;
 use anim_core::bvh::{Bvh, BvhErrorKind, BvhLimits, Channel, FrameInterp};
 use anim_core::{DQuat, DVec3};
-use common::*;
 use nalgebra::{UnitQuaternion, Vector3};
-
-browser!();
 
 const ARM: &str = "HIERARCHY\r\nROOT Hips\r\n{\r\n\tOFFSET 1 2 3\r\n\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\r\n\tJOINT Left Arm\r\n\t{\r\n\t\tOFFSET  0  10\t0\r\n\t\tCHANNELS 3 Yrotation Xrotation Zrotation\r\n\t\tEnd Site\r\n\t\t{\r\n\t\t\tOFFSET 0 5 0\r\n\t\t}\r\n\t}\r\n}\r\nMOTION\r\nFrames: 3\r\nFrame Time: 0.5\r\n0 0 0 0 0 0 0 0 0\r\n10 20 30 90 0 0 0 0 45\r\n   \r\n-1.5e1 0 0 170 10 20 30 -40 50\r\n";
 

@@ -3,15 +3,12 @@
 //! limits kept, bone lengths unchanged) for every solver, and the edges: an unreachable target, a target
 //! at the root, a zero-length bone, a straight (singular) chain.
 
-mod common;
+use crate::common::*;
 use anim_core::ik::{self, IkGoal, IkMethod, IkOptions, JointLimit};
 use anim_core::skeleton::{Skeleton, forward_batch_f32};
 use anim_core::{AnimError, DQuat, DVec3};
-use common::*;
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
 use std::f64::consts::{FRAC_PI_2, PI};
-
-browser!();
 
 fn random_tree(rng: &mut Rng, n: usize) -> Skeleton {
     let parents: Vec<Option<usize>> =

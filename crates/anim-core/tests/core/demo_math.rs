@@ -1,12 +1,9 @@
 //! What the demos compute beyond a single formula, moved here from TypeScript: slerp's φ and its q/−q flip,
 //! slide 9's average, the gimbal rings of a triple, the follow demo's target paths, lags and headings.
 
-mod common;
+use crate::common::*;
 use anim_core::follow::{self, TargetPath};
 use anim_core::{DQuat, DVec3, euler, interp, matrix, quat};
-use common::*;
-
-browser!();
 
 const D: f64 = std::f64::consts::PI / 180.0;
 

@@ -3,12 +3,12 @@
 //! `cargo run -p anim-core --example walk_bvh > web/src/demos/mocap/walk.bvh` when the generator changes.
 #![cfg(not(target_arch = "wasm32"))]
 
-#[path = "../examples/walk_bvh.rs"]
+#[path = "../../examples/walk_bvh.rs"]
 mod walk_bvh;
 
 use anim_core::bvh::{Bvh, FrameInterp};
 
-const COMMITTED: &str = include_str!("../../../web/src/demos/mocap/walk.bvh");
+const COMMITTED: &str = include_str!("../../../../web/src/demos/mocap/walk.bvh");
 
 #[test]
 fn committed_clip_is_what_the_generator_writes() {

@@ -4,13 +4,11 @@
 //! the ground, the damped motion settles, a blow-up is refused without losing the state, runs repeat bit
 //! for bit. Edge tests are named after their edge.
 
-mod common;
+use crate::common;
 use anim_core::AnimError;
 use anim_core::DVec3;
 use anim_core::elastic::{Integrator, Material, Spring, SpringKind, SpringSystem, Stepped};
 use std::f64::consts::PI;
-
-common::browser!();
 
 const ALL: [Integrator; 3] = [Integrator::ExplicitEuler, Integrator::SemiImplicitEuler, Integrator::Verlet];
 

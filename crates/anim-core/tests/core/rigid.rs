@@ -2,11 +2,9 @@
 //! closed forms (a spin about a principal axis, free fall) and the analytic torque-free period (Landau &
 //! Lifshitz §37, elliptic functions) of the Dzhanibekov flip. Edge tests are named after their edge.
 
-mod common;
+use crate::common;
 use anim_core::rigid::{Ground, Integrator, RigidBody, Stepped, cuboid_inertia, torque_free_period};
 use anim_core::{AnimError, DQuat, DVec3};
-
-common::browser!();
 
 const RENORM: Integrator = Integrator::QuaternionEuler { renormalize: true };
 const RAW: Integrator = Integrator::QuaternionEuler { renormalize: false };

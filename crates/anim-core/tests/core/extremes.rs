@@ -2,11 +2,8 @@
 //! directions): each function either gives the representable answer or, where none exists, a result the
 //! binding can recognise as overflow (never a wrong finite one).
 
-mod common;
+use crate::common::*;
 use anim_core::{DMat3, DQuat, DVec3, batch, interp, matrix, quat};
-use common::*;
-
-browser!();
 
 const HUGE: f64 = 1.7976931348623145e308;
 

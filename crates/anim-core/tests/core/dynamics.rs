@@ -4,14 +4,12 @@
 //! a physical pendulum's small-swing period, holding torques, and slide 4's ease-in turned into torques
 //! and fed forward again. Edge tests are named after their edge.
 
-mod common;
+use crate::common;
+use crate::common::*;
 use anim_core::AnimError;
 use anim_core::dynamics::{Link, MAX_LINKS, PlanarChain, eased_motion};
 use anim_core::hermite::{ease_in_acceleration, ease_in_velocity};
-use common::*;
 use std::f64::consts::{FRAC_PI_2, PI};
-
-common::browser!();
 
 const G: f64 = 9.81;
 

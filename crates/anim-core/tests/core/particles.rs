@@ -6,15 +6,13 @@
 //! no agent in an obstacle or out of its box, no NaN) and its orientations along the velocities. Edge
 //! tests are named after their edge.
 
-mod common;
+use crate::common;
 use anim_core::AnimError;
 use anim_core::particles::{
     self, Attractor, Emitter, Flock, FlockParams, Fluid, FluidParams, Forces, Ground, INSTANCE_FLOATS, MAX_ATTRACTORS,
     ParticleSystem, Rng, emitter::MAX_STEPS_PER_ADVANCE, orientation_along,
 };
 use glam::{Quat, Vec3};
-
-common::browser!();
 
 const DT: f32 = 1.0 / 120.0;
 

@@ -1,13 +1,10 @@
 //! The lecture's own numbers, slide by slide.
 
-mod common;
+use crate::common::*;
 use anim_core::euler::{self, Ypr};
 use anim_core::matrix::{self, QuatBranch};
 use anim_core::{DMat3, DQuat, DVec3, hermite, interp, quat};
-use common::*;
 use std::f64::consts::{FRAC_PI_2, PI, SQRT_2};
-
-browser!();
 
 const DEG: f64 = PI / 180.0;
 const H: f64 = SQRT_2 / 2.0;

@@ -1,13 +1,27 @@
-//! Properties over random inputs (proptest; native only: proptest needs an OS random source).
+//! Properties over random inputs (proptest; native only: proptest needs an OS random source). Each
+//! property runs 2,000 cases at full count (`npm run test:soak`) and `FUZZ_SCALE` times that where the
+//! variable is set (`npm test` sets 0.1); proptest draws new inputs on every run either way.
 #![cfg(not(target_arch = "wasm32"))]
 
-mod common;
-
+use crate::common::rotation_distance;
 use anim_core::euler::{self, GIMBAL_LOCK_EPSILON};
 use anim_core::{DQuat, DVec3, batch, interp, matrix, quat};
-use common::rotation_distance;
 use proptest::prelude::*;
 use std::f64::consts::{FRAC_PI_2, PI};
+
+/// `full` cases scaled by `FUZZ_SCALE` (a number in (0, 1]; unset: 1), at least one. A value that is not
+/// such a number panics, naming the variable, rather than silently running some other count.
+fn cases(full: u32) -> u32 {
+    let scale = match std::env::var("FUZZ_SCALE") {
+        Err(_) => 1.0,
+        Ok(s) if s.is_empty() => 1.0,
+        Ok(s) => match s.parse::<f64>() {
+            Ok(x) if x > 0.0 && x <= 1.0 => x,
+            _ => panic!("FUZZ_SCALE must be a number in (0, 1], got {s:?}"),
+        },
+    };
+    ((f64::from(full) * scale).round() as u32).max(1)
+}
 
 fn unit_quat() -> impl Strategy<Value = DQuat> {
     (-1.0..1.0f64, -1.0..1.0f64, -1.0..1.0f64, -1.0..1.0f64)
@@ -22,7 +36,7 @@ fn unit_axis() -> impl Strategy<Value = DVec3> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 2000, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: cases(2000), ..ProptestConfig::default() })]
 
     #[test]
     fn unit_in_unit_out(a in unit_quat(), b in unit_quat(), t in -1.0..2.0f64) {

@@ -1,10 +1,7 @@
 //! The f32 batch paths against the f64 teaching functions.
 
-mod common;
+use crate::common::*;
 use anim_core::{DQuat, batch, interp, matrix, quat};
-use common::*;
-
-browser!();
 
 fn flat(qs: &[DQuat]) -> Vec<f32> {
     qs.iter().flat_map(|q| quat::to_wxyz(*q).map(|c| c as f32)).collect()

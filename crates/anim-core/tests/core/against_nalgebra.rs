@@ -1,13 +1,10 @@
 //! Thousands of random inputs compared with nalgebra, an independent implementation (its own quaternion,
 //! rotation, slerp and SVD code, not built on glam). Rotations are compared up to q ≡ −q.
 
-mod common;
+use crate::common::*;
 use anim_core::euler::{self, EulerOrder};
 use anim_core::{DMat3, DQuat, DVec3, interp, matrix, quat};
-use common::*;
 use nalgebra::{Matrix3, Quaternion, Rotation3, UnitQuaternion, Vector3};
-
-browser!();
 
 fn to_na(q: DQuat) -> UnitQuaternion<f64> {
     UnitQuaternion::from_quaternion(Quaternion::new(q.w, q.x, q.y, q.z))

@@ -1,14 +1,11 @@
 //! The camera filters of slides 6–7 and keyframe tracks.
 
-mod common;
+use crate::common::*;
 use anim_core::follow::{self, Filter};
 use anim_core::track::{
     OrientationInterp, OrientationKey, OrientationTrack, PositionInterp, PositionKey, PositionTrack,
 };
 use anim_core::{DQuat, DVec3, euler, quat};
-use common::*;
-
-browser!();
 
 tests! {
     fn follow_simple_filter_is_the_slide_formula() {
