@@ -7,12 +7,29 @@ import { ready, settled, usePlayground } from './lib/app.mjs';
 import { DEMOS } from './lib/demos.mjs';
 
 const app = usePlayground();
-/** Presses Tab until the focused element matches `selector` (at most 300 times): reachable by keyboard. */
+/**
+ * Presses Tab until the focused element matches `selector` (at most 300 times): reachable by keyboard. The
+ * presses go in runs as long as the tab stops the page has before the target (counted in document order,
+ * which is the tab order of a page with no positive tabindex), each run then checked; the focus is what
+ * decides, so a target the count misjudges is still found (or not) press by press.
+ */
 async function tabTo(page, selector) {
-  for (let i = 0; i < 300; i++) {
-    if (await page.evaluate((s) => document.activeElement?.matches(s) ?? false, selector)) return;
-    await page.keyboard.press('Tab');
+  for (let pressed = 0; pressed < 300; ) {
+    const ahead = await page.evaluate((s) => {
+      if (document.activeElement?.matches(s)) return 0;
+      const stops = [...document.querySelectorAll('a[href], button, input, select, textarea, summary, [tabindex]')].filter(
+        (e) => e.tabIndex >= 0 && !e.disabled && e.offsetParent !== null,
+      );
+      const from = stops.indexOf(document.activeElement);
+      const to = stops.findIndex((e) => e.matches(s));
+      return to > from ? to - from : 1;
+    }, selector);
+    if (ahead === 0) return;
+    const run = Math.min(ahead, 300 - pressed);
+    for (let k = 0; k < run; k++) await page.keyboard.press('Tab');
+    pressed += run;
   }
+  if (await page.evaluate((s) => document.activeElement?.matches(s) ?? false, selector)) return;
   throw new Error(`${selector} is not reachable with Tab`);
 }
 

@@ -26,6 +26,10 @@ test('the built index.html carries the policy', () => {
   assert.deepEqual(directives['style-src'], ["'self'"]);
   assert.deepEqual(directives['default-src'], ["'self'"]);
   assert.ok(!csp.includes('unsafe-inline') && !csp.includes("'unsafe-eval'"), csp);
+  // Course sites embed the demos from their own origin (tests/soak/embed.test.mjs embeds one): nothing in the
+  // page may forbid being framed.
+  assert.equal(directives['frame-ancestors'], undefined, 'frame-ancestors would stop course sites embedding a demo');
+  assert.doesNotMatch(html, /x-frame-options/i, 'X-Frame-Options would stop course sites embedding a demo');
 });
 
 test('the policy is in force: an inline style and an inline script are refused', async () => {
