@@ -20,7 +20,7 @@
 //   3. the independent oracle (rapier3d) and the benchmarks' build (crates/anim-oracles)
 //   4. the soak browser tests, tests/soak/: every long session on both backends for 2,000 frames, the
 //      renderer's memory for 2,000, the audit matrix beyond the default tier's, hostile links in the page,
-//      100,000 particles, the cross-origin embed
+//      100,000 particles
 import { mkdirSync, readdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { setupTest } from './lib/setup.mjs';

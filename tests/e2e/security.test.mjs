@@ -2,7 +2,7 @@
 // 'wasm-unsafe-eval', no inline script or style, no other origin), and it is in force. Every page of every
 // browser test runs under it: a violation is a console error, and a request to another origin a problem
 // (lib/browser.mjs), either of which fails the test that caused it. A demo embedded from another origin:
-// tests/soak/embed.test.mjs.
+// embed.test.mjs.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
@@ -26,7 +26,7 @@ test('the built index.html carries the policy', () => {
   assert.deepEqual(directives['style-src'], ["'self'"]);
   assert.deepEqual(directives['default-src'], ["'self'"]);
   assert.ok(!csp.includes('unsafe-inline') && !csp.includes("'unsafe-eval'"), csp);
-  // Course sites embed the demos from their own origin (tests/soak/embed.test.mjs embeds one): nothing in the
+  // Course sites embed the demos from their own origin (embed.test.mjs embeds one): nothing in the
   // page may forbid being framed.
   assert.equal(directives['frame-ancestors'], undefined, 'frame-ancestors would stop course sites embedding a demo');
   assert.doesNotMatch(html, /x-frame-options/i, 'X-Frame-Options would stop course sites embedding a demo');

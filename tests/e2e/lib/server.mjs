@@ -47,6 +47,12 @@ export async function serve(root, prefix = '/') {
   return {
     url: `http://127.0.0.1:${port}${prefix}`,
     requests,
-    close: () => new Promise((resolve) => server.close(resolve)),
+    // Closes the connections a browser keeps alive too: a page still open (the course page of the embed
+    // test) held this for 113 s, until its sockets timed out.
+    close: () =>
+      new Promise((resolve) => {
+        server.close(resolve);
+        server.closeAllConnections();
+      }),
   };
 }

@@ -1,13 +1,13 @@
 // A demo embedded in an iframe of a course page on another origin (another port): it loads, draws and
-// obeys the Content-Security-Policy. (The default tier checks the policy itself, and embed=1 on the same
-// origin: tests/e2e/security.test.mjs, demos.test.mjs, audit.test.mjs.)
+// obeys the Content-Security-Policy. Three seconds: the 86–113 s it used to take were the course page's
+// server waiting, at close, for the sockets the open page kept alive (lib/server.mjs closes them).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdtempSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { usePlayground } from '../e2e/lib/app.mjs';
-import { serve } from '../e2e/lib/server.mjs';
+import { usePlayground } from './lib/app.mjs';
+import { serve } from './lib/server.mjs';
 
 const app = usePlayground();
 
