@@ -463,8 +463,13 @@ impl RigidBody {
 /// §37): with principal moments `I₁ < I₂ < I₃` (any order is sorted here), energy `E` and `‖L‖²`,
 /// `T = 4 K(k) / √((I₃ − I₂)(L² − 2E I₁) / (I₁ I₂ I₃))`, `k² = (I₂ − I₁)(2E I₃ − L²) / ((I₃ − I₂)(L² − 2E I₁))`
 /// for `L² > 2E I₂` (indices 1 and 3 swapped for `L² < 2E I₂`). `K` is the complete elliptic integral of
-/// the first kind, by the arithmetic–geometric mean. `None` on the separatrix `L² = 2E I₂` (an infinite
-/// period), for equal moments (the motion is a steady precession), or for a body at rest.
+/// the first kind, by the arithmetic–geometric mean.
+///
+/// A symmetric top (two equal moments `I⊥`, the third `I∥`; §33) has ω turn uniformly about its symmetry
+/// axis at `Ω = ω∥ (I∥ − I⊥) / I⊥`, with `ω∥² = (L² − 2E I⊥) / (I∥ (I∥ − I⊥))`: `T = 2π / |Ω|`, the limit
+/// of the general formula as two moments meet. `None` on the separatrix `L² = 2E I₂` (an infinite period),
+/// for a spin that does not precess (three equal moments, or a top turning about an axis across its
+/// symmetry axis), or for a body at rest.
 ///
 /// For a spin near the intermediate axis this is the time between two flips of that axis and back (the
 /// Dzhanibekov effect): twice the interval between flips.
@@ -474,8 +479,11 @@ pub fn torque_free_period(inertia: DVec3, energy: f64, momentum_squared: f64) ->
     i.sort_by(f64::total_cmp);
     let [mut i1, i2, mut i3] = i;
     let (e2, l2) = (2.0 * energy, momentum_squared);
-    if e2.is_nan() || e2 <= 0.0 || i1 == i2 || i2 == i3 {
+    if e2.is_nan() || e2 <= 0.0 || i1 == i3 {
         return None;
+    }
+    if i1 == i2 || i2 == i3 {
+        return symmetric_top_period(if i1 == i2 { i1 } else { i3 }, if i1 == i2 { i3 } else { i1 }, e2, l2);
     }
     if l2 < e2 * i2 {
         std::mem::swap(&mut i1, &mut i3);
@@ -488,6 +496,14 @@ pub fn torque_free_period(inertia: DVec3, energy: f64, momentum_squared: f64) ->
     }
     let rate = ((i3 - i2) * (l2 - e2 * i1) / (i1 * i2 * i3)).sqrt();
     Some(4.0 * elliptic_k(k2) / rate)
+}
+
+/// `2π / |Ω|` of a symmetric top with moments `perp` (twice) and `axial`, `2E = e2`, `L² = l2`; `None` when
+/// Ω is zero or not a number (no precession).
+fn symmetric_top_period(perp: f64, axial: f64, e2: f64, l2: f64) -> Option<f64> {
+    let axial_w2 = (l2 - e2 * perp) / (axial * (axial - perp));
+    let precession = axial_w2.max(0.0).sqrt() * (axial - perp).abs() / perp;
+    (precession > 0.0 && precession.is_finite()).then(|| std::f64::consts::TAU / precession)
 }
 
 /// `K(k) = π / (2 AGM(1, √(1 − k²)))` for `0 ≤ k² < 1`.

@@ -1,6 +1,7 @@
 //! The scene's data contract: one body record, the kinds of body, and how a frame's bodies become
 //! instanced draws. Everything here is plain data, testable without a GPU.
 
+use anim_core::ErrorParam;
 use bytemuck::{Pod, Zeroable};
 
 /// One body of the scene, exactly as it crosses the JS boundary and sits in the GPU's instance buffer:
@@ -197,6 +198,29 @@ impl SceneDataError {
             Self::Kind { record, kind } => {
                 format!("body {record} has kind {}, not one of 0–{}", num(f64::from(*kind)), Kind::ALL.len() - 1)
             }
+        }
+    }
+}
+
+impl SceneDataError {
+    /// The values the message quotes, by name, with `problem` naming the variant (`"length"`,
+    /// `"non-finite"`, `"kind"`), so that a page can say the same in its own language.
+    #[must_use]
+    pub fn params(&self) -> Vec<(&'static str, ErrorParam)> {
+        use ErrorParam::{Count, Number, Text};
+        match *self {
+            Self::Length { floats, record } => {
+                vec![("problem", Text("length")), ("floats", Count(floats)), ("record", Count(record))]
+            }
+            Self::NonFinite { record, index } => {
+                vec![("problem", Text("non-finite")), ("record", Count(record)), ("index", Count(index))]
+            }
+            Self::Kind { record, kind } => vec![
+                ("problem", Text("kind")),
+                ("record", Count(record)),
+                ("kind", Number(f64::from(kind))),
+                ("max", Count(Kind::ALL.len() - 1)),
+            ],
         }
     }
 }

@@ -98,6 +98,10 @@ pub fn any_numbers(name: &str, v: &JsValue) -> Result<Vec<f64>, JsValue> {
         a.to_vec()
     } else if let Some(a) = v.dyn_ref::<js_sys::Float32Array>() {
         a.to_vec().into_iter().map(f64::from).collect()
+    } else if is_integer_typed_array(v) {
+        // Every function takes what another returns: `Bvh.parents()` is an Int32Array. The copy converts
+        // each integer exactly.
+        js_sys::Float64Array::new(v).to_vec()
     } else if js_sys::Array::is_array(v) {
         let a: &js_sys::Array = v.unchecked_ref();
         let mut out = Vec::with_capacity(a.length() as usize);
@@ -128,6 +132,18 @@ pub fn any_numbers(name: &str, v: &JsValue) -> Result<Vec<f64>, JsValue> {
         return Err(not_finite_at(name, i, values[i]));
     }
     Ok(values)
+}
+
+/// An integer typed array (`Int8Array` … `Uint32Array`, `Uint8ClampedArray`): numbers, read as any array
+/// of numbers is. BigInt arrays are not among them (their values are not numbers).
+fn is_integer_typed_array(v: &JsValue) -> bool {
+    v.is_instance_of::<js_sys::Int32Array>()
+        || v.is_instance_of::<js_sys::Uint32Array>()
+        || v.is_instance_of::<js_sys::Int16Array>()
+        || v.is_instance_of::<js_sys::Uint16Array>()
+        || v.is_instance_of::<js_sys::Int8Array>()
+        || v.is_instance_of::<js_sys::Uint8Array>()
+        || v.is_instance_of::<js_sys::Uint8ClampedArray>()
 }
 
 fn type_name(v: &JsValue) -> String {
@@ -374,9 +390,9 @@ pub fn batch_components(name: &str, d: &[f32]) -> Result<(), JsValue> {
 
 /// `Ok` when every `t` of a batch is a blend fraction in `[0, 1]` (the batch kernels' series is exact there
 /// and nowhere else), else the `out-of-range` (or `not-finite`) error about `name[i]`.
-pub fn fractions(name: &str, ts: &[f32]) -> Result<(), JsValue> {
-    let Some(i) = ts.iter().position(|t| !(0.0..=1.0).contains(t)) else { return Ok(()) };
-    let t = f64::from(ts[i]);
+pub fn fractions<T: Copy + Into<f64>>(name: &str, ts: &[T]) -> Result<(), JsValue> {
+    let Some(i) = ts.iter().position(|&t| !(0.0..=1.0).contains(&t.into())) else { return Ok(()) };
+    let t: f64 = ts[i].into();
     if !t.is_finite() {
         return Err(not_finite_at(name, i, t));
     }
@@ -401,7 +417,18 @@ pub fn choice(name: &str, v: &JsValue, allowed: &[&'static str]) -> Result<&'sta
     }
     let list = allowed.iter().map(|a| format!("{a:?}")).collect::<Vec<_>>().join(", ");
     let shown = got.map_or_else(|| type_name(v), |g| format!("{g:?}"));
-    Err(fail(name, "not-a-choice", format!("{name} must be one of {list}, got {shown}"), &[]))
+    let e = fail(name, "not-a-choice", format!("{name} must be one of {list}, got {shown}"), &[]);
+    set_param(&e, "values", &list);
+    Err(e)
+}
+
+/// Sets the text parameter `name` of an error made by [`fail`] (for a value no [`ErrorParam`] can hold: a
+/// list made at run time).
+fn set_param(e: &JsValue, name: &str, value: &str) {
+    if let Ok(p) = js_sys::Reflect::get(e, &JsValue::from_str("params")) {
+        // Setting a property on the plain object `fail` made cannot fail.
+        let _ = js_sys::Reflect::set(&p, &JsValue::from_str(name), &JsValue::from_str(value));
+    }
 }
 
 /// `Ok` when `len` values make whole items of `per` (e.g. 4 per quaternion); otherwise the error

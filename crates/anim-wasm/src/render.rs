@@ -318,7 +318,7 @@ fn fail_gpu(code: &str, message: String) -> JsValue {
 
 /// The `bad-scene-data` error about argument `argument` (`"<argument>: <e>"`, its number printed by JS).
 fn bad_scene_data(argument: &str, e: &anim_render::SceneDataError) -> JsValue {
-    args::fail(argument, "bad-scene-data", format!("{argument}: {}", e.describe(&args::num)), &[])
+    args::fail(argument, "bad-scene-data", format!("{argument}: {}", e.describe(&args::num)), &e.params())
 }
 
 /// The kinds of body in a body record (anim-render's `Kind`, same numbers).

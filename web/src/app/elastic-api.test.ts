@@ -8,7 +8,7 @@ import fc from 'fast-check';
 import { beforeAll, expect, test } from 'vitest';
 import { named, thrown } from './api.testkit';
 import init, * as m from '../wasm/bodies/anim_bodies.js';
-import { SEED, runs } from './fuzz.testkit';
+import { SEED, reachedAtLeast, runs } from './fuzz.testkit';
 
 
 beforeAll(async () => {
@@ -27,6 +27,19 @@ test('a cloth falls and hangs from its two pinned corners', () => {
   expect(Math.min(...ys(p))).toBeLessThan(0.2);
   expect(c.isPinned(0) && c.isPinned(15) && !c.isPinned(1)).toBe(true);
   expect(c.surface([0.8, 0.2, 0.2]).length).toBe(2 * 15 * 15 * 3 * 9);
+  c.free();
+});
+
+test('MassSpring.surface refuses a colour channel of ±1e308 instead of writing ±Infinity into the vertices', () => {
+  const c = m.MassSpring.cloth(4, 1, 0.5, 1, 'verlet', {});
+  for (const [color, index] of [[[1e308, 0, 0], 0], [[0, -1e308, 0], 1], [[0, 0, 1.5], 2]] as const) {
+    const err = thrown(() => c.surface([...color])) as { argument?: string; code?: string; params?: { value?: number } };
+    expect(err.argument).toBe(`color[${index}]`);
+    expect(err.code).toBe('out-of-range');
+    expect(err.params?.value).toBe(color[index]);
+  }
+  // In range, every float written is finite.
+  expect(c.surface([1, 0, 0.25]).every(Number.isFinite)).toBe(true);
   c.free();
 });
 
@@ -118,8 +131,9 @@ test('generated sessions: finite positions or an Error naming the argument', () 
       if (m.lastPanic() !== undefined) throw new Error('a panic was recorded');
       return true;
     }),
-    { numRuns: runs(1_000), seed: SEED },
+    // At least 300: the steps that run are few (about 6 in 100), and the default tier must still reach them.
+    { numRuns: runs(1_000, 300), seed: SEED },
   );
   expect(out.failed ? `${JSON.stringify(out.counterexample)}: ${(out.errorInstance as Error | undefined)?.message}` : null, `seed ${SEED} (replay with FUZZ_SEED=${SEED})`).toBe(null);
-  expect(stepped, "step calls that ran").toBeGreaterThan(runs(40));
+  expect(stepped, "step calls that ran").toBeGreaterThan(reachedAtLeast(40));
 });

@@ -6,25 +6,84 @@
 import { fmtShort } from '../ui/numbers';
 import { t, type Lang } from './i18n';
 
-/** The text for an error caught where the page calls into wasm; `panic` is the module's `lastPanic()`. */
+/**
+ * The text for an error caught where the page calls into wasm; `panic` is the module's `lastPanic()`. An
+ * error with a code is said in the page's language (`errorText`), one without in its own words.
+ */
 export function describeError(e: unknown, lang: Lang, panic: string | undefined): string {
   const trapped = typeof WebAssembly !== 'undefined' && e instanceof WebAssembly.RuntimeError;
   if (trapped || panic) {
     const what = panic ?? (e instanceof Error ? e.message : String(e));
     return `${t(lang, 'panicBody')}\n${what}`;
   }
-  return e instanceof Error ? e.message : String(e);
+  return errorText(e, lang);
 }
 
 type Params = Record<string, string | number | undefined>;
-type Text = (arg: string, p: Params) => string;
+/** An error's text from its argument's name, its parameters and (for the GPU's errors) its own message. */
+type Text = (arg: string, p: Params, message: string) => string;
 
 const n = (v: string | number | undefined) => (typeof v === 'number' ? fmtShort(v, 6) : String(v ?? ''));
+
+/** The range an `out-of-range` error names: its text, or `[min, max]` from its bounds (a semicolon between
+ * them in Polish, whose numbers have decimal commas). */
+const range = (p: Params, lang: 'pl' | 'en') => (p.range !== undefined ? n(p.range) : `[${n(p.min)}${lang === 'pl' ? ';' : ','} ${n(p.max)}]`);
 
 /** "line L, column C: " of a BVH error (nothing for a clip built from parts, line 0). */
 function at(p: Params, lang: 'pl' | 'en'): string {
   if (!p.line) return '';
   return lang === 'pl' ? `wiersz ${n(p.line)}, kolumna ${n(p.column)}: ` : `line ${n(p.line)}, column ${n(p.column)}: `;
+}
+
+/** `count` followed by the Polish noun's form for it: `forms` is [1, 2–4, 5 and more] (liczba, liczby, liczb). */
+function countPl(count: Params[string], forms: [string, string, string]): string {
+  const c = Number(count);
+  const form = new Intl.PluralRules('pl').select(c);
+  return `${n(count)} ${form === 'one' ? forms[0] : form === 'few' ? forms[1] : form === 'many' ? forms[2] : forms[1]}`;
+}
+const NUMBERS: [string, string, string] = ['liczba', 'liczby', 'liczb'];
+
+/** The reasons anim-core gives for refusing keys or a skeleton (`why`), in Polish. */
+function whyPl(v: Params[string]): string {
+  const words: Record<string, string> = {
+    'a key time is not finite': 'czas klucza nie jest liczbą skończoną',
+    'key times must be strictly increasing': 'czasy kluczy muszą ściśle rosnąć',
+    'a track needs at least one key': 'ścieżka potrzebuje co najmniej jednego klucza',
+    'needs 1 to 1024 joints': 'potrzeba od 1 do 1024 przegubów',
+    'a parent must come before its child': 'przegub nadrzędny musi poprzedzać podrzędny',
+    'the offset is not finite or beyond ±1e12': 'przesunięcie nie jest skończone albo przekracza ±1e12',
+  };
+  const s = String(v ?? '');
+  return words[s] ?? s;
+}
+
+/** Why the glTF reader refused an accessor (`why`, web/src/demos/keyframes/gltf.ts), in Polish. */
+function accessorWhyPl(v: Params[string]): string {
+  const s = String(v ?? '');
+  const words: Record<string, string> = {
+    missing: 'brak go',
+    'not 32-bit floats': 'nie są to 32-bitowe liczby zmiennoprzecinkowe',
+    'a bad count': 'zła liczba elementów',
+    'no buffer view (sparse accessors are not read)': 'nie ma widoku bufora (akcesory rzadkie nie są czytane)',
+    'its buffer is missing': 'brak jego bufora',
+    'outside its buffer': 'wychodzi poza swój bufor',
+    'a value is not finite': 'jedna z wartości nie jest skończona',
+    count: 'liczba wartości nie pasuje do liczby czasów',
+  };
+  const type = s.match(/^type (.*), expected (.*)$/);
+  if (type) return `typ ${type[1]}, a potrzebny ${type[2]}`;
+  return words[s] ?? s;
+}
+
+/** A body record the renderer refused (`bad-scene-data`: its `problem` and numbers). */
+function sceneData(a: string, p: Params, lang: 'pl' | 'en'): string {
+  if (p.problem === 'length') {
+    return lang === 'pl' ? `${a}: ${countPl(p.floats, NUMBERS)} to nie wielokrotność ${n(p.record)}` : `${a}: ${n(p.floats)} floats is not a multiple of ${n(p.record)}`;
+  }
+  if (p.problem === 'non-finite') {
+    return lang === 'pl' ? `${a}: element ${n(p.record)}, liczba ${n(p.index)} nie jest skończona` : `${a}: item ${n(p.record)}, float ${n(p.index)} is not a finite number`;
+  }
+  return lang === 'pl' ? `${a}: ciało ${n(p.record)} ma rodzaj ${n(p.kind)}, a nie jeden z 0–${n(p.max)}` : `${a}: body ${n(p.record)} has kind ${n(p.kind)}, not one of 0–${n(p.max)}`;
 }
 
 /** What the BVH reader expected, in Polish (its keywords stay as the file writes them). */
@@ -41,8 +100,9 @@ function expectedPl(v: Params[string]): string {
 
 /**
  * The page's own words for the errors that carry a `code`: the JS API's (anim-wasm's `args::fail` and
- * anim-core's `AnimError::code`), the keyframe import's and the answer reader's. An error without a code,
- * or with one not listed here, is shown with its own (English) message.
+ * anim-core's `AnimError::code`), the keyframe import's and the answer reader's. Every code the Rust sources
+ * emit has its text here (error-codes.test.ts reads them from the sources); an error without a code is shown
+ * with its own message.
  */
 const TEXTS: Record<string, { pl: Text; en: Text }> = {
   'zero-vector': { pl: (a) => `${a}: wektor ma długość zero, więc nie wyznacza kierunku`, en: (a) => `${a}: the vector has zero length, so it has no direction` },
@@ -56,7 +116,7 @@ const TEXTS: Record<string, { pl: Text; en: Text }> = {
   'wrong-length': { pl: (a, p) => `${a}: potrzeba ${n(p.expected)} liczb, jest ${n(p.actual)}`, en: (a, p) => `${a} must have ${n(p.expected)} numbers, got ${n(p.actual)}` },
   'not-a-rotation': { pl: (a, p) => `${a}: to nie jest macierz obrotu (wyznacznik ${n(p.determinant)})`, en: (a, p) => `${a}: the matrix is not a rotation (determinant ${n(p.determinant)})` },
   'empty-interval': { pl: (_a, p) => `przedział [${n(p.u0)}, ${n(p.u1)}] jest pusty: u₁ musi być większe od u₀`, en: (_a, p) => `the interval [${n(p.u0)}, ${n(p.u1)}] is empty: u₁ must be greater than u₀` },
-  'out-of-range': { pl: (a, p) => `${a} = ${n(p.value)} leży poza ${n(p.range)}`, en: (a, p) => `${a} = ${n(p.value)} is outside ${n(p.range)}` },
+  'out-of-range': { pl: (a, p) => `${a} = ${n(p.value)} leży poza ${range(p, 'pl')}`, en: (a, p) => `${a} = ${n(p.value)} is outside ${range(p, 'en')}` },
   unreadable: { pl: (_a, p) => `nie rozumiem „${n(p.text)}”`, en: (_a, p) => `cannot read “${n(p.text)}”` },
   'json-too-large': { pl: (_a, p) => `tekst ma ${n(p.length)} znaków, więcej niż ${n(p.max)}`, en: (_a, p) => `the text has ${n(p.length)} characters, more than ${n(p.max)}` },
   'json-file-too-large': { pl: (_a, p) => `plik ma ${n(p.length)} bajtów, więcej niż ${n(p.max)}`, en: (_a, p) => `the file has ${n(p.length)} bytes, more than ${n(p.max)}` },
@@ -65,7 +125,7 @@ const TEXTS: Record<string, { pl: Text; en: Text }> = {
   'gltf-syntax': { pl: () => 'to nie jest ani JSON glTF, ani plik .glb', en: () => 'this is neither glTF JSON nor a .glb file' },
   'gltf-version': { pl: () => 'czytany jest tylko glTF 2.0 (asset.version musi być "2.0")', en: () => 'only glTF 2.0 is read (asset.version must be "2.0")' },
   'gltf-no-animation': { pl: () => 'plik nie ma animacji położenia ani obrotu węzła', en: () => 'the file has no animation of a node’s translation or rotation' },
-  'gltf-accessor': { pl: (_a, p) => `akcesor ${n(p.index)} jest błędny (${n(p.why)})`, en: (_a, p) => `accessor ${n(p.index)} is bad (${n(p.why)})` },
+  'gltf-accessor': { pl: (_a, p) => `akcesor ${n(p.index)} jest błędny (${accessorWhyPl(p.why)})`, en: (_a, p) => `accessor ${n(p.index)} is bad (${n(p.why)})` },
   'gltf-buffer': { pl: () => 'bufor pliku jest uszkodzony albo go brak', en: () => 'a buffer of the file is damaged or missing' },
   'gltf-external': { pl: () => 'plik odwołuje się do innych plików: zapisz go z osadzonymi buforami albo jako .glb', en: () => 'the file refers to other files: save it with embedded buffers, or as .glb' },
   'gltf-interpolation': { pl: (_a, p) => `nieznana interpolacja ${n(p.what)}`, en: (_a, p) => `unknown interpolation ${n(p.what)}` },
@@ -86,17 +146,49 @@ const TEXTS: Record<string, { pl: Text; en: Text }> = {
   'json-format': { pl: () => 'pole format musi mieć wartość "animation-basics-keyframes"', en: () => 'format must be "animation-basics-keyframes"' },
   'json-choice': { pl: (_a, p) => `pole ${n(p.what)} musi być jedną z wartości: ${n(p.values)}`, en: (_a, p) => `${n(p.what)} must be one of ${n(p.values)}` },
   'json-duration': { pl: () => 'duration musi być liczbą z przedziału (0, 600]', en: () => 'duration must be a number in (0, 600]' },
-  'json-keys': { pl: () => 'keys musi być tablicą od 1 do 100 kluczy', en: () => 'keys must be an array of 1 to 100 keys' },
+  'json-keys': { pl: () => 'pole „keys” musi być tablicą od 1 do 100 kluczy', en: () => 'keys must be an array of 1 to 100 keys' },
   'json-key-object': { pl: (_a, p) => `${n(p.what)} musi być obiektem`, en: (_a, p) => `${n(p.what)} must be an object` },
   'json-key-time': { pl: (_a, p) => `${n(p.what)} musi być liczbą skończoną`, en: (_a, p) => `${n(p.what)} must be a finite number` },
   'json-triple': { pl: (_a, p) => `${n(p.what)} musi być tablicą 3 liczb skończonych`, en: (_a, p) => `${n(p.what)} must be an array of 3 finite numbers` },
   'json-times-distinct': { pl: () => 'czasy kluczy muszą być różne', en: () => 'key times must all differ' },
+  'not-a-point': { pl: (a) => `${a} musi być liczbą albo tablicą liczb`, en: (a) => `${a} must be a number or an array of numbers` },
+  empty: { pl: (a) => `${a}: tablica nie może być pusta`, en: (a) => `${a} must not be empty` },
+  'shape-mismatch': { pl: (a, p) => `${a} musi mieć kształt pierwszego punktu (${countPl(p.expected, NUMBERS)}), ma ${countPl(p.actual, NUMBERS)}`, en: (a, p) => `${a} must have the shape of the first point (${n(p.expected)} numbers), got ${n(p.actual)}` },
+  'not-a-float32array': { pl: (a) => `${a} musi być tablicą Float32Array`, en: (a) => `${a} must be a Float32Array` },
+  'not-a-number-or-float32array': { pl: (a) => `${a} musi być liczbą albo tablicą Float32Array`, en: (a) => `${a} must be a number or a Float32Array` },
+  'not-a-choice': { pl: (a, p) => `${a} musi mieć jedną z wartości: ${n(p.values)}`, en: (a, p) => `${a} must be one of ${n(p.values)}` },
+  'not-whole-items': { pl: (a, p) => `${a}: po ${countPl(p.per, NUMBERS)} na element, a jest ich ${n(p.actual)}`, en: (a, p) => `${a} must hold ${n(p.per)} numbers per item, got ${n(p.actual)}` },
+  'not-an-object': { pl: (a) => `${a} musi być obiektem`, en: (a) => `${a} must be an object` },
+  'not-an-integer': { pl: (a, p) => `${a} musi być liczbą całkowitą, jest ${n(p.value)}`, en: (a, p) => `${a} must be a whole number, got ${n(p.value)}` },
+  'not-a-boolean': { pl: (a) => `${a} musi mieć wartość true albo false`, en: (a) => `${a} must be true or false` },
+  'not-positive': { pl: (a, p) => `${a} musi być dodatnie, jest ${n(p.value)}`, en: (a, p) => `${a} must be positive, got ${n(p.value)}` },
+  'not-a-quat-buffer': { pl: (a) => `${a} musi być niezwolnionym obiektem QuatBuffer`, en: (a) => `${a} must be a QuatBuffer (not freed)` },
+  'bad-count': { pl: (a, p) => `${a} musi być liczbą całkowitą od 1 do ${n(p.max)}, jest ${n(p.value)}`, en: (a, p) => `${a} must be a whole number from 1 to ${n(p.max)}, got ${n(p.value)}` },
+  'too-many-buffers': { pl: (a) => `${a}: ten moduł utworzył już 4\u00a0294\u00a0967\u00a0295 buforów; wczytaj go ponownie`, en: (a) => `${a}: this module has made 4,294,967,295 buffers; reload it` },
+  'too-many': { pl: (a, p) => `${a} może mieć najwyżej ${countPl(p.max, ['element', 'elementy', 'elementów'])}`, en: (a, p) => `${a} holds at most ${n(p.max)}` },
+  'bad-euler-axes': { pl: (a) => `${a} musi być trzema osiami spośród X, Y, Z bez dwóch jednakowych obok siebie (np. „YXZ” albo „ZXZ”)`, en: (a) => `${a} must be three of X, Y, Z with no two neighbours equal (like “YXZ” or “ZXZ”)` },
+  antipodal: { pl: (a) => `${a} = −a: wzór ze slajdu 18 daje tu 0/0 (każdy wielki okrąg jest najkrótszy)`, en: (a) => `${a} = −a: slide 18’s formula is 0/0 there (every great circle is a shortest one)` },
+  'length-mismatch': { pl: (a, p) => `${a}: ${n(p.name)} ma długość ${n(p.actual)}, a powinna mieć ${n(p.expected)}`, en: (a, p) => `${a}: ${n(p.name)} has length ${n(p.actual)}, expected ${n(p.expected)}` },
+  'bad-keys': { pl: (a, p) => `${a}: złe klucze: ${whyPl(p.why)}`, en: (a, p) => `${a}: bad keys: ${n(p.why)}` },
+  'bad-skeleton': { pl: (a, p) => `${a}: przegub ${n(p.joint)}: ${whyPl(p.why)}`, en: (a, p) => `${a}: joint ${n(p.joint)}: ${n(p.why)}` },
+  'bad-scene-data': { pl: (a, p) => sceneData(a, p, 'pl'), en: (a, p) => sceneData(a, p, 'en') },
+  // The GPU's own failures: what wgpu said is the detail, in its words.
+  'no-adapter': { pl: (_a, _p, m) => `nie znaleziono karty graficznej (${m})`, en: (_a, _p, m) => m },
+  'no-device': { pl: (_a, _p, m) => `karta graficzna nie udostępniła urządzenia (${m})`, en: (_a, _p, m) => m },
+  'device-lost': { pl: (_a, _p, m) => `karta graficzna przestała rysować (${m})`, en: (_a, _p, m) => m },
+  'gpu-error': { pl: (_a, _p, m) => `błąd karty graficznej (${m})`, en: (_a, _p, m) => m },
+  canvas: { pl: (_a, _p, m) => `nie można rysować na płótnie (${m})`, en: (_a, _p, m) => m },
+  'no-texture': { pl: (_a, _p, m) => `nie udało się pobrać obrazu płótna (${m})`, en: (_a, _p, m) => m },
 };
+
+/** Every code that has its text in both languages. */
+export const ERROR_CODES: readonly string[] = Object.keys(TEXTS);
 
 /** What to show for an error in the page's language: its code's text where it has one, else its message. */
 export function errorText(e: unknown, lang: Lang): string {
   const err = e as { code?: unknown; argument?: unknown; params?: unknown; message?: unknown };
   const text = typeof err?.code === 'string' ? TEXTS[err.code] : undefined;
-  if (text) return text[lang](typeof err.argument === 'string' ? err.argument : '', (err.params ?? {}) as Params);
-  return e instanceof Error ? e.message : String(e);
+  const message = e instanceof Error ? e.message : String(e);
+  if (text) return text[lang](typeof err.argument === 'string' ? err.argument : '', (err.params ?? {}) as Params, message);
+  return message;
 }

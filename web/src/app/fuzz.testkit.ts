@@ -17,7 +17,17 @@ export const SCALE = (() => {
   return s;
 })();
 
-/** `full` runs scaled by FUZZ_SCALE, at least 1. */
-export function runs(full: number): number {
-  return Math.max(1, Math.round(full * SCALE));
+/** `full` runs scaled by FUZZ_SCALE, at least `floor` (1 unless given). */
+export function runs(full: number, floor = 1): number {
+  return Math.max(floor, Math.round(full * SCALE));
+}
+
+/**
+ * A lower bound on how often a generated session reached some path (a step that ran), for `expect(…)
+ * .toBeGreaterThan(…)`: `full` at full count, 0 (it was reached at all) when scaled down. Such counts vary
+ * a lot over a tenth of the runs (the elastic sessions' steps: 2 to 15 over 100 runs, 62 over 1,000), so a
+ * scaled bound would fail by chance; the full one is the soak tier's.
+ */
+export function reachedAtLeast(full: number): number {
+  return SCALE === 1 ? full : 0;
 }

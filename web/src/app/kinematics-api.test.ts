@@ -128,6 +128,19 @@ describe('Skeleton against three.js Object3D', () => {
     });
   });
 
+  test('new Skeleton takes the Int32Array of parents a clip hands out (and integer typed arrays of any kind)', () => {
+    const clip = m.Bvh.parse(makeBvh(6, 3, 2));
+    const parents = clip.parents();
+    expect(parents).toBeInstanceOf(Int32Array);
+    const offsets = new Float64Array(3 * parents.length).map((_, i) => (i % 3 === 1 ? 1 : 0));
+    const s = new m.Skeleton(parents, offsets);
+    expect(s.jointCount).toBe(parents.length);
+    expect(Array.from(new m.Skeleton(Int16Array.from([-1, 0, 1]), [0, 0, 0, 0, 1, 0, 0, 1, 0]).worldPositions())).toEqual([0, 0, 0, 0, 1, 0, 0, 2, 0]);
+    // Still refused: what is not numbers, and a bad parent in a typed array.
+    expect(thrown(() => new m.Skeleton(BigInt64Array.from([-1n]) as never, [0, 0, 0])).argument).toBe('parents');
+    expect(thrown(() => new m.Skeleton(Int32Array.from([-1, 5]), [0, 0, 0, 0, 1, 0])).argument).toBe('parents[1]');
+  });
+
   const arm = () => new m.Skeleton([-1, 0, 1, 2, 3], [0, 0, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0]);
 
   test('each solver reaches a reachable target and says so', () => {

@@ -10,7 +10,7 @@ import fc from 'fast-check';
 import { beforeAll, expect, test } from 'vitest';
 import { named, thrown } from './api.testkit';
 import init, * as m from '../wasm/bodies/anim_bodies.js';
-import { SEED, runs } from './fuzz.testkit';
+import { SEED, reachedAtLeast, runs } from './fuzz.testkit';
 
 
 beforeAll(async () => {
@@ -174,7 +174,7 @@ test('generated sessions: finite instances or an Error naming the argument', () 
     { numRuns: runs(1_000), seed: SEED },
   );
   expect(out.failed ? `${JSON.stringify(out.counterexample)}: ${(out.errorInstance as Error | undefined)?.message}` : null, `seed ${SEED} (replay with FUZZ_SEED=${SEED})`).toBe(null);
-  expect(stepped, 'step calls that ran').toBeGreaterThan(runs(100));
+  expect(stepped, 'step calls that ran').toBeGreaterThan(reachedAtLeast(100));
 });
 
 test('generated fluids and flocks: finite instances and poses, or an Error naming the argument', () => {
@@ -218,5 +218,5 @@ test('generated fluids and flocks: finite instances and poses, or an Error namin
     { numRuns: runs(500), seed: SEED },
   );
   expect(out.failed ? `${JSON.stringify(out.counterexample)}: ${(out.errorInstance as Error | undefined)?.message}` : null, `seed ${SEED} (replay with FUZZ_SEED=${SEED})`).toBe(null);
-  expect(ran, 'steps that ran').toBeGreaterThan(runs(50));
+  expect(ran, 'steps that ran').toBeGreaterThan(reachedAtLeast(50));
 });

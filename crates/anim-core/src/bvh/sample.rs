@@ -50,16 +50,27 @@ pub struct LocalPose {
     pub translations: Vec<DVec3>,
 }
 
+/// How many ulps (relative to the frame number) a time may be off a frame's own time and still be that
+/// frame: a product and a quotient each round by at most half an ulp, so a few cover both.
+const FRAME_TIME_ULPS: f64 = 4.0;
+
 impl Bvh {
     /// The two frames around `time` (seconds, clamped to `[0, duration]`) and the fraction `u ∈ [0, 1)`
-    /// between them; `None` for a clip with no frames.
+    /// between them; `None` for a clip with no frames. A frame's own time, `k × frame_time` computed in
+    /// floating point, is frame `k` with `u = 0`, though the division may give `k − 1 + 0.999…`.
     #[must_use]
     pub fn frames_at(&self, time: f64) -> Option<(usize, usize, f64)> {
         if self.frames == 0 {
             return None;
         }
         let last = self.frames - 1;
-        let f = if time.is_nan() { 0.0 } else { (time / self.frame_time).clamp(0.0, last as f64) };
+        let mut f = if time.is_nan() { 0.0 } else { (time / self.frame_time).clamp(0.0, last as f64) };
+        // Guards the rounding of a frame's own time: `k × frame_time / frame_time` lands within a few ulps
+        // of k, on either side; below it, the floor would show the frame before.
+        let nearest = f.round();
+        if (f - nearest).abs() <= FRAME_TIME_ULPS * f64::EPSILON * nearest.max(1.0) {
+            f = nearest;
+        }
         let k = (f.floor() as usize).min(last);
         Some((k, (k + 1).min(last), f - k as f64))
     }

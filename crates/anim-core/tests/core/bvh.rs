@@ -29,6 +29,29 @@ fn error_of(text: &str) -> (usize, usize, BvhErrorKind) {
 }
 
 tests! {
+    fn a_frames_own_time_is_that_frame_not_the_one_before() {
+        // 30 frames a second as files write it, 0.0333333 s: k × frame_time / frame_time is k − 1 + 0.999…
+        // for some k, and a player that steps to a frame's time would show the frame before.
+        let frames = 2000;
+        let mut text = String::from("HIERARCHY\nROOT Hips\n{\n\tOFFSET 0 0 0\n\tCHANNELS 1 Zrotation\n\tEnd Site\n\t{\n\t\tOFFSET 0 1 0\n\t}\n}\nMOTION\n");
+        text.push_str(&format!("Frames: {frames}\nFrame Time: 0.0333333\n"));
+        for k in 0..frames {
+            text.push_str(&format!("{}\n", k % 90));
+        }
+        let b = Bvh::parse(&text).unwrap();
+        let wrong: Vec<usize> = (0..frames)
+            .filter(|&k| {
+                let (k0, _, u) = b.frames_at(k as f64 * b.frame_time()).unwrap();
+                k0 != k || u != 0.0
+            })
+            .collect();
+        assert!(wrong.is_empty(), "frames shown as another at their own time: {wrong:?}");
+        // Halfway between frames is still halfway.
+        let (k0, k1, u) = b.frames_at(10.5 * b.frame_time()).unwrap();
+        assert_eq!((k0, k1), (10, 11));
+        assert!((u - 0.5).abs() < 1e-9);
+    }
+
     fn reads_crlf_tabs_names_with_spaces_and_blank_rows() {
         let b = Bvh::parse(ARM).unwrap();
         assert_eq!(b.joint_count(), 3);

@@ -198,11 +198,32 @@ common::tests! {
         }
     }
 
+    fn torque_free_period_of_a_symmetric_top_is_two_pi_over_its_precession() {
+        // Two equal moments I⊥ and a third I∥: ω turns about the symmetry axis at Ω = ω∥ (I∥ − I⊥) / I⊥
+        // (Landau & Lifshitz §33). An oblate top (I∥ = 3 on z) and a prolate one (I∥ = 3 on x, I⊥ = 1).
+        for (i, w, omega) in [
+            (DVec3::new(2.0, 2.0, 3.0), DVec3::new(1.0, 0.5, 2.0), 2.0 * (3.0 - 2.0) / 2.0),
+            (DVec3::new(3.0, 1.0, 1.0), DVec3::new(0.7, 1.0, -1.0), 0.7 * (3.0 - 1.0) / 1.0),
+        ] {
+            let (e, l2) = (0.5 * (i * w).dot(w), (i * w).length_squared());
+            let t = torque_free_period(i, e, l2).expect("a symmetric top precesses");
+            let want = std::f64::consts::TAU / omega;
+            assert!((t / want - 1.0).abs() < 1e-12, "{i}, {w}: {t} vs 2π/Ω = {want}");
+            // The limit of the general formula as two moments meet.
+            let near = i + DVec3::new(0.0, 1e-9, 0.0) * if i.x == 3.0 { -1.0 } else { 1.0 };
+            let general = torque_free_period(near, 0.5 * (near * w).dot(w), (near * w).length_squared()).unwrap();
+            assert!((general / want - 1.0).abs() < 1e-6, "{near}: {general} vs {want}");
+        }
+        // A top turning about an axis across its symmetry axis does not precess.
+        let (i, w) = (DVec3::new(2.0, 2.0, 3.0), DVec3::new(1.0, 0.5, 0.0));
+        assert_eq!(torque_free_period(i, 0.5 * (i * w).dot(w), (i * w).length_squared()), None);
+    }
+
     fn torque_free_period_on_the_separatrix_is_none() {
         let i = DVec3::new(6.5, 5.0, 2.5);
         let w = DVec3::new(0.0, 2.0, 0.0);
         assert_eq!(torque_free_period(i, 0.5 * (i * w).dot(w), (i * w).length_squared()), None);
-        assert_eq!(torque_free_period(DVec3::new(1.0, 1.0, 1.5), 1.0, 1.2), None, "equal moments");
+        assert_eq!(torque_free_period(DVec3::new(1.5, 1.5, 1.5), 1.0, 3.0), None, "three equal moments");
         assert_eq!(torque_free_period(i, 0.0, 0.0), None, "at rest");
     }
 

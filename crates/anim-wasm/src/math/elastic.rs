@@ -216,9 +216,11 @@ impl MassSpring {
     }
 
     /// A cloth's surface for the renderer's `setSurface`: two triangles a cell, per-vertex normals, in
-    /// `color` (linear RGB); empty for a jelly.
+    /// `color` (linear RGB, each channel in [0, 1]); empty for a jelly.
     pub fn surface(&mut self, color: NumberArray) -> Result<Vec<f32>, JsValue> {
         let c = args::numbers("color", &color, 3)?;
+        // A channel beyond f32's range would write ±Infinity into the vertex data.
+        args::fractions("color", &c)?;
         let mut out = std::mem::take(&mut self.scratch);
         self.inner.grid_surface_f32(self.grid, [c[0] as f32, c[1] as f32, c[2] as f32], &mut out);
         let result = out.clone();

@@ -4,11 +4,11 @@
 //! next grows (read them again each frame rather than keeping one).
 
 use crate::args;
-use anim_core::AnimError;
 use anim_core::particles::{
     self, Attractor, Emitter, FlockParams, FluidParams, Forces, Ground, INSTANCE_FLOATS, MAX_ATTRACTORS, MAX_PARTICLES,
     emitter::MAX_STEPS_PER_ADVANCE,
 };
+use anim_core::{AnimError, ErrorParam};
 use glam::Vec3;
 use wasm_bindgen::prelude::*;
 
@@ -193,7 +193,7 @@ impl ParticleSystem {
                     "options.attractors",
                     "too-many",
                     format!("options.attractors holds at most {MAX_ATTRACTORS}"),
-                    &[],
+                    &[("max", ErrorParam::Count(MAX_ATTRACTORS))],
                 ));
             }
             f.attractors = [None; MAX_ATTRACTORS];
@@ -447,7 +447,12 @@ fn flock_params(options: &JsValue, base: FlockParams) -> Result<FlockParams, JsV
         let o = args::any_numbers("options.obstacles", &list)?;
         args::whole_items("options.obstacles", o.len(), 4, "obstacle")?;
         if o.len() > 4 * particles::crowd::MAX_OBSTACLES {
-            return Err(args::fail("options.obstacles", "too-many", "options.obstacles holds at most 4", &[]));
+            return Err(args::fail(
+                "options.obstacles",
+                "too-many",
+                format!("options.obstacles holds at most {}", particles::crowd::MAX_OBSTACLES),
+                &[("max", ErrorParam::Count(particles::crowd::MAX_OBSTACLES))],
+            ));
         }
         p.obstacles = [(Vec3::ZERO, 0.0); particles::crowd::MAX_OBSTACLES];
         for (k, c) in o.chunks_exact(4).enumerate() {

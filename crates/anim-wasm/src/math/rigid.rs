@@ -219,8 +219,8 @@ impl RigidBody {
 
     /// The period of the body-frame angular velocity of the torque-free motion with this body's current
     /// energy and momentum (Landau & Lifshitz §37: `4K(k)` over the rate; for a spin near the intermediate
-    /// axis, the time from one flip to the one after next); `undefined` on the separatrix, for equal
-    /// moments, or at rest.
+    /// axis, the time from one flip to the one after next; for a symmetric top `2π/|Ω|`, Ω its body-frame
+    /// precession); `undefined` on the separatrix, for a spin that does not precess, or at rest.
     #[wasm_bindgen(js_name = torqueFreePeriod)]
     pub fn torque_free_period(&self) -> Option<f64> {
         let rot = self.inner.kinetic_energy() - 0.5 * self.inner.mass() * self.inner.velocity().length_squared();
