@@ -51,7 +51,8 @@ pub struct LocalPose {
 }
 
 /// How many ulps (relative to the frame number) a time may be off a frame's own time and still be that
-/// frame: a product and a quotient each round by at most half an ulp, so a few cover both.
+/// frame: a product and a quotient each round by at most half an ulp, so a few cover both, and a time a
+/// player means to fall between two frames is never that close to one.
 const FRAME_TIME_ULPS: f64 = 4.0;
 
 impl Bvh {
