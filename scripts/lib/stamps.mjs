@@ -4,9 +4,10 @@
 // workspace's Cargo files, the toolchain or a file a Rust test reads runs them again. A clean clone (CI) has
 // no stamps and runs everything; `npm test -- --all` ignores the stamps.
 import { createHash } from 'node:crypto';
-import { existsSync, mkdirSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
-import { join, relative } from 'node:path';
+import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { join } from 'node:path';
 import { ROOT, capture } from './run.mjs';
+import { hashFiles, hashTree } from './wasm.mjs';
 
 const STAMPS = join(ROOT, 'target', 'test-stamps');
 
@@ -20,23 +21,8 @@ export const RUST_TEST_READS = ['tests/vectors/vectors.json', 'web/src/demos/moc
  */
 export function rustInputsHash(root = ROOT, tools = rustToolVersions()) {
   const h = createHash('sha256');
-  const walk = (dir) => {
-    for (const e of readdirSync(dir, { withFileTypes: true }).sort((a, b) => a.name.localeCompare(b.name))) {
-      const p = join(dir, e.name);
-      if (e.isDirectory()) {
-        if (e.name !== 'target') walk(p);
-      } else {
-        h.update(relative(root, p));
-        h.update(readFileSync(p));
-      }
-    }
-  };
-  walk(join(root, 'crates'));
-  for (const f of ['Cargo.toml', 'Cargo.lock', join('.cargo', 'config.toml'), 'rustfmt.toml', ...RUST_TEST_READS]) {
-    const p = join(root, f);
-    h.update(f);
-    h.update(existsSync(p) ? readFileSync(p) : 'absent');
-  }
+  hashTree(h, root, join(root, 'crates'));
+  hashFiles(h, root, ['Cargo.toml', 'Cargo.lock', join('.cargo', 'config.toml'), 'rustfmt.toml', ...RUST_TEST_READS]);
   for (const [tool, version] of Object.entries(tools)) h.update(`${tool}=${version}`);
   return h.digest('hex');
 }

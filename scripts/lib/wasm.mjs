@@ -43,25 +43,35 @@ export const WASM_DIR = join(ROOT, 'web', 'src', 'wasm');
  */
 export function inputsHash(root = ROOT, tools = toolVersions()) {
   const h = createHash('sha256');
-  const walk = (dir) => {
-    for (const e of readdirSync(dir, { withFileTypes: true }).sort((a, b) => a.name.localeCompare(b.name))) {
-      const p = join(dir, e.name);
-      if (e.isDirectory()) {
-        if (!['target', 'tests', 'benches'].includes(e.name)) walk(p);
-      } else if (/\.(rs|wgsl|toml)$/.test(e.name)) {
-        h.update(relative(root, p));
-        h.update(readFileSync(p));
-      }
+  hashTree(h, root, join(root, 'crates'), { skip: ['target', 'tests', 'benches'], keep: (name) => /\.(rs|wgsl|toml)$/.test(name) });
+  hashFiles(h, root, ['Cargo.toml', 'Cargo.lock', join('.cargo', 'config.toml')]);
+  for (const [tool, version] of Object.entries(tools)) h.update(`${tool}=${version}`);
+  return h.digest('hex');
+}
+
+/**
+ * Feeds `h` every file under `dir` whose name `keep` accepts, path (relative to `root`) and bytes, in
+ * sorted order, leaving out the folders named in `skip`.
+ */
+export function hashTree(h, root, dir, { skip = ['target'], keep = () => true } = {}) {
+  for (const e of readdirSync(dir, { withFileTypes: true }).sort((a, b) => a.name.localeCompare(b.name))) {
+    const p = join(dir, e.name);
+    if (e.isDirectory()) {
+      if (!skip.includes(e.name)) hashTree(h, root, p, { skip, keep });
+    } else if (keep(e.name)) {
+      h.update(relative(root, p));
+      h.update(readFileSync(p));
     }
-  };
-  walk(join(root, 'crates'));
-  for (const f of ['Cargo.toml', 'Cargo.lock', join('.cargo', 'config.toml')]) {
+  }
+}
+
+/** Feeds `h` each of `files` (relative to `root`): its name, and its bytes or `absent`. */
+export function hashFiles(h, root, files) {
+  for (const f of files) {
     const p = join(root, f);
     h.update(f);
     h.update(existsSync(p) ? readFileSync(p) : 'absent');
   }
-  for (const [tool, version] of Object.entries(tools)) h.update(`${tool}=${version}`);
-  return h.digest('hex');
 }
 
 /** The versions of the tools that make the wasm (null for one that does not run). */

@@ -15,7 +15,7 @@ import { readFileSync, readdirSync } from 'node:fs';
 import { join } from 'node:path';
 import { DIST } from './app.mjs';
 import { warmUp } from './warm-up.mjs';
-import { BURST, GPU_OBJECTS, LEAK_BYTES_PER_FRAME, SETTLE_MS, gpuObjectGrowth } from './sessions.mjs';
+import { BURST, GPU_OBJECTS, LEAK_BYTES_PER_FRAME, SETTLE_MS, gpuObjectGrowth, heldAfterGc } from './sessions.mjs';
 
 const MB = 1e6;
 /**
@@ -69,14 +69,7 @@ export async function assertFlatRenderer(app, backend, frames) {
   await page.goto(`${app.url}memory-harness.html`);
   await page.waitForSelector('body[data-ready="true"]', { timeout: 30_000 });
   const cdp = await page.context().newCDPSession(page);
-  const measure = async (n) => {
-    const r = await page.evaluate((k) => window.runFrames(k), n);
-    await cdp.send('HeapProfiler.collectGarbage');
-    const { usedSize } = await cdp.send('Runtime.getHeapUsage');
-    // A task later, when the finalizers of the GPU objects just collected have run.
-    await page.evaluate(() => new Promise((r) => setTimeout(r, 0)));
-    return { ...r, heap: usedSize, gpu: await page.evaluate(() => globalThis.__gpuObjects()) };
-  };
+  const measure = async (n) => ({ ...(await page.evaluate((k) => window.runFrames(k), n)), ...(await heldAfterGc(page, cdp)) });
   const { frames: warmFrames } = await warmUp((k) => page.evaluate((n) => window.runFrames(n), k), WARM_UP);
   const before = await measure(0);
   const after = await measure(frames);

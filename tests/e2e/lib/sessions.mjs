@@ -16,6 +16,17 @@ export const GPU_OBJECTS = readFileSync(join(import.meta.dirname, 'gpu-objects.j
  */
 export const GPU_OBJECT_SLACK = 32;
 
+/**
+ * What a page holds after one forced garbage collection: the JS heap's used bytes, and (a task later, when
+ * the finalizers of the objects just collected have run) its GPU objects, `__gpuObjects()` of GPU_OBJECTS.
+ */
+export async function heldAfterGc(page, cdp) {
+  await cdp.send('HeapProfiler.collectGarbage');
+  const { usedSize } = await cdp.send('Runtime.getHeapUsage');
+  await page.evaluate(() => new Promise((r) => setTimeout(r, 0)));
+  return { heap: usedSize, gpu: await page.evaluate(() => globalThis.__gpuObjects()) };
+}
+
 /** The kinds of GPU object whose live count grew by more than the slack from `before` to `after`. */
 export function gpuObjectGrowth(before, after) {
   return Object.keys(after)
@@ -149,21 +160,9 @@ export async function playSession(page, url, demo, backend, frames) {
   await page.waitForSelector('main.demo[data-ready="true"]', { timeout: 30_000 });
   await installDriver(page, PLAYING[demo]);
   const cdp = await page.context().newCDPSession(page);
-  const heap = async () => {
-    await cdp.send('HeapProfiler.collectGarbage');
-    return (await cdp.send('Runtime.getHeapUsage')).usedSize;
-  };
-  // After a forced collection, and a task later (when the finalizers of collected objects have run).
-  const objects = async () => {
-    await cdp.send('HeapProfiler.collectGarbage');
-    await page.evaluate(() => new Promise((r) => setTimeout(r, 0)));
-    return page.evaluate(() => globalThis.__gpuObjects());
-  };
   const { last: warm, frames: warmFrames } = await warmUp((k) => page.evaluate((n) => window.__play(n), k), WARM_UP);
-  const heapBefore = await heap();
-  const gpuBefore = await objects();
+  const before = await heldAfterGc(page, cdp);
   const run = await page.evaluate((n) => window.__play(n), frames);
-  const heapAfter = await heap();
-  const gpuAfter = await objects();
-  return { warmFrames, wasmBefore: warm.wasmBytes, wasmAfter: run.wasmBytes, heapBefore, heapAfter, gpuBefore, gpuAfter, presented: run.presented, firstMs: run.firstMs, lastMs: run.lastMs };
+  const after = await heldAfterGc(page, cdp);
+  return { warmFrames, wasmBefore: warm.wasmBytes, wasmAfter: run.wasmBytes, heapBefore: before.heap, heapAfter: after.heap, gpuBefore: before.gpu, gpuAfter: after.gpu, presented: run.presented, firstMs: run.firstMs, lastMs: run.lastMs };
 }
