@@ -43,36 +43,37 @@ function countPl(count: Params[string], forms: [string, string, string]): string
 }
 const NUMBERS: [string, string, string] = ['liczba', 'liczby', 'liczb'];
 
-/** The reasons anim-core gives for refusing keys or a skeleton (`why`), in Polish. */
-function whyPl(v: Params[string]): string {
-  const words: Record<string, string> = {
-    'a key time is not finite': 'czas klucza nie jest liczbą skończoną',
-    'key times must be strictly increasing': 'czasy kluczy muszą ściśle rosnąć',
-    'a track needs at least one key': 'ścieżka potrzebuje co najmniej jednego klucza',
-    'needs 1 to 1024 joints': 'potrzeba od 1 do 1024 przegubów',
-    'a parent must come before its child': 'przegub nadrzędny musi poprzedzać podrzędny',
-    'the offset is not finite or beyond ±1e12': 'przesunięcie nie jest skończone albo przekracza ±1e12',
-  };
+/** `v`'s Polish text in `table`, or `v` itself (a word the table does not have is shown as given). */
+function polishOr(table: Record<string, string>, v: Params[string]): string {
   const s = String(v ?? '');
-  return words[s] ?? s;
+  return table[s] ?? s;
 }
 
-/** Why the glTF reader refused an accessor (`why`, web/src/demos/keyframes/gltf.ts), in Polish. */
-function accessorWhyPl(v: Params[string]): string {
-  const s = String(v ?? '');
-  const words: Record<string, string> = {
-    missing: 'brak go',
-    'not 32-bit floats': 'nie są to 32-bitowe liczby zmiennoprzecinkowe',
-    'a bad count': 'zła liczba elementów',
-    'no buffer view (sparse accessors are not read)': 'nie ma widoku bufora (akcesory rzadkie nie są czytane)',
-    'its buffer is missing': 'brak jego bufora',
-    'outside its buffer': 'wychodzi poza swój bufor',
-    'a value is not finite': 'jedna z wartości nie jest skończona',
-    count: 'liczba wartości nie pasuje do liczby czasów',
-  };
-  const type = s.match(/^type (.*), expected (.*)$/);
-  if (type) return `typ ${type[1]}, a potrzebny ${type[2]}`;
-  return words[s] ?? s;
+/**
+ * The reasons given in English (`why`) for refusing keys or a skeleton (anim-core) or a glTF accessor
+ * (web/src/demos/keyframes/gltf.ts), in Polish.
+ */
+const REASONS_PL: Record<string, string> = {
+  'a key time is not finite': 'czas klucza nie jest liczbą skończoną',
+  'key times must be strictly increasing': 'czasy kluczy muszą ściśle rosnąć',
+  'a track needs at least one key': 'ścieżka potrzebuje co najmniej jednego klucza',
+  'needs 1 to 1024 joints': 'potrzeba od 1 do 1024 przegubów',
+  'a parent must come before its child': 'przegub nadrzędny musi poprzedzać podrzędny',
+  'the offset is not finite or beyond ±1e12': 'przesunięcie nie jest skończone albo przekracza ±1e12',
+  missing: 'brak go',
+  'not 32-bit floats': 'nie są to 32-bitowe liczby zmiennoprzecinkowe',
+  'a bad count': 'zła liczba elementów',
+  'no buffer view (sparse accessors are not read)': 'nie ma widoku bufora (akcesory rzadkie nie są czytane)',
+  'its buffer is missing': 'brak jego bufora',
+  'outside its buffer': 'wychodzi poza swój bufor',
+  'a value is not finite': 'jedna z wartości nie jest skończona',
+  count: 'liczba wartości nie pasuje do liczby czasów',
+};
+
+/** A reason of REASONS_PL in Polish; a glTF accessor's "type X, expected Y" too. */
+function reasonPl(v: Params[string]): string {
+  const type = String(v ?? '').match(/^type (.*), expected (.*)$/);
+  return type ? `typ ${type[1]}, a potrzebny ${type[2]}` : polishOr(REASONS_PL, v);
 }
 
 /** A body record the renderer refused (`bad-scene-data`: its `problem` and numbers). */
@@ -87,15 +88,11 @@ function sceneData(a: string, p: Params, lang: 'pl' | 'en'): string {
 }
 
 /** What the BVH reader expected, in Polish (its keywords stay as the file writes them). */
-function expectedPl(v: Params[string]): string {
-  const words: Record<string, string> = {
-    'a number': 'liczby', 'a joint name': 'nazwy stawu', 'the end of the line': 'końca wiersza', 'a channel count': 'liczby kanałów',
-    'a channel count from 0 to 6': 'liczby kanałów od 0 do 6', 'a frame count': 'liczby klatek', 'a frame time': 'czasu klatki',
-    'a channel name': 'nazwy kanału', 'ROOT or MOTION': 'ROOT albo MOTION', 'JOINT, End Site or }': 'JOINT, End Site albo }',
-  };
-  const s = String(v ?? '');
-  return words[s] ?? s;
-}
+const EXPECTED_PL: Record<string, string> = {
+  'a number': 'liczby', 'a joint name': 'nazwy stawu', 'the end of the line': 'końca wiersza', 'a channel count': 'liczby kanałów',
+  'a channel count from 0 to 6': 'liczby kanałów od 0 do 6', 'a frame count': 'liczby klatek', 'a frame time': 'czasu klatki',
+  'a channel name': 'nazwy kanału', 'ROOT or MOTION': 'ROOT albo MOTION', 'JOINT, End Site or }': 'JOINT, End Site albo }',
+};
 
 
 /**
@@ -125,13 +122,13 @@ const TEXTS: Record<string, { pl: Text; en: Text }> = {
   'gltf-syntax': { pl: () => 'to nie jest ani JSON glTF, ani plik .glb', en: () => 'this is neither glTF JSON nor a .glb file' },
   'gltf-version': { pl: () => 'czytany jest tylko glTF 2.0 (asset.version musi być "2.0")', en: () => 'only glTF 2.0 is read (asset.version must be "2.0")' },
   'gltf-no-animation': { pl: () => 'plik nie ma animacji położenia ani obrotu węzła', en: () => 'the file has no animation of a node’s translation or rotation' },
-  'gltf-accessor': { pl: (_a, p) => `akcesor ${n(p.index)} jest błędny (${accessorWhyPl(p.why)})`, en: (_a, p) => `accessor ${n(p.index)} is bad (${n(p.why)})` },
+  'gltf-accessor': { pl: (_a, p) => `akcesor ${n(p.index)} jest błędny (${reasonPl(p.why)})`, en: (_a, p) => `accessor ${n(p.index)} is bad (${n(p.why)})` },
   'gltf-buffer': { pl: () => 'bufor pliku jest uszkodzony albo go brak', en: () => 'a buffer of the file is damaged or missing' },
   'gltf-external': { pl: () => 'plik odwołuje się do innych plików: zapisz go z osadzonymi buforami albo jako .glb', en: () => 'the file refers to other files: save it with embedded buffers, or as .glb' },
   'gltf-interpolation': { pl: (_a, p) => `nieznana interpolacja ${n(p.what)}`, en: (_a, p) => `unknown interpolation ${n(p.what)}` },
   'gltf-keys': { pl: (_a, p) => `więcej niż ${n(p.max)} kluczy`, en: (_a, p) => `more than ${n(p.max)} keys` },
   'gltf-times': { pl: () => 'czasy kluczy muszą rosnąć i być wspólne dla położenia i obrotu', en: () => 'key times must increase, and be shared by translation and rotation' },
-  'bvh-expected': { pl: (_a, p) => `${at(p, 'pl')}oczekiwano ${expectedPl(p.expected)}, jest ${p.found === 'end of file' ? 'koniec pliku' : n(p.found)}`, en: (_a, p) => `${at(p, 'en')}expected ${n(p.expected)}, found ${n(p.found)}` },
+  'bvh-expected': { pl: (_a, p) => `${at(p, 'pl')}oczekiwano ${polishOr(EXPECTED_PL, p.expected)}, jest ${p.found === 'end of file' ? 'koniec pliku' : n(p.found)}`, en: (_a, p) => `${at(p, 'en')}expected ${n(p.expected)}, found ${n(p.found)}` },
   'bvh-unknown-channel': { pl: (_a, p) => `${at(p, 'pl')}nieznany kanał „${n(p.found)}” (dozwolone: Xposition, Yposition, Zposition, Xrotation, Yrotation, Zrotation)`, en: (_a, p) => `${at(p, 'en')}unknown channel “${n(p.found)}” (expected Xposition, Yposition, Zposition, Xrotation, Yrotation or Zrotation)` },
   'bvh-not-a-number': { pl: (_a, p) => `${at(p, 'pl')}oczekiwano liczby (w granicach ±1e12), jest „${n(p.found)}”`, en: (_a, p) => `${at(p, 'en')}expected a number (within ±1e12), found “${n(p.found)}”` },
   'bvh-wrong-count': { pl: (_a, p) => `${at(p, 'pl')}w wierszu jest ${n(p.count)} wartości, a kanały hierarchii wymagają ${n(p.expected)}`, en: (_a, p) => `${at(p, 'en')}the row has ${n(p.count)} values, the hierarchy’s channels need ${n(p.expected)}` },
@@ -169,8 +166,8 @@ const TEXTS: Record<string, { pl: Text; en: Text }> = {
   'bad-euler-axes': { pl: (a) => `${a} musi być trzema osiami spośród X, Y, Z bez dwóch jednakowych obok siebie (np. „YXZ” albo „ZXZ”)`, en: (a) => `${a} must be three of X, Y, Z with no two neighbours equal (like “YXZ” or “ZXZ”)` },
   antipodal: { pl: (a) => `${a} = −a: wzór ze slajdu 18 daje tu 0/0 (każdy wielki okrąg jest najkrótszy)`, en: (a) => `${a} = −a: slide 18’s formula is 0/0 there (every great circle is a shortest one)` },
   'length-mismatch': { pl: (a, p) => `${a}: ${n(p.name)} ma długość ${n(p.actual)}, a powinna mieć ${n(p.expected)}`, en: (a, p) => `${a}: ${n(p.name)} has length ${n(p.actual)}, expected ${n(p.expected)}` },
-  'bad-keys': { pl: (a, p) => `${a}: złe klucze: ${whyPl(p.why)}`, en: (a, p) => `${a}: bad keys: ${n(p.why)}` },
-  'bad-skeleton': { pl: (a, p) => `${a}: przegub ${n(p.joint)}: ${whyPl(p.why)}`, en: (a, p) => `${a}: joint ${n(p.joint)}: ${n(p.why)}` },
+  'bad-keys': { pl: (a, p) => `${a}: złe klucze: ${reasonPl(p.why)}`, en: (a, p) => `${a}: bad keys: ${n(p.why)}` },
+  'bad-skeleton': { pl: (a, p) => `${a}: przegub ${n(p.joint)}: ${reasonPl(p.why)}`, en: (a, p) => `${a}: joint ${n(p.joint)}: ${n(p.why)}` },
   'bad-scene-data': { pl: (a, p) => sceneData(a, p, 'pl'), en: (a, p) => sceneData(a, p, 'en') },
   // The GPU's own failures: what wgpu said is the detail, in its words.
   'no-adapter': { pl: (_a, _p, m) => `nie znaleziono karty graficznej (${m})`, en: (_a, _p, m) => m },
