@@ -330,6 +330,101 @@ impl PlanarChain {
     }
 }
 
+/// The name a diverged RK4 run reports.
+const METHOD: &str = "rk4";
+
+/// A forward run under constant torques: `steps + 1` states, the start included.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Trajectory {
+    /// The angles, `n` per time (rad).
+    pub angles: Vec<f64>,
+    /// The angular velocities, `n` per time (rad/s).
+    pub velocities: Vec<f64>,
+    /// The total energy `T + V` per time (J).
+    pub energy: Vec<f64>,
+    /// The work the constant torques have done since the start, `Σ τᵢ (θᵢ − θᵢ(0))`, per time (J): with no
+    /// friction, `E − E(0)` equals it (the balance a run is checked by).
+    pub work: Vec<f64>,
+}
+
+impl PlanarChain {
+    /// `steps` RK4 steps of `dt` from angles `q0` and velocities `qd0` under constant torques `tau`.
+    ///
+    /// # Errors
+    /// As [`Self::step`]; [`AnimError::OutOfRange`] for `steps` outside `1..=MAX_RUN_STEPS`;
+    /// [`AnimError::Diverged`] (method `"rk4"`, the step) when a step leaves [`crate::stepping`]'s bound.
+    pub fn simulate(
+        &self,
+        q0: &[f64],
+        qd0: &[f64],
+        tau: &[f64],
+        dt: f64,
+        steps: usize,
+    ) -> Result<Trajectory, AnimError> {
+        let n = self.len();
+        check_len("q0", q0, n)?;
+        check_len("qd0", qd0, n)?;
+        check_len("tau", tau, n)?;
+        if !(1..=MAX_RUN_STEPS).contains(&steps) {
+            return Err(crate::bounds::out_of_range("steps", steps as f64, RUN_STEPS_RANGE));
+        }
+        crate::bounds::finite_vector(
+            "q0",
+            q0.iter().copied(),
+            crate::stepping::MAX_STATE,
+            crate::stepping::STATE_RANGE,
+        )?;
+        crate::bounds::finite_vector(
+            "qd0",
+            qd0.iter().copied(),
+            crate::stepping::MAX_STATE,
+            crate::stepping::STATE_RANGE,
+        )?;
+        let mut run = Trajectory {
+            angles: Vec::with_capacity((steps + 1) * n),
+            velocities: Vec::with_capacity((steps + 1) * n),
+            energy: Vec::with_capacity(steps + 1),
+            work: Vec::with_capacity(steps + 1),
+        };
+        let (mut q, mut qd) = (q0.to_vec(), qd0.to_vec());
+        for k in 0..=steps {
+            run.angles.extend_from_slice(&q);
+            run.velocities.extend_from_slice(&qd);
+            let (t, v) = self.energy(&q, &qd)?;
+            run.energy.push(t + v);
+            run.work.push(tau.iter().zip(&q).zip(q0).map(|((t, q), q0)| t * (q - q0)).sum());
+            if k < steps {
+                self.step(&mut q, &mut qd, dt, |_| tau.to_vec())?;
+                if !crate::stepping::is_bounded(q.iter().chain(&qd).copied()) {
+                    return Err(crate::stepping::diverged(METHOD, k));
+                }
+            }
+        }
+        Ok(run)
+    }
+
+    /// Each link's angle from the +x axis, `φᵢ = q₁ + … + qᵢ` (the joint angles are relative to the link
+    /// before): what a drawing turns each rod by.
+    ///
+    /// # Errors
+    /// As [`Self::inverse_dynamics`], for `q`.
+    pub fn link_angles(&self, q: &[f64]) -> Result<Vec<f64>, AnimError> {
+        check_len("q", q, self.len())?;
+        Ok(q.iter()
+            .scan(0.0, |phi, &qi| {
+                *phi += qi;
+                Some(*phi)
+            })
+            .collect())
+    }
+}
+
+crate::bounds::count_bound!(
+    /// The most steps one [`PlanarChain::simulate`] takes.
+    MAX_RUN_STEPS,
+    RUN_STEPS_RANGE = 100000
+);
+
 /// Solves `M x = b` in place (`b` becomes `x`) for a symmetric positive definite `n × n` row-major `M`.
 #[allow(clippy::needless_range_loop)] // the factorisation reads clearest with the textbook's indices
 fn cholesky_solve(m: &[f64], n: usize, b: &mut [f64]) {
@@ -389,7 +484,8 @@ pub struct EasedMotion {
 /// # Errors
 /// [`AnimError::LengthMismatch`] for angles of the wrong length or a model with another number of links;
 /// [`AnimError::OutOfRange`] for a duration outside `(0, 600]`, `samples` outside `1..=100_000`, or angles
-/// that are not finite; `samples` also when the replay diverges (too long a step for the chain).
+/// that are not finite; [`AnimError::Diverged`] when the replay leaves [`crate::stepping`]'s bound (too long
+/// a step for the chain).
 pub fn eased_motion(
     chain: &PlanarChain,
     model: &PlanarChain,
@@ -453,12 +549,8 @@ pub fn eased_motion(
             // The torques are a function of time: RK4 samples them where it samples the state.
             chain.step(&mut q, &mut qd, dt, |h| torque(t + h))?;
             // A stiff chain (a light link carrying heavy ones) with too few samples makes RK4 diverge.
-            if !q.iter().chain(&qd).all(|x| x.is_finite() && x.abs() <= 1e12) {
-                return Err(AnimError::OutOfRange {
-                    name: "samples",
-                    value: samples as f64,
-                    range: "enough for the replay to stay finite",
-                });
+            if !crate::stepping::is_bounded(q.iter().chain(&qd).copied()) {
+                return Err(crate::stepping::diverged(METHOD, k));
             }
         }
     }

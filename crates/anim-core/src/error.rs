@@ -54,6 +54,14 @@ pub enum AnimError {
         /// What is wrong with it.
         why: &'static str,
     },
+    /// A simulation's step would have left its state non-finite or beyond
+    /// [`crate::stepping::MAX_STATE`] ([`crate::stepping`]'s one rule): the run stops there.
+    Diverged {
+        /// The method that diverged (an integrator's name).
+        method: &'static str,
+        /// The step that would have diverged (0 for the first).
+        step: usize,
+    },
 }
 
 impl AnimError {
@@ -82,6 +90,9 @@ impl AnimError {
             }
             Self::BadKeys(why) => format!("bad keys: {why}"),
             Self::BadSkeleton { joint, why } => format!("joint {joint}: {why}"),
+            Self::Diverged { method, step } => {
+                format!("{method} diverged at step {step}: the state left the finite numbers (make the step smaller)")
+            }
         }
     }
 }
@@ -120,6 +131,7 @@ impl AnimError {
             Self::LengthMismatch { .. } => "length-mismatch",
             Self::BadKeys(_) => "bad-keys",
             Self::BadSkeleton { .. } => "bad-skeleton",
+            Self::Diverged { .. } => "diverged",
         }
     }
 
@@ -142,6 +154,7 @@ impl AnimError {
             }
             Self::BadKeys(why) => vec![("why", Text(why))],
             Self::BadSkeleton { joint, why } => vec![("joint", Count(joint)), ("why", Text(why))],
+            Self::Diverged { method, step } => vec![("method", Text(method)), ("step", Count(step))],
         }
     }
 }

@@ -12,7 +12,7 @@
 //! - [`track`]: keyframe tracks of positions and orientations.
 //! - [`bvh`]: BioVision BVH motion capture, read, written and sampled (slide 1).
 //! - [`skeleton`]: joint trees and forward kinematics (slides 2–3); [`ik`]: inverse kinematics, four
-//!   solvers and joint limits.
+//!   solvers; [`limits`]: joint limits (hinge, cone, swing–twist), the skeleton's data.
 //! - [`rigid`]: rigid bodies, their orientation integrated three ways (explicit Euler on the matrix,
 //!   `q̇ = ½ωq` with and without renormalisation, the exponential map), the torque-free period.
 //! - [`dynamics`]: forward and inverse dynamics of a planar chain of links (a pendulum, an arm; slide 3),
@@ -21,6 +21,9 @@
 //!   Verlet), pinned and dragged points, the ground.
 //! - [`particles`]: particle systems (an emitter with forces: smoke, a fountain), a position-based
 //!   fluid, a flock of boids; `f32` struct-of-arrays, seeded, `simd128` in wasm.
+//! - [`stepping`]: the one stepping contract of the simulations: step parameters, the accumulator of
+//!   `advance(elapsed)`, the divergence rule and its bound.
+//! - [`layout`]: the records the simulations hand to the GPU (particle, surface vertex, pose), once.
 //! - [`batch`]: `f32` slice versions of the hot paths, for what the GPU draws.
 //!
 //! Conventions: `f64` everywhere a student reads a number; quaternions are [`glam::DQuat`] (glam stores
@@ -31,6 +34,7 @@
 #![warn(clippy::must_use_candidate)]
 
 pub mod batch;
+mod bounds;
 pub mod bvh;
 pub mod dynamics;
 pub mod elastic;
@@ -40,11 +44,14 @@ pub mod follow;
 pub mod hermite;
 pub mod ik;
 pub mod interp;
+pub mod layout;
+pub mod limits;
 pub mod matrix;
 pub mod particles;
 pub mod quat;
 pub mod rigid;
 pub mod skeleton;
+pub mod stepping;
 pub mod track;
 
 pub use error::{AnimError, ErrorParam};

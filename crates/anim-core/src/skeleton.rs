@@ -16,7 +16,7 @@
 //! is a joint with no children (a BVH "End Site").
 
 use crate::AnimError;
-use crate::ik::JointLimit;
+use crate::limits::JointLimit;
 use glam::{DQuat, DVec3};
 
 /// At most this many joints in one skeleton: a full-body mocap rig has 20–70, a hand 20 more; the limit
@@ -202,25 +202,13 @@ impl Skeleton {
 
     /// [`Skeleton::forward`] into `pose`, reusing its storage.
     pub fn forward_into(&self, pose: &mut Pose) {
-        let n = self.joint_count();
-        pose.positions.resize(n, DVec3::ZERO);
-        pose.rotations.resize(n, DQuat::IDENTITY);
-        for i in 0..n {
-            let local_offset = self.offsets[i] + self.translations[i];
-            match self.parents[i] {
-                None => {
-                    pose.positions[i] = local_offset;
-                    pose.rotations[i] = self.local[i];
-                }
-                Some(p) => {
-                    let wp = pose.rotations[p];
-                    pose.positions[i] = pose.positions[p] + wp * local_offset;
-                    // Renormalised: a product of unit quaternions drifts by an ulp per level, and a
-                    // 70-joint rig would carry 70 of them into its fingertips.
-                    pose.rotations[i] = (wp * self.local[i]).normalize();
-                }
-            }
-        }
+        forward_kinematics(
+            self.joint_count(),
+            |i| self.parents[i],
+            |i| self.offsets[i] + self.translations[i],
+            |i| self.local[i],
+            pose,
+        );
     }
 
     /// The joints from the root of `effector`'s tree down to `effector`, root first.
@@ -262,66 +250,33 @@ impl Skeleton {
     }
 }
 
-/// Forward kinematics for many frames at once, in `f32`, for what the GPU draws (a mocap clip's every
-/// frame, a crowd of skeletons).
-///
-/// `parents[i]` is joint `i`'s parent or −1 (each parent before its child, checked); `offsets` holds 3
-/// floats per joint; `rotations` 4 floats (`w, x, y, z`, unit) per joint per frame, frame after frame;
-/// `translations` (or an empty slice for none) 3 per joint per frame; `out` receives 3 floats per joint
-/// per frame, the world positions. The frame count is `rotations.len() / (4 · joints)`.
-///
-/// # Errors
-/// [`AnimError::LengthMismatch`] when a slice's length does not fit the joint and frame counts;
-/// [`AnimError::BadSkeleton`] for a parent that does not come before its child.
-pub fn forward_batch_f32(
-    parents: &[i32],
-    offsets: &[f32],
-    rotations: &[f32],
-    translations: &[f32],
-    out: &mut [f32],
-) -> Result<(), AnimError> {
-    use glam::{Quat, Vec3A};
-    let n = parents.len();
-    let mismatch = |name, expected, actual| AnimError::LengthMismatch { name, expected, actual };
-    if offsets.len() != 3 * n {
-        return Err(mismatch("offsets", 3 * n, offsets.len()));
-    }
-    if n == 0 || rotations.len() % (4 * n) != 0 {
-        return Err(mismatch("rotations", 4 * n * (rotations.len() / (4 * n).max(1)).max(1), rotations.len()));
-    }
-    let frames = rotations.len() / (4 * n);
-    if !translations.is_empty() && translations.len() != 3 * n * frames {
-        return Err(mismatch("translations", 3 * n * frames, translations.len()));
-    }
-    if out.len() != 3 * n * frames {
-        return Err(mismatch("out", 3 * n * frames, out.len()));
-    }
-    for (i, &p) in parents.iter().enumerate() {
-        if p >= i as i32 || p < -1 {
-            return Err(AnimError::BadSkeleton { joint: i, why: "a parent must come before its child" });
+/// Forward kinematics, the one pass every joint tree uses (a [`Skeleton`], a BVH clip's frame): for each
+/// joint `i` in order (each parent before its child), with `o_i` its offset plus translation and `r_i` its
+/// local rotation, `W_i = W_p · r_i` and `P_i = P_p + W_p o_i` (a root: `W_i = r_i`, `P_i = o_i`), into
+/// `pose` (resized to `n`).
+pub fn forward_kinematics(
+    n: usize,
+    parent: impl Fn(usize) -> Option<usize>,
+    offset: impl Fn(usize) -> DVec3,
+    local: impl Fn(usize) -> DQuat,
+    pose: &mut Pose,
+) {
+    pose.positions.resize(n, DVec3::ZERO);
+    pose.rotations.resize(n, DQuat::IDENTITY);
+    for i in 0..n {
+        let (o, r) = (offset(i), local(i));
+        match parent(i) {
+            None => {
+                pose.positions[i] = o;
+                pose.rotations[i] = r;
+            }
+            Some(p) => {
+                let wp = pose.rotations[p];
+                pose.positions[i] = pose.positions[p] + wp * o;
+                // Renormalised: a product of unit quaternions drifts by an ulp per level, and a 70-joint
+                // rig would carry 70 of them into its fingertips.
+                pose.rotations[i] = (wp * r).normalize();
+            }
         }
     }
-    let mut world_rot = vec![Quat::IDENTITY; n];
-    let mut world_pos = vec![Vec3A::ZERO; n];
-    for f in 0..frames {
-        for i in 0..n {
-            let r = &rotations[4 * (f * n + i)..][..4];
-            let local = Quat::from_xyzw(r[1], r[2], r[3], r[0]);
-            let mut off = Vec3A::from_slice(&offsets[3 * i..]);
-            if !translations.is_empty() {
-                off += Vec3A::from_slice(&translations[3 * (f * n + i)..]);
-            }
-            let p = parents[i];
-            if p < 0 {
-                world_rot[i] = local;
-                world_pos[i] = off;
-            } else {
-                let p = p as usize;
-                world_pos[i] = world_pos[p] + world_rot[p] * off;
-                world_rot[i] = world_rot[p] * local;
-            }
-            out[3 * (f * n + i)..][..3].copy_from_slice(&world_pos[i].to_array());
-        }
-    }
-    Ok(())
 }

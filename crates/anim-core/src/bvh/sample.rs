@@ -150,23 +150,13 @@ impl Bvh {
     /// (reused): the skeleton's forward kinematics on [`Bvh::local_pose_into`]'s locals.
     pub fn world_pose_into(&self, time: f64, interp: FrameInterp, scratch: &mut LocalPose, pose: &mut Pose) {
         self.local_pose_into(time, interp, scratch);
-        let n = self.joints.len();
-        pose.positions.resize(n, DVec3::ZERO);
-        pose.rotations.resize(n, DQuat::IDENTITY);
-        for (i, j) in self.joints.iter().enumerate() {
-            let off = j.offset + scratch.translations[i];
-            match j.parent {
-                None => {
-                    pose.positions[i] = off;
-                    pose.rotations[i] = scratch.rotations[i];
-                }
-                Some(p) => {
-                    let wp = pose.rotations[p];
-                    pose.positions[i] = pose.positions[p] + wp * off;
-                    pose.rotations[i] = (wp * scratch.rotations[i]).normalize();
-                }
-            }
-        }
+        crate::skeleton::forward_kinematics(
+            self.joints.len(),
+            |i| self.joints[i].parent,
+            |i| self.joints[i].offset + scratch.translations[i],
+            |i| scratch.rotations[i],
+            pose,
+        );
     }
 
     /// [`Bvh::world_pose_into`], allocating.

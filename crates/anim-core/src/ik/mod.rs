@@ -11,23 +11,27 @@
 //!
 //! The Jacobian's column for a rotational degree of freedom about the world axis `a` at joint `j` and an
 //! effector at `P_e` is `a × (P_e − P_j)` when `j` is an ancestor of the effector, zero otherwise; free and
-//! ball joints have three (the world axes), hinges one. The Jacobian solvers take up to
-//! [`MAX_GOALS`] effectors on one tree; CCD and FABRIK take one. After every step each joint is clamped to
-//! its [`JointLimit`].
+//! ball joints have three (the world axes), hinges one. Every solver takes up to [`MAX_GOALS`] effectors
+//! on one tree: the Jacobian solvers stack them into one system; CCD and FABRIK, whose step is a chain's,
+//! take each chain in turn within every iteration (as three.js's `CCDIKSolver` does), so that a shared
+//! joint (a torso) is pulled by both and settles between them. After every step each joint is clamped to
+//! its [`JointLimit`] (in [`crate::limits`], the skeleton's data, not the solver's).
 
 mod ccd;
 mod fabrik;
 mod jacobian;
-mod limits;
 
-pub use limits::{JointLimit, TWIST_UNDEFINED_EPSILON, swing_angle, swing_twist, twist_angle};
+pub use crate::limits::{JointLimit, TWIST_UNDEFINED_EPSILON, swing_angle, swing_twist, twist_angle};
 
 use crate::AnimError;
 use crate::skeleton::{Pose, Skeleton};
 use glam::{DQuat, DVec3};
 
-/// At most this many effectors for the Jacobian solvers (the system `JJᵀ` is `3·goals` square).
-pub const MAX_GOALS: usize = 4;
+crate::bounds::count_bound!(
+    /// At most this many effectors per solve (the Jacobian system `JJᵀ` is `3·goals` square).
+    MAX_GOALS,
+    GOALS_RANGE = 4
+);
 
 /// At most this many iterations per solve, whatever the options ask.
 pub const MAX_ITERATIONS: usize = 10_000;
@@ -126,7 +130,7 @@ pub struct IkReport {
 /// the error by less than `1e-12` of it twice running (stuck: an unreachable target, a limit).
 ///
 /// # Errors
-/// [`AnimError::OutOfRange`] for no goals, more than one for CCD or FABRIK, more than [`MAX_GOALS`], an
+/// [`AnimError::OutOfRange`] for no goals or more than [`MAX_GOALS`], an
 /// effector past the end or without a parent, a target not finite or beyond ±1e12
 /// ([`crate::skeleton::MAX_COORDINATE`]), a negative or non-finite tolerance or
 /// damping, or more than [`MAX_ITERATIONS`] iterations.
@@ -136,10 +140,8 @@ pub fn solve(
     goals: &[IkGoal],
     options: &IkOptions,
 ) -> Result<IkReport, AnimError> {
-    let max_goals = if matches!(method, IkMethod::Ccd | IkMethod::Fabrik) { 1 } else { MAX_GOALS };
-    if goals.is_empty() || goals.len() > max_goals {
-        let range = if max_goals == 1 { "[1, 1] for ccd and fabrik" } else { "[1, 4]" };
-        return Err(AnimError::OutOfRange { name: "goals", value: goals.len() as f64, range });
+    if goals.is_empty() || goals.len() > MAX_GOALS {
+        return Err(AnimError::OutOfRange { name: "goals", value: goals.len() as f64, range: GOALS_RANGE });
     }
     let out = |name, value, range| Err(AnimError::OutOfRange { name, value, range });
     if !(options.tolerance.is_finite() && options.tolerance >= 0.0) {
@@ -172,8 +174,17 @@ pub fn solve(
     let mut stalled = 0;
     while history.len() <= options.max_iterations && history[history.len() - 1] > options.tolerance {
         match method {
-            IkMethod::Ccd => ccd::iterate(skeleton, &mut pose, &paths[0], goals[0], &ctx),
-            IkMethod::Fabrik => fabrik::iterate(skeleton, &mut pose, &paths[0], goals[0], &ctx),
+            // Each chain in turn: the later chains start from the pose the earlier ones left.
+            IkMethod::Ccd => {
+                for (path, &goal) in paths.iter().zip(goals) {
+                    ccd::iterate(skeleton, &mut pose, path, goal, &ctx);
+                }
+            }
+            IkMethod::Fabrik => {
+                for (path, &goal) in paths.iter().zip(goals) {
+                    fabrik::iterate(skeleton, &mut pose, path, goal, &ctx);
+                }
+            }
             IkMethod::JacobianTranspose => jacobian::iterate(skeleton, &mut pose, &paths, goals, None, &ctx),
             IkMethod::DampedLeastSquares => {
                 jacobian::iterate(skeleton, &mut pose, &paths, goals, Some(options.damping), &ctx)

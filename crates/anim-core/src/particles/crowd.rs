@@ -109,6 +109,7 @@ pub struct Flock {
     grid: Grid,
     dt: f32,
     time: f64,
+    accumulator: crate::stepping::Accumulator,
 }
 
 /// `v` shortened to at most `max`.
@@ -116,6 +117,8 @@ fn clamp_length(v: Vec3, max: f32) -> Vec3 {
     let l2 = v.length_squared();
     if l2 > max * max { v * (max / l2.sqrt()) } else { v }
 }
+
+fixed_step!(Flock, "flock");
 
 impl Flock {
     /// `n` agents at uniformly random places in the box (outside the obstacles) flying in random
@@ -142,6 +145,7 @@ impl Flock {
             grid: Grid::new(-params.half, params.half, params.perception, n),
             dt,
             time: 0.0,
+            accumulator: crate::stepping::Accumulator::default(),
         };
         let speed = 0.5 * (params.speed[0] + params.speed[1]);
         while s.x.len() < n {
@@ -310,20 +314,16 @@ impl Flock {
         orientation_along(self.velocity(i))
     }
 
-    /// Writes each agent as 7 floats — position, orientation `w, x, y, z` — into `out`; returns how many.
+    /// Writes each agent as a [`crate::layout::Pose`] — position, orientation `w, x, y, z` — into `out`;
+    /// returns how many floats.
     ///
     /// # Errors
-    /// [`AnimError::LengthMismatch`] when `out` is shorter than `7 · len()`.
+    /// [`AnimError::LengthMismatch`] when `out` is shorter than `POSE_FLOATS · len()`.
     pub fn write_poses(&self, out: &mut [f32]) -> Result<usize, AnimError> {
-        let need = 7 * self.len();
-        if out.len() < need {
-            return Err(AnimError::LengthMismatch { name: "out", expected: need, actual: out.len() });
-        }
-        for (i, o) in out[..need].chunks_exact_mut(7).enumerate() {
+        crate::layout::write_records(out, self.len(), |i| {
             let q = self.orientation(i);
-            o.copy_from_slice(&[self.x[i], self.y[i], self.z[i], q.w, q.x, q.y, q.z]);
-        }
-        Ok(need)
+            crate::layout::Pose { position: [self.x[i], self.y[i], self.z[i]], orientation: [q.w, q.x, q.y, q.z] }
+        })
     }
 }
 

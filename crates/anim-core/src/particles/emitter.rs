@@ -4,7 +4,7 @@
 //! swirls), attractors; bounced by the ground; their size and colour interpolated over their life.
 
 use super::kernel::{self, Lanes, MAX_ATTRACTORS, StepForces};
-use super::{INSTANCE_FLOATS, MAX_COORDINATE, MAX_PARTICLES, Rng, out_of_range, within};
+use super::{MAX_COORDINATE, MAX_PARTICLES, Rng, out_of_range, within};
 use crate::AnimError;
 use glam::Vec3;
 
@@ -76,8 +76,6 @@ pub struct Ground {
 
 /// Seconds between the gusts' random keys.
 const GUST_PERIOD: f64 = 1.5;
-/// The most fixed steps one [`ParticleSystem::advance`] takes (a stalled tab does not catch up for seconds).
-pub const MAX_STEPS_PER_ADVANCE: usize = 16;
 
 /// An emitter's particles: struct-of-arrays `f32` storage (positions, velocities, ages, inverse
 /// lifetimes), advanced in fixed steps.
@@ -103,7 +101,7 @@ pub struct ParticleSystem {
     gust_index: u64,
     dt: f32,
     time: f64,
-    accumulator: f64,
+    accumulator: crate::stepping::Accumulator,
     /// Births owed from fractional `rate · dt` (carried to the next step).
     owed: f32,
     born: u64,
@@ -116,6 +114,8 @@ fn finite_vec(name: &'static str, v: Vec3) -> Result<(), AnimError> {
     }
     Ok(())
 }
+
+fixed_step!(ParticleSystem, "particles");
 
 impl Emitter {
     /// # Errors
@@ -225,7 +225,7 @@ impl ParticleSystem {
             gust_index: 0,
             dt,
             time: 0.0,
-            accumulator: 0.0,
+            accumulator: crate::stepping::Accumulator::default(),
             owed: 0.0,
             born: 0,
             lost: 0,
@@ -268,32 +268,6 @@ impl ParticleSystem {
         }
         self.ground = g;
         Ok(())
-    }
-
-    /// Runs the fixed steps that `elapsed` seconds of wall time owe (an accumulator: a frame of 16.7 ms at
-    /// `dt` = 1/120 s takes two steps, the remainder waits for the next frame), at most
-    /// [`MAX_STEPS_PER_ADVANCE`]; returns how many it took. Time beyond that is dropped, not owed.
-    ///
-    /// # Errors
-    /// `elapsed` negative or not finite.
-    pub fn advance(&mut self, elapsed: f64) -> Result<usize, AnimError> {
-        if !(elapsed >= 0.0 && elapsed.is_finite()) {
-            return Err(AnimError::OutOfRange { name: "elapsed", value: elapsed, range: "[0, ∞)" });
-        }
-        self.accumulator += elapsed;
-        let dt = f64::from(self.dt);
-        let mut steps = 0;
-        // A millionth of a step of slack: `dt` is an f32 (1/120 rounds up), and a 60 Hz frame of exactly
-        // 1/60 s must still take its two steps.
-        while self.accumulator >= dt * (1.0 - 1e-6) && steps < MAX_STEPS_PER_ADVANCE {
-            self.step();
-            self.accumulator = (self.accumulator - dt).max(0.0);
-            steps += 1;
-        }
-        if steps == MAX_STEPS_PER_ADVANCE {
-            self.accumulator = self.accumulator.min(dt);
-        }
-        Ok(steps)
     }
 
     /// One fixed step: births, the update of every particle, deaths (by age, or a particle that left
@@ -535,29 +509,22 @@ impl ParticleSystem {
             .sum()
     }
 
-    /// Writes each live particle as [`INSTANCE_FLOATS`] floats — position, diameter, linear RGBA, the
+    /// Writes each live particle as [`super::INSTANCE_FLOATS`] floats — position, diameter, linear RGBA, the
     /// emitter's size and colour interpolated by age over life — into `out`; returns how many floats.
     ///
     /// # Errors
     /// [`AnimError::LengthMismatch`] when `out` is shorter than `len() · INSTANCE_FLOATS`.
     pub fn write_instances(&self, out: &mut [f32]) -> Result<usize, AnimError> {
-        let need = self.len() * INSTANCE_FLOATS;
-        if out.len() < need {
-            return Err(AnimError::LengthMismatch { name: "out", expected: need, actual: out.len() });
-        }
         let [s0, s1] = self.emitter.size;
         let [c0, c1] = self.emitter.color;
-        for (i, o) in out[..need].chunks_exact_mut(INSTANCE_FLOATS).enumerate() {
+        crate::layout::write_records(out, self.len(), |i| {
             let t = (self.age[i] * self.inv_life[i]).clamp(0.0, 1.0);
-            o[0] = self.x[i];
-            o[1] = self.y[i];
-            o[2] = self.z[i];
-            o[3] = s0 + (s1 - s0) * t;
-            for k in 0..4 {
-                o[4 + k] = c0[k] + (c1[k] - c0[k]) * t;
+            crate::layout::ParticleInstance {
+                position: [self.x[i], self.y[i], self.z[i]],
+                diameter: s0 + (s1 - s0) * t,
+                color: core::array::from_fn(|k| c0[k] + (c1[k] - c0[k]) * t),
             }
-        }
-        Ok(need)
+        })
     }
 
     /// A copy of the struct-of-arrays state (x, y, z, vx, vy, vz, age), for tests that compare runs.

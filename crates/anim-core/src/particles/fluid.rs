@@ -69,6 +69,7 @@ pub struct Fluid {
     grid: Grid,
     dt: f32,
     time: f64,
+    accumulator: crate::stepping::Accumulator,
 }
 
 impl FluidParams {
@@ -89,6 +90,8 @@ impl FluidParams {
         within("height", self.height, 2.0 * self.radius, 100.0, "[2 radius, 100]")
     }
 }
+
+fixed_step!(Fluid, "fluid");
 
 impl Fluid {
     /// A dam break: `columns × rows` particles spaced `spacing` m in a block against the box's left wall,
@@ -144,6 +147,7 @@ impl Fluid {
             grid,
             dt,
             time: 0.0,
+            accumulator: crate::stepping::Accumulator::default(),
         })
     }
 
@@ -316,23 +320,13 @@ impl Fluid {
     /// # Errors
     /// [`AnimError::LengthMismatch`] when `out` is too short.
     pub fn write_instances(&self, out: &mut [f32]) -> Result<usize, AnimError> {
-        let need = self.len() * super::INSTANCE_FLOATS;
-        if out.len() < need {
-            return Err(AnimError::LengthMismatch { name: "out", expected: need, actual: out.len() });
-        }
-        for (i, o) in out[..need].chunks_exact_mut(super::INSTANCE_FLOATS).enumerate() {
+        crate::layout::write_records(out, self.len(), |i| {
             let s = ((self.vx[i] * self.vx[i] + self.vy[i] * self.vy[i]).sqrt() * 0.5).min(1.0);
-            o.copy_from_slice(&[
-                self.x[i],
-                self.y[i],
-                0.0,
-                0.6 * self.params.radius,
-                0.02 + 0.5 * s,
-                0.18 + 0.55 * s,
-                0.55 + 0.4 * s,
-                1.0,
-            ]);
-        }
-        Ok(need)
+            crate::layout::ParticleInstance {
+                position: [self.x[i], self.y[i], 0.0],
+                diameter: 0.6 * self.params.radius,
+                color: [0.02 + 0.5 * s, 0.18 + 0.55 * s, 0.55 + 0.4 * s, 1.0],
+            }
+        })
     }
 }

@@ -8,7 +8,53 @@
 //! - [`Flock`] ([`crowd`]): boids — separation, alignment, cohesion, obstacle avoidance — each oriented
 //!   along its velocity by a quaternion.
 //!
-//! All three advance in fixed steps; [`ParticleSystem::advance`] runs an accumulator over wall time.
+//! All three advance in fixed steps, and each `advance(elapsed)` is [`crate::stepping::advance`] over wall
+//! time, at most [`MAX_STEPS_PER_ADVANCE`] steps a call.
+
+/// The most fixed steps one `advance` of a particle system takes: a frame of a 30 Hz page at 120 Hz
+/// steps; a slow frame falls behind rather than freezing the page (a stalled tab does not catch up).
+pub const MAX_STEPS_PER_ADVANCE: usize = 4;
+
+/// The stepping contract ([`crate::stepping::FixedStep`]) of a particle system with fields `dt: f32` and
+/// `accumulator: Accumulator` and a `step(&mut self)`, and its `advance(elapsed)`.
+macro_rules! fixed_step {
+    ($t:ty, $method:literal) => {
+        impl crate::stepping::FixedStep for $t {
+            fn method(&self) -> &'static str {
+                $method
+            }
+            fn step_params(&self) -> crate::stepping::StepParams {
+                crate::stepping::StepParams {
+                    dt: f64::from(self.dt),
+                    substeps: 1,
+                    max_steps_per_advance: super::MAX_STEPS_PER_ADVANCE,
+                }
+            }
+            fn accumulator(&mut self) -> &mut crate::stepping::Accumulator {
+                &mut self.accumulator
+            }
+            fn step_once(&mut self) -> crate::stepping::Stepped {
+                // A particle that leaves the bounds is removed (and counted) by the step: the system as a
+                // whole never diverges.
+                self.step();
+                crate::stepping::Stepped::Ok
+            }
+        }
+
+        impl $t {
+            /// Runs the fixed steps that `elapsed` seconds of wall time owe ([`crate::stepping::advance`]:
+            /// a frame of 16.7 ms at `dt` = 1/120 s takes two steps, the remainder waits for the next
+            /// frame), at most [`super::MAX_STEPS_PER_ADVANCE`]; returns how many it took. Time beyond that
+            /// is dropped, not owed.
+            ///
+            /// # Errors
+            /// `elapsed` negative or not finite.
+            pub fn advance(&mut self, elapsed: f64) -> Result<usize, crate::AnimError> {
+                Ok(crate::stepping::advance(self, elapsed)?.steps)
+            }
+        }
+    };
+}
 
 pub mod crowd;
 pub mod emitter;
@@ -26,9 +72,9 @@ pub use rng::Rng;
 use crate::AnimError;
 use glam::Vec3;
 
-/// The error for parameter `name` of value `value` outside `range` (the three systems' checks).
+/// [`crate::bounds::out_of_range`] of an `f32` value (the three systems' checks).
 fn out_of_range(name: &'static str, value: f32, range: &'static str) -> AnimError {
-    AnimError::OutOfRange { name, value: f64::from(value), range }
+    crate::bounds::out_of_range(name, f64::from(value), range)
 }
 
 /// `Ok` when `lo ≤ v ≤ hi` (and `v` is not NaN), else [`out_of_range`].
@@ -40,8 +86,21 @@ fn within(name: &'static str, v: f32, lo: f32, hi: f32, range: &'static str) -> 
 pub const MAX_PARTICLES: usize = 1_000_000;
 /// The largest coordinate (m) a particle may reach; beyond it (or not finite) it is removed and counted.
 pub const MAX_COORDINATE: f32 = 1e6;
-/// Floats per drawn particle: position, diameter, linear RGBA (anim-render's particle instance).
-pub const INSTANCE_FLOATS: usize = 8;
+/// Floats per drawn particle: [`crate::layout::ParticleInstance`]'s.
+pub const INSTANCE_FLOATS: usize = crate::layout::PARTICLE_FLOATS;
+
+/// The smoke's opacity at birth for `count` particles: `min(0.3, 0.05 · √(10⁴ / count))`. Dense smoke of
+/// many overlapping particles must be thinner per particle to look as dense: the opacity a ray collects
+/// grows with the particles it crosses, here taken as falling with the square root of their density
+/// (0.05 at 10,000, the preset's look; capped at 0.3 for a few hundred, where single puffs show). A count of
+/// 0 gives the cap.
+#[must_use]
+pub fn smoke_opacity(count: usize) -> f32 {
+    if count == 0 {
+        return 0.3;
+    }
+    (0.05 * (10_000.0 / count as f32).sqrt()).min(0.3)
+}
 
 /// Smoke: born slowly on a small disc, rising by a buoyancy that fades as it cools, carried by a gusting
 /// wind along +x and spread by swirls, growing and fading out over 3–5 s. `rate` particles a second.

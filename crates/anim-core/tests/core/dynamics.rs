@@ -219,4 +219,48 @@ common::tests! {
         let qdd = chain.forward_dynamics(&[0.3, 0.2], &[0.0, 0.0], &[0.0, 0.0]).unwrap();
         assert!(qdd.iter().all(|x| x.is_finite()), "{qdd:?}");
     }
+
+    fn simulate_gives_an_energy_change_equal_to_the_work_of_the_torques() {
+        let chain = arm(2.0, 1.0, 1.0, 0.8);
+        let (q0, tau) = ([0.3, -0.4], [3.0, -1.5]);
+        let run = chain.simulate(&q0, &[0.0, 0.0], &tau, 1e-3, 3000).unwrap();
+        assert_eq!((run.angles.len(), run.energy.len(), run.work.len()), (2 * 3001, 3001, 3001));
+        for k in (0..=3000).step_by(100) {
+            let w = tau[0] * (run.angles[2 * k] - q0[0]) + tau[1] * (run.angles[2 * k + 1] - q0[1]);
+            assert_eq!(run.work[k], w);
+            let change = run.energy[k] - run.energy[0];
+            // RK4 at 1 ms: 1e-8 J of drift over 3 s (measured) on energies of ~10 J.
+            assert!((change - run.work[k]).abs() < 1e-6, "t = {} s: ΔE {change} vs W {}", k as f64 * 1e-3, run.work[k]);
+        }
+        // The same steps as `step` by hand.
+        let (mut q, mut qd) = (q0.to_vec(), vec![0.0, 0.0]);
+        for _ in 0..3000 {
+            chain.step(&mut q, &mut qd, 1e-3, |_| tau.to_vec()).unwrap();
+        }
+        assert_eq!(&run.angles[6000..], &q[..]);
+    }
+
+    fn a_run_that_leaves_the_bound_is_reported_with_its_method_and_step() {
+        let chain = arm(2.0, 1.0, 1.0, 0.8);
+        match chain.simulate(&[0.0, 0.0], &[1e11, -1e11], &[0.0, 0.0], 1.0, 1000) {
+            Err(AnimError::Diverged { method: "rk4", step }) => assert!(step < 1000, "{step}"),
+            other => panic!("{other:?}"),
+        }
+        assert!(matches!(chain.simulate(&[0.0], &[0.0, 0.0], &[0.0, 0.0], 1e-3, 10), Err(AnimError::LengthMismatch { name: "q0", .. })));
+        assert!(matches!(chain.simulate(&[0.0, 0.0], &[0.0, 0.0], &[0.0, 0.0], 1e-3, 0), Err(AnimError::OutOfRange { name: "steps", .. })));
+    }
+
+    fn link_angles_are_the_running_sums_of_the_joint_angles() {
+        let chain = PlanarChain::new(&[Link::rod(1.0, 1.0), Link::rod(1.0, 1.0), Link::rod(1.0, 0.5)], G).unwrap();
+        let q = [0.5, -0.25, 1.0];
+        assert_eq!(chain.link_angles(&q).unwrap(), vec![0.5, 0.25, 1.25]);
+        // The tip of each link is where joint_positions puts it.
+        let p = chain.joint_positions(&q).unwrap();
+        let phi = chain.link_angles(&q).unwrap();
+        for i in 0..3 {
+            let l = chain.links()[i].length;
+            assert!((p[i + 1][0] - p[i][0] - l * phi[i].cos()).abs() < 1e-15);
+            assert!((p[i + 1][1] - p[i][1] - l * phi[i].sin()).abs() < 1e-15);
+        }
+    }
 }

@@ -7,7 +7,7 @@
 use crate::common;
 use anim_core::AnimError;
 use anim_core::DVec3;
-use anim_core::elastic::{Integrator, Material, Spring, SpringKind, SpringSystem, Stepped};
+use anim_core::elastic::{self, Integrator, Material, Spring, SpringKind, SpringSystem, Stepped};
 use std::f64::consts::PI;
 
 const ALL: [Integrator; 3] = [Integrator::ExplicitEuler, Integrator::SemiImplicitEuler, Integrator::Verlet];
@@ -221,5 +221,12 @@ common::tests! {
         let cloth = SpringSystem::cloth(12, 1.0, 0.5, 1.0, Material { stiffness: [2000.0, 1000.0, 200.0], ..Material::default() }, Integrator::Verlet).unwrap();
         assert!(cloth.frequency_bound() * 5e-4 < 2.0, "{}", cloth.frequency_bound() * 5e-4);
         assert!((cloth.point_mass() - 0.5 / 144.0).abs() < 1e-15);
+    }
+
+    fn with_stiffness_gives_shear_and_bending_their_named_shares() {
+        let m = Material::with_stiffness(300.0);
+        assert_eq!(m.stiffness, [300.0, 300.0 * elastic::SHEAR_RATIO, 300.0 * elastic::BEND_RATIO]);
+        assert_eq!(m.stiffness, [300.0, 150.0, 30.0]);
+        assert_eq!(Material { stiffness: Material::default().stiffness, ..m }, Material::default());
     }
 }

@@ -5,7 +5,7 @@
 
 use crate::common::*;
 use anim_core::ik::{self, IkGoal, IkMethod, IkOptions, JointLimit};
-use anim_core::skeleton::{Skeleton, forward_batch_f32};
+use anim_core::skeleton::Skeleton;
 use anim_core::{AnimError, DQuat, DVec3};
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
 use std::f64::consts::{FRAC_PI_2, PI};
@@ -93,40 +93,6 @@ tests! {
             let want = DVec3::new(2.0 * a.cos() + (a + b).cos(), 2.0 * a.sin() + (a + b).sin(), 0.0);
             assert!(e.distance(want) < 1e-15 * 8.0, "{e:?} vs {want:?}");
         }
-    }
-
-    fn f32_batch_matches_the_f64_pass() {
-        let mut rng = Rng::new(12);
-        let n = 30;
-        let frames = 20;
-        let base = random_tree(&mut rng, n);
-        let parents: Vec<i32> = base.parents().iter().map(|p| p.map_or(-1, |p| p as i32)).collect();
-        let offsets: Vec<f32> = base.offsets().iter().flat_map(|o| o.to_array()).map(|v| v as f32).collect();
-        let mut rotations = Vec::new();
-        let mut want = Vec::new();
-        for _ in 0..frames {
-            let mut s = Skeleton::new(base.parents(), base.offsets()).unwrap();
-            for i in 0..n {
-                let q = rng.unit_quat();
-                s.set_local_rotation(i, q).unwrap();
-                rotations.extend([q.w, q.x, q.y, q.z].map(|v| v as f32));
-            }
-            want.extend(s.forward().positions);
-        }
-        let mut out = vec![0.0f32; 3 * n * frames];
-        forward_batch_f32(&parents, &offsets, &rotations, &[], &mut out).unwrap();
-        for (k, w) in want.iter().enumerate() {
-            let got = DVec3::new(out[3 * k] as f64, out[3 * k + 1] as f64, out[3 * k + 2] as f64);
-            assert!(got.distance(*w) < 1e-5, "joint-frame {k}: {got:?} vs {w:?}");
-        }
-        assert!(matches!(
-            forward_batch_f32(&parents, &offsets, &rotations[..7], &[], &mut out),
-            Err(AnimError::LengthMismatch { name: "rotations", .. })
-        ));
-        assert!(matches!(
-            forward_batch_f32(&[-1, 1], &[0.0; 6], &[1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0], &[], &mut [0.0; 6]),
-            Err(AnimError::BadSkeleton { joint: 1, .. })
-        ));
     }
 
     fn skeleton_refuses_a_parent_after_its_child_and_bad_sizes() {
@@ -289,13 +255,15 @@ tests! {
         }
     }
 
-    fn jacobian_solvers_reach_two_effectors_on_one_tree() {
+    fn every_solver_reaches_two_effectors_on_one_tree() {
         // A torso (0 → 1) with two arms of three bones from joint 1.
         let parents = [None, Some(0), Some(1), Some(2), Some(3), Some(1), Some(5), Some(6)];
         let offsets = [
             DVec3::ZERO, DVec3::Y, DVec3::X, DVec3::X, DVec3::X, -DVec3::X, -DVec3::X, -DVec3::X,
         ];
-        for method in [IkMethod::DampedLeastSquares, IkMethod::JacobianTranspose] {
+        // CCD and FABRIK take the two chains in turn within each iteration; both targets are within reach
+        // of the torso's one pose, so every method gets both hands there.
+        for method in IkMethod::ALL {
             let mut s = Skeleton::new(&parents, &offsets).unwrap();
             let goals = [
                 IkGoal { effector: 4, target: DVec3::new(2.0, 2.5, 0.5) },
@@ -314,7 +282,6 @@ tests! {
         let mut s = arm(4);
         let g = IkGoal { effector: 3, target: DVec3::X };
         let o = IkOptions::default();
-        assert!(ik::solve(&mut s, IkMethod::Ccd, &[g, g], &o).is_err());
         assert!(ik::solve(&mut s, IkMethod::Fabrik, &[], &o).is_err());
         assert!(ik::solve(&mut s, IkMethod::DampedLeastSquares, &[g; 5], &o).is_err());
         assert!(ik::solve(&mut s, IkMethod::Ccd, &[IkGoal { effector: 0, ..g }], &o).is_err());

@@ -10,7 +10,7 @@ use crate::common;
 use anim_core::AnimError;
 use anim_core::particles::{
     self, Attractor, Emitter, Flock, FlockParams, Fluid, FluidParams, Forces, Ground, INSTANCE_FLOATS, MAX_ATTRACTORS,
-    ParticleSystem, Rng, emitter::MAX_STEPS_PER_ADVANCE, orientation_along,
+    MAX_STEPS_PER_ADVANCE, ParticleSystem, Rng, orientation_along,
 };
 use glam::{Quat, Vec3};
 
@@ -441,5 +441,27 @@ common::tests! {
             assert_eq!(&o[..3], &x.to_array());
             assert_eq!(&o[3..], &[q.w, q.x, q.y, q.z]);
         }
+    }
+
+    fn the_fluid_and_the_flock_advance_by_wall_time_as_the_emitter_does() {
+        let mut f = Fluid::dam_break(6, 6, 0.03, FluidParams::default(), DT, 1).unwrap();
+        let mut g = f.clone();
+        assert_eq!(f.advance(1.0 / 60.0).unwrap(), 2);
+        g.step();
+        g.step();
+        assert_eq!(f.particle(7), g.particle(7));
+        assert_eq!(f.advance(30.0).unwrap(), MAX_STEPS_PER_ADVANCE);
+        let mut flock = Flock::new(20, FlockParams::default(), 1.0 / 60.0, 3).unwrap();
+        assert_eq!(flock.advance(0.01).unwrap(), 0);
+        assert_eq!(flock.advance(0.01).unwrap(), 1);
+        assert!(flock.advance(-1.0).is_err());
+    }
+
+    fn smoke_opacity_falls_with_the_square_root_of_the_count_under_its_cap() {
+        assert!((particles::smoke_opacity(10_000) - 0.05).abs() < 1e-7);
+        assert!((particles::smoke_opacity(2_500) - 0.1).abs() < 1e-7);
+        assert!((particles::smoke_opacity(40_000) - 0.025).abs() < 1e-7);
+        assert_eq!(particles::smoke_opacity(100), 0.3);
+        assert_eq!(particles::smoke_opacity(0), 0.3);
     }
 }

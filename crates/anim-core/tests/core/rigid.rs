@@ -3,7 +3,9 @@
 //! Lifshitz §37, elliptic functions) of the Dzhanibekov flip. Edge tests are named after their edge.
 
 use crate::common;
-use anim_core::rigid::{Ground, Integrator, RigidBody, Stepped, cuboid_inertia, torque_free_period};
+use anim_core::rigid::{
+    Ground, Integrator, RigidBody, Stepped, cuboid_inertia, mean_interval, sign_changes, torque_free_period,
+};
 use anim_core::{AnimError, DQuat, DVec3};
 
 const RENORM: Integrator = Integrator::QuaternionEuler { renormalize: true };
@@ -372,5 +374,48 @@ common::tests! {
         assert_eq!(name(b.collide_with_ground(HALF, Ground { friction: -1.0, ..ok }).unwrap_err()), "friction");
         assert_eq!(name(b.collide_with_ground(HALF, Ground { height: f64::NAN, ..ok }).unwrap_err()), "height");
         assert_eq!(b.collide_with_ground(HALF, Ground { height: -10.0, ..ok }).unwrap(), 0, "far above the ground");
+    }
+
+    fn flips_found_by_sign_changes_are_the_ones_counted_by_hand() {
+        let mut b = tumbling(Integrator::ExponentialMap);
+        let period = b.torque_free_period().unwrap();
+        assert_eq!(Some(period), torque_free_period(b.inertia(), b.rotational_energy(), b.angular_momentum().length_squared()));
+        let dt = 1e-3;
+        let (mut times, mut values, mut by_hand) = (vec![0.0], vec![b.body_angular_velocity().y], Vec::new());
+        for k in 1..=(3.0 * period / dt) as usize {
+            assert_eq!(b.step(dt, DVec3::ZERO, DVec3::ZERO).unwrap(), Stepped::Ok);
+            let y = b.body_angular_velocity().y;
+            if y.signum() != values[values.len() - 1].signum() {
+                by_hand.push(k as f64 * dt);
+            }
+            times.push(k as f64 * dt);
+            values.push(y);
+        }
+        let flips = sign_changes(&times, &values).unwrap();
+        assert_eq!(flips, by_hand);
+        assert!(flips.len() >= 4, "{flips:?}");
+        // Two flips a period.
+        let half = mean_interval(&flips).unwrap();
+        assert!((2.0 * half / period - 1.0).abs() < 0.02, "{} vs {period}", 2.0 * half);
+    }
+
+    fn a_zero_sample_neither_makes_nor_ends_a_flip() {
+        assert_eq!(sign_changes(&[0.0, 1.0, 2.0, 3.0], &[1.0, 0.0, 1.0, -1.0]).unwrap(), vec![3.0]);
+        assert_eq!(sign_changes(&[0.0, 1.0, 2.0], &[1.0, 0.0, -1.0]).unwrap(), vec![2.0]);
+        assert_eq!(sign_changes(&[0.0, 1.0, 2.0], &[0.0, 0.0, -1.0]).unwrap(), Vec::<f64>::new());
+        assert_eq!(sign_changes(&[0.0, 1.0, 2.0], &[1.0, f64::NAN, -1.0]).unwrap(), vec![2.0]);
+        assert!(matches!(sign_changes(&[0.0], &[]), Err(AnimError::LengthMismatch { name: "values", .. })));
+        assert_eq!(mean_interval(&[1.0]), None);
+        assert_eq!(mean_interval(&[1.0, 2.0, 4.0]), Some(1.5));
+    }
+
+    fn total_energy_adds_the_potential_m_g_y_to_the_kinetic() {
+        let mut b = racket(Integrator::ExponentialMap);
+        b.set_state(DVec3::new(0.0, 2.0, 0.0), DQuat::IDENTITY, DVec3::new(1.0, 0.0, 0.0), DVec3::new(0.0, 0.0, 2.0)).unwrap();
+        // ½ m v² = 3 J; ½ I_z ω_z² = ½ · 2.5 · 4 = 5 J; m g y = 6 · 9.81 · 2.
+        assert!((b.rotational_energy() - 5.0).abs() < 1e-12);
+        assert!((b.kinetic_energy() - 8.0).abs() < 1e-12);
+        assert!((b.total_energy(9.81) - (8.0 + 6.0 * 9.81 * 2.0)).abs() < 1e-12);
+        assert_eq!(b.total_energy(0.0), b.kinetic_energy());
     }
 }

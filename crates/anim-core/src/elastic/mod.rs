@@ -12,13 +12,27 @@
 //! - [`Integrator::Verlet`] (Störmer–Verlet, positions only): `x ← 2x − x_prev + Δt² a(x, v)`, with
 //!   `v = (x − x_prev)/Δt` for the damping; the same stability bound, second order in the positions.
 //!
-//! A step that would leave the state non-finite or beyond [`MAX_COORDINATE`] is not taken
-//! ([`Stepped::Diverged`]): a page shows the blow-up and resets instead of drawing NaN.
+//! A step that would leave the state non-finite or beyond [`crate::stepping::MAX_STATE`] is not taken
+//! ([`Stepped::Diverged`], [`crate::stepping`]'s one rule): a page shows the blow-up and resets instead of
+//! drawing NaN.
 
+mod presets;
+mod surface;
+
+pub use crate::stepping::Stepped;
+
+use crate::bounds::{finite_vector, out_of_range, symmetric_bound};
 use glam::DVec3;
 
-/// The largest coordinate (m) a point may reach before a step reports [`Stepped::Diverged`].
-pub const MAX_COORDINATE: f64 = 1e6;
+symmetric_bound!(
+    /// The largest coordinate (m) a point may be given (a start position, a pinned point, the ground).
+    MAX_COORDINATE,
+    COORDINATE_RANGE = 1e6
+);
+/// The share of the structural stiffness a shear spring has in [`Material::with_stiffness`].
+pub const SHEAR_RATIO: f64 = 0.5;
+/// The share of the structural stiffness a bending spring has in [`Material::with_stiffness`].
+pub const BEND_RATIO: f64 = 0.1;
 /// The most points a system may have (a 64 × 64 cloth is 4,096; a 16³ jelly 4,096).
 pub const MAX_POINTS: usize = 65_536;
 
@@ -31,16 +45,6 @@ pub enum Integrator {
     SemiImplicitEuler,
     /// Position Verlet: `x ← 2x − x_prev + Δt² a`.
     Verlet,
-}
-
-/// What a step did.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[must_use]
-pub enum Stepped {
-    /// The state advanced.
-    Ok,
-    /// The step would have left the state non-finite or beyond [`MAX_COORDINATE`]; it was not taken.
-    Diverged,
 }
 
 /// The three families of springs, each with its own stiffness.
@@ -81,6 +85,15 @@ pub struct Material {
     pub gravity: f64,
     /// The ground's height, or `None` for no ground.
     pub ground: Option<f64>,
+}
+
+impl Material {
+    /// The default material with structural stiffness `k` (N/m), shear `SHEAR_RATIO · k` and bending
+    /// `BEND_RATIO · k`: a cloth resists stretching most, folding least.
+    #[must_use]
+    pub fn with_stiffness(k: f64) -> Self {
+        Self { stiffness: [k, SHEAR_RATIO * k, BEND_RATIO * k], ..Self::default() }
+    }
 }
 
 impl Default for Material {
@@ -124,10 +137,6 @@ impl PartialEq for SpringSystem {
     }
 }
 
-fn out_of_range(name: &'static str, value: f64, range: &'static str) -> crate::AnimError {
-    crate::AnimError::OutOfRange { name, value, range }
-}
-
 impl SpringSystem {
     /// Points at `positions` (each of `mass` kg, at rest) joined by `springs`.
     ///
@@ -145,13 +154,7 @@ impl SpringSystem {
         if positions.is_empty() || positions.len() > MAX_POINTS {
             return Err(out_of_range("positions", positions.len() as f64, "1 to 65536 points"));
         }
-        for p in positions {
-            for c in p.to_array() {
-                if !(c.is_finite() && c.abs() <= MAX_COORDINATE) {
-                    return Err(out_of_range("positions", c, "[-1e6, 1e6]"));
-                }
-            }
-        }
+        finite_vector("positions", positions.iter().flat_map(|p| p.to_array()), MAX_COORDINATE, COORDINATE_RANGE)?;
         if !(mass.is_finite() && (1e-6..=1e6).contains(&mass)) {
             return Err(out_of_range("mass", mass, "[1e-6, 1e6]"));
         }
@@ -178,134 +181,6 @@ impl SpringSystem {
             force: vec![DVec3::ZERO; n],
             next: (vec![DVec3::ZERO; n], vec![DVec3::ZERO; n], vec![DVec3::ZERO; n]),
         })
-    }
-
-    /// A `n × n` cloth of side `size` (m) and total mass `mass`, starting flat (in the x–z plane, tilted a
-    /// little) at height `top` with the two corners of its first edge pinned, so that it falls and swings
-    /// down to hang from them; springs: structural to the 4 neighbours, shear across both diagonals,
-    /// bending two apart.
-    ///
-    /// # Errors
-    /// [`crate::AnimError::OutOfRange`] for `n` outside `2..=128`, a size or mass that is not positive, or a
-    /// bad material.
-    pub fn cloth(
-        n: usize,
-        size: f64,
-        mass: f64,
-        top: f64,
-        material: Material,
-        integrator: Integrator,
-    ) -> Result<Self, crate::AnimError> {
-        let h = grid_spacing(n, 128, "2 to 128", size)?;
-        let index = |i: usize, j: usize| (j * n + i) as u32;
-        // A slight tilt (y falls with the row) so the sheet does not fall in an unstable flat balance.
-        let positions: Vec<DVec3> = (0..n * n)
-            .map(|k| {
-                let (i, j) = (k % n, k / n);
-                DVec3::new(i as f64 * h - 0.5 * size, top - j as f64 * h * 0.05, j as f64 * h)
-            })
-            .collect();
-        let mut springs = Vec::new();
-        let mut add = |a: u32, b: u32, kind: SpringKind, p: &[DVec3]| {
-            springs.push(Spring { a, b, rest: (p[a as usize] - p[b as usize]).length(), kind });
-        };
-        for j in 0..n {
-            for i in 0..n {
-                if i + 1 < n {
-                    add(index(i, j), index(i + 1, j), SpringKind::Structural, &positions);
-                }
-                if j + 1 < n {
-                    add(index(i, j), index(i, j + 1), SpringKind::Structural, &positions);
-                }
-                if i + 1 < n && j + 1 < n {
-                    add(index(i, j), index(i + 1, j + 1), SpringKind::Shear, &positions);
-                    add(index(i + 1, j), index(i, j + 1), SpringKind::Shear, &positions);
-                }
-                if i + 2 < n {
-                    add(index(i, j), index(i + 2, j), SpringKind::Bend, &positions);
-                }
-                if j + 2 < n {
-                    add(index(i, j), index(i, j + 2), SpringKind::Bend, &positions);
-                }
-            }
-        }
-        let mut s = Self::new(&positions, mass / (n * n) as f64, &springs, material, integrator)?;
-        s.pinned[index(0, 0) as usize] = true;
-        s.pinned[index(n - 1, 0) as usize] = true;
-        Ok(s)
-    }
-
-    /// A jelly cube of `n × n × n` points, edge `size` (m), total mass `mass`, its lowest corner at
-    /// `(−size/2, bottom, −size/2)`: structural springs to the 6 neighbours, shear across every face's and the
-    /// cube cell's diagonals, bending two apart.
-    ///
-    /// # Errors
-    /// As [`Self::cloth`], with `n` in `2..=16`.
-    pub fn jelly(
-        n: usize,
-        size: f64,
-        mass: f64,
-        bottom: f64,
-        material: Material,
-        integrator: Integrator,
-    ) -> Result<Self, crate::AnimError> {
-        let h = grid_spacing(n, 16, "2 to 16", size)?;
-        let index = |i: usize, j: usize, k: usize| ((k * n + j) * n + i) as u32;
-        let positions: Vec<DVec3> = (0..n * n * n)
-            .map(|p| {
-                let (i, j, k) = (p % n, (p / n) % n, p / (n * n));
-                DVec3::new(i as f64 * h - 0.5 * size, bottom + j as f64 * h, k as f64 * h - 0.5 * size)
-            })
-            .collect();
-        let mut springs = Vec::new();
-        for k in 0..n {
-            for j in 0..n {
-                for i in 0..n {
-                    let a = index(i, j, k);
-                    // Every neighbour in the cube cell ahead (offsets in {0, 1}³ less the origin), and two
-                    // apart along each axis.
-                    for (di, dj, dk) in [
-                        (1, 0, 0),
-                        (0, 1, 0),
-                        (0, 0, 1),
-                        (1, 1, 0),
-                        (1, 0, 1),
-                        (0, 1, 1),
-                        (1, 1, 1),
-                        (1, -1, 0),
-                        (1, 0, -1),
-                        (0, 1, -1),
-                        (1, 1, -1),
-                        (1, -1, 1),
-                        (-1, 1, 1),
-                        (2, 0, 0),
-                        (0, 2, 0),
-                        (0, 0, 2),
-                    ] {
-                        let (bi, bj, bk) = (i as i64 + di, j as i64 + dj, k as i64 + dk);
-                        if bi < 0 || bj < 0 || bk < 0 || bi >= n as i64 || bj >= n as i64 || bk >= n as i64 {
-                            continue;
-                        }
-                        let b = index(bi as usize, bj as usize, bk as usize);
-                        let steps = di.abs() + dj.abs() + dk.abs();
-                        let kind = if di.abs() == 2 || dj.abs() == 2 || dk.abs() == 2 {
-                            SpringKind::Bend
-                        } else if steps == 1 {
-                            SpringKind::Structural
-                        } else {
-                            SpringKind::Shear
-                        };
-                        springs.push(Spring {
-                            a,
-                            b,
-                            rest: (positions[a as usize] - positions[b as usize]).length(),
-                            kind,
-                        });
-                    }
-                }
-            }
-        }
-        Self::new(&positions, mass / (n * n * n) as f64, &springs, material, integrator)
     }
 
     /// The number of points.
@@ -371,11 +246,7 @@ impl SpringSystem {
         }
         match at {
             Some(p) => {
-                for c in p.to_array() {
-                    if !(c.is_finite() && c.abs() <= MAX_COORDINATE) {
-                        return Err(out_of_range("at", c, "[-1e6, 1e6]"));
-                    }
-                }
+                finite_vector("at", p.to_array(), MAX_COORDINATE, COORDINATE_RANGE)?;
                 self.pinned[i] = true;
                 self.x[i] = p;
                 self.prev[i] = p;
@@ -458,9 +329,9 @@ impl SpringSystem {
             self.next.1[i] = nv;
             self.next.2[i] = np;
         }
-        let ok = |p: &DVec3| p.is_finite() && p.abs().max_element() <= MAX_COORDINATE;
-        // Speeds within MAX_COORDINATE m/s too, so that the energy stays finite.
-        if self.next.0.iter().all(ok) && self.next.1.iter().all(ok) {
+        // Speeds within the bound too, so that the energy stays finite.
+        let next = self.next.0.iter().chain(&self.next.1).flat_map(|p| p.to_array());
+        if crate::stepping::is_bounded(next) {
             std::mem::swap(&mut self.x, &mut self.next.0);
             std::mem::swap(&mut self.v, &mut self.next.1);
             std::mem::swap(&mut self.prev, &mut self.next.2);
@@ -506,59 +377,6 @@ impl SpringSystem {
         let gravity: f64 = self.x.iter().map(|p| self.mass * self.material.gravity * p.y).sum();
         (kinetic, spring, gravity)
     }
-
-    /// The positions as `f32`, 3 per point, into `out` (resized), for the GPU.
-    pub fn positions_f32(&self, out: &mut Vec<f32>) {
-        out.clear();
-        out.extend(self.x.iter().flat_map(|p| p.as_vec3().to_array()));
-    }
-
-    /// The triangles of an `n × n` grid of these points (a cloth made by [`Self::cloth`]) with per-vertex
-    /// normals averaged over the faces around each point, as the renderer's surface (9 `f32` per vertex:
-    /// position, normal, `color`), into `out` (resized). Nothing is written unless the system has `n²` points.
-    pub fn grid_surface_f32(&self, n: usize, color: [f32; 3], out: &mut Vec<f32>) {
-        out.clear();
-        if n < 2 || n * n != self.len() {
-            return;
-        }
-        let at = |i: usize, j: usize| self.x[j * n + i];
-        let mut normals = vec![DVec3::ZERO; n * n];
-        for j in 0..n - 1 {
-            for i in 0..n - 1 {
-                // Two triangles a cell; their (area-weighted) normals summed into their corners.
-                for tri in [[(i, j), (i + 1, j), (i + 1, j + 1)], [(i, j), (i + 1, j + 1), (i, j + 1)]] {
-                    let [p, q, r] = tri.map(|(a, b)| at(a, b));
-                    let face = (q - p).cross(r - p);
-                    for (a, b) in tri {
-                        normals[b * n + a] += face;
-                    }
-                }
-            }
-        }
-        out.reserve(2 * (n - 1) * (n - 1) * 3 * 9);
-        for j in 0..n - 1 {
-            for i in 0..n - 1 {
-                for tri in [[(i, j), (i + 1, j), (i + 1, j + 1)], [(i, j), (i + 1, j + 1), (i, j + 1)]] {
-                    for (a, b) in tri {
-                        let p = at(a, b).as_vec3();
-                        let nrm = normals[b * n + a].normalize_or_zero().as_vec3();
-                        out.extend_from_slice(&[p.x, p.y, p.z, nrm.x, nrm.y, nrm.z, color[0], color[1], color[2]]);
-                    }
-                }
-            }
-        }
-    }
-}
-
-/// The spacing of a grid of `n` points a side (2 to `most`) across `size` m (positive, at most 1 km).
-fn grid_spacing(n: usize, most: usize, range: &'static str, size: f64) -> Result<f64, crate::AnimError> {
-    if !(2..=most).contains(&n) {
-        return Err(out_of_range("n", n as f64, range));
-    }
-    if !(size.is_finite() && size > 0.0 && size <= 1e3) {
-        return Err(out_of_range("size", size, "(0, 1000]"));
-    }
-    Ok(size / (n - 1) as f64)
 }
 
 fn check_material(m: &Material) -> Result<(), crate::AnimError> {
@@ -577,7 +395,7 @@ fn check_material(m: &Material) -> Result<(), crate::AnimError> {
     if let Some(g) = m.ground
         && !(g.is_finite() && g.abs() <= MAX_COORDINATE)
     {
-        return Err(out_of_range("ground", g, "[-1e6, 1e6]"));
+        return Err(out_of_range("ground", g, COORDINATE_RANGE));
     }
     Ok(())
 }
