@@ -8,7 +8,8 @@ import { ROOT, capture, log, run } from './run.mjs';
 /**
  * The modules and their cargo features (none given: the crate's defaults): the whole math API for course
  * authors, the renderer once per wgpu backend with the math every page needs, and the classes of bodies
- * (`Skeleton`, `Bvh`, `RigidBody`) that only the demos of bodies load, beside their page's module.
+ * (`Skeleton`, `Bvh`, `RigidBody`, `PlanarArm`, `MassSpring`, `ParticleSystem`, `Fluid`, `Flock`) that only
+ * the demos of bodies load, beside their page's module.
  */
 export const MODULES = [
   { name: 'math', outName: 'anim_math', features: [], lane: 'a' },

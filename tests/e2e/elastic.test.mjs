@@ -52,12 +52,18 @@ describe('elastic: dragging, the jelly, the link', () => {
     assert.ok(Math.abs(still.y - moved.y) < 2, 'a dragged point stays put while the cloth steps');
   });
 
-  test('the jelly lands; the body and stiffness are kept in the link', async () => {
+  test('the jelly lands (the ground takes energy from it); the body and stiffness are kept in the link', async () => {
     const { page } = await app.open('demo=elastic&backend=webgl2&lang=en&body=jelly&k=800');
     assert.equal(new URL(page.url()).searchParams.get('body'), 'jelly');
+    const joules = (text) => Number.parseFloat(text.replace(',', '.'));
+    const start = joules(await cell(page, 'verlet', 'energy'));
     await page.click('button.play');
-    await page.waitForFunction(() => Number.parseFloat(document.querySelector('tr[data-integrator="verlet"] [data-value="time"]').textContent) > 0.5);
+    // Dropped from 0.8 m it touches the ground after √(2 · 0.8 / g) ≈ 0.4 s; free fall keeps the total
+    // energy, the inelastic contact does not.
+    await page.waitForFunction(() => Number.parseFloat(document.querySelector('tr[data-integrator="verlet"] [data-value="time"]').textContent) > 1);
     await page.click('button.play');
+    const after = joules(await cell(page, 'verlet', 'energy'));
+    assert.ok(after < start - 0.1 * Math.abs(start), `the jelly's energy went from ${start} J to ${after} J: it did not land`);
     assert.equal(await cell(page, 'verlet', 'blow-ups'), 'none');
     assert.equal(new URL(page.url()).searchParams.get('k'), '800');
   });

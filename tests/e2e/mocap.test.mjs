@@ -62,11 +62,14 @@ describe('mocap: files and the slide-12 argument', () => {
     await page.waitForFunction(() => document.querySelector('[data-testid="mocap-frames"]').textContent === '7');
   });
 
-  test('the jump to the largest difference lands between the frames where the hips\u2019 yaw wraps', async () => {
+  test('the jump to the largest difference lands between two frames, where slerp and the Euler channels differ by over 90°', async () => {
     const { page } = await app.open('demo=mocap&backend=webgl2&lang=en&interp=euler');
     await page.click('[data-action="to-peak"]');
     await page.waitForFunction(() => Number(new URLSearchParams(location.search).get('t')) > 2);
     const degrees = Number((await page.locator('[data-value="difference"]').textContent()).replace('°', ''));
     assert.ok(degrees > 90, `slerp and Euler differ by ${degrees}° at the peak`);
+    // "frame + fraction": the peak is inside an interval, not on a frame (on a frame both agree exactly).
+    const [, fraction] = (await page.locator('[data-value="frame"]').textContent()).split('+').map((x) => Number(x.trim()));
+    assert.ok(fraction > 0 && fraction < 1, `the peak is on a frame (fraction ${fraction})`);
   });
 });

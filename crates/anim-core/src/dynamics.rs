@@ -342,6 +342,8 @@ pub struct Trajectory {
     pub velocities: Vec<f64>,
     /// The total energy `T + V` per time (J).
     pub energy: Vec<f64>,
+    /// `E − E(0)` per time (J).
+    pub energy_change: Vec<f64>,
     /// The work the constant torques have done since the start, `Σ τᵢ (θᵢ − θᵢ(0))`, per time (J): with no
     /// friction, `E − E(0)` equals it (the balance a run is checked by).
     pub work: Vec<f64>,
@@ -384,6 +386,7 @@ impl PlanarChain {
             angles: Vec::with_capacity((steps + 1) * n),
             velocities: Vec::with_capacity((steps + 1) * n),
             energy: Vec::with_capacity(steps + 1),
+            energy_change: Vec::with_capacity(steps + 1),
             work: Vec::with_capacity(steps + 1),
         };
         let (mut q, mut qd) = (q0.to_vec(), qd0.to_vec());
@@ -392,6 +395,7 @@ impl PlanarChain {
             run.velocities.extend_from_slice(&qd);
             let (t, v) = self.energy(&q, &qd)?;
             run.energy.push(t + v);
+            run.energy_change.push(t + v - run.energy[0]);
             run.work.push(tau.iter().zip(&q).zip(q0).map(|((t, q), q0)| t * (q - q0)).sum());
             if k < steps {
                 self.step(&mut q, &mut qd, dt, |_| tau.to_vec())?;

@@ -264,9 +264,9 @@ pub fn check_lines(data: &[f32]) -> Result<(), SceneDataError> {
     check_records(data, 2 * LINE_VERTEX_FLOATS)
 }
 
-/// Floats per particle ([`crate::Renderer::set_particles`]): centre `x, y, z`, diameter, linear RGBA (as
-/// anim-core's `particles::INSTANCE_FLOATS`).
-pub const PARTICLE_FLOATS: usize = 8;
+/// Floats per particle ([`crate::Renderer::set_particles`]): anim-core's [`anim_core::layout::ParticleInstance`]
+/// (centre `x, y, z`, diameter, linear RGBA), the record the particle systems write.
+pub const PARTICLE_FLOATS: usize = anim_core::layout::PARTICLE_FLOATS;
 
 /// `Ok` for whole particles of [`PARTICLE_FLOATS`] floats, every value finite (one vectorised pass:
 /// 100,000 particles are checked every frame).
@@ -283,9 +283,20 @@ pub fn check_particles(data: &[f32]) -> Result<(), SceneDataError> {
     }
 }
 
-/// Floats per vertex of the surface ([`crate::Renderer::set_surface`]): position, normal, linear RGB
-/// (a [`crate::MeshVertex`]).
-pub const SURFACE_VERTEX_FLOATS: usize = 9;
+/// Floats per vertex of the surface ([`crate::Renderer::set_surface`]): anim-core's
+/// [`anim_core::layout::SurfaceVertex`] (position, normal, linear RGB), drawn as a [`crate::MeshVertex`].
+pub const SURFACE_VERTEX_FLOATS: usize = anim_core::layout::SURFACE_VERTEX_FLOATS;
+
+// The surface pipeline reads anim-core's surface vertices as mesh vertices: one layout, field for field.
+const _: () = {
+    use crate::MeshVertex;
+    use anim_core::layout::SurfaceVertex;
+    use core::mem::{offset_of, size_of};
+    assert!(size_of::<MeshVertex>() == size_of::<SurfaceVertex>());
+    assert!(offset_of!(MeshVertex, position) == offset_of!(SurfaceVertex, position));
+    assert!(offset_of!(MeshVertex, normal) == offset_of!(SurfaceVertex, normal));
+    assert!(offset_of!(MeshVertex, color) == offset_of!(SurfaceVertex, color));
+};
 
 /// `Ok` for a triangle list of [`SURFACE_VERTEX_FLOATS`] floats per vertex, every value finite.
 ///

@@ -17,16 +17,19 @@ pub mod body;
 mod buffer;
 mod camera;
 mod mesh;
+mod options;
 mod particles;
 mod pipelines;
 mod renderer;
 mod targets;
 
+pub use anim_core::layout::{POSE_FLOATS, ParticleInstance, Pose, SurfaceVertex};
 pub use body::{BODY_FLOATS, Body, Kind, LINE_VERTEX_FLOATS, PARTICLE_FLOATS, SURFACE_VERTEX_FLOATS, SceneDataError};
 pub use camera::OrbitCamera;
 pub use mesh::{
     MeshVertex, airplane_mesh, axes_mesh, bone_mesh, brick_mesh, camera_mesh, grid_lines, palette, ring_mesh,
     sphere_mesh, up_arrow_mesh,
 };
+pub use options::RendererOptions;
 pub use particles::ParticleStyle;
-pub use renderer::{Renderer, RendererOptions};
+pub use renderer::Renderer;

@@ -3,9 +3,8 @@
 //! demos without any pay nothing for them on their first frame.
 
 use crate::body::PARTICLE_FLOATS;
+use crate::options::{DEPTH_FORMAT, RendererOptions};
 use crate::pipelines::Pipelines;
-use crate::renderer::RendererOptions;
-use crate::targets::DEPTH_FORMAT;
 
 /// How particles are drawn.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]

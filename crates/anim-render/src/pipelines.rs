@@ -3,8 +3,7 @@
 
 use crate::body::{BODY_FLOATS, LINE_VERTEX_FLOATS};
 use crate::mesh::MeshVertex;
-use crate::renderer::RendererOptions;
-use crate::targets::DEPTH_FORMAT;
+use crate::options::{DEPTH_FORMAT, RendererOptions};
 use bytemuck::{Pod, Zeroable};
 
 /// The uniform buffer's contents, as `scene.wgsl` declares `Globals`.

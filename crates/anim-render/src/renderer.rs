@@ -7,9 +7,10 @@ use crate::body::{
 use crate::buffer::GrowableBuffer;
 use crate::camera::OrbitCamera;
 use crate::mesh::{self, MeshVertex};
+use crate::options::RendererOptions;
 use crate::particles::{ParticleStyle, SpritePipelines};
 use crate::pipelines::{Globals, Pipelines};
-use crate::targets::{self, DEPTH_FORMAT, Targets};
+use crate::targets::{self, Targets};
 use glam::Vec3;
 use wgpu::util::DeviceExt;
 
@@ -18,25 +19,6 @@ const MESH_AXES: usize = Kind::ALL.len();
 
 /// Linear RGB of the background.
 const CLEAR_LINEAR: [f64; 3] = [0.010, 0.013, 0.020];
-
-/// How the renderer's output is laid out; fixed for its lifetime (make a new renderer to change it).
-#[derive(Clone, Copy, Debug)]
-pub struct RendererOptions {
-    /// Format of the views handed to [`Renderer::render`].
-    pub color_format: wgpu::TextureFormat,
-    /// MSAA samples: 1, or 4 where the adapter supports it for `color_format`
-    /// (see [`RendererOptions::supported_sample_count`]).
-    pub sample_count: u32,
-}
-
-impl RendererOptions {
-    /// 4 when `adapter` can multisample `format` (and the depth format) 4×, else 1.
-    pub fn supported_sample_count(adapter: &wgpu::Adapter, format: wgpu::TextureFormat) -> u32 {
-        let color = adapter.get_texture_format_features(format).flags;
-        let depth = adapter.get_texture_format_features(DEPTH_FORMAT).flags;
-        if color.sample_count_supported(4) && depth.sample_count_supported(4) { 4 } else { 1 }
-    }
-}
 
 /// Draws the scene (ground grid, bodies with their axes) into views of one format.
 pub struct Renderer {

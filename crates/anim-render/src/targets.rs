@@ -1,10 +1,7 @@
 //! The renderer's own render targets: depth, and the multisampled colour buffer that resolves into the
 //! view it is handed.
 
-use crate::renderer::RendererOptions;
-
-/// The depth buffer's format (every backend has it, WebGL2 included).
-pub(crate) const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth24Plus;
+use crate::options::{DEPTH_FORMAT, RendererOptions};
 
 pub(crate) struct Targets {
     pub(crate) width: u32,

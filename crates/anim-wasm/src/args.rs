@@ -475,3 +475,141 @@ pub fn whole(name: &str, v: f64, lo: f64, hi: f64) -> Result<usize, JsValue> {
     }
     Ok(v as usize)
 }
+
+/// An options object argument, read field by field: the one reader of every `options` (`undefined` or
+/// `null` reads as empty; anything else that is not an object is refused with `not-an-object`). Each
+/// field's error names it as `<name>.<key>`.
+pub struct Options<'a> {
+    name: &'static str,
+    value: Option<&'a JsValue>,
+}
+
+impl<'a> Options<'a> {
+    /// The options argument `name` (usually `"options"`).
+    ///
+    /// # Errors
+    /// `not-an-object` for a value that is neither an object nor `undefined`/`null`.
+    pub fn new(name: &'static str, value: &'a JsValue) -> Result<Self, JsValue> {
+        if value.is_undefined() || value.is_null() {
+            return Ok(Self { name, value: None });
+        }
+        if !value.is_object() {
+            return Err(fail(name, "not-an-object", format!("{name} must be an object"), &[]));
+        }
+        Ok(Self { name, value: Some(value) })
+    }
+
+    /// The argument name of field `key`: `options.key`.
+    #[must_use]
+    pub fn field(&self, key: &str) -> String {
+        format!("{}.{key}", self.name)
+    }
+
+    /// Field `key` as it is (`undefined` when absent).
+    #[must_use]
+    pub fn get(&self, key: &str) -> JsValue {
+        self.value.map_or(JsValue::UNDEFINED, |o| {
+            js_sys::Reflect::get(o, &JsValue::from_str(key)).unwrap_or(JsValue::UNDEFINED)
+        })
+    }
+
+    /// Whether field `key` is present and `null` (for "none", as `ground: null`).
+    #[must_use]
+    pub fn is_null(&self, key: &str) -> bool {
+        self.get(key).is_null()
+    }
+
+    /// Field `key` as a finite number, if present.
+    ///
+    /// # Errors
+    /// `not-a-number` or `not-finite`, naming the field.
+    pub fn number(&self, key: &str) -> Result<Option<f64>, JsValue> {
+        let v = self.get(key);
+        if v.is_undefined() {
+            return Ok(None);
+        }
+        let name = self.field(key);
+        let x = v.as_f64().ok_or_else(|| fail(&name, "not-a-number", format!("{name} must be a number"), &[]))?;
+        number(&name, x).map(Some)
+    }
+
+    /// Field `key` as an `f32` (see [`Options::number`]).
+    ///
+    /// # Errors
+    /// As [`Options::number`].
+    pub fn f32(&self, key: &str) -> Result<Option<f32>, JsValue> {
+        Ok(self.number(key)?.map(|v| v as f32))
+    }
+
+    /// Field `key` as exactly `N` numbers (an array or a typed array), as `f32`, if present.
+    ///
+    /// # Errors
+    /// As [`numbers`], naming the field.
+    pub fn f32s<const N: usize>(&self, key: &str) -> Result<Option<[f32; N]>, JsValue> {
+        let v = self.get(key);
+        if v.is_undefined() {
+            return Ok(None);
+        }
+        let n = numbers(&self.field(key), &v, N)?;
+        Ok(Some(core::array::from_fn(|k| n[k] as f32)))
+    }
+
+    /// Field `key` as any number of numbers, if present.
+    ///
+    /// # Errors
+    /// As [`any_numbers`], naming the field.
+    pub fn list(&self, key: &str) -> Result<Option<Vec<f64>>, JsValue> {
+        let v = self.get(key);
+        if v.is_undefined() { Ok(None) } else { any_numbers(&self.field(key), &v).map(Some) }
+    }
+
+    /// Field `key` as a vector `[x, y, z]`, if present.
+    ///
+    /// # Errors
+    /// As [`vector`], naming the field.
+    pub fn vector(&self, key: &str) -> Result<Option<DVec3>, JsValue> {
+        let v = self.get(key);
+        if v.is_undefined() { Ok(None) } else { vector(&self.field(key), &v).map(Some) }
+    }
+}
+
+/// Sets `*field` to `v` when given (for options read over a base).
+pub fn set<T>(field: &mut T, v: Option<T>) {
+    if let Some(v) = v {
+        *field = v;
+    }
+}
+
+/// `snake_case` → `camelCase`, for anim-core's parameter names in an options object.
+#[must_use]
+pub fn camel(name: &str) -> String {
+    let mut out = String::with_capacity(name.len());
+    let mut up = false;
+    for c in name.chars() {
+        if c == '_' {
+            up = true;
+        } else if up {
+            out.extend(c.to_uppercase());
+            up = false;
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
+/// The one mapping of anim-core's errors to argument names: an [`AnimError::OutOfRange`] or
+/// [`AnimError::LengthMismatch`] about a name in `direct` is about the argument of that name; about any
+/// other name, it is about that field of `options` (camelCased); any other error is about `fallback`.
+pub fn core_error_in(options: &str, direct: &[&str], fallback: &str, e: AnimError) -> JsValue {
+    let name = match &e {
+        AnimError::OutOfRange { name, .. } | AnimError::LengthMismatch { name, .. } => Some(*name),
+        _ => None,
+    };
+    let arg = match name {
+        Some(n) if direct.contains(&n) => n.to_string(),
+        Some(n) => format!("{options}.{}", camel(n)),
+        None => fallback.to_string(),
+    };
+    core_error(&arg, e)
+}

@@ -366,9 +366,12 @@ pub struct BodyLayout {
     /// Floats per surface vertex (`setSurface`).
     #[wasm_bindgen(js_name = surfaceVertexFloats)]
     pub surface_vertex_floats: u32,
-    /// Floats per particle (`setParticles`).
+    /// Floats per particle (`setParticles`; what `ParticleSystem.instances()` and `Fluid.instances()` give).
     #[wasm_bindgen(js_name = particleFloats)]
     pub particle_floats: u32,
+    /// Floats per agent pose of `Flock.poses()` (x, y, z, then w, x, y, z).
+    #[wasm_bindgen(js_name = poseFloats)]
+    pub pose_floats: u32,
     /// Position x, y, z.
     pub position: u32,
     /// Scale.
@@ -400,6 +403,7 @@ pub fn body_layout() -> BodyLayout {
         line_vertex_floats: anim_render::LINE_VERTEX_FLOATS as u32,
         surface_vertex_floats: anim_render::SURFACE_VERTEX_FLOATS as u32,
         particle_floats: anim_render::PARTICLE_FLOATS as u32,
+        pose_floats: anim_render::POSE_FLOATS as u32,
         position: at(core::mem::offset_of!(Body, position)),
         scale: at(core::mem::offset_of!(Body, scale)),
         rotation: at(core::mem::offset_of!(Body, rotation)),

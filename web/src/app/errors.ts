@@ -105,7 +105,10 @@ const TEXTS: Record<string, { pl: Text; en: Text }> = {
   'zero-vector': { pl: (a) => `${a}: wektor ma długość zero, więc nie wyznacza kierunku`, en: (a) => `${a}: the vector has zero length, so it has no direction` },
   'zero-quaternion': { pl: (a) => `${a}: kwaternion zerowy nie ma odwrotności ani kierunku`, en: (a) => `${a}: the zero quaternion has no inverse and no direction` },
   'parallel-vectors': { pl: (a) => `${a}: kierunki są równoległe, więc nie wyznaczają płaszczyzny`, en: (a) => `${a}: the directions are parallel, so they fix no plane` },
-  diverged: { pl: (a, p) => `${a}: ruch przestał być skończony w kroku ${n(p.step)}; zmniejsz krok czasowy`, en: (a, p) => `${a}: the motion stopped being finite at step ${n(p.step)}; make the time step smaller` },
+  diverged: {
+    pl: (a, p) => `${a}: ${p.method === undefined ? 'ruch' : `metoda ${String(p.method)}`} — rozbieżność w kroku ${n(p.step)} (stan przestałby być skończony); zmniejsz krok czasowy`,
+    en: (a, p) => `${a}: ${p.method === undefined ? 'the motion' : `the method ${String(p.method)}`} diverged at step ${n(p.step)} (the state would stop being finite); make the time step smaller`,
+  },
   overflow: { pl: (a) => `${a}: obliczenie wykracza poza zakres liczb (około ±1,8e308); podaj mniejsze wartości`, en: (a) => `${a}: the computation passes the range of numbers (about ±1.8e308); give smaller values` },
   'not-finite': { pl: (a) => `${a} musi być liczbą skończoną`, en: (a) => `${a} must be a finite number` },
   'not-a-number': { pl: (a) => `${a} musi być liczbą`, en: (a) => `${a} must be a number` },

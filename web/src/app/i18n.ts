@@ -149,3 +149,11 @@ export function browserLang(languages: readonly string[]): Lang {
 
 /** The page's own tables, for the tests (strings.test.ts). */
 export const PAGE_TABLES = { pl, en } as const;
+
+/**
+ * `text` with each `{name}` replaced by `values[name]`; a name without a value is left as written (`{name}`),
+ * so that a missing value shows in the page rather than vanishing.
+ */
+export function fill(text: string, values: Readonly<Record<string, string>>): string {
+  return text.replace(/\{(\w+)\}/g, (whole, k: string) => values[k] ?? whole);
+}

@@ -174,7 +174,9 @@ describe('Skeleton against three.js Object3D', () => {
     expect(thrown(() => s.solveIk('newton' as never, 4, [0, 1, 0], {})).argument).toBe('method');
     expect(thrown(() => s.solveIk('ccd', 9, [0, 1, 0], {})).argument).toBe('effector');
     expect(thrown(() => s.solveIk('ccd', 0, [0, 1, 0], {})).argument).toBe('effector');
-    expect(thrown(() => s.solveIk('ccd', [4, 3], [0, 1, 0, 1, 0, 0], {})).argument).toBe('effector');
+    // Every method takes up to four effectors (CCD and FABRIK each chain in turn); a fifth is refused.
+    expect(s.solveIk('ccd', [4, 3], [0, 1, 0, 1, 0, 0], { maxIterations: 5 }).iterations).toBeGreaterThan(0);
+    expect(thrown(() => s.solveIk('fabrik', [4, 3, 2, 1, 4], Array(15).fill(0.5), {})).argument).toBe('effector');
     expect(thrown(() => s.solveIk('ccd', 4, [0, 1], {})).argument).toBe('target');
     expect(thrown(() => s.solveIk('dls', 4, [0, 1, 0], { damping: -1 })).argument).toBe('options.damping');
     expect(thrown(() => s.solveIk('dls', 4, [0, 1, 0], { tolerance: 'x' as never })).argument).toBe('options.tolerance');

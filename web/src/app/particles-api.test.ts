@@ -11,6 +11,7 @@ import { beforeAll, expect, test } from 'vitest';
 import { named, thrown } from './api.testkit';
 import init, * as m from '../wasm/bodies/anim_bodies.js';
 import { SEED, reachedAtLeast, runs } from './fuzz.testkit';
+import { BODY_LAYOUT } from '../gpu/scene';
 
 
 beforeAll(async () => {
@@ -26,7 +27,7 @@ test('an emitter fills at its rate; its instances follow the live count', () => 
   expect(p.count).toBe(1200);
   expect(p.time).toBeCloseTo(1, 6);
   const inst = p.instances();
-  expect(inst.length).toBe(8 * p.count);
+  expect(inst.length).toBe(BODY_LAYOUT.particleFloats * p.count);
   for (let i = 0; i < p.count; i++) {
     expect(inst[8 * i + 1]!).toBeGreaterThanOrEqual(0); // above the ground
     expect(inst[8 * i + 3]!).toBeGreaterThan(0); // a diameter
@@ -79,8 +80,11 @@ test('the flock keeps its speeds; its poses are unit quaternions along the veloc
   const fl = new m.Flock(200, 4, { speed: [0.5, 1.5] });
   fl.step(300);
   const poses = fl.poses();
+  // The pose record is anim-core's `layout::Pose`, as the page reads it.
+  const P = BODY_LAYOUT.poseFloats;
+  expect(poses.length).toBe(P * fl.count);
   for (let i = 0; i < fl.count; i++) {
-    const [w, x, y, z] = Array.from(poses.subarray(7 * i + 3, 7 * i + 7));
+    const [w, x, y, z] = Array.from(poses.subarray(P * i + 3, P * i + 7));
     expect(Math.hypot(w!, x!, y!, z!)).toBeCloseTo(1, 5);
     const v = fl.velocity(i);
     const speed = Math.hypot(v[0]!, v[1]!, v[2]!);

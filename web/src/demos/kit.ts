@@ -7,7 +7,7 @@ import { button, slider, type Slider } from '../ui/controls';
 import { h, replaceChildren } from '../ui/dom';
 import type { DemoContext } from './types';
 
-export const DEG = Math.PI / 180;
+export { DEG } from '../app/units';
 
 /** Numbers as the page's language writes them (decimal comma in Polish): see ui/numbers.ts. */
 export { fmt, fmtList } from '../ui/numbers';

@@ -1,13 +1,30 @@
 // The demos call the math API for every formula (ARCHITECTURE.md, "One place for the mathematics"): no
-// trigonometry, square roots or norms of their own. Drawing code that only maps numbers to pixels may
-// use them on a line marked `// pixels only`.
+// trigonometry, square roots, powers, logarithms or arithmetic on π of their own. Drawing code that only
+// maps numbers to pixels may use them on a line marked `// pixels only`; a named constant may be made of
+// π once (`export const DEG = Math.PI / 180`).
 
 import { readFileSync, readdirSync } from 'node:fs';
 import { join } from 'node:path';
 import { expect, test } from 'vitest';
 
 const DEMOS = new URL('.', import.meta.url).pathname;
-const FORBIDDEN = /\bMath\.(sin|cos|tan|asin|acos|atan|atan2|hypot|sqrt|cbrt|exp|expm1|log|log1p|pow)\b/;
+const FORBIDDEN = [
+  /\bMath\.(sin|cos|tan|asin|acos|atan|atan2|sinh|cosh|tanh|hypot|sqrt|cbrt|exp|expm1|log|log1p|log10|log2|pow)\b/,
+  // `x ** y`: a power (a square is a formula too).
+  /\*\*/,
+  // Arithmetic on π: `2 * Math.PI`, `Math.PI / 2`, `x - Math.PI`.
+  /[-+*/%]\s*Math\.PI\b|\bMath\.PI\s*[-+*/%]/,
+];
+/** A named constant of π, defined once: `export const DEG = Math.PI / 180;`. */
+const CONSTANT = /^\s*(export\s+)?const\s+[A-Z][A-Z0-9_]*\s*=\s*[^;]*Math\.PI[^;]*;\s*(\/\/.*)?$/;
+
+/** A line of a comment (`//`, `/**`, ` * …`): prose, not code. */
+const COMMENT = /^\s*(\/\/|\/\*|\*)/;
+
+function forbidden(line: string): boolean {
+  if (COMMENT.test(line) || CONSTANT.test(line) || line.includes('// pixels only')) return false;
+  return FORBIDDEN.some((r) => r.test(line));
+}
 
 function sources(dir: string): string[] {
   return readdirSync(dir, { withFileTypes: true }).flatMap((e) => {
@@ -24,13 +41,21 @@ test('no demo computes a formula of its own', () => {
     readFileSync(f, 'utf8')
       .split('\n')
       .map((line, i) => ({ line, at: `${f.slice(DEMOS.length)}:${i + 1}` }))
-      .filter(({ line }) => FORBIDDEN.test(line) && !line.includes('// pixels only'))
+      .filter(({ line }) => forbidden(line))
       .map(({ line, at }) => `${at}: ${line.trim()}`),
   );
   expect(found).toEqual([]);
 });
 
 test('the rule catches a formula', () => {
-  expect(FORBIDDEN.test('const phi = 2 * Math.atan2(a, b);')).toBe(true);
-  expect(FORBIDDEN.test('const n = Math.round(x);')).toBe(false);
+  expect(forbidden('const phi = 2 * Math.atan2(a, b);')).toBe(true);
+  expect(forbidden('const d = (x - y) ** 2;')).toBe(true);
+  expect(forbidden('const e = Math.log10(Math.abs(x));')).toBe(true);
+  expect(forbidden('const turn = angle - Math.PI / 2;')).toBe(true);
+  expect(forbidden('const a = (s.tilt * Math.PI) / 180;')).toBe(true);
+  expect(forbidden('const n = Math.round(x);')).toBe(false);
+  expect(forbidden('export const DEG = Math.PI / 180;')).toBe(false);
+  expect(forbidden('const x = Math.sqrt(a); // pixels only')).toBe(false);
+  expect(forbidden('let x = Math.PI;')).toBe(false);
+  expect(forbidden(' * The cloth: 16 × 16 points, 5³ … (a ** b in prose)')).toBe(false);
 });

@@ -4,7 +4,7 @@
 import { readFileSync } from 'node:fs';
 import { beforeAll, expect, test } from 'vitest';
 import init, * as render from '../wasm/webgpu/anim_render_webgpu.js';
-import { BODY_LAYOUT, Colors, Kind, SceneBuilder } from './scene';
+import { BODY_LAYOUT, Colors, Kind, SceneBuilder, poseBodies } from './scene';
 
 beforeAll(async () => {
   await init({ module_or_path: readFileSync(new URL('../wasm/webgpu/anim_render_webgpu_bg.wasm', import.meta.url)) });
@@ -12,7 +12,7 @@ beforeAll(async () => {
 
 test('the record layout is the renderer\'s', () => {
   const l = render.bodyLayout();
-  const fields = ['floats', 'lineVertexFloats', 'surfaceVertexFloats', 'particleFloats', 'position', 'scale', 'rotation', 'tint', 'tintAmount', 'kind', 'opacity', 'axes', 'up'] as const;
+  const fields = ['floats', 'lineVertexFloats', 'surfaceVertexFloats', 'particleFloats', 'poseFloats', 'position', 'scale', 'rotation', 'tint', 'tintAmount', 'kind', 'opacity', 'axes', 'up'] as const;
   expect(Object.fromEntries(fields.map((f) => [f, l[f]]))).toEqual(BODY_LAYOUT);
   l.free();
 });
@@ -44,4 +44,15 @@ test('SceneBuilder writes each field where the renderer reads it', () => {
   expect(Array.from(bodies.subarray(L.rotation, L.rotation + 4))).toEqual([5, 6, 7, 8]);
   expect(Array.from(bodies.subarray(L.tint, L.tint + 3))).toEqual([9, 10, 11]);
   expect([bodies[L.tintAmount], bodies[L.kind], bodies[L.opacity], bodies[L.axes], bodies[L.up]]).toEqual([0.5, Kind.ring, 0.25, 14, 15]);
+});
+
+test('a pose becomes the body SceneBuilder makes of the same position, rotation, kind and scale', () => {
+  const poses = new Float32Array([1, 2, 3, 0.5, 0.5, 0.5, 0.5, -1, 0, 4, 1, 0, 0, 0]);
+  const out = new Float32Array(2 * BODY_LAYOUT.floats).fill(99);
+  expect(poseBodies(out, 0, poses, 'airplane', 0.25)).toBe(2);
+  const want = new SceneBuilder()
+    .body({ kind: 'airplane', position: [1, 2, 3], scale: 0.25, rotation: [0.5, 0.5, 0.5, 0.5] })
+    .body({ kind: 'airplane', position: [-1, 0, 4], scale: 0.25, rotation: [1, 0, 0, 0] })
+    .build().bodies;
+  expect(Array.from(out)).toEqual(Array.from(want));
 });

@@ -1,11 +1,13 @@
 // The scene a demo hands to View3D, in the renderer's record: anim-render's `Body` (crates/anim-render/src/
-// body.rs) is the one definition. The page needs the layout before any wasm has loaded (a page without a
-// GPU builds scenes too), so it is written here once more, and scene.test.ts checks it against the render
-// module's own `bodyLayout()`, `BodyKind` and `axisColors()`: a change on either side fails the test.
+// body.rs) is the one definition, and anim-core's `layout` the one of the particle, surface-vertex and pose
+// records. The page needs the layout before any wasm has loaded (a page without a GPU builds scenes too),
+// so it is written here once more, and scene.test.ts checks it against the render module's own
+// `bodyLayout()`, `BodyKind` and `axisColors()` (and the bodies module's records): a change on either side
+// fails the test.
 
 /** Offsets (in floats) of a body record's fields, and the record sizes. */
 export const BODY_LAYOUT = {
-  floats: 16, lineVertexFloats: 6, surfaceVertexFloats: 9, particleFloats: 8,
+  floats: 16, lineVertexFloats: 6, surfaceVertexFloats: 9, particleFloats: 8, poseFloats: 7,
   position: 0, scale: 3, rotation: 4, tint: 8, tintAmount: 11, kind: 12, opacity: 13, axes: 14, up: 15,
 } as const;
 
@@ -48,6 +50,27 @@ export const Colors = {
   white: [0.85, 0.85, 0.85],
   grey: [0.35, 0.38, 0.45],
 } satisfies Record<string, Rgb>;
+
+/**
+ * Writes one body per pose of `poses` (records of `BODY_LAYOUT.poseFloats`: position, then the orientation
+ * w, x, y, z, as `Flock.poses()` gives them) into `out` from float `at`, all of `kind` and `scale`; the
+ * other fields as `SceneBuilder.body` leaves them. `out` must hold them. Returns the bodies written.
+ */
+export function poseBodies(out: Float32Array, at: number, poses: ArrayLike<number>, kind: KindName, scale: number): number {
+  const L = BODY_LAYOUT;
+  const n = Math.floor(poses.length / L.poseFloats);
+  out.fill(0, at, at + n * L.floats);
+  for (let i = 0; i < n; i++) {
+    const r = at + i * L.floats;
+    const p = i * L.poseFloats;
+    for (let k = 0; k < 3; k++) out[r + L.position + k] = poses[p + k]!;
+    out[r + L.scale] = scale;
+    for (let k = 0; k < 4; k++) out[r + L.rotation + k] = poses[p + 3 + k]!;
+    out[r + L.kind] = Kind[kind];
+    out[r + L.opacity] = 1;
+  }
+  return n;
+}
 
 /** Collects bodies and lines for one frame. */
 export class SceneBuilder {

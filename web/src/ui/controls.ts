@@ -62,3 +62,35 @@ export function button(label: string, onClick: () => void, attrs: Record<string,
   b.addEventListener('click', onClick);
   return b;
 }
+
+export interface Select<T extends string> {
+  /** The labelled row (`label` + the select), to place in a fieldset. */
+  element: HTMLElement;
+  /** The select itself. */
+  input: HTMLSelectElement;
+  /** Shows `v` without firing `onChange`. */
+  set(v: T): void;
+}
+
+/** A labelled select of `options` (value, shown text); `onChange` gets the chosen value. */
+export function select<T extends string>(opts: {
+  name: string;
+  label: string;
+  value: T;
+  options: readonly (readonly [T, string])[];
+  onChange: (v: T) => void;
+}): Select<T> {
+  const input = h(
+    'select',
+    { name: opts.name, 'aria-label': opts.label },
+    ...opts.options.map(([v, text]) => h('option', { value: v, selected: v === opts.value }, text)),
+  );
+  input.addEventListener('change', () => opts.onChange(input.value as T));
+  return {
+    element: h('label', { class: 'row' }, opts.label, ' ', input),
+    input,
+    set(v: T) {
+      input.value = v;
+    },
+  };
+}

@@ -341,6 +341,19 @@ impl SpringSystem {
         }
     }
 
+    /// The index of the point nearest `p` (the first of equals), for picking a point to drag.
+    #[must_use]
+    pub fn nearest(&self, p: DVec3) -> usize {
+        let mut best = (0, f64::INFINITY);
+        for (i, x) in self.x.iter().enumerate() {
+            let d = x.distance_squared(p);
+            if d < best.1 {
+                best = (i, d);
+            }
+        }
+        best.0
+    }
+
     /// The mass of each point (kg).
     #[must_use]
     pub fn point_mass(&self) -> f64 {

@@ -306,6 +306,15 @@ impl Fluid {
         &self.density
     }
 
+    /// The mean of [`Self::densities`] (0 before the first step), to compare with the rest density.
+    #[must_use]
+    pub fn mean_density(&self) -> f64 {
+        if self.density.is_empty() {
+            return 0.0;
+        }
+        self.density.iter().map(|&d| f64::from(d)).sum::<f64>() / self.density.len() as f64
+    }
+
     /// `Σ ½|v|²` (per unit mass) and `Σ g y`: kinetic and potential energy per unit mass (J/kg).
     #[must_use]
     pub fn energy(&self) -> (f64, f64) {

@@ -229,6 +229,7 @@ common::tests! {
             let w = tau[0] * (run.angles[2 * k] - q0[0]) + tau[1] * (run.angles[2 * k + 1] - q0[1]);
             assert_eq!(run.work[k], w);
             let change = run.energy[k] - run.energy[0];
+            assert_eq!(run.energy_change[k], change);
             // RK4 at 1 ms: 1e-8 J of drift over 3 s (measured) on energies of ~10 J.
             assert!((change - run.work[k]).abs() < 1e-6, "t = {} s: ΔE {change} vs W {}", k as f64 * 1e-3, run.work[k]);
         }

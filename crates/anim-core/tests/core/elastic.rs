@@ -229,4 +229,14 @@ common::tests! {
         assert_eq!(m.stiffness, [300.0, 150.0, 30.0]);
         assert_eq!(Material { stiffness: Material::default().stiffness, ..m }, Material::default());
     }
+
+    fn nearest_is_the_point_at_the_least_distance_and_the_first_of_equals() {
+        let s = SpringSystem::cloth(4, 1.0, 0.5, 1.0, Material::default(), Integrator::Verlet).unwrap();
+        for (i, p) in s.positions().iter().enumerate() {
+            assert_eq!(s.nearest(*p + DVec3::new(1e-3, 0.0, 0.0)), i);
+        }
+        let far = DVec3::new(100.0, 0.0, 0.0);
+        let by_hand = (0..s.len()).min_by(|&a, &b| s.positions()[a].distance(far).total_cmp(&s.positions()[b].distance(far))).unwrap();
+        assert_eq!(s.nearest(far), by_hand);
+    }
 }

@@ -450,6 +450,8 @@ common::tests! {
         g.step();
         g.step();
         assert_eq!(f.particle(7), g.particle(7));
+        let mean = f.densities().iter().map(|&d| f64::from(d)).sum::<f64>() / 36.0;
+        assert!((f.mean_density() - mean).abs() < 1e-12 && mean > 0.0);
         assert_eq!(f.advance(30.0).unwrap(), MAX_STEPS_PER_ADVANCE);
         let mut flock = Flock::new(20, FlockParams::default(), 1.0 / 60.0, 3).unwrap();
         assert_eq!(flock.advance(0.01).unwrap(), 0);

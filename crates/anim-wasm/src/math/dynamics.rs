@@ -2,12 +2,9 @@
 //! `dynamics`).
 
 use crate::args::{self, NumberArray};
+use anim_core::AnimError;
 use anim_core::dynamics::{self, Link, PlanarChain};
-use anim_core::{AnimError, ErrorParam};
 use wasm_bindgen::prelude::*;
-
-/// The most steps one `simulate` or `easedMotion` call takes.
-const MAX_STEPS: f64 = 100_000.0;
 
 fn name_of(e: &AnimError, fallback: &'static str) -> &'static str {
     match e {
@@ -104,9 +101,15 @@ impl PlanarArm {
     }
 
     /// `steps` RK4 steps of `dt` seconds from angles `q0` and velocities `qd0` under constant torques
-    /// `tau`: `{ angles, velocities, energy }`, the first two `n` numbers per time (`steps + 1` times, the
-    /// start included), `energy` `T + V` per time.
-    #[wasm_bindgen(unchecked_return_type = "{ angles: Float64Array; velocities: Float64Array; energy: Float64Array }")]
+    /// `tau` (anim-core's `PlanarChain::simulate`): `{ angles, velocities, energy, energyChange, work }`, the
+    /// first two `n` numbers per time (`steps + 1` times, the start included), `energy` `T + V` per time,
+    /// `energyChange` `E − E(0)` and `work` the
+    /// torques' work since the start, `Σ τᵢ (θᵢ − θᵢ(0))` (equal to `energy[k] − energy[0]` with no
+    /// friction). A run that leaves the finite numbers is refused with code `diverged` (method `rk4`, the
+    /// step).
+    #[wasm_bindgen(
+        unchecked_return_type = "{ angles: Float64Array; velocities: Float64Array; energy: Float64Array; energyChange: Float64Array; work: Float64Array }"
+    )]
     pub fn simulate(
         &self,
         q0: NumberArray,
@@ -116,35 +119,25 @@ impl PlanarArm {
         steps: f64,
     ) -> Result<js_sys::Object, JsValue> {
         let n = self.inner.len();
-        let (mut q, mut qd, tau) =
+        let (q0, qd0, tau) =
             (args::numbers("q0", &q0, n)?, args::numbers("qd0", &qd0, n)?, args::numbers("tau", &tau, n)?);
         let dt = args::number("dt", dt)?;
-        let steps = args::whole("steps", steps, 1.0, MAX_STEPS)?;
-        let mut angles = Vec::with_capacity((steps + 1) * n);
-        let mut velocities = Vec::with_capacity((steps + 1) * n);
-        let mut energy = Vec::with_capacity(steps + 1);
-        for k in 0..=steps {
-            angles.extend_from_slice(&q);
-            velocities.extend_from_slice(&qd);
-            let (t, v) = self.inner.energy(&q, &qd).map_err(|e| err(e, "q0"))?;
-            energy.push(t + v);
-            if k < steps {
-                self.inner.step(&mut q, &mut qd, dt, |_| tau.clone()).map_err(|e| err(e, "dt"))?;
-                if !q.iter().chain(&qd).all(|x| x.is_finite() && x.abs() < 1e12) {
-                    return Err(args::fail(
-                        "dt",
-                        "diverged",
-                        format!("the motion left finite numbers at step {k}: make dt smaller"),
-                        &[("step", ErrorParam::Count(k))],
-                    ));
-                }
-            }
-        }
+        let steps = args::whole("steps", steps, 1.0, dynamics::MAX_RUN_STEPS as f64)?;
+        let run = self.inner.simulate(&q0, &qd0, &tau, dt, steps).map_err(|e| err(e, "dt"))?;
         let o = js_sys::Object::new();
-        set(&o, "angles", f64s(&angles));
-        set(&o, "velocities", f64s(&velocities));
-        set(&o, "energy", f64s(&energy));
+        set(&o, "angles", f64s(&run.angles));
+        set(&o, "velocities", f64s(&run.velocities));
+        set(&o, "energy", f64s(&run.energy));
+        set(&o, "energyChange", f64s(&run.energy_change));
+        set(&o, "work", f64s(&run.work));
         Ok(o)
+    }
+
+    /// Each link's angle from the +x axis, `φᵢ = q₁ + … + qᵢ` (what a drawing turns each rod by).
+    #[wasm_bindgen(js_name = linkAngles)]
+    pub fn link_angles(&self, q: NumberArray) -> Result<Vec<f64>, JsValue> {
+        let q = args::numbers("q", &q, self.inner.len())?;
+        self.inner.link_angles(&q).map_err(|e| err(e, "q"))
     }
 
     /// Slide 4's ease-in from rest at `from` to rest at `to` (angles per joint) over `duration` seconds,
@@ -167,7 +160,7 @@ impl PlanarArm {
         let n = self.inner.len();
         let (from, to) = (args::numbers("from", &from, n)?, args::numbers("to", &to, n)?);
         let duration = args::number("duration", duration)?;
-        let samples = args::whole("samples", samples, 1.0, MAX_STEPS)?;
+        let samples = args::whole("samples", samples, 1.0, dynamics::MAX_RUN_STEPS as f64)?;
         let scale = args::in_range("modelScale", model_scale.unwrap_or(1.0), 0.1, 10.0)?;
         let links: Vec<Link> = self
             .inner

@@ -1,6 +1,5 @@
 //! `MassSpring`: a cloth or a jelly cube of point masses and springs (anim-core's `elastic`).
 
-use crate::args::option;
 use crate::args::{self, NumberArray};
 use anim_core::AnimError;
 use anim_core::elastic::{self, Integrator, Material, SpringSystem, Stepped};
@@ -18,46 +17,33 @@ fn integrator(name: &str) -> Integrator {
     }
 }
 
+/// The arguments (not material options) anim-core's elastic errors may name.
+const DIRECT: [&str; 9] = ["positions", "mass", "springs", "n", "size", "i", "at", "dt", "steps"];
+
 fn err(e: AnimError) -> JsValue {
-    let name: &str = match &e {
-        AnimError::OutOfRange { name, .. } => name,
-        _ => "options",
-    };
-    let name = match name {
-        "stiffness" | "damping" | "drag" | "gravity" | "ground" => format!("options.{name}"),
-        other => other.to_string(),
-    };
-    args::core_error(&name, e)
+    args::core_error_in("options", &DIRECT, "options", e)
 }
 
 /// `options` over `base`: `{ stiffness: number | [structural, shear, bend], damping, drag, gravity, ground }`
-/// (`ground: null` for none).
+/// (`ground: null` for none; one stiffness number `k` is anim-core's `Material::with_stiffness(k)`).
 fn material(options: &JsValue, base: Material) -> Result<Material, JsValue> {
+    let o = args::Options::new("options", options)?;
     let mut m = base;
-    if options.is_object() {
-        let stiffness = js_sys::Reflect::get(options, &JsValue::from_str("stiffness")).unwrap_or(JsValue::UNDEFINED);
-        if let Some(k) = stiffness.as_f64() {
-            m.stiffness = [k, 0.5 * k, 0.1 * k];
-        } else if !stiffness.is_undefined() {
-            let k = args::numbers("options.stiffness", &stiffness, 3)?;
-            m.stiffness = [k[0], k[1], k[2]];
-        }
-        let ground = js_sys::Reflect::get(options, &JsValue::from_str("ground")).unwrap_or(JsValue::UNDEFINED);
-        if ground.is_null() {
-            m.ground = None;
-        } else if let Some(g) = option(options, "ground")? {
-            m.ground = Some(g);
-        }
+    let stiffness = o.get("stiffness");
+    if stiffness.as_f64().is_some() {
+        m.stiffness = Material::with_stiffness(o.number("stiffness")?.unwrap_or_default()).stiffness;
+    } else if !stiffness.is_undefined() {
+        let k = args::numbers(&o.field("stiffness"), &stiffness, 3)?;
+        m.stiffness = [k[0], k[1], k[2]];
     }
-    if let Some(v) = option(options, "damping")? {
-        m.damping = v;
+    if o.is_null("ground") {
+        m.ground = None;
+    } else if let Some(g) = o.number("ground")? {
+        m.ground = Some(g);
     }
-    if let Some(v) = option(options, "drag")? {
-        m.drag = v;
-    }
-    if let Some(v) = option(options, "gravity")? {
-        m.gravity = v;
-    }
+    args::set(&mut m.damping, o.number("damping")?);
+    args::set(&mut m.drag, o.number("drag")?);
+    args::set(&mut m.gravity, o.number("gravity")?);
     Ok(m)
 }
 
@@ -164,6 +150,11 @@ impl MassSpring {
             }
         }
         Ok(steps as u32)
+    }
+
+    /// The index of the point nearest `p` (`[x, y, z]`): the point a pointer picks to drag.
+    pub fn nearest(&self, p: NumberArray) -> Result<u32, JsValue> {
+        Ok(self.inner.nearest(args::vector("p", &p)?) as u32)
     }
 
     /// Holds point `i` at `at` (`[x, y, z]`: a dragged point), or lets it go (`null`).

@@ -223,7 +223,31 @@ impl RigidBody {
     /// precession); `undefined` on the separatrix, for a spin that does not precess, or at rest.
     #[wasm_bindgen(js_name = torqueFreePeriod)]
     pub fn torque_free_period(&self) -> Option<f64> {
-        let rot = self.inner.kinetic_energy() - 0.5 * self.inner.mass() * self.inner.velocity().length_squared();
-        rigid::torque_free_period(self.inner.inertia(), rot, self.inner.angular_momentum().length_squared())
+        self.inner.torque_free_period()
+    }
+
+    /// The kinetic energy plus the potential `m g y` of gravity `g` (m/s² along −y; default 0: none).
+    #[wasm_bindgen(js_name = totalEnergy)]
+    pub fn total_energy(&self, gravity: Option<f64>) -> Result<f64, JsValue> {
+        Ok(self.inner.total_energy(args::number("gravity", gravity.unwrap_or(0.0))?))
+    }
+}
+
+/// The closed-form checks of a run, as static functions of `RigidBody`.
+#[wasm_bindgen]
+impl RigidBody {
+    /// The times at which `values` (sampled at `times`) changes sign — the flips of a body-frame ω component —
+    /// skipping samples of exactly 0 (anim-core's `rigid::sign_changes`).
+    #[wasm_bindgen(js_name = signChanges)]
+    pub fn sign_changes(times: NumberArray, values: NumberArray) -> Result<Vec<f64>, JsValue> {
+        let t = args::any_numbers("times", &times)?;
+        let v = args::numbers("values", &values, t.len())?;
+        rigid::sign_changes(&t, &v).map_err(|e| args::core_error("values", e))
+    }
+
+    /// The mean interval between successive `times`, or `undefined` for fewer than two.
+    #[wasm_bindgen(js_name = meanInterval)]
+    pub fn mean_interval(times: NumberArray) -> Result<Option<f64>, JsValue> {
+        Ok(rigid::mean_interval(&args::any_numbers("times", &times)?))
     }
 }

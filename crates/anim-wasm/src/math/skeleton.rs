@@ -118,15 +118,9 @@ impl Skeleton {
     ) -> Result<(), JsValue> {
         let i = index("i", &i, self.inner.joint_count())?;
         let kind = args::choice("kind", &kind, &["free", "hinge", "ball"])?;
-        let axis = || -> Result<DVec3, JsValue> {
-            let v = if options.is_object() {
-                js_sys::Reflect::get(&options, &JsValue::from_str("axis")).unwrap_or(JsValue::UNDEFINED)
-            } else {
-                JsValue::UNDEFINED
-            };
-            args::vector("options.axis", &v)
-        };
-        let num = |k: &str, default: f64| args::option(&options, k).map(|v| v.unwrap_or(default));
+        let o = args::Options::new("options", &options)?;
+        let axis = || args::vector(&o.field("axis"), &o.get("axis"));
+        let num = |k: &str, default: f64| o.number(k).map(|v| v.unwrap_or(default));
         let pi = std::f64::consts::PI;
         let limit = match kind {
             "free" => JointLimit::Free,
@@ -162,8 +156,8 @@ impl Skeleton {
     }
 
     /// Solves inverse kinematics in place: `method` `"ccd"`, `"fabrik"`, `"jacobian-transpose"` or `"dls"`;
-    /// `effector` a joint index (or, for the Jacobian methods, an array of up to 4); `target` 3 numbers
-    /// per effector; `options` `{ maxIterations = 100, tolerance = 1e-4, damping = 0.1 }`. Returns
+    /// `effector` a joint index, or an array of up to 4 (the Jacobian methods solve them as one system, CCD
+    /// and FABRIK each chain in turn within every iteration); `target` 3 numbers per effector; `options` `{ maxIterations = 100, tolerance = 1e-4, damping = 0.1 }`. Returns
     /// `{ iterations, error, reached, reachable, history }`: `error` the largest effector–target distance,
     /// `reachable` whether the targets lie within the chains' reach by bone lengths alone, `history` the
     /// error before and after each iteration (`Float64Array`).
@@ -193,25 +187,19 @@ impl Skeleton {
         let goals: Vec<IkGoal> =
             effectors.iter().zip(vec3s(&t)).map(|(&e, target)| IkGoal { effector: e, target }).collect();
         let d = IkOptions::default();
-        let iterations = args::option(&options, "maxIterations")?.map_or(Ok(d.max_iterations as f64), |v| {
-            args::in_range("options.maxIterations", v, 0.0, ik::MAX_ITERATIONS as f64)
+        let o = args::Options::new("options", &options)?;
+        let iterations = o.number("maxIterations")?.map_or(Ok(d.max_iterations as f64), |v| {
+            args::in_range(&o.field("maxIterations"), v, 0.0, ik::MAX_ITERATIONS as f64)
         })?;
         let opts = IkOptions {
             max_iterations: iterations as usize,
-            tolerance: args::option(&options, "tolerance")?.unwrap_or(d.tolerance),
-            damping: args::option(&options, "damping")?.unwrap_or(d.damping),
+            tolerance: o.number("tolerance")?.unwrap_or(d.tolerance),
+            damping: o.number("damping")?.unwrap_or(d.damping),
         };
-        let report = ik::solve(&mut self.inner, method, &goals, &opts).map_err(|e| {
-            let arg = match &e {
-                anim_core::AnimError::OutOfRange { name, .. } => match *name {
-                    "goals" => "effector",
-                    "tolerance" => "options.tolerance",
-                    "damping" => "options.damping",
-                    other => other,
-                },
-                _ => "effector",
-            };
-            args::core_error(arg, e)
+        let report = ik::solve(&mut self.inner, method, &goals, &opts).map_err(|e| match e {
+            // The goals are the effectors (and their targets) given.
+            anim_core::AnimError::OutOfRange { name: "goals", .. } => args::core_error("effector", e),
+            e => args::core_error_in("options", &["effector", "target"], "effector", e),
         })?;
         self.inner.forward_into(&mut self.pose);
         let o = js_sys::Object::new();

@@ -7,12 +7,12 @@
 import { t as tr } from '../../app/i18n';
 import { loadBodies, withBodies } from '../../app/runtime';
 import { Colors, SceneBuilder } from '../../gpu/scene';
-import { button, slider, type Slider } from '../../ui/controls';
+import { button, select, slider, type Slider } from '../../ui/controls';
 import { h } from '../../ui/dom';
 import { formula, math } from '../../ui/mathml';
 import { fmtExp, fmtList } from '../../ui/numbers';
 import { Plot } from '../../ui/plot';
-import { begin, fieldset, fmt, layout, player, plotCanvas, readout, view3d } from '../kit';
+import { DEG, begin, fieldset, fmt, layout, player, plotCanvas, readout, view3d } from '../kit';
 import type { DemoContext } from '../types';
 import { LENGTHS, arm, run, sampleAt, series, type Run } from './model';
 import { readState, writeState, type Mode } from './state';
@@ -26,7 +26,6 @@ bodies.catch(() => undefined);
 /** Where the arm hangs from: above the grid by more than the arm's reach. */
 const BASE = [0, 0.4, 0] as const;
 const JOINT_COLORS = ['#4a90d9', '#e39a2d'] as const;
-const DEG = Math.PI / 180;
 
 export async function mount(ctx: DemoContext): Promise<void> {
   const L = (k: Parameters<typeof tr>[1]) => tr(ctx.page.lang, k);
@@ -55,11 +54,10 @@ export async function mount(ctx: DemoContext): Promise<void> {
     const scene = new SceneBuilder();
     const q = result.angles.subarray(n * k, n * k + n);
     const pts = points(q);
-    let phi = 0;
+    const phi = drawer.linkAngles(Array.from(q));
     for (let i = 0; i < n; i++) {
-      phi += q[i]!;
-      // A bone points along its +y: turned about z from +y to the rod's direction φ.
-      scene.body({ kind: 'bone', position: pts[i]!, scale: LENGTHS[i]!, rotation: m.quatFromAxisAngle([0, 0, 1], phi - Math.PI / 2), tint: [0.62, 0.66, 0.74] });
+      // A bone points along its +y: turned about z from +y to the rod's direction φ (a quarter turn less).
+      scene.body({ kind: 'bone', position: pts[i]!, scale: LENGTHS[i]!, rotation: m.quatFromAxisAngle([0, 0, 1], phi[i]! - 90 * DEG), tint: [0.62, 0.66, 0.74] });
       scene.point(pts[i]!, Colors.yellow, 0.06);
     }
     scene.point(pts[n]!, Colors.orange, 0.05);
@@ -141,17 +139,19 @@ export async function mount(ctx: DemoContext): Promise<void> {
     show();
   }
 
-  const select = <T extends string>(name: string, label: string, options: readonly T[], value: T, set: (v: T) => void) => {
-    const el = h('select', { name, 'aria-label': label }, ...options.map((o) => h('option', { value: o, selected: o === value }, s(o as Parameters<typeof s>[0]))));
-    el.addEventListener('change', () => { set(el.value as T); rerun(); });
-    return h('label', { class: 'row' }, label, ' ', el);
-  };
-  const modeSel = select<Mode>('mode', s('mode'), ['forward', 'inverse'], state.mode, (v) => { state.mode = v; state.time = 0; timeSlider.set(0); });
-  const linksSel = select<'pendulum' | 'arm'>('links', s('links'), ['pendulum', 'arm'], state.links === 1 ? 'pendulum' : 'arm', (v) => {
-    state.links = v === 'pendulum' ? 1 : 2;
-    drawer.free();
-    drawer = arm(m, state.links);
-  });
+  const modeSel = select<Mode>({
+    name: 'mode', label: s('mode'), value: state.mode, options: [['forward', s('forward')], ['inverse', s('inverse')]],
+    onChange: (v) => { state.mode = v; state.time = 0; timeSlider.set(0); rerun(); },
+  }).element;
+  const linksSel = select<'pendulum' | 'arm'>({
+    name: 'links', label: s('links'), value: state.links === 1 ? 'pendulum' : 'arm', options: [['pendulum', s('pendulum')], ['arm', s('arm')]],
+    onChange: (v) => {
+      state.links = v === 'pendulum' ? 1 : 2;
+      drawer.free();
+      drawer = arm(m, state.links);
+      rerun();
+    },
+  }).element;
   const angle = (name: string, label: string, get: () => number, set: (v: number) => void) =>
     slider({ label, name, min: -180, max: 180, step: 1, value: get(), unit: '°', onInput: (v) => { set(v); rerun(); } });
   const start1 = angle('s-1', s('start1'), () => state.start[0], (v) => { state.start[0] = v; });

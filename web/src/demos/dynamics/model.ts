@@ -5,11 +5,11 @@
 
 import type { BodiesApi } from '../../app/runtime';
 import { FORWARD_SECONDS, type DynamicsState } from './state';
+import { DEG } from '../../app/units';
 
 /** The rods: link 1 2 kg, 1 m; link 2 1 kg, 0.8 m. */
 export const MASSES = [2, 1] as const;
 export const LENGTHS = [1, 0.8] as const;
-const DEG = Math.PI / 180;
 /** The forward run's step (RK4) and the samples kept (every tenth step). */
 export const FORWARD_DT = 1e-3;
 export const SAMPLE_EVERY = 10;
@@ -26,7 +26,7 @@ export interface Run {
   desired: Float64Array | null;
   /** N·m, `links` per sample. */
   torques: Float64Array;
-  /** Forward: E − E₀ and the work the constant torques did, τ·(θ − θ₀), per sample (J). */
+  /** Forward: E − E₀ and the work the constant torques did, τ·(θ − θ₀), per sample (J; both anim-core's). */
   energyChange: Float64Array | null;
   work: Float64Array | null;
   /** Inverse: max |replayed − desired| (rad). */
@@ -55,6 +55,7 @@ function forward(a: InstanceType<BodiesApi['PlanarArm']>, s: DynamicsState): Run
   const q0 = s.start.slice(0, n).map((d) => d * DEG);
   const tau = s.torque.slice(0, n);
   const r = a.simulate(q0, new Array(n).fill(0), tau, FORWARD_DT, steps);
+  // Every SAMPLE_EVERY-th state of the run (slices only: E − E₀ and the work are anim-core's).
   const count = steps / SAMPLE_EVERY + 1;
   const times = new Float64Array(count);
   const angles = new Float64Array(n * count);
@@ -63,13 +64,9 @@ function forward(a: InstanceType<BodiesApi['PlanarArm']>, s: DynamicsState): Run
   for (let k = 0; k < count; k++) {
     const i = k * SAMPLE_EVERY;
     times[k] = i * FORWARD_DT;
-    let w = 0;
-    for (let j = 0; j < n; j++) {
-      angles[n * k + j] = r.angles[n * i + j]!;
-      w += tau[j]! * (r.angles[n * i + j]! - q0[j]!);
-    }
-    energyChange[k] = r.energy[i]! - r.energy[0]!;
-    work[k] = w;
+    angles.set(r.angles.subarray(n * i, n * i + n), n * k);
+    energyChange[k] = r.energyChange[i]!;
+    work[k] = r.work[i]!;
   }
   const torques = new Float64Array(n * count);
   for (let k = 0; k < count; k++) torques.set(tau, n * k);

@@ -5,7 +5,7 @@
 import { readFileSync } from 'node:fs';
 import { beforeAll, expect, test } from 'vitest';
 import init, * as m from '../../wasm/math/anim_math.js';
-import { CLOTH_N, advance, escaped, nearest, start, total } from './model';
+import { CLOTH_N, advance, escaped, start, total } from './model';
 import { DEFAULT_STATE } from './state';
 
 beforeAll(async () => {
@@ -60,6 +60,10 @@ test('the jelly falls onto the ground and stays above it', () => {
   for (const sim of sims) sim.system.free();
 });
 
-test('the nearest point to a place', () => {
-  expect(nearest(new Float32Array([0, 0, 0, 1, 1, 1, 2, 2, 2]), [1.1, 0.9, 1])).toBe(1);
+test('the point nearest a place is the one a pointer picks', () => {
+  const [sim] = start(m, DEFAULT_STATE);
+  const p = sim!.system.positions();
+  const k = 37;
+  expect(sim!.system.nearest([p[3 * k]! + 1e-4, p[3 * k + 1]!, p[3 * k + 2]!])).toBe(k);
+  sim!.system.free();
 });

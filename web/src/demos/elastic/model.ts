@@ -34,9 +34,9 @@ export interface Sim {
   history: { t: number; e: number }[];
 }
 
-/** The material options of the state (shear half the structural stiffness, bending a tenth). */
-export function options(s: ElasticState): { stiffness: number[]; damping: number; ground: number } {
-  return { stiffness: [s.stiffness, 0.5 * s.stiffness, 0.1 * s.stiffness], damping: s.damping, ground: s.body === 'cloth' ? -1.2 : 0 };
+/** The material options of the state: one stiffness, which anim-core shares out (shear half, bending a tenth). */
+export function options(s: ElasticState): { stiffness: number; damping: number; ground: number } {
+  return { stiffness: s.stiffness, damping: s.damping, ground: s.body === 'cloth' ? -1.2 : 0 };
 }
 
 export function create(m: BodiesApi, s: ElasticState, integrator: IntegratorName): System {
@@ -84,17 +84,6 @@ export function advance(m: BodiesApi, s: ElasticState, sims: Sim[], seconds: num
 export function escaped(positions: Float32Array): boolean {
   for (const c of positions) if (c > ESCAPE || c < -ESCAPE) return true;
   return false;
-}
-
-/** The point nearest `p` among `positions` (3 per point), for dragging. */
-export function nearest(positions: Float32Array, p: readonly number[]): number {
-  let best = 0;
-  let bestD = Number.POSITIVE_INFINITY;
-  for (let i = 0; i < positions.length / 3; i++) {
-    const d = (positions[3 * i]! - p[0]!) ** 2 + (positions[3 * i + 1]! - p[1]!) ** 2 + (positions[3 * i + 2]! - p[2]!) ** 2;
-    if (d < bestD) { bestD = d; best = i; }
-  }
-  return best;
 }
 
 /** The free corners of a cloth (the far edge's), the handles a student drags. */

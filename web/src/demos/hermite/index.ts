@@ -7,7 +7,7 @@ import { slider, type Slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
 import { factor, formula, math } from '../../ui/mathml';
 import { Plot } from '../../ui/plot';
-import { begin, fieldset, fmt, layout, player, plotCanvas, readout, view3d } from '../kit';
+import { DEG, begin, fieldset, fmt, layout, player, plotCanvas, readout, view3d } from '../kit';
 import { fmtExp, listSeparator } from '../../ui/numbers';
 import type { DemoContext } from '../types';
 import { S } from './strings';
@@ -17,20 +17,16 @@ const COLORS = ['#e5534b', '#46b45a', '#4a7bff', '#f0c419'];
 const U_RANGE: [number, number] = [0, 4];
 
 export async function mount(ctx: DemoContext): Promise<void> {
+  // One mutable state, changed by the sliders and by dragging, written to the URL after each change.
   const { m, s, state } = begin(ctx, S, readState);
-  // p0, v0, p1, u0, u1, u: the demo's own copy, changed by the sliders and by dragging.
-  const st: number[] = [...state.ease];
-  // Slide 5's general curve: x0, v0, v1, x1, and where its formula is read.
-  const gen: number[] = [...state.gen];
-  let gu = state.gu;
 
   const { host, view } = view3d(ctx, s('view'), { camera: { azimuth: 0.2, elevation: 0.5, distance: 9 }, tall: false });
   const basisPlot = new Plot(plotCanvas(s('basis')));
   const curvePlot = new Plot(plotCanvas(s('curve')), (id, x, y) => {
-    const [, , , u0, u1] = st;
-    if (id === 'p0') { st[0] = clamp(y, -8, 8); st[3] = clamp(x, U_RANGE[0], u1! - 0.1); }
-    if (id === 'p1') { st[2] = clamp(y, -8, 8); st[4] = clamp(x, u0! + 0.1, U_RANGE[1]); }
-    if (id === 'v0') { const dx = x - st[3]!; if (dx > 0.05) st[1] = clamp((y - st[0]!) / dx, -20, 20); }
+    if (id === 'p0') { state.p0 = clamp(y, -8, 8); state.u0 = clamp(x, U_RANGE[0], state.u1 - 0.1); }
+    if (id === 'p1') { state.p1 = clamp(y, -8, 8); state.u1 = clamp(x, state.u0 + 0.1, U_RANGE[1]); }
+    // The arrow's tip is (u0 + Δu, p0 + v0 Δu) in the plot: its slope is v0 (pixels to a value, no formula).
+    if (id === 'v0') { const dx = x - state.u0; if (dx > 0.05) state.v0 = clamp((y - state.p0) / dx, -20, 20); }
     syncSliders();
     update();
   }, ctx.page.lang);
@@ -38,12 +34,19 @@ export async function mount(ctx: DemoContext): Promise<void> {
   // Drag x0, x1 (the ends), the arrows v0, v1 (the tangents) or the Bézier points p1, p2: one curve.
   const genPlot = new Plot(plotCanvas(s('genPlot')), (id, x, y) => {
     const c = (v: number) => clamp(v, -20, 20);
-    if (id === 'x0') gen[0] = clamp(y, -3, 4);
-    if (id === 'x1') gen[3] = clamp(y, -3, 4);
-    if (id === 'v0' && x > 0.02) gen[1] = c((y - gen[0]!) / x);
-    if (id === 'v1' && x > 1.02) gen[2] = c((y - gen[3]!) / (x - 1));
-    if (id === 'p1') gen[1] = c(3 * (y - gen[0]!));
-    if (id === 'p2') gen[2] = c(3 * (gen[3]! - y));
+    if (id === 'x0') state.x0 = clamp(y, -3, 4);
+    if (id === 'x1') state.x1 = clamp(y, -3, 4);
+    // The arrows' tips, as on the ease-in plot: their slopes are the velocities.
+    if (id === 'v0' && x > 0.02) state.gv0 = c((y - state.x0) / x);
+    if (id === 'v1' && x > 1.02) state.gv1 = c((y - state.x1) / (x - 1));
+    // A dragged Bézier point: the Hermite velocities of the control polygon (anim-core's bezierToHermite).
+    if (id === 'p1' || id === 'p2') {
+      const ctrl = m.hermiteToBezier(state.x0, state.gv0, state.gv1, state.x1) as number[];
+      ctrl[id === 'p1' ? 1 : 2] = y;
+      const [, v0, v1] = m.bezierToHermite(ctrl[0]!, ctrl[1]!, ctrl[2]!, ctrl[3]!) as number[];
+      if (id === 'p1') state.gv0 = c(v0!);
+      else state.gv1 = c(v1!);
+    }
     update();
   }, ctx.page.lang);
   const genBox = h('div', { 'data-value': 'general-formulas' });
@@ -53,7 +56,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
   const clamp = (v: number, lo: number, hi: number) => Math.min(hi, Math.max(lo, v));
 
   function update(): void {
-    const [p0, v0, p1, u0, u1, u] = st as [number, number, number, number, number, number];
+    const { p0, v0, p1, u0, u1, u } = state;
     const us = Array.from({ length: 161 }, (_, i) => U_RANGE[0] + (i / 160) * (U_RANGE[1] - U_RANGE[0]));
     const qs = us.map((x) => m.easeIn(p0, v0, p1, u0, u1, x) as number);
     const vs = us.map((x) => m.easeInVelocity(p0, v0, p1, u0, u1, x) as number);
@@ -85,7 +88,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
     speedPlot.draw({ x: U_RANGE, y: [Math.min(-1, ...vs) * 1.1, Math.max(1, ...vs) * 1.1], xLabel: 'u', yLabel: "q'", series: [{ xs: us, ys: vs, color: '#46b45a' }], cursor: u });
 
     const scene = new SceneBuilder();
-    const yaw90 = m.yprToQuat(Math.PI / 2, 0, 0); // nose along +x: the direction of motion
+    const yaw90 = m.yprToQuat(90 * DEG, 0, 0); // nose along +x: the direction of motion
     for (let g = u0; g <= u1 + 1e-9; g += 0.1 * d) {
       scene.body({ position: [m.easeIn(p0, v0, p1, u0, u1, g) as number, 0, 0], rotation: yaw90, scale: 0.35, opacity: 0.2 });
     }
@@ -101,12 +104,12 @@ export async function mount(ctx: DemoContext): Promise<void> {
     ]));
     showFormulas(p0, v0, p1, u0, u1, u, ctrl);
     showGeneral();
-    ctx.setUrlState(writeState({ ease: [st[0]!, st[1]!, st[2]!, st[3]!, st[4]!, st[5]!], gen: [gen[0]!, gen[1]!, gen[2]!, gen[3]!], gu }));
+    ctx.setUrlState(writeState(state));
   }
 
   /** Slide 5's general Hermite curve and the same curve as a Bézier curve, drawn and written out at gu. */
   function showGeneral(): void {
-    const [x0, v0, v1, x1] = gen as [number, number, number, number];
+    const { x0, gv0: v0, gv1: v1, x1, gu } = state;
     const ctrl = m.hermiteToBezier(x0, v0, v1, x1) as number[];
     const us = Array.from({ length: 101 }, (_, i) => i / 100);
     const L = 0.18; // arrow length along u, in the plot's units (drawing only)
@@ -174,19 +177,21 @@ export async function mount(ctx: DemoContext): Promise<void> {
     // Two per line: on one line the four do not fit the column and would scroll.
     math(formula('H_0 = (1 + 2u)(1 − u)^2,   H_1 = u(1 − u)^2,')), math(formula('H_2 = −u^2(1 − u),   H_3 = u^2(3 − 2u)')));
 
-  const defs: [string, number, number, number, number][] = [['p₀', 0, -8, 8, 0.1], ['v₀', 1, -20, 20, 0.1], ['p₁', 2, -8, 8, 0.1], ['u₀', 3, 0, 4, 0.05], ['u₁', 4, 0, 4, 0.05]];
-  const sliders: Slider[] = defs.map(([label, i, lo, hi, step]) => slider({
-    label, name: ['p0', 'v0', 'p1', 'u0', 'u1'][i]!, min: lo, max: hi, step, value: st[i]!,
+  type EaseKey = 'p0' | 'v0' | 'p1' | 'u0' | 'u1';
+  const defs: [string, EaseKey, number, number, number][] = [['p₀', 'p0', -8, 8, 0.1], ['v₀', 'v0', -20, 20, 0.1], ['p₁', 'p1', -8, 8, 0.1], ['u₀', 'u0', 0, 4, 0.05], ['u₁', 'u1', 0, 4, 0.05]];
+  const sliders: Slider[] = defs.map(([label, key, lo, hi, step]) => slider({
+    label, name: key, min: lo, max: hi, step, value: state[key],
     onInput: (v) => {
-      if (i === 3 && v >= st[4]! - 0.05) return;
-      if (i === 4 && v <= st[3]! + 0.05) return;
-      st[i] = v;
+      // The interval stays non-empty: u0 below u1.
+      if (key === 'u0' && v >= state.u1 - 0.05) return;
+      if (key === 'u1' && v <= state.u0 + 0.05) return;
+      state[key] = v;
       update();
     },
   }));
-  const uSlider = slider({ label: s('u'), name: 'u', min: 0, max: 4, step: 0.01, value: st[5]!, onInput: (v) => { st[5] = v; update(); } });
-  function syncSliders(): void { sliders.forEach((sl, i) => { sl.set(Number(st[i]!.toFixed(2))); }); }
-  const play = player(ctx, 4, () => (st[5]! - U_RANGE[0]) / (U_RANGE[1] - U_RANGE[0]), (t) => { st[5] = U_RANGE[0] + t * (U_RANGE[1] - U_RANGE[0]); uSlider.set(Number(st[5]!.toFixed(2))); update(); });
+  const uSlider = slider({ label: s('u'), name: 'u', min: 0, max: 4, step: 0.01, value: state.u, onInput: (v) => { state.u = v; update(); } });
+  function syncSliders(): void { sliders.forEach((sl, i) => { sl.set(Number(state[defs[i]![1]].toFixed(2))); }); }
+  const play = player(ctx, 4, () => (state.u - U_RANGE[0]) / (U_RANGE[1] - U_RANGE[0]), (t) => { state.u = U_RANGE[0] + t * (U_RANGE[1] - U_RANGE[0]); uSlider.set(Number(state.u.toFixed(2))); update(); });
 
   layout(ctx, s('title'), s('lead'), [
     fieldset(s('motion'), ...sliders.map((x) => x.element), uSlider.element, play, values),
@@ -197,7 +202,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
       h('figure', {}, speedPlot.canvas, h('figcaption', {}, s('speed')))),
     h('figure', {}, h('h2', {}, s('formulas')), formulaBox),
     h('figure', {}, h('h2', {}, s('genTitle')), genPlot.canvas, h('figcaption', {}, s('genCaption')),
-      slider({ label: s('gu'), name: 'gu', min: 0, max: 1, step: 0.01, value: gu, onInput: (v) => { gu = v; update(); } }).element, genBox),
+      slider({ label: s('gu'), name: 'gu', min: 0, max: 1, step: 0.01, value: state.gu, onInput: (v) => { state.gu = v; update(); } }).element, genBox),
     host,
     h('figure', {}, basisPlot.canvas, h('figcaption', {}, s('basis'))),
   ]);

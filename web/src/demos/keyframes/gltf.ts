@@ -9,12 +9,12 @@
 
 import type { MathApi } from '../../app/runtime';
 import type { Animation, Key } from './model';
+import { DEG } from '../../app/units';
 
 export type GltfSampling = 'as-played' | 'step';
 
 const FLOAT = 5126;
 const ARRAY_BUFFER = 34962;
-const DEG = Math.PI / 180;
 
 /** An import error with a code for the page's language (app/errors.ts). */
 function gltfError(code: string, message: string, params: Record<string, string | number> = {}): Error {

@@ -17,9 +17,8 @@ import { MAX_GLTF_BYTES, exportGltf, importGltf } from './gltf';
 import { MAX_JSON_CHARS, ORIENTATION_MODES, POSITION_MODES, checkFileSize, fromJson, segmentAt, sortKeys, timesDistinct, toJson, type Animation } from './model';
 
 export async function mount(ctx: DemoContext): Promise<void> {
-  const { m, s, state: initial } = begin(ctx, S, readState);
-  let anim: Animation = initial.anim;
-  let t = initial.time;
+  // One mutable state (the animation and the time shown), written to the URL after each change.
+  const { m, s, state } = begin(ctx, S, readState);
   let selected = 0;
 
   const { host, view } = view3d(ctx, s('view'), { camera: { azimuth: 0.5, elevation: 0.55, distance: 11, fit: 4 } });
@@ -36,7 +35,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
   const fileIn = h('input', { type: 'file', accept: '.json,application/json', 'aria-label': s('importFile'), 'data-action': 'import-file' });
 
   const track = () => {
-    const keys = sortKeys(anim.keys);
+    const keys = sortKeys(state.anim.keys);
     return {
       times: keys.map((k) => k.time),
       values: keys.flatMap((k) => k.position),
@@ -47,16 +46,16 @@ export async function mount(ctx: DemoContext): Promise<void> {
 
   /** Everything but the key editor (whose sliders may be in a drag). */
   function redraw(): void {
-    const current = anim.keys[selected];
-    anim.keys = sortKeys(anim.keys);
+    const current = state.anim.keys[selected];
+    state.anim.keys = sortKeys(state.anim.keys);
     // The selection follows its key when sorting moves it.
-    selected = current ? Math.max(0, anim.keys.indexOf(current)) : Math.min(selected, anim.keys.length - 1);
+    selected = current ? Math.max(0, state.anim.keys.indexOf(current)) : Math.min(selected, state.anim.keys.length - 1);
     const tr = track();
-    const samples = Array.from({ length: 121 }, (_, i) => (i / 120) * anim.duration);
-    const path = m.samplePositionTrack(tr.times, tr.values, tr.tangents, anim.position, samples);
-    const oris = m.sampleOrientationTrack(tr.times, tr.rotations, anim.orientation, samples);
-    const pos = m.samplePositionTrack(tr.times, tr.values, tr.tangents, anim.position, [t]);
-    const ori = m.sampleOrientationTrack(tr.times, tr.rotations, anim.orientation, [t]);
+    const samples = Array.from({ length: 121 }, (_, i) => (i / 120) * state.anim.duration);
+    const path = m.samplePositionTrack(tr.times, tr.values, tr.tangents, state.anim.position, samples);
+    const oris = m.sampleOrientationTrack(tr.times, tr.rotations, state.anim.orientation, samples);
+    const pos = m.samplePositionTrack(tr.times, tr.values, tr.tangents, state.anim.position, [state.time]);
+    const ori = m.sampleOrientationTrack(tr.times, tr.rotations, state.anim.orientation, [state.time]);
     const scene = new SceneBuilder().polyline(path, Colors.orange);
     const nose: number[][] = [];
     for (let i = 0; i < samples.length; i++) {
@@ -64,24 +63,24 @@ export async function mount(ctx: DemoContext): Promise<void> {
       nose.push([path[3 * i]! + r[0]!, path[3 * i + 1]! + r[1]!, path[3 * i + 2]! + r[2]!]);
     }
     scene.polyline(nose, Colors.yellow);
-    anim.keys.forEach((k, i) => {
+    state.anim.keys.forEach((k, i) => {
       scene.body({ position: k.position, rotation: tr.rotations.slice(4 * i, 4 * i + 4), scale: 0.45, opacity: i === selected ? 0.5 : 0.22 });
     });
     scene.body({ position: pos, rotation: ori, scale: 0.55, axes: 1.4 });
     void view.then((v) => v.setScene(scene.build()));
     drawTimeline();
     replaceChildren(values, readout([
-      [`${s('position')} (${fmt(t, 2)} s)`, 'position', fmtList(pos, 3)],
+      [`${s('position')} (${fmt(state.time, 2)} s)`, 'position', fmtList(pos, 3)],
       [s('orientation'), 'orientation', fmtList(ori)],
     ]));
     showFormulas(pos, ori);
-    jsonOut.value = toJson(anim);
-    ctx.setUrlState(writeState({ anim, time: t }));
+    jsonOut.value = toJson(state.anim);
+    ctx.setUrlState(writeState(state));
   }
 
   /** The formulas that give the pose at t: the segment's u, then the position's and orientation's rule. */
   function showFormulas(pos: ArrayLike<number>, ori: ArrayLike<number>): void {
-    const seg = segmentAt(anim.keys, t);
+    const seg = segmentAt(state.anim.keys, state.time);
     const N = (v: number) => factor(v, 3);
     const vec = (v: ArrayLike<number>) => formula('({0}; {1}; {2})', mn(v[0]!, 3), mn(v[1]!, 3), mn(v[2]!, 3));
     if (seg.kind !== 'between') {
@@ -93,26 +92,26 @@ export async function mount(ctx: DemoContext): Promise<void> {
     }
     const { i, u, dt } = seg;
     const [a, b] = [i + 1, i + 2];
-    const [ta, tb] = [anim.keys[i]!.time, anim.keys[i + 1]!.time];
+    const [ta, tb] = [state.anim.keys[i]!.time, state.anim.keys[i + 1]!.time];
     const [h0, h1, h2, h3] = Array.from(m.hermiteBasis(u));
-    const position = anim.position === 'linear'
+    const position = state.anim.position === 'linear'
       ? [math(formula(`p(t) = (1 − u) p_${a} + u p_${b} = {0}`, vec(pos)))]
       : [
           math(formula(`p(t) = p_${a} H_0(u) + Δt v_${a} H_1(u) + Δt v_${b} H_2(u) + p_${b} H_3(u),   Δt = t_${b} − t_${a} = {0}`, N(dt))),
           math(formula('H_0 = {0},   H_1 = {1},   H_2 = {2},   H_3 = {3},   p(t) = {4}', N(h0!), N(h1!), N(h2!), N(h3!), vec(pos))),
-          h('p', { class: 'caption' }, s(`velocity-${anim.position}`)),
-          anim.position === 'catmull-rom' ? math(formula('v_i = (p_{i+1} − p_{i−1})/(t_{i+1} − t_{i−1})')) : null,
+          h('p', { class: 'caption' }, s(`velocity-${state.anim.position}`)),
+          state.anim.position === 'catmull-rom' ? math(formula('v_i = (p_{i+1} − p_{i−1})/(t_{i+1} − t_{i−1})')) : null,
         ];
     const orientation = {
       slerp: `q(t) = slerp(q_${a}, q_${b}, u)`,
       squad: `q(t) = slerp(slerp(q_${a}, q_${b}, u), slerp(s_${a}, s_${b}, u), 2u(1 − u))`,
       euler: `(ψ, θ, φ)(t) = (1 − u)(ψ, θ, φ)_${a} + u (ψ, θ, φ)_${b}`,
-    }[anim.orientation];
+    }[state.anim.orientation];
     replaceChildren(formulaBox,
       h('p', { class: 'caption' }, s('segment')),
-      math(formula(`u = (t − t_${a})/(t_${b} − t_${a}) = ({0} − {1})/({2} − {3}) = {4}`, N(t), N(ta), N(tb), N(ta), N(u))),
+      math(formula(`u = (t − t_${a})/(t_${b} − t_${a}) = ({0} − {1})/({2} − {3}) = {4}`, N(state.time), N(ta), N(tb), N(ta), N(u))),
       ...position,
-      h('p', { class: 'caption' }, s(`rule-${anim.orientation}`)),
+      h('p', { class: 'caption' }, s(`rule-${state.anim.orientation}`)),
       math(formula(orientation)),
       math(formula('q(t) = {0}', quaternion(ori, 3))));
   }
@@ -123,106 +122,106 @@ export async function mount(ctx: DemoContext): Promise<void> {
   }
 
   function renderKeyEditor(): void {
-    const k = anim.keys[selected];
+    const k = state.anim.keys[selected];
     if (!k) { replaceChildren(keyBox); return; }
     const vec = (name: string, v: number[], lo: number, hi: number) => h('div', { class: 'triple' }, ...['x', 'y', 'z'].map((c, i) =>
       slider({ label: `${name} ${c}`, name: `${name}-${c}`, min: lo, max: hi, step: 0.1, value: v[i]!, onInput: (x) => { v[i] = x; redraw(); } }).element));
-    const timeS = slider({ label: s('time'), name: 'key-time', min: 0, max: anim.duration, step: 0.05, value: k.time, unit: 's', onInput: (x) => {
+    const timeS = slider({ label: s('time'), name: 'key-time', min: 0, max: state.anim.duration, step: 0.05, value: k.time, unit: 's', onInput: (x) => {
       const old = k.time;
       k.time = x;
-      if (!timesDistinct(anim.keys)) { k.time = old; message.textContent = s('sameTime'); return; }
+      if (!timesDistinct(state.anim.keys)) { k.time = old; message.textContent = s('sameTime'); return; }
       redraw();
     } });
     replaceChildren(keyBox,
-      h('p', { 'data-value': 'selected' }, `#${selected + 1} / ${anim.keys.length}`),
+      h('p', { 'data-value': 'selected' }, `#${selected + 1} / ${state.anim.keys.length}`),
       timeS.element, vec(s('position'), k.position, -5, 5),
       h('p', { class: 'caption' }, s('orientation')), yprSliders(ctx, 'key', k.ypr, (v) => { k.ypr = v; redraw(); }).element,
-      anim.position === 'hermite' ? vec(s('tangent'), k.tangent, -6, 6) : null);
+      state.anim.position === 'hermite' ? vec(s('tangent'), k.tangent, -6, 6) : null);
   }
 
   function drawTimeline(): void {
     const canvas = prepare2d(timeline);
     if (!canvas) return;
     const { g, w, h: hh } = canvas;
-    const x = (time: number) => 12 + (time / anim.duration) * (w - 24);
-    g.strokeStyle = '#5b6472'; g.beginPath(); g.moveTo(x(0), hh / 2); g.lineTo(x(anim.duration), hh / 2); g.stroke();
+    const x = (time: number) => 12 + (time / state.anim.duration) * (w - 24);
+    g.strokeStyle = '#5b6472'; g.beginPath(); g.moveTo(x(0), hh / 2); g.lineTo(x(state.anim.duration), hh / 2); g.stroke();
     g.fillStyle = '#9aa4b2'; g.font = '11px system-ui'; g.textAlign = 'center';
-    for (let s2 = 0; s2 <= anim.duration; s2++) g.fillText(`${s2}s`, x(s2), hh - 4);
-    anim.keys.forEach((k, i) => {
+    for (let s2 = 0; s2 <= state.anim.duration; s2++) g.fillText(`${s2}s`, x(s2), hh - 4);
+    state.anim.keys.forEach((k, i) => {
       g.fillStyle = i === selected ? '#f08c1a' : '#e6e9ee';
       g.beginPath(); g.moveTo(x(k.time), hh / 2 - 9); g.lineTo(x(k.time) + 7, hh / 2); g.lineTo(x(k.time), hh / 2 + 9); g.lineTo(x(k.time) - 7, hh / 2); g.fill();
     });
-    g.strokeStyle = '#f08c1a'; g.beginPath(); g.moveTo(x(t), 4); g.lineTo(x(t), hh - 16); g.stroke();
+    g.strokeStyle = '#f08c1a'; g.beginPath(); g.moveTo(x(state.time), 4); g.lineTo(x(state.time), hh - 16); g.stroke();
   }
   let dragKey: number | null = null;
-  const timeAt = (e: PointerEvent) => { const r = timeline.getBoundingClientRect(); return Math.min(anim.duration, Math.max(0, ((e.clientX - r.left - 12) / (r.width - 24)) * anim.duration)); };
+  const timeAt = (e: PointerEvent) => { const r = timeline.getBoundingClientRect(); return Math.min(state.anim.duration, Math.max(0, ((e.clientX - r.left - 12) / (r.width - 24)) * state.anim.duration)); };
   timeline.addEventListener('pointerdown', (e) => {
     const time = timeAt(e);
-    const near = anim.keys.findIndex((k) => Math.abs(k.time - time) < anim.duration * 0.03);
+    const near = state.anim.keys.findIndex((k) => Math.abs(k.time - time) < state.anim.duration * 0.03);
     if (near >= 0) { selected = near; dragKey = near; timeline.setPointerCapture(e.pointerId); update(); }
-    else { t = time; tSlider.set(Number(t.toFixed(2))); update(); }
+    else { state.time = time; tSlider.set(Number(state.time.toFixed(2))); update(); }
   });
   timeline.addEventListener('pointermove', (e) => {
     if (dragKey === null) return;
-    const k = anim.keys[dragKey]!;
+    const k = state.anim.keys[dragKey]!;
     const old = k.time;
     k.time = Math.round(timeAt(e) * 20) / 20;
-    if (!timesDistinct(anim.keys)) k.time = old;
+    if (!timesDistinct(state.anim.keys)) k.time = old;
     update();
-    dragKey = anim.keys.indexOf(k);
+    dragKey = state.anim.keys.indexOf(k);
   });
   timeline.addEventListener('pointerup', () => (dragKey = null));
   /** "Key 2 of 4 at 2.00 s", for the keyboard's moves. */
   const announceKey = () => {
-    const k = anim.keys[selected];
-    if (k) timelineLive.set(s('keyAt').replace('{i}', String(selected + 1)).replace('{n}', String(anim.keys.length)).replace('{t}', fmt(k.time, 2)));
+    const k = state.anim.keys[selected];
+    if (k) timelineLive.set(s('keyAt').replace('{i}', String(selected + 1)).replace('{n}', String(state.anim.keys.length)).replace('{t}', fmt(k.time, 2)));
   };
   timeline.addEventListener('focus', announceKey);
   timeline.addEventListener('keydown', (e) => {
     if (e.key === 'Enter' || e.key === ' ') {
       // The next key (Shift: the previous), as a click on it would select it.
       e.preventDefault();
-      const n = anim.keys.length;
+      const n = state.anim.keys.length;
       selected = (selected + (e.shiftKey ? n - 1 : 1)) % n;
       update();
       announceKey();
       return;
     }
     const dir = e.key === 'ArrowLeft' ? -1 : e.key === 'ArrowRight' ? 1 : 0;
-    const k = anim.keys[selected];
+    const k = state.anim.keys[selected];
     if (!dir || !k) return;
     e.preventDefault();
     // As a drag by the same amount: 0.05 s a press (Shift: 0.5 s), within the animation, never onto another key.
     const old = k.time;
-    k.time = Math.min(anim.duration, Math.max(0, Math.round((old + dir * (e.shiftKey ? 0.5 : 0.05)) * 20) / 20));
-    if (!timesDistinct(anim.keys)) k.time = old;
+    k.time = Math.min(state.anim.duration, Math.max(0, Math.round((old + dir * (e.shiftKey ? 0.5 : 0.05)) * 20) / 20));
+    if (!timesDistinct(state.anim.keys)) k.time = old;
     update();
-    selected = anim.keys.indexOf(k);
+    selected = state.anim.keys.indexOf(k);
     announceKey();
   });
 
-  const posSel = h('select', { name: 'position-mode', 'aria-label': s('posMode') }, ...POSITION_MODES.map((x) => h('option', { value: x, selected: anim.position === x }, s(`mode-${x}`))));
-  posSel.addEventListener('change', () => { anim.position = posSel.value as Animation['position']; update(); });
-  const oriSel = h('select', { name: 'orientation-mode', 'aria-label': s('oriMode') }, ...ORIENTATION_MODES.map((x) => h('option', { value: x, selected: anim.orientation === x }, s(`mode-${x}`))));
-  oriSel.addEventListener('change', () => { anim.orientation = oriSel.value as Animation['orientation']; update(); });
-  const tSlider = slider({ label: s('time'), name: 'time', min: 0, max: anim.duration, step: 0.01, value: t, unit: 's', onInput: (v) => { t = v; update(); } });
-  const play = player(ctx, anim.duration, () => t / anim.duration, (x) => { t = x * anim.duration; tSlider.set(Number(t.toFixed(2))); update(); });
+  const posSel = h('select', { name: 'position-mode', 'aria-label': s('posMode') }, ...POSITION_MODES.map((x) => h('option', { value: x, selected: state.anim.position === x }, s(`mode-${x}`))));
+  posSel.addEventListener('change', () => { state.anim.position = posSel.value as Animation['position']; update(); });
+  const oriSel = h('select', { name: 'orientation-mode', 'aria-label': s('oriMode') }, ...ORIENTATION_MODES.map((x) => h('option', { value: x, selected: state.anim.orientation === x }, s(`mode-${x}`))));
+  oriSel.addEventListener('change', () => { state.anim.orientation = oriSel.value as Animation['orientation']; update(); });
+  const tSlider = slider({ label: s('time'), name: 'time', min: 0, max: state.anim.duration, step: 0.01, value: state.time, unit: 's', onInput: (v) => { state.time = v; update(); } });
+  const play = player(ctx, state.anim.duration, () => state.time / state.anim.duration, (x) => { state.time = x * state.anim.duration; tSlider.set(Number(state.time.toFixed(2))); update(); });
   const addB = button(s('add'), () => {
-    if (anim.keys.some((k) => Math.abs(k.time - t) < 1e-9)) { message.textContent = s('sameTime'); return; }
+    if (state.anim.keys.some((k) => Math.abs(k.time - state.time) < 1e-9)) { message.textContent = s('sameTime'); return; }
     const tr = track();
-    const p = m.samplePositionTrack(tr.times, tr.values, tr.tangents, anim.position, [t]);
-    const q = m.sampleOrientationTrack(tr.times, tr.rotations, anim.orientation, [t]);
+    const p = m.samplePositionTrack(tr.times, tr.values, tr.tangents, state.anim.position, [state.time]);
+    const q = m.sampleOrientationTrack(tr.times, tr.rotations, state.anim.orientation, [state.time]);
     const a = m.quatToYpr(q);
-    const key = { time: t, position: [p[0]!, p[1]!, p[2]!] as [number, number, number], ypr: [a[0]! / DEG, a[1]! / DEG, a[2]! / DEG].map((v) => Math.round(v)) as [number, number, number], tangent: [0, 0, 0] as [number, number, number] };
-    anim.keys.push(key);
-    anim.keys = sortKeys(anim.keys);
-    selected = anim.keys.indexOf(key);
+    const key = { time: state.time, position: [p[0]!, p[1]!, p[2]!] as [number, number, number], ypr: [a[0]! / DEG, a[1]! / DEG, a[2]! / DEG].map((v) => Math.round(v)) as [number, number, number], tangent: [0, 0, 0] as [number, number, number] };
+    state.anim.keys.push(key);
+    state.anim.keys = sortKeys(state.anim.keys);
+    selected = state.anim.keys.indexOf(key);
     message.textContent = '';
     update();
   }, { 'data-action': 'add-key' });
   const removeB = button(s('remove'), () => {
-    if (anim.keys.length <= 1) { message.textContent = s('needOne'); return; }
-    anim.keys.splice(selected, 1);
+    if (state.anim.keys.length <= 1) { message.textContent = s('needOne'); return; }
+    state.anim.keys.splice(selected, 1);
     selected = Math.max(0, selected - 1);
     update();
   }, { 'data-action': 'remove-key' });
@@ -233,11 +232,11 @@ export async function mount(ctx: DemoContext): Promise<void> {
   /** Replaces the animation by the one in `text`, or refuses it. */
   const load = (text: string) => {
     try {
-      anim = fromJson(text);
+      state.anim = fromJson(text);
       selected = 0;
-      t = Math.min(t, anim.duration);
-      posSel.value = anim.position;
-      oriSel.value = anim.orientation;
+      state.time = Math.min(state.time, state.anim.duration);
+      posSel.value = state.anim.position;
+      oriSel.value = state.anim.orientation;
       message.textContent = s('imported');
       update();
     } catch (e) {
@@ -252,14 +251,14 @@ export async function mount(ctx: DemoContext): Promise<void> {
   // A div, not the import's p.note: each panel has its own status line.
   const gltfMessage = h('div', { class: 'note', role: 'status', 'data-value': 'gltf-message' });
   const gltfOut = button(s('gltfExport'), () => {
-    const doc = exportGltf(m, anim, gltfSampling.value === 'step' ? 'step' : 'as-played');
+    const doc = exportGltf(m, state.anim, gltfSampling.value === 'step' ? 'step' : 'as-played');
     const url = URL.createObjectURL(new Blob([JSON.stringify(doc)], { type: 'model/gltf+json' }));
     const a = h('a', { href: url, download: 'keyframes.gltf' });
     document.body.append(a);
     a.click();
     a.remove();
     setTimeout(() => URL.revokeObjectURL(url), 10_000);
-    gltfMessage.textContent = anim.orientation === 'slerp' ? s('gltfExported') : `${s('gltfExported')} ${s('gltfNoSquad')}`;
+    gltfMessage.textContent = state.anim.orientation === 'slerp' ? s('gltfExported') : `${s('gltfExported')} ${s('gltfNoSquad')}`;
   }, { 'data-action': 'gltf-export' });
   const gltfIn = h('input', { type: 'file', accept: '.gltf,.glb,model/gltf+json,model/gltf-binary', 'aria-label': s('gltfImport'), 'data-action': 'gltf-import' });
   gltfIn.addEventListener('change', () => {
@@ -273,12 +272,12 @@ export async function mount(ctx: DemoContext): Promise<void> {
     }
     file.arrayBuffer().then((buf) => {
       try {
-        const { animation, notes } = importGltf(m, new Uint8Array(buf), anim.duration);
-        anim = animation;
+        const { animation, notes } = importGltf(m, new Uint8Array(buf), state.anim.duration);
+        state.anim = animation;
         selected = 0;
-        t = Math.min(t, anim.duration);
-        posSel.value = anim.position;
-        oriSel.value = anim.orientation;
+        state.time = Math.min(state.time, state.anim.duration);
+        posSel.value = state.anim.position;
+        oriSel.value = state.anim.orientation;
         gltfMessage.textContent = [s('imported'), ...notes.map((n) => s(n === 'step-as-linear' ? 'gltfStepRead' : n === 'other-channels' ? 'gltfOtherChannels' : 'gltfTangents'))].join(' ');
         update();
       } catch (e) {

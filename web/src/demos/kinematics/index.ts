@@ -5,12 +5,12 @@
 import { t as tr } from '../../app/i18n';
 import { loadBodies, withBodies } from '../../app/runtime';
 import { Colors, SceneBuilder, type Rgb } from '../../gpu/scene';
-import { slider } from '../../ui/controls';
+import { select, slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
 import { formula, math } from '../../ui/mathml';
 import { Plot } from '../../ui/plot';
 import { drawSkeleton, drawStick, placed } from '../skeleton-view';
-import { begin, fieldset, fmt, layout, plotCanvas, readout, view3d } from '../kit';
+import { DEG, begin, fieldset, fmt, layout, plotCanvas, readout, view3d } from '../kit';
 import type { DemoContext } from '../types';
 import { BALL_CONE, HINGE_RANGE, forwardPose, rigOf, solveAll, targets, type Rig, type Solved } from './model';
 import { METHODS, MAX_JOINTS, readState, writeState, type Method } from './state';
@@ -53,12 +53,6 @@ export async function mount(ctx: DemoContext): Promise<void> {
   const convergence = new Plot(plotCanvas(s('convergenceLabel')), undefined, ctx.page.lang);
   let targetSliders: ReturnType<typeof slider>[][] = [];
 
-  function select<T extends string>(name: string, label: string, value: T, options: [T, string][], onChange: (v: T) => void): HTMLElement {
-    const el = h('select', { name, 'aria-label': label }, ...options.map(([v, text]) => h('option', { value: v, selected: v === value }, text)));
-    el.addEventListener('change', () => onChange(el.value as T));
-    return h('label', { class: 'row' }, label, ' ', el);
-  }
-
   /** The bones, joint axes and (optionally) limits of one pose; other poses as thin lines. */
   function drawPose(scene: SceneBuilder, pos: Float64Array, rot: Float64Array, limits: boolean): void {
     const at = (j: number) => placed(pos, j);
@@ -77,7 +71,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
       } else if (state.limits === 'ball') {
         // The cone's edge: the rest direction tilted by the cone's angle, swept about the rest direction.
         const tilt = m.quatFromAxisAngle(rest[1] !== 0 ? [1, 0, 0] : [0, 1, 0], BALL_CONE);
-        const rim = Array.from({ length: 33 }, (_, k) => point(m.quatMul(m.quatFromAxisAngle(rest, (k / 32) * 2 * Math.PI), tilt)));
+        const rim = Array.from({ length: 33 }, (_, k) => point(m.quatMul(m.quatFromAxisAngle(rest, (k / 32) * 360 * DEG), tilt)));
         scene.polyline(rim, Colors.yellow);
         for (const k of [0, 8, 16, 24]) scene.segment(at(j), rim[k]!, Colors.yellow);
       }
@@ -156,8 +150,8 @@ export async function mount(ctx: DemoContext): Promise<void> {
   function controls(): (HTMLElement | null)[] {
     const rebuild = () => { rig = rigOf(state); render(); };
     const top = fieldset(s('rig'),
-      select('mode', s('mode'), state.mode, [['fk', s('modeFk')], ['ik', s('modeIk')]], (v) => { state.mode = v; render(); }),
-      select('rig', s('rig'), state.rig, [['arm', s('rigArm')], ['tree', s('rigTree')]], (v) => { state.rig = v; rebuild(); }),
+      select({ name: 'mode', label: s('mode'), value: state.mode, options: [['fk', s('modeFk')], ['ik', s('modeIk')]], onChange: (v) => { state.mode = v; render(); } }).element,
+      select({ name: 'rig', label: s('rig'), value: state.rig, options: [['arm', s('rigArm')], ['tree', s('rigTree')]], onChange: (v) => { state.rig = v; rebuild(); } }).element,
       state.rig === 'arm' ? slider({ label: s('joints'), name: 'joints', min: 3, max: MAX_JOINTS, step: 1, value: state.joints, onInput: (v) => { state.joints = v; rebuild(); } }).element : null);
     if (state.mode === 'fk') {
       const axisName = (j: number) => { const a = rig.axes.get(j)!; return a[1] ? s('axisY') : a[2] ? s('axisZ') : s('axisX'); };
@@ -175,9 +169,9 @@ export async function mount(ctx: DemoContext): Promise<void> {
     return [
       top,
       fieldset(s('solver'),
-        select('method', s('solver'), state.method, METHODS.map((k) => [k, s(k)]), (v) => { state.method = v; update(); }),
-        select('limits', s('limits'), state.limits, [['none', s('limitsNone')], ['hinge', s('limitsHinge')], ['ball', s('limitsBall')]], (v) => { state.limits = v; update(); }),
-        select('start', s('start'), state.start, [['bent', s('startBent')], ['straight', s('startStraight')]], (v) => { state.start = v; update(); }),
+        select({ name: 'method', label: s('solver'), value: state.method, options: METHODS.map((k) => [k, s(k)] as const), onChange: (v) => { state.method = v; update(); } }).element,
+        select({ name: 'limits', label: s('limits'), value: state.limits, options: [['none', s('limitsNone')], ['hinge', s('limitsHinge')], ['ball', s('limitsBall')]], onChange: (v) => { state.limits = v; update(); } }).element,
+        select({ name: 'start', label: s('start'), value: state.start, options: [['bent', s('startBent')], ['straight', s('startStraight')]], onChange: (v) => { state.start = v; update(); } }).element,
         slider({ label: s('damping'), name: 'damping', min: 0, max: 2, step: 0.005, value: state.damping, onInput: (v) => { state.damping = v; update(); } }).element,
         slider({ label: s('iterations'), name: 'iterations', min: 1, max: 1000, step: 1, value: state.iterations, onInput: (v) => { state.iterations = v; update(); } }).element),
       fieldset(s('target'), h('div', { class: 'triple' }, ...targetSliders[0]!.map((x) => x.element))),

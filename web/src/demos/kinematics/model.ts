@@ -5,6 +5,7 @@
 import type { BodiesApi } from '../../app/runtime';
 import type { KinematicsState, Limits, Method } from './state';
 import { METHODS } from './state';
+import { DEG } from '../../app/units';
 
 type V3 = [number, number, number];
 
@@ -50,7 +51,6 @@ export function rigOf(s: Pick<KinematicsState, 'rig' | 'joints'>): Rig {
   return s.rig === 'tree' ? treeRig() : armRig(s.joints);
 }
 
-const DEG = Math.PI / 180;
 /** Hinge limits of the demo: ±120° (the base ±180°). */
 export const HINGE_RANGE = 120 * DEG;
 /** Ball limits of the demo: a 60° cone and ±45° of twist. */
@@ -106,29 +106,20 @@ export function targets(rig: Rig, s: Pick<KinematicsState, 'target' | 'target2'>
 }
 
 /**
- * One solver from the start pose. The Jacobian methods take both hands of the tree at once; CCD and
- * FABRIK take one effector per solve, so the tree's hands are solved in turn (the second undoes some of
- * the first's work on the shared torso, which the demo shows), with iterations and errors summed over
- * both and the error the larger of the two.
+ * One solver from the start pose, for every effector of the rig at once: the Jacobian methods solve the
+ * tree's two hands as one system; CCD and FABRIK take each chain in turn within every iteration (anim-core's
+ * `ik::solve`), so the second hand's chain undoes some of the first's work on the shared torso and the two
+ * settle between them, which the demo shows. The skeleton is freed even when the solve throws.
  */
 export function solveWith(m: BodiesApi, rig: Rig, s: KinematicsState, method: Method): Solved {
   const sk = startPose(m, rig, s);
-  const ts = targets(rig, s);
-  const options = { maxIterations: s.iterations, tolerance: 1e-4, damping: s.damping };
-  let result: { iterations: number; error: number; reached: boolean; reachable: boolean; history: Float64Array };
-  if (method === 'ccd' || method === 'fabrik') {
-    const runs = rig.effectors.map((e, k) => sk.solveIk(method, e, ts[k]!, options));
-    const history = Float64Array.from(runs.flatMap((r) => Array.from(r.history)));
-    // Each effector's error now, after both solves: a solve of no iterations only measures it.
-    const errors = rig.effectors.map((e, k) => sk.solveIk(method, e, ts[k]!, { ...options, maxIterations: 0 }).error);
-    const error = Math.max(...errors);
-    result = { iterations: runs.reduce((a, r) => a + r.iterations, 0), error, reached: error <= options.tolerance, reachable: runs.every((r) => r.reachable), history };
-  } else {
-    result = sk.solveIk(method, rig.effectors.length === 1 ? rig.effectors[0]! : rig.effectors, ts.flat(), options);
+  try {
+    const options = { maxIterations: s.iterations, tolerance: 1e-4, damping: s.damping };
+    const result = sk.solveIk(method, rig.effectors.length === 1 ? rig.effectors[0]! : rig.effectors, targets(rig, s).flat(), options);
+    return { method, positions: sk.worldPositions(), rotations: sk.worldRotations(), ...result };
+  } finally {
+    sk.free();
   }
-  const out = { method, positions: sk.worldPositions(), rotations: sk.worldRotations(), ...result };
-  sk.free();
-  return out;
 }
 
 /** Every solver's answer, in METHODS's order. */

@@ -12,7 +12,7 @@ import { h, replaceChildren } from '../../ui/dom';
 import { formula, math } from '../../ui/mathml';
 import { Plot } from '../../ui/plot';
 import { drawSkeleton, drawStick, placed } from '../skeleton-view';
-import { begin, fieldset, fmt, layout, player, plotCanvas, readout, view3d } from '../kit';
+import { DEG, begin, fieldset, fmt, layout, player, plotCanvas, readout, view3d } from '../kit';
 import type { DemoContext } from '../types';
 import { checkFileSize, differences, frameAt, openClip, trail, type Clip } from './model';
 import { SPEEDS, readState, writeState, type Interp } from './state';
@@ -82,7 +82,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
       [s('time'), 'time', `${fmt(state.time, 3)} s`],
       [s('frame'), 'frame', `${frame} + ${fmt(fraction, 3)}`],
       [`${clip.names[state.joint]}: q`, 'q', Array.from(q, (v) => fmt(v, 4)).join('; ')],
-      [`slerp ↔ ${s('eulerShort')}`, 'difference', `${fmt((m.rotationAngleBetween(q, qOther) * 180) / Math.PI, 3)}°`],
+      [`slerp ↔ ${s('eulerShort')}`, 'difference', `${fmt(m.rotationAngleBetween(q, qOther) / DEG, 3)}°`],
     ]));
     const k = diff.euler.indexOf(Math.max(...diff.euler));
     replaceChildren(peak, readout([[s('peak'), 'peak', `${fmt(diff.euler[k] ?? 0, 2)}° (${fmt(diff.times[k] ?? 0, 3)} s)`]]), toPeak);

@@ -4,6 +4,7 @@
 
 import type { BodiesApi } from '../../app/runtime';
 import type { Interp } from './state';
+import { DEG } from '../../app/units';
 
 type Bvh = ReturnType<BodiesApi['Bvh']['parse']>;
 
@@ -77,13 +78,12 @@ function rotationOf(clip: Clip, joint: number, time: number, interp: Interp): Fl
  */
 export function differences(m: BodiesApi, clip: Clip, joint: number, most = 1200): { times: number[]; euler: number[]; step: number[] } {
   const times = sampleTimes(clip.bvh.duration, clip.bvh.frameCount, most);
-  const deg = 180 / Math.PI;
   const euler: number[] = [];
   const step: number[] = [];
   for (const t of times) {
     const s = rotationOf(clip, joint, t, 'slerp');
-    euler.push(m.rotationAngleBetween(s, rotationOf(clip, joint, t, 'euler')) * deg);
-    step.push(m.rotationAngleBetween(s, rotationOf(clip, joint, t, 'step')) * deg);
+    euler.push(m.rotationAngleBetween(s, rotationOf(clip, joint, t, 'euler')) / DEG);
+    step.push(m.rotationAngleBetween(s, rotationOf(clip, joint, t, 'step')) / DEG);
   }
   return { times, euler, step };
 }

@@ -23,8 +23,8 @@ const LOOP_RADIUS = 1.2;
 const LOOP_CENTRE = [-2.5, 1.4, -1.0];
 
 export async function mount(ctx: DemoContext): Promise<void> {
+  // One mutable state, changed by the controls, written to the URL after each change.
   const { m, s, state } = begin(ctx, S, readState);
-  let { part, azimuth, height, upRoll, loop } = state;
 
   const { host, view } = view3d(ctx, s('view'), { camera: { azimuth: 0.8, elevation: 0.45, distance: 9 } });
   const values = h('div');
@@ -33,21 +33,21 @@ export async function mount(ctx: DemoContext): Promise<void> {
   const upBox = h('div'), avgBox = h('div');
 
   function update(): void {
-    upBox.hidden = part !== 'up';
-    avgBox.hidden = part !== 'avg';
+    upBox.hidden = state.part !== 'up';
+    avgBox.hidden = state.part !== 'avg';
     const scene = new SceneBuilder();
-    if (part === 'up') {
+    if (state.part === 'up') {
       // On a circle of radius 4 around the target: +z·4 turned by the azimuth, lifted by the height.
-      const around = m.quatRotate(m.yprToQuat(azimuth * DEG, 0, 0), [0, 0, 4]);
-      const camPos = [around[0]!, height, around[2]!];
+      const around = m.quatRotate(m.yprToQuat(state.azimuth * DEG, 0, 0), [0, 0, 4]);
+      const camPos = [around[0]!, state.height, around[2]!];
       const target = [0, 0, 0];
       const forward = target.map((v, i) => v - camPos[i]!);
       // "Up": the world y, turned about the view direction by the slider.
-      const up = m.quatRotate(m.quatFromAxisAngle(forward, upRoll * DEG), [0, 1, 0]);
+      const up = m.quatRotate(m.quatFromAxisAngle(forward, state.upRoll * DEG), [0, 1, 0]);
       const qc = m.lookRotation(forward, up);
       // The spaceship flies a vertical loop (radius LOOP_RADIUS, centre LOOP_CENTRE) and its "up" travels with it:
       // everything about it is the loop's turn R_x(loop) applied to the ship at the bottom (flying +z, up +y).
-      const turn = m.quatFromAxisAngle([1, 0, 0], -loop * DEG);
+      const turn = m.quatFromAxisAngle([1, 0, 0], -state.loop * DEG);
       const at = m.quatRotate(turn, [0, -LOOP_RADIUS, 0]);
       const shipPos = LOOP_CENTRE.map((c, i) => c + at[i]!);
       const velocity = m.quatRotate(turn, [0, 0, 1]);
@@ -61,7 +61,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
       // ship as it would be with the world's "up", the camera's rule: at the top it flies head up instead
       // of back to the centre, and through the vertical the rule has no answer at all.
       const ring = Array.from({ length: 49 }, (_, k) => {
-        const p = m.quatRotate(m.quatFromAxisAngle([1, 0, 0], (k / 48) * 2 * Math.PI), [0, -LOOP_RADIUS, 0]);
+        const p = m.quatRotate(m.quatFromAxisAngle([1, 0, 0], (k / 48) * 360 * DEG), [0, -LOOP_RADIUS, 0]);
         return LOOP_CENTRE.map((c, i) => c + p[i]!);
       });
       scene.polyline(ring, Colors.purple);
@@ -111,18 +111,18 @@ export async function mount(ctx: DemoContext): Promise<void> {
       ]));
     }
     void view.then((v) => v.setScene(scene.build()));
-    ctx.setUrlState(writeState({ part, azimuth, height, upRoll, loop }));
+    ctx.setUrlState(writeState(state));
   }
 
   const partSel = h('select', { name: 'part', 'aria-label': s('part') },
-    h('option', { value: 'avg', selected: part === 'avg' }, s('partAvg')),
-    h('option', { value: 'up', selected: part === 'up' }, s('partUp')));
-  partSel.addEventListener('change', () => { part = partSel.value === 'up' ? 'up' : 'avg'; update(); });
+    h('option', { value: 'avg', selected: state.part === 'avg' }, s('partAvg')),
+    h('option', { value: 'up', selected: state.part === 'up' }, s('partUp')));
+  partSel.addEventListener('change', () => { state.part = partSel.value === 'up' ? 'up' : 'avg'; update(); });
   upBox.append(
-    slider({ label: s('orbit'), name: 'az', min: -180, max: 180, step: 1, value: azimuth, unit: '°', onInput: (v) => { azimuth = v; update(); } }).element,
-    slider({ label: s('height'), name: 'h', min: -3, max: 3, step: 0.05, value: height, onInput: (v) => { height = v; update(); } }).element,
-    slider({ label: s('roll'), name: 'roll', min: -180, max: 180, step: 1, value: upRoll, unit: '°', onInput: (v) => { upRoll = v; update(); } }).element,
-    slider({ label: s('loop'), name: 'loop', min: -180, max: 180, step: 1, value: loop, unit: '°', onInput: (v) => { loop = v; update(); } }).element,
+    slider({ label: s('orbit'), name: 'az', min: -180, max: 180, step: 1, value: state.azimuth, unit: '°', onInput: (v) => { state.azimuth = v; update(); } }).element,
+    slider({ label: s('height'), name: 'h', min: -3, max: 3, step: 0.05, value: state.height, onInput: (v) => { state.height = v; update(); } }).element,
+    slider({ label: s('roll'), name: 'roll', min: -180, max: 180, step: 1, value: state.upRoll, unit: '°', onInput: (v) => { state.upRoll = v; update(); } }).element,
+    slider({ label: s('loop'), name: 'loop', min: -180, max: 180, step: 1, value: state.loop, unit: '°', onInput: (v) => { state.loop = v; update(); } }).element,
   );
   layout(ctx, s('title'), s('lead'), [
     fieldset(s('part'), partSel, upBox, avgBox),

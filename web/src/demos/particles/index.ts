@@ -4,9 +4,9 @@
 // over as a view of wasm memory, the agents as airplanes oriented by their quaternions) and a Plot of the
 // watched quantity.
 
-import { t as tr } from '../../app/i18n';
+import { fill, t as tr } from '../../app/i18n';
 import { loadBodies, withBodies } from '../../app/runtime';
-import { BODY_LAYOUT, Colors, Kind, SceneBuilder } from '../../gpu/scene';
+import { BODY_LAYOUT, Colors, SceneBuilder, poseBodies } from '../../gpu/scene';
 import { summarizeBodies } from '../../gpu/summary';
 import type { CameraPose, View3D } from '../../gpu/view3d';
 import { button, slider, type Slider } from '../../ui/controls';
@@ -64,22 +64,21 @@ export async function mount(ctx: DemoContext): Promise<void> {
 
   /** The view's text alternative (throttled by the view): what the particles are doing now. */
   function summary(agents: Float32Array): string {
-    const fill = (key: 'summaryEmitter' | 'summaryFluid' | 'summaryCrowd', values: Record<string, string>) =>
-      s(key).replace(/\{(\w+)\}/g, (_, k: string) => values[k] ?? '');
+    const fillIn = (key: 'summaryEmitter' | 'summaryFluid' | 'summaryCrowd', values: Record<string, string>) => fill(s(key), values);
     if (sim.kind === 'crowd') {
       const named = summarizeBodies(agents.subarray(agents.length - BODY_LAYOUT.floats), ctx.page.lang, (q) => m.quatToYpr(q));
-      return `${fill('summaryCrowd', { n: fmt(count(sim), 0), order: fmt(sim.flock.polarization(), 2) })} ${named}`;
+      return `${fillIn('summaryCrowd', { n: fmt(count(sim), 0), order: fmt(sim.flock.polarization(), 2) })} ${named}`;
     }
     const inst = sim.kind === 'emitter' ? sim.system.instances() : sim.fluid.instances();
     let top = 0, far = 0, front = -Infinity;
-    for (let i = 0; i < inst.length; i += 8) {
+    for (let i = 0; i < inst.length; i += BODY_LAYOUT.particleFloats) {
       top = Math.max(top, inst[i + 1]!);
       far = Math.max(far, Math.abs(inst[i]!), Math.abs(inst[i + 2]!));
       front = Math.max(front, inst[i]!);
     }
-    if (sim.kind === 'fluid') return fill('summaryFluid', { n: fmt(count(sim), 0), top: fmt(top, 2), front: fmt(front, 2) });
+    if (sim.kind === 'fluid') return fillIn('summaryFluid', { n: fmt(count(sim), 0), top: fmt(top, 2), front: fmt(front, 2) });
     const what = s(sim.preset);
-    return fill('summaryEmitter', { what: what.charAt(0).toUpperCase() + what.slice(1), n: fmt(count(sim), 0), top: fmt(top, 2), far: fmt(far, 2) });
+    return fillIn('summaryEmitter', { what: what.charAt(0).toUpperCase() + what.slice(1), n: fmt(count(sim), 0), top: fmt(top, 2), far: fmt(far, 2) });
   }
 
   function drawScene(): void {
@@ -104,19 +103,11 @@ export async function mount(ctx: DemoContext): Promise<void> {
     }
     const built = scene.build();
     const poses = sim.flock.poses();
-    const n = poses.length / 7;
-    const F = BODY_LAYOUT.floats;
+    const n = poses.length / BODY_LAYOUT.poseFloats;
     const fixed = built.bodies.length;
-    if (agentRecords.length !== fixed + n * F) agentRecords = new Float32Array(fixed + n * F);
+    if (agentRecords.length !== fixed + n * BODY_LAYOUT.floats) agentRecords = new Float32Array(fixed + n * BODY_LAYOUT.floats);
     agentRecords.set(built.bodies);
-    for (let i = 0; i < n; i++) {
-      const at = fixed + i * F;
-      for (let k = 0; k < 3; k++) agentRecords[at + BODY_LAYOUT.position + k] = poses[7 * i + k]!;
-      agentRecords[at + BODY_LAYOUT.scale] = AGENT_SCALE;
-      for (let k = 0; k < 4; k++) agentRecords[at + BODY_LAYOUT.rotation + k] = poses[7 * i + 3 + k]!;
-      agentRecords[at + BODY_LAYOUT.kind] = Kind.airplane;
-      agentRecords[at + BODY_LAYOUT.opacity] = 1;
-    }
+    poseBodies(agentRecords, fixed, poses, 'airplane', AGENT_SCALE);
     v3.setScene({ bodies: agentRecords, lines: built.lines });
   }
 
@@ -195,7 +186,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
       restart();
       return;
     }
-    apply(sim, state);
+    apply(m, sim, state);
     shown = { ...state };
     ctx.setUrlState(writeState(state));
     draw();

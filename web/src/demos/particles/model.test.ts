@@ -5,7 +5,7 @@
 import { readFileSync } from 'node:fs';
 import { beforeAll, expect, test } from 'vitest';
 import init, * as m from '../../wasm/math/anim_math.js';
-import { advance, apply, count, create, free, meanDensity, needsRestart, smokeOpacity, time, watched, type Sim } from './model';
+import { advance, apply, count, create, free, meanDensity, needsRestart, time, watched, type Sim } from './model';
 import { DEFAULT_STATE, type ParticlesState } from './state';
 
 beforeAll(async () => {
@@ -49,7 +49,7 @@ test('a live parameter keeps the run going; another size or seed starts over', (
   const t = time(sim);
   const windier = { ...DEFAULT_STATE, wind: 2 };
   expect(needsRestart(DEFAULT_STATE, windier)).toBe(false);
-  apply(sim, windier);
+  apply(m, sim, windier);
   advance(sim, 1 / 60);
   expect(time(sim)).toBeGreaterThan(t);
   expect(needsRestart(DEFAULT_STATE, { ...DEFAULT_STATE, count: 1000 })).toBe(true);
@@ -59,9 +59,21 @@ test('a live parameter keeps the run going; another size or seed starts over', (
 });
 
 test('denser smoke is thinner per particle', () => {
-  expect(smokeOpacity(1000)).toBeGreaterThan(smokeOpacity(10_000));
-  expect(smokeOpacity(10_000)).toBeCloseTo(0.05, 12);
-  expect(smokeOpacity(100_000)).toBeGreaterThan(0);
+  const o = (n: number) => m.ParticleSystem.smokeOpacity(n);
+  expect(o(1000)).toBeGreaterThan(o(10_000));
+  expect(o(10_000)).toBeCloseTo(0.05, 7);
+  expect(o(100_000)).toBeGreaterThan(0);
+});
+
+test('the fluid and the crowd advance by wall time through the one accumulator, at most four steps', () => {
+  for (const preset of ['fluid', 'crowd'] as const) {
+    const sim = create(m, { ...DEFAULT_STATE, preset });
+    const dt = preset === 'fluid' ? 1 / 120 : 1 / 60;
+    expect(advance(sim, dt / 2)).toBe(0);
+    expect(advance(sim, dt / 2)).toBe(1);
+    expect(advance(sim, 10)).toBe(4);
+    free(sim);
+  }
 });
 
 test('the dam break settles: its kinetic energy falls far below its peak, its density holds still below ρ₀', () => {

@@ -4,7 +4,7 @@
 // module's ParticleSystem, Fluid and Flock; this file only chooses their parameters.
 
 import type { BodiesApi } from '../../app/runtime';
-import type { ParticlesState, Preset } from './state';
+import type { ParticlesState } from './state';
 
 type Api = Pick<BodiesApi, 'ParticleSystem' | 'Fluid' | 'Flock'>;
 type Emitter = InstanceType<Api['ParticleSystem']>;
@@ -13,8 +13,8 @@ type FlockSim = InstanceType<Api['Flock']>;
 
 export type Sim =
   | { kind: 'emitter'; preset: 'smoke' | 'fountain'; system: Emitter }
-  | { kind: 'fluid'; preset: 'fluid'; fluid: FluidSim; owed: number }
-  | { kind: 'crowd'; preset: 'crowd'; flock: FlockSim; owed: number };
+  | { kind: 'fluid'; preset: 'fluid'; fluid: FluidSim }
+  | { kind: 'crowd'; preset: 'crowd'; flock: FlockSim };
 
 /** The fluid: a block of 20 × 30 particles 3 cm apart in a 2 × 1.2 m box, stepped at 120 Hz. */
 export const FLUID = { columns: 20, rows: 30, spacing: 0.03, dt: 1 / 120, width: 2, height: 1.2, restDensity: 3 } as const;
@@ -22,31 +22,21 @@ export const FLUID = { columns: 20, rows: 30, spacing: 0.03, dt: 1 / 120, width:
 export const CROWD = { half: [3, 1.5, 3], obstacles: [0, 0, 0, 0.7, 1.8, -0.3, -1.2, 0.5], dt: 1 / 60 } as const;
 /** The fountain's attractor: 1.6 m above the nozzle, softened over 0.15 m. */
 export const ATTRACTOR = [0, 1.6, 0] as const;
-/** The most fixed steps one frame takes (a slow frame falls behind rather than freezing the page). */
-export const MAX_STEPS_PER_FRAME = 4;
 /** Seconds of the watched number kept for the plot. */
 export const HISTORY_SECONDS = 10;
-
-/**
- * The smoke's opacity at birth for `count` particles: dense smoke of many particles must be thinner per
- * particle to look the same (0.05 at 10,000, as the square root of the density falls).
- */
-export function smokeOpacity(count: number): number {
-  return Math.min(0.3, 0.05 * (10_000 / count) ** 0.5);
-}
 
 export function create(m: Api, s: ParticlesState): Sim {
   if (s.preset === 'fluid') {
     const fluid = m.Fluid.damBreak(FLUID.columns, FLUID.rows, FLUID.spacing, s.seed, fluidOptions(s), FLUID.dt);
-    return { kind: 'fluid', preset: 'fluid', fluid, owed: 0 };
+    return { kind: 'fluid', preset: 'fluid', fluid };
   }
   if (s.preset === 'crowd') {
     const flock = new m.Flock(s.agents, s.seed, { ...crowdOptions(s), half: [...CROWD.half] }, CROWD.dt);
-    return { kind: 'crowd', preset: 'crowd', flock, owed: 0 };
+    return { kind: 'crowd', preset: 'crowd', flock };
   }
   const system = new m.ParticleSystem(s.preset, s.count, s.seed);
   const sim: Sim = { kind: 'emitter', preset: s.preset, system };
-  apply(sim, s);
+  apply(m, sim, s);
   return sim;
 }
 
@@ -59,11 +49,11 @@ function crowdOptions(s: ParticlesState) {
 }
 
 /** Applies the state's live parameters (those that need no restart) to `sim`. */
-export function apply(sim: Sim, s: ParticlesState): void {
+export function apply(m: Api, sim: Sim, s: ParticlesState): void {
   if (sim.kind === 'fluid') sim.fluid.setParams(fluidOptions(s));
   else if (sim.kind === 'crowd') sim.flock.setParams(crowdOptions(s));
   else if (sim.preset === 'smoke') {
-    const a = smokeOpacity(s.count);
+    const a = m.ParticleSystem.smokeOpacity(s.count);
     sim.system.setForces({ wind: [s.wind, 0, 0], turbulence: s.turbulence });
     sim.system.setEmitter({ color: [0.55, 0.55, 0.6, a, 0.8, 0.8, 0.86, 0] });
   } else {
@@ -77,15 +67,13 @@ export function needsRestart(a: ParticlesState, b: ParticlesState): boolean {
   return a.preset !== b.preset || a.seed !== b.seed || a.count !== b.count || a.agents !== b.agents;
 }
 
-/** Advances `sim` by `seconds` of wall time in its fixed steps (at most MAX_STEPS_PER_FRAME); returns how many. */
+/**
+ * Advances `sim` by `seconds` of wall time in its fixed steps (anim-core's one accumulator, at most 4 steps
+ * a call: a slow frame falls behind rather than freezing the page); returns how many.
+ */
 export function advance(sim: Sim, seconds: number): number {
-  if (sim.kind === 'emitter') return sim.system.advance(Math.min(seconds, MAX_STEPS_PER_FRAME * sim.system.dt));
-  const dt = sim.kind === 'fluid' ? FLUID.dt : CROWD.dt;
-  sim.owed = Math.min(sim.owed + seconds, MAX_STEPS_PER_FRAME * dt);
-  const steps = Math.floor(sim.owed / dt + 1e-6);
-  sim.owed = Math.max(0, sim.owed - steps * dt);
-  if (steps > 0) step(sim, steps);
-  return steps;
+  if (sim.kind === 'emitter') return sim.system.advance(seconds);
+  return sim.kind === 'fluid' ? sim.fluid.advance(seconds) : sim.flock.advance(seconds);
 }
 
 /** Exactly `steps` fixed steps. */
@@ -112,10 +100,7 @@ export function watched(sim: Sim): number {
 
 /** Mean density of the fluid's particles in the last step (its target is FLUID.restDensity). */
 export function meanDensity(sim: Extract<Sim, { kind: 'fluid' }>): number {
-  const d = sim.fluid.densities();
-  let sum = 0;
-  for (const x of d) sum += x;
-  return d.length ? sum / d.length : 0;
+  return sim.fluid.meanDensity();
 }
 
 export function free(sim: Sim): void {
@@ -123,5 +108,3 @@ export function free(sim: Sim): void {
   else if (sim.kind === 'fluid') sim.fluid.free();
   else sim.flock.free();
 }
-
-export const presetOf = (sim: Sim): Preset => sim.preset;

@@ -14,9 +14,8 @@ import { S } from './strings';
 import { readState, writeState } from './state';
 
 export async function mount(ctx: DemoContext): Promise<void> {
+  // One mutable state, changed by the sliders, written to the URL after each change.
   const { m, s, state } = begin(ctx, S, readState);
-  const { dir, angle: angle0 } = state;
-  let angle = angle0;
 
   const { host, view } = view3d(ctx, s('view'), { camera: { azimuth: 0.7, elevation: 0.35, distance: 6.5 } });
   const formulas = h('div', { class: 'formula' });
@@ -25,11 +24,11 @@ export async function mount(ctx: DemoContext): Promise<void> {
 
   // The axis from its azimuth and elevation: +z turned by yaw = azimuth, then pitched up by the elevation
   // (the lecture's pitch turns the nose down, hence −elevation).
-  const axisOf = () => Array.from(m.quatRotate(m.yprToQuat(dir[0]! * DEG, -dir[1]! * DEG, 0), [0, 0, 1]));
+  const axisOf = () => Array.from(m.quatRotate(m.yprToQuat(state.dir[0]! * DEG, -state.dir[1]! * DEG, 0), [0, 0, 1]));
 
   function update(): void {
     const axis = axisOf();
-    const q = m.quatFromAxisAngle(axis, angle * DEG);
+    const q = m.quatFromAxisAngle(axis, state.angle * DEG);
     const M = m.quatToMat3(q);
     const { q: robust, branch, trace: tr, candidates: cand } = m.mat3ToQuatDetailed(M);
     const naive = m.mat3ToQuatNaive(M);
@@ -69,26 +68,26 @@ export async function mount(ctx: DemoContext): Promise<void> {
     // The naive error near 180°, sampled on a log scale of the distance.
     const xs: number[] = [], ys: number[] = [], yr: number[] = [];
     for (let e = -9; e <= 1; e += 0.125) {
-      const qa = m.quatFromAxisAngle(axis, (180 - 10 ** e) * DEG);
+      const qa = m.quatFromAxisAngle(axis, (180 - 10 ** e) * DEG); // pixels only: a log axis
       const Ma = m.quatToMat3(qa);
       const n = m.mat3ToQuatNaive(Ma);
       const good = n.every((c) => Number.isFinite(c)) && m.quatNorm(n) > 0;
       xs.push(e);
-      ys.push(good ? Math.log10(Math.max(1e-16, m.rotationAngleBetween(n, qa) / DEG)) : 3);
-      yr.push(Math.log10(Math.max(1e-16, m.rotationAngleBetween(m.mat3ToQuat(Ma), qa) / DEG)));
+      ys.push(good ? Math.log10(Math.max(1e-16, m.rotationAngleBetween(n, qa) / DEG)) : 3); // pixels only: a log axis
+      yr.push(Math.log10(Math.max(1e-16, m.rotationAngleBetween(m.mat3ToQuat(Ma), qa) / DEG))); // pixels only: a log axis
     }
     plot.draw({
       x: [-9, 1], y: [-16, 3], xLabel: 'log₁₀(180° − θ)', yLabel: 'log₁₀ err (°)',
       series: [{ xs, ys, color: '#e5534b', label: 'naive' }, { xs, ys: yr, color: '#46b45a', label: 'robust' }],
-      ...(angle < 180 ? { cursor: Math.log10(Math.max(1e-9, 180 - angle)) } : {}),
+      ...(state.angle < 180 ? { cursor: Math.log10(Math.max(1e-9, 180 - state.angle)) } : {}), // pixels only: a log axis
     });
-    ctx.setUrlState(writeState({ dir, angle }));
+    ctx.setUrlState(writeState(state));
   }
 
   const sliders = [
-    slider({ label: s('azimuth'), name: 'azimuth', min: -180, max: 180, step: 1, value: dir[0]!, unit: '°', onInput: (v) => { dir[0] = v; update(); } }),
-    slider({ label: s('elevation'), name: 'elevation', min: -90, max: 90, step: 1, value: dir[1]!, unit: '°', onInput: (v) => { dir[1] = v; update(); } }),
-    slider({ label: s('angle'), name: 'angle', min: 0, max: 360, step: 0.0001, value: angle, unit: '°', onInput: (v) => { angle = v; update(); } }),
+    slider({ label: s('azimuth'), name: 'azimuth', min: -180, max: 180, step: 1, value: state.dir[0]!, unit: '°', onInput: (v) => { state.dir[0] = v; update(); } }),
+    slider({ label: s('elevation'), name: 'elevation', min: -90, max: 90, step: 1, value: state.dir[1]!, unit: '°', onInput: (v) => { state.dir[1] = v; update(); } }),
+    slider({ label: s('angle'), name: 'angle', min: 0, max: 360, step: 0.0001, value: state.angle, unit: '°', onInput: (v) => { state.angle = v; update(); } }),
   ];
   layout(ctx, s('title'), s('lead'), [
     fieldset(s('input'), ...sliders.map((x) => x.element)),

@@ -15,10 +15,9 @@ import { EXERCISES, PRESETS, exactForm, parseAnswer, quaternionExact, type Op } 
 import { readState, writeState } from './state';
 
 export async function mount(ctx: DemoContext): Promise<void> {
-  const { m, s, state: initial } = begin(ctx, S, readState);
-  // The demo's own copies: the inputs and presets write into a, b and axis.
-  const a = [...initial.a], b = [...initial.b], axis = [...initial.axis];
-  let { angle, negate, exercise } = initial;
+  // One mutable state: the inputs and presets write into state.a, state.b and state.axis, written to the
+  // URL after each change.
+  const { m, s, state } = begin(ctx, S, readState);
 
   const { host, view } = view3d(ctx, s('view'), { camera: { azimuth: 0.7, elevation: 0.4, distance: 6 } });
   const results = h('div');
@@ -52,11 +51,11 @@ export async function mount(ctx: DemoContext): Promise<void> {
       return h('span', {}, quaternionInline(v), e ? h('span', { class: 'exact' }, ` = ${e}`) : null);
     };
     for (const [label, key, f] of [
-      ['a + b', 'sum', () => op('add', a, b)], ['a − b', 'diff', () => op('sub', a, b)],
-      ['a · b', 'ab', () => op('mul', a, b)], ['b · a', 'ba', () => op('mul', b, a)],
-      ['a*', 'conj-a', () => op('conj', a)], ['b*', 'conj-b', () => op('conj', b)],
-      ['‖a‖', 'norm-a', () => op('norm', a)], ['‖b‖', 'norm-b', () => op('norm', b)],
-      ['a⁻¹', 'inv-a', () => op('inv', a)], ['b⁻¹', 'inv-b', () => op('inv', b)],
+      ['a + b', 'sum', () => op('add', state.a, state.b)], ['a − b', 'diff', () => op('sub', state.a, state.b)],
+      ['a · b', 'ab', () => op('mul', state.a, state.b)], ['b · a', 'ba', () => op('mul', state.b, state.a)],
+      ['a*', 'conj-a', () => op('conj', state.a)], ['b*', 'conj-b', () => op('conj', state.b)],
+      ['‖a‖', 'norm-a', () => op('norm', state.a)], ['‖b‖', 'norm-b', () => op('norm', state.b)],
+      ['a⁻¹', 'inv-a', () => op('inv', state.a)], ['b⁻¹', 'inv-b', () => op('inv', state.b)],
     ] as [string, string, () => Float64Array | number][]) {
       let v: Node;
       try { v = show(f()); } catch { v = document.createTextNode(s('zero')); }
@@ -68,12 +67,12 @@ export async function mount(ctx: DemoContext): Promise<void> {
   function updateRotation(): void {
     let q: Float64Array;
     try {
-      q = m.quatFromAxisAngle(axis, angle * DEG);
+      q = m.quatFromAxisAngle(state.axis, state.angle * DEG);
     } catch (e) {
       replaceChildren(rotation, h('p', { class: 'bad' }, errorText(e, ctx.page.lang)));
       return;
     }
-    const qq = negate ? q.map((v) => -v) : q;
+    const qq = state.negate ? q.map((v) => -v) : q;
     const v = [1.4, 0.2, 0.4];
     const rv = m.quatRotate(qq, v);
     const aa = m.quatToAxisAngle(qq);
@@ -92,7 +91,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
       ['v', 'v', fmtList(v)],
       ['q·v·q⁻¹', 'rotated', fmtList(rv)],
       [s('toAA'), 'axis-angle', `${fmtList(u)}${listSeparator()}${fmt(aa.angle / DEG, 2)}°`],
-    ]), negate ? h('p', { class: 'note' }, s('negNote')) : null);
+    ]), state.negate ? h('p', { class: 'note' }, s('negNote')) : null);
     showUnitFormulas(qq, aa.angle, u);
   }
 
@@ -109,7 +108,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
   }
 
   function updateExercise(): void {
-    const [o, x, y] = EXERCISES[exercise]!;
+    const [o, x, y] = EXERCISES[state.exercise]!;
     const expected = op(o, PRESETS[x]!, y ? PRESETS[y] : undefined);
     const input = h('input', { type: 'text', name: 'answer', 'aria-label': s('answerHelp'), size: 36, placeholder: s(typeof expected === 'number' ? 'placeholder1' : 'placeholder4') });
     const verdict = h('p', { 'data-value': 'verdict' });
@@ -129,16 +128,16 @@ export async function mount(ctx: DemoContext): Promise<void> {
     input.addEventListener('keydown', (e) => { if (e.key === 'Enter') checkB.click(); });
     replaceChildren(exerciseBox,
       h('p', {}, 'q_α = √2/2 + √2/2·j, q_β = √2/2 + √2/2·k, q_γ = 2'),
-      h('p', { class: 'task', 'data-value': 'task' }, `${exercise + 1}/${EXERCISES.length}: ${opText(o, x, y)} = ?`),
+      h('p', { class: 'task', 'data-value': 'task' }, `${state.exercise + 1}/${EXERCISES.length}: ${opText(o, x, y)} = ?`),
       h('p', { class: 'caption' }, s('answerHelp')), input, ' ', checkB, verdict,
-      button(s('newExercise'), () => { exercise = (exercise + 1) % EXERCISES.length; update(); }, { class: 'small' }));
+      button(s('newExercise'), () => { state.exercise = (state.exercise + 1) % EXERCISES.length; update(); }, { class: 'small' }));
   }
 
   function update(): void {
     updateCalc();
     updateRotation();
     updateExercise();
-    ctx.setUrlState(writeState({ a, b, axis, angle, negate, exercise }));
+    ctx.setUrlState(writeState(state));
   }
 
   const quatInputs = (name: string, q: number[], list: HTMLInputElement[]) => h('div', { class: 'row quat-in' },
@@ -161,18 +160,18 @@ export async function mount(ctx: DemoContext): Promise<void> {
       return h('td', {}, `${(v[idx] ?? 0) < 0 ? '−' : ''}${['1', 'i', 'j', 'k'][idx] ?? '0'}`);
     }))));
   const axisInputs = h('div', { class: 'row quat-in' }, ...['x', 'y', 'z'].map((c, i) => {
-    const inp = h('input', { type: 'number', step: 'any', value: formatParam(axis[i]!, 4), name: `axis-${c}`, 'aria-label': `${s('axis')} ${c}` });
-    inp.addEventListener('input', () => { const v = Number(inp.value); if (inp.value !== '' && Number.isFinite(v)) { axis[i] = v; update(); } });
+    const inp = h('input', { type: 'number', step: 'any', value: formatParam(state.axis[i]!, 4), name: `axis-${c}`, 'aria-label': `${s('axis')} ${c}` });
+    inp.addEventListener('input', () => { const v = Number(inp.value); if (inp.value !== '' && Number.isFinite(v)) { state.axis[i] = v; update(); } });
     return h('label', {}, c, ' ', inp);
   }));
-  const angleSlider = slider({ label: s('angle'), name: 'angle', min: -360, max: 360, step: 1, value: angle, unit: '°', onInput: (v) => { angle = v; update(); } });
-  const neg = h('input', { type: 'checkbox', name: 'neg', checked: negate });
-  neg.addEventListener('change', () => { negate = neg.checked; update(); });
+  const angleSlider = slider({ label: s('angle'), name: 'angle', min: -360, max: 360, step: 1, value: state.angle, unit: '°', onInput: (v) => { state.angle = v; update(); } });
+  const neg = h('input', { type: 'checkbox', name: 'neg', checked: state.negate });
+  neg.addEventListener('change', () => { state.negate = neg.checked; update(); });
 
   layout(ctx, s('title'), s('lead'), [
     fieldset(s('calc'), h('p', { class: 'caption' }, s('presets')),
-      h('p', {}, 'a ='), quatInputs('a', a, inputsA), presetButtons(a, inputsA),
-      h('p', {}, 'b ='), quatInputs('b', b, inputsB), presetButtons(b, inputsB)),
+      h('p', {}, 'a ='), quatInputs('a', state.a, inputsA), presetButtons(state.a, inputsA),
+      h('p', {}, 'b ='), quatInputs('b', state.b, inputsB), presetButtons(state.b, inputsB)),
     fieldset(s('results'), results),
     fieldset(s('exercise'), exerciseBox),
   ], [

@@ -124,7 +124,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
 
   function drawPeriod(): void {
     const exp = runs.runs.find((r) => r.integrator === 'exponential-map')!;
-    const interval = flipInterval(exp);
+    const interval = flipInterval(m, exp);
     replaceChildren(periodOut, readout([
       [s('period'), 'period', runs.period === null ? s('steady') : `${fmt(runs.period, 3)} s`],
       [s('measured'), 'measured-period', interval === null ? '—' : `${fmt(2 * interval, 3)} s`],

@@ -21,7 +21,7 @@ test('the default start: the exponential map flips at the closed-form period, th
   expect(runs.period).not.toBeNull();
   expect(exp.flips.length).toBeGreaterThanOrEqual(2);
   // A full period is two flips; the flips are found to the 10 ms between samples.
-  expect(Math.abs(2 * flipInterval(exp)! - runs.period!)).toBeLessThan(0.05);
+  expect(Math.abs(2 * flipInterval(m, exp)! - runs.period!)).toBeLessThan(0.05);
   expect(Math.max(...Array.from(exp.qNorm, (n) => Math.abs(n - 1)))).toBeLessThan(1e-12);
   expect(Math.max(...Array.from(exp.energy, Math.abs))).toBeLessThan(1e-4);
 });

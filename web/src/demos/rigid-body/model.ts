@@ -4,6 +4,7 @@
 
 import type { BodiesApi } from '../../app/runtime';
 import { DURATION, type RigidState, type SpinAxis } from './state';
+import { DEG } from '../../app/units';
 
 export type IntegratorName = 'matrix-euler' | 'quaternion-euler-unnormalized' | 'quaternion-euler' | 'exponential-map';
 /** From the one that strays furthest to the one that stays. */
@@ -31,7 +32,7 @@ export interface Run {
   momentum: Float64Array;
   /** The body-frame ω along the spin axis, rad/s. */
   spinComponent: Float64Array;
-  /** E/E₀ − 1 (E kinetic, plus m g y with the floor). */
+  /** E/E₀ − 1 (E kinetic, plus m g y with the floor: anim-core's `totalEnergy`). */
   energy: Float64Array;
   det: Float64Array;
   orthogonality: Float64Array;
@@ -68,7 +69,7 @@ export function startOmega(m: BodiesApi, s: Pick<RigidState, 'axis' | 'spin' | '
   along[a] = s.spin;
   // The turn's axis: e_a × (the sum of the other two unit axes), perpendicular to the axis and to the tilt.
   const turnAxis = ([[0, -1, 1], [1, 0, -1], [-1, 1, 0]] as const)[a];
-  const w = m.quatRotate(m.quatFromAxisAngle(turnAxis, (s.tilt * Math.PI) / 180), along);
+  const w = m.quatRotate(m.quatFromAxisAngle(turnAxis, s.tilt * DEG), along);
   return [w[0]!, w[1]!, w[2]!];
 }
 
@@ -95,7 +96,7 @@ export function simulate(m: BodiesApi, s: Pick<RigidState, 'axis' | 'spin' | 'ti
       if (s.ground) b.setGround(FLOOR);
       if (integrator === 'exponential-map' && !s.ground) period = b.torqueFreePeriod() ?? null;
       const weight = s.ground ? [0, -GRAVITY * MASS, 0] : undefined;
-      const energy = () => b.energy() + (s.ground ? MASS * GRAVITY * b.position()[1]! : 0);
+      const energy = () => b.totalEnergy(s.ground ? GRAVITY : 0);
       // ‖L‖: the body-frame momentum's length at the start, where R = I exactly.
       const l0 = b.bodyMomentumNorm();
       momentum0 = l0;
@@ -124,9 +125,9 @@ export function simulate(m: BodiesApi, s: Pick<RigidState, 'axis' | 'spin' | 'ti
         r.det[k] = det!;
         r.qNorm[k] = b.quaternionNorm() ?? Number.NaN;
         r.bodyMomentum[k] = l0 > 0 ? b.bodyMomentumNorm() / l0 - 1 : 0;
-        // Flips of the free motion only (a bounce on the floor turns the box any way).
-        if (!s.ground && k > 0 && Math.sign(r.spinComponent[k]!) !== Math.sign(r.spinComponent[k - 1]!) && r.spinComponent[k] !== 0) r.flips.push(times[k]!);
       }
+      // Flips of the free motion only (a bounce on the floor turns the box any way).
+      if (!s.ground) r.flips = Array.from(m.RigidBody.signChanges(times, r.spinComponent));
       return r;
     } finally {
       b.free();
@@ -141,12 +142,11 @@ export function sampleAt(runs: Runs, t: number): number {
 }
 
 /** The mean time between flips of a run (a full period is two of them), or null with fewer than two. */
-export function flipInterval(r: Run): number | null {
-  if (r.flips.length < 2) return null;
-  return (r.flips[r.flips.length - 1]! - r.flips[0]!) / (r.flips.length - 1);
+export function flipInterval(m: BodiesApi, r: Run): number | null {
+  return m.RigidBody.meanInterval(r.flips) ?? null;
 }
 
 /** `log₁₀ |x|`, floored at −16 (round-off: a measured 0 is drawn at the floor). */
 export function log10Abs(x: number): number {
-  return Math.max(-16, Math.log10(Math.abs(x) || 1e-16));
+  return Math.max(-16, Math.log10(Math.abs(x) || 1e-16)); // pixels only: a log axis
 }
