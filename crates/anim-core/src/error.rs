@@ -2,6 +2,10 @@
 
 use core::fmt;
 
+/// Below this norm a quaternion counts as zero: it has no inverse and no direction (`quat`'s divisions
+/// guard it, [`AnimError::ZeroQuaternion`] quotes it; re-exported as `quat::ZERO_NORM_EPSILON`).
+pub const ZERO_NORM_EPSILON: f64 = 1e-300;
+
 /// Why a computation of anim-core could not give an answer.
 ///
 /// Each variant names the input that is wrong, so a binding can turn it into a message for the caller.
@@ -72,7 +76,7 @@ impl AnimError {
     pub fn describe(&self, num: &dyn Fn(f64) -> String) -> String {
         match self {
             Self::ZeroQuaternion => {
-                format!("the quaternion is zero (norm below {})", num(crate::quat::ZERO_NORM_EPSILON))
+                format!("the quaternion is zero (norm below {})", num(ZERO_NORM_EPSILON))
             }
             Self::ZeroVector => "the vector has zero length".into(),
             Self::ParallelVectors => "the two directions are parallel, so they fix no plane".into(),
@@ -140,7 +144,7 @@ impl AnimError {
     pub fn params(&self) -> Vec<(&'static str, ErrorParam)> {
         use ErrorParam::{Count, Number, Text};
         match *self {
-            Self::ZeroQuaternion => vec![("epsilon", Number(crate::quat::ZERO_NORM_EPSILON))],
+            Self::ZeroQuaternion => vec![("epsilon", Number(ZERO_NORM_EPSILON))],
             Self::ZeroVector | Self::ParallelVectors => vec![],
             Self::NotARotation { orthogonality_error, determinant } => {
                 vec![("orthogonalityError", Number(orthogonality_error)), ("determinant", Number(determinant))]

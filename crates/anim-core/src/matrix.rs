@@ -39,6 +39,12 @@ pub enum QuatBranch {
 /// computed in `f64`, and refuses slide 9's average (its columns have length `√2/2`, its determinant is 1/4).
 pub const ROTATION_TOLERANCE: f64 = 1e-6;
 
+/// The lengths of `m`'s three columns (1 each for a rotation; slide 9's average has `√2/2`).
+#[must_use]
+pub fn column_lengths(m: &DMat3) -> [f64; 3] {
+    [m.x_axis.length(), m.y_axis.length(), m.z_axis.length()]
+}
+
 /// `(max |MᵀM − I|, det M)`: how far `m` is from orthonormal, and its determinant.
 #[must_use]
 pub fn rotation_defect(m: &DMat3) -> (f64, f64) {

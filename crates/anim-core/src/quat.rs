@@ -7,8 +7,9 @@
 use crate::AnimError;
 use glam::{DQuat, DVec3};
 
-/// Below this norm a quaternion counts as zero: it has no inverse and no direction.
-pub const ZERO_NORM_EPSILON: f64 = 1e-300;
+/// Below this norm a quaternion counts as zero: it has no inverse and no direction. (Defined beside the
+/// error that quotes it, so that `error` imports no other module.)
+pub use crate::error::ZERO_NORM_EPSILON;
 
 /// Below this length an axis counts as zero and has no direction.
 pub const ZERO_AXIS_EPSILON: f64 = 1e-300;

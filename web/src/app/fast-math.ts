@@ -9,7 +9,7 @@
 // operation refuses (a zero quaternion, …), is passed to the documented function, which throws its usual
 // Error naming the argument: one place for every check and message.
 
-import type { MathApi } from './runtime';
+import type { MathApi } from './api-types';
 
 type Api = MathApi & {
   ScratchOp: Record<string, number>;

@@ -1,6 +1,7 @@
 // Pieces every demo uses: the page layout, yaw/pitch/roll sliders, readouts, play/pause, formatting.
 
 import { t as tr, type StringKey } from '../app/i18n';
+import { loadBodies, withBodies, type Bodies, type BodiesApi } from '../app/runtime';
 import { summarizeBodies } from '../gpu/summary';
 import { View3D, type CameraPose, type DragHandles } from '../gpu/view3d';
 import { button, slider, type Slider } from '../ui/controls';
@@ -13,15 +14,38 @@ export { DEG } from '../app/units';
 export { fmt, fmtList } from '../ui/numbers';
 
 /**
- * What every `mount` starts with: the math API, the demo's strings in the page's language, and its state
- * read from the URL (malformed parameters reported to the page).
+ * What every `mount` starts with: the math API, the demo's strings and the page's shared ones (`L`) in the
+ * page's language, and its state read from the URL (malformed parameters reported to the page).
  */
 export function begin<K extends string, S>(
   ctx: DemoContext,
   strings: (lang: DemoContext['page']['lang']) => (key: K) => string,
   readState: (p: URLSearchParams, invalid: string[]) => S,
-): { m: DemoContext['math']; s: (key: K) => string; state: S } {
-  return { m: ctx.math, s: strings(ctx.page.lang), state: readState(ctx.page.search, ctx.page.invalid) };
+): { m: DemoContext['math']; s: (key: K) => string; L: (key: StringKey) => string; state: S } {
+  const lang = ctx.page.lang;
+  return { m: ctx.math, s: strings(lang), L: (key) => tr(lang, key), state: readState(ctx.page.search, ctx.page.invalid) };
+}
+
+/**
+ * The bodies module, its download started when a demo of bodies is imported (before `mount`), so that it
+ * overlaps the page's own start. A failed download is reported by `beginBodies`, which awaits it; until then
+ * it is not an unhandled rejection.
+ */
+export function preloadBodies(): Promise<Bodies> {
+  const p = loadBodies();
+  p.catch(() => undefined);
+  return p;
+}
+
+/** `begin` for the demos of bodies: the page's math with the bodies module's classes (`preloadBodies`'). */
+export async function beginBodies<K extends string, S>(
+  ctx: DemoContext,
+  strings: (lang: DemoContext['page']['lang']) => (key: K) => string,
+  readState: (p: URLSearchParams, invalid: string[]) => S,
+  bodies: Promise<Bodies>,
+): Promise<{ m: BodiesApi; s: (key: K) => string; L: (key: StringKey) => string; state: S }> {
+  const b = begin(ctx, strings, readState);
+  return { ...b, m: withBodies(b.m, await bodies) };
 }
 
 /** Lays out a demo: title and lead, controls on the left, the 3D view and extras on the right. */

@@ -59,3 +59,51 @@ test('the rule catches a formula', () => {
   expect(forbidden('let x = Math.PI;')).toBe(false);
   expect(forbidden(' * The cloth: 16 × 16 points, 5³ … (a ** b in prose)')).toBe(false);
 });
+
+// The bindings (crates/anim-wasm) only translate: no float method of their own on a number (a length, a
+// root, a sine) and no arithmetic with a literal (a half, a default computed in place). What a rule cannot
+// tell apart (a JS array's `.length()`, a comparison with −1) it leaves alone; a line marked
+// `// not a formula: …` says why it is none.
+const BINDINGS = new URL('../../../crates/anim-wasm/src/', import.meta.url).pathname;
+const BINDING_RULES = [
+  /\.(sqrt|cbrt|sin|cos|tan|asin|acos|atan|atan2|sin_cos|powi|powf|exp|ln|log10|log2|hypot|length_squared|dot|cross|normalize|distance)\(/,
+  /\.length\(\)(?!\s*as\b)/,
+  /(?<![=<>!]\s?)[-+*/]\s*\d+\.\d+|\b\d+\.\d+\s*[-+*/](?!\/)/,
+];
+
+function bindingFormula(line: string): boolean {
+  const code = line.replace(/\/\/.*$/, '');
+  if (/^\s*(\/\/|\*)/.test(line) || line.includes('// not a formula')) return false;
+  return BINDING_RULES.some((r) => r.test(code));
+}
+
+function rustSources(dir: string): string[] {
+  return readdirSync(dir, { withFileTypes: true }).flatMap((e) => {
+    const p = join(dir, e.name);
+    if (e.isDirectory()) return rustSources(p);
+    return e.name.endsWith('.rs') ? [p] : [];
+  });
+}
+
+test('no binding computes a formula of its own', () => {
+  const files = rustSources(BINDINGS);
+  expect(files.length).toBeGreaterThan(15);
+  const found = files.flatMap((f) =>
+    readFileSync(f, 'utf8')
+      .split('\n')
+      .map((line, i) => ({ line, at: `${f.slice(BINDINGS.length)}:${i + 1}` }))
+      .filter(({ line }) => bindingFormula(line))
+      .map(({ line, at }) => `${at}: ${line.trim()}`),
+  );
+  expect(found).toEqual([]);
+});
+
+test('the bindings rule catches a formula', () => {
+  expect(bindingFormula('        let rot = e - 0.5 * m * v.length_squared();')).toBe(true);
+  expect(bindingFormula('        Ok(RigidBody { half: size * 0.5 })')).toBe(true);
+  expect(bindingFormula('    let n = m.col(c).length();')).toBe(true);
+  expect(bindingFormula('        if out.length() as usize != len {')).toBe(false);
+  expect(bindingFormula('            if x == -1.0 {')).toBe(false);
+  expect(bindingFormula('    /// `‖Rᵀ L‖` = 0.5 * x')).toBe(false);
+  expect(bindingFormula('        let k = 1e-5;')).toBe(false);
+});

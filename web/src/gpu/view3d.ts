@@ -9,8 +9,11 @@ import { t, type Lang } from '../app/i18n';
 import { h, replaceChildren } from '../ui/dom';
 import { button } from '../ui/controls';
 import { LiveRegion } from '../ui/live';
-import { project, unproject } from './project';
+import { bindPointer, type DragHandles } from './pointer';
+import { project } from './project';
 import { VIEWS } from './views';
+
+export type { DragHandles } from './pointer';
 
 export type { Backend };
 
@@ -41,19 +44,6 @@ export interface View3DOptions {
   handles?: DragHandles;
 }
 
-/**
- * Draggable points of the scene. A press within `radius` CSS pixels of one picks it; the drag moves it in
- * the plane through it that faces the camera (its depth on the screen kept). The keyboard equivalent is
- * the demo's own (sliders for the same coordinates).
- */
-export interface DragHandles {
-  /** Where the handles are now, world coordinates. */
-  points(): readonly (readonly number[])[];
-  /** Handle `index` was dragged to world point `p`. */
-  drag(index: number, p: [number, number, number]): void;
-  /** Picking radius in CSS pixels (default 24). */
-  radius?: number;
-}
 
 /** How particles are drawn: soft discs blended over the scene, or lit opaque drops. */
 export type ParticleStyle = 'soft' | 'solid';
@@ -81,9 +71,6 @@ export class View3D {
   private cameraAsPosed = true;
   private retries = 0;
   private readonly resizeObserver = new ResizeObserver(() => this.fitCanvas());
-  private readonly pointers = new Map<number, { x: number; y: number }>();
-  /** The handle a pointer is dragging, and its clip depth (kept through the drag). */
-  private dragging: { pointer: number; index: number; z: number } | null = null;
   /** The device or context was lost while the page was hidden: start again, quietly, once it is shown. */
   private lostWhileHidden = false;
   /** The text alternative of the picture, throttled (ui/live.ts). */
@@ -257,7 +244,13 @@ export class View3D {
       h('p', { class: 'view-help' }, t(this.opts.lang, 'viewHelp')),
     );
     this.resizeObserver.observe(this.canvas);
-    this.bindInput(this.canvas);
+    bindPointer(this.canvas, {
+      handles: this.opts.handles,
+      renderer: () => this.renderer,
+      camera: (f) => this.camera(f),
+      resetCamera: () => this.resetCamera(),
+      applyCamera: (r) => this.applyCamera(r),
+    });
     this.fitCanvas();
     this.renderer.setShowGrid(this.opts.grid ?? true);
     this.applyCamera(this.renderer);
@@ -347,111 +340,5 @@ export class View3D {
     this.cameraAsPosed = false;
     f(this.renderer);
     this.requestRender();
-  }
-
-  /** The handle under the pointer (nearest within the radius), with its clip depth, or null. */
-  private handleAt(canvas: HTMLCanvasElement, e: PointerEvent): { index: number; z: number } | null {
-    const handles = this.opts.handles;
-    if (!handles || !this.renderer) return null;
-    const rect = canvas.getBoundingClientRect();
-    const vp = this.renderer.viewProjection();
-    const radius = handles.radius ?? 24;
-    let best: { index: number; z: number } | null = null;
-    let nearest = radius;
-    const points = handles.points();
-    for (let index = 0; index < points.length; index++) {
-      const s = project(vp, points[index]!, rect.width, rect.height);
-      // Behind the camera (w ≤ 0): not on the screen.
-      if (s.w <= 0) continue;
-      const d = Math.hypot(s.x - (e.clientX - rect.left), s.y - (e.clientY - rect.top));
-      if (d <= nearest) {
-        nearest = d;
-        best = { index, z: s.z };
-      }
-    }
-    return best;
-  }
-
-  private dragTo(canvas: HTMLCanvasElement, e: PointerEvent, d: { index: number; z: number }): void {
-    if (!this.renderer || !this.opts.handles) return;
-    const rect = canvas.getBoundingClientRect();
-    const p = unproject(this.renderer.viewProjection(), e.clientX - rect.left, e.clientY - rect.top, d.z, rect.width, rect.height);
-    if (p?.every(Number.isFinite)) this.opts.handles.drag(d.index, p);
-  }
-
-  private bindInput(canvas: HTMLCanvasElement): void {
-    canvas.style.touchAction = 'none';
-    canvas.addEventListener('pointerdown', (e) => {
-      canvas.setPointerCapture(e.pointerId);
-      const hit = this.pointers.size === 0 ? this.handleAt(canvas, e) : null;
-      if (hit) {
-        this.dragging = { pointer: e.pointerId, ...hit };
-        canvas.style.cursor = 'grabbing';
-        return;
-      }
-      this.pointers.set(e.pointerId, { x: e.clientX, y: e.clientY });
-    });
-    const release = (e: PointerEvent) => {
-      if (this.dragging?.pointer === e.pointerId) {
-        this.dragging = null;
-        canvas.style.cursor = '';
-      }
-      this.pointers.delete(e.pointerId);
-    };
-    canvas.addEventListener('pointerup', release);
-    canvas.addEventListener('pointercancel', release);
-    canvas.addEventListener('pointermove', (e) => {
-      if (this.dragging?.pointer === e.pointerId) {
-        this.dragTo(canvas, e, this.dragging);
-        return;
-      }
-      const prev = this.pointers.get(e.pointerId);
-      if (!prev) {
-        if (this.opts.handles && e.pointerType === 'mouse') canvas.style.cursor = this.handleAt(canvas, e) ? 'grab' : '';
-        return;
-      }
-      if (this.pointers.size === 2) {
-        // Pinch: the ratio of the fingers' distances before and after this move.
-        const other = [...this.pointers.entries()].find(([id]) => id !== e.pointerId)?.[1];
-        if (other) {
-          const before = Math.hypot(prev.x - other.x, prev.y - other.y);
-          const after = Math.hypot(e.clientX - other.x, e.clientY - other.y);
-          if (before > 0 && after > 0) this.camera((r) => r.zoom(before / after));
-        }
-      } else {
-        const dx = (e.clientX - prev.x) * 0.008;
-        const dy = (e.clientY - prev.y) * 0.008;
-        this.camera((r) => r.orbit(dx, dy));
-      }
-      this.pointers.set(e.pointerId, { x: e.clientX, y: e.clientY });
-    });
-    canvas.addEventListener(
-      'wheel',
-      (e) => {
-        e.preventDefault();
-        this.camera((r) => r.zoom(Math.exp(Math.max(-200, Math.min(200, e.deltaY)) * 0.0015)));
-      },
-      { passive: false },
-    );
-    canvas.addEventListener('dblclick', () => this.resetCamera());
-    canvas.addEventListener('keydown', (e) => {
-      const step = 0.08;
-      const actions: Record<string, (r: CanvasRenderer) => void> = {
-        ArrowLeft: (r) => r.orbit(-step, 0),
-        ArrowRight: (r) => r.orbit(step, 0),
-        ArrowUp: (r) => r.orbit(0, step),
-        ArrowDown: (r) => r.orbit(0, -step),
-        '+': (r) => r.zoom(1 / 1.1),
-        '=': (r) => r.zoom(1 / 1.1),
-        '-': (r) => r.zoom(1.1),
-        '0': (r) => this.applyCamera(r),
-        Home: (r) => this.applyCamera(r),
-      };
-      const a = actions[e.key];
-      if (a) {
-        e.preventDefault();
-        this.camera(a);
-      }
-    });
   }
 }

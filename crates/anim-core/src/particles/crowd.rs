@@ -12,6 +12,8 @@ use glam::{Mat3, Quat, Vec3};
 
 /// The most agents a flock may have.
 pub const MAX_AGENTS: usize = 20_000;
+/// The flock's step unless given (s): 60 Hz, one step a 60 Hz frame.
+pub const DEFAULT_DT: f64 = 1.0 / 60.0;
 /// The most obstacles.
 pub const MAX_OBSTACLES: usize = 4;
 

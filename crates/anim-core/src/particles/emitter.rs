@@ -118,6 +118,19 @@ fn finite_vec(name: &'static str, v: Vec3) -> Result<(), AnimError> {
 fixed_step!(ParticleSystem, "particles");
 
 impl Emitter {
+    /// The mean of the lifetime range (s).
+    #[must_use]
+    pub fn mean_lifetime(&self) -> f32 {
+        0.5 * (self.lifetime[0] + self.lifetime[1])
+    }
+
+    /// The birth rate at which `capacity` particles are alive once the first have lived their mean
+    /// lifetime: `capacity / mean_lifetime` (a system that fills up and then holds steady).
+    #[must_use]
+    pub fn filling_rate(&self, capacity: usize) -> f32 {
+        capacity as f32 / self.mean_lifetime()
+    }
+
     /// # Errors
     /// A value out of its range, named: `rate` in `[0, 1e8]`, `lifetime` `0 < min ≤ max ≤ 1e4`, `radius`
     /// in `[0, 1e3]`, `direction` non-zero, `cone` in `[0, π]`, `speed` `0 ≤ min ≤ max ≤ 1e4`, `size` in

@@ -11,6 +11,9 @@
 //! All three advance in fixed steps, and each `advance(elapsed)` is [`crate::stepping::advance`] over wall
 //! time, at most [`MAX_STEPS_PER_ADVANCE`] steps a call.
 
+/// The step of the emitter and the fluid unless given (s): 120 Hz, two steps a 60 Hz frame.
+pub const DEFAULT_DT: f64 = 1.0 / 120.0;
+
 /// The most fixed steps one `advance` of a particle system takes: a frame of a 30 Hz page at 120 Hz
 /// steps; a slow frame falls behind rather than freezing the page (a stalled tab does not catch up).
 pub const MAX_STEPS_PER_ADVANCE: usize = 4;

@@ -84,6 +84,12 @@ pub fn cuboid_inertia(mass: f64, size: DVec3) -> Result<DVec3, AnimError> {
     Ok(DVec3::new(b2 + c2, a2 + c2, a2 + b2) * (mass / 12.0))
 }
 
+/// A box's half-extents from its edge lengths (what [`RigidBody::collide_with_ground`] takes).
+#[must_use]
+pub fn half_extents(size: DVec3) -> DVec3 {
+    size * 0.5
+}
+
 /// The range of a mass, a moment or a size: positive, at most [`MAX_STATE`].
 const POSITIVE_RANGE: &str = "(0, 1e12]";
 
@@ -325,6 +331,12 @@ impl RigidBody {
     #[must_use]
     pub fn angular_momentum(&self) -> DVec3 {
         self.angular_momentum
+    }
+
+    /// `‖Rᵀ L‖`, the body-frame angular momentum's length (`‖L‖` exactly while `R` is orthogonal).
+    #[must_use]
+    pub fn body_momentum_norm(&self) -> f64 {
+        self.body_angular_momentum().length()
     }
 
     /// The principal moments of inertia.

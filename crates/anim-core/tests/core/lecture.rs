@@ -89,6 +89,7 @@ tests! {
         for c in 0..3 {
             close(avg.col(c).length(), H, 1e-16);
         }
+        assert_eq!(matrix::column_lengths(&avg), [0, 1, 2].map(|c| avg.col(c).length()));
         assert!(!matrix::is_rotation(&avg, matrix::ROTATION_TOLERANCE));
         assert!(matrix::mat3_to_quat(&avg).is_err());
         // The nearest true rotation is the slerp midpoint of the two.

@@ -459,6 +459,12 @@ common::tests! {
         assert!(flock.advance(-1.0).is_err());
     }
 
+    fn a_filling_rate_keeps_the_capacity_alive_over_a_mean_lifetime() {
+        let (e, _, _) = particles::smoke(0.0);
+        assert_eq!(e.mean_lifetime(), 4.0);
+        assert_eq!(e.filling_rate(10_000), 2_500.0);
+    }
+
     fn smoke_opacity_falls_with_the_square_root_of_the_count_under_its_cap() {
         assert!((particles::smoke_opacity(10_000) - 0.05).abs() < 1e-7);
         assert!((particles::smoke_opacity(2_500) - 0.1).abs() < 1e-7);

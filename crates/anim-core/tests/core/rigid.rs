@@ -417,5 +417,7 @@ common::tests! {
         assert!((b.kinetic_energy() - 8.0).abs() < 1e-12);
         assert!((b.total_energy(9.81) - (8.0 + 6.0 * 9.81 * 2.0)).abs() < 1e-12);
         assert_eq!(b.total_energy(0.0), b.kinetic_energy());
+        assert_eq!(b.body_momentum_norm(), b.body_angular_momentum().length());
+        assert_eq!(anim_core::rigid::half_extents(DVec3::new(1.0, 2.0, 3.0)), DVec3::new(0.5, 1.0, 1.5));
     }
 }

@@ -78,7 +78,7 @@ pub fn mat3_defect(m: NumberArray) -> Result<JsValue, JsValue> {
     let (e, det) = matrix::rotation_defect(&m);
     let e = args::finite_number("m", e)?;
     let det = args::finite_number("m", det)?;
-    let lengths = args::finite("m", (0..3).map(|c| m.col(c).length()).collect())?;
+    let lengths = args::finite("m", matrix::column_lengths(&m).to_vec())?;
     let obj = js_sys::Object::new();
     js_sys::Reflect::set(&obj, &"orthogonality".into(), &e.into())?;
     js_sys::Reflect::set(&obj, &"determinant".into(), &det.into())?;

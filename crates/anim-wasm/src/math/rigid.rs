@@ -62,7 +62,7 @@ impl RigidBody {
             .map_err(|e| args::core_error(if mass > 0.0 { "size" } else { "mass" }, e))?;
         let inner =
             rigid::RigidBody::new(mass, inertia, integrator(chosen)).map_err(|e| args::core_error("size", e))?;
-        Ok(RigidBody { inner, half: size * 0.5, ground: None })
+        Ok(RigidBody { inner, half: rigid::half_extents(size), ground: None })
     }
 
     /// Sets position, orientation `[w, x, y, z]` (non-zero, normalised), linear and angular velocity (world
@@ -191,7 +191,7 @@ impl RigidBody {
     /// `‖Rᵀ L‖`: equal to `‖L‖` while the orientation is a rotation.
     #[wasm_bindgen(js_name = bodyMomentumNorm)]
     pub fn body_momentum_norm(&self) -> f64 {
-        self.inner.body_angular_momentum().length()
+        self.inner.body_momentum_norm()
     }
 
     /// The kinetic energy `P²/2m + ½ L·ω`.

@@ -4,33 +4,27 @@
 // optional error in the model's masses. State in `state`; the runs in `model` (numbers from anim-core's
 // PlanarArm); drawing by View3D (rods as bones, the desired pose, the tip's trail) and Plots.
 
-import { t as tr } from '../../app/i18n';
-import { loadBodies, withBodies } from '../../app/runtime';
 import { Colors, SceneBuilder } from '../../gpu/scene';
 import { button, select, slider, type Slider } from '../../ui/controls';
 import { h } from '../../ui/dom';
 import { formula, math } from '../../ui/mathml';
 import { fmtExp, fmtList } from '../../ui/numbers';
 import { Plot } from '../../ui/plot';
-import { DEG, begin, fieldset, fmt, layout, player, plotCanvas, readout, view3d } from '../kit';
+import { DEG, beginBodies, preloadBodies, fieldset, fmt, layout, player, plotCanvas, readout, view3d } from '../kit';
 import type { DemoContext } from '../types';
 import { LENGTHS, arm, run, sampleAt, series, type Run } from './model';
 import { readState, writeState, type Mode } from './state';
 import { S } from './strings';
 
 /** `PlanarArm` comes in a module of its own, its download started with this demo's code. */
-const bodies = loadBodies();
-// A failed download is reported by `mount`, which awaits it; until then it is not an unhandled rejection.
-bodies.catch(() => undefined);
+const bodies = preloadBodies();
 
 /** Where the arm hangs from: above the grid by more than the arm's reach. */
 const BASE = [0, 0.4, 0] as const;
 const JOINT_COLORS = ['#4a90d9', '#e39a2d'] as const;
 
 export async function mount(ctx: DemoContext): Promise<void> {
-  const L = (k: Parameters<typeof tr>[1]) => tr(ctx.page.lang, k);
-  const { m: pageMath, s, state } = begin(ctx, S, readState);
-  const m = withBodies(pageMath, await bodies);
+  const { m, s, L, state } = await beginBodies(ctx, S, readState, bodies);
   let result: Run = run(m, state);
   let drawer = arm(m, state.links);
 

@@ -4,23 +4,19 @@
 // from anim-core's MassSpring); drawing by View3D (the cloth as a lit surface, the jelly's springs as
 // lines) and a Plot of the energy.
 
-import { t as tr } from '../../app/i18n';
-import { loadBodies, withBodies } from '../../app/runtime';
 import { type Rgb, SceneBuilder } from '../../gpu/scene';
 import { button, slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
 import { formula, math } from '../../ui/mathml';
 import { Plot } from '../../ui/plot';
-import { begin, fieldset, fmt, layout, plotCanvas, readout, ticker, view3d } from '../kit';
+import { beginBodies, preloadBodies, fieldset, fmt, layout, plotCanvas, readout, ticker, view3d } from '../kit';
 import type { DemoContext } from '../types';
 import { CLOTH_N, HISTORY_SECONDS, INTEGRATORS, advance, clothHandles, start, total, type IntegratorName, type Sim } from './model';
 import { STEPS_MS, readState, writeState, type BodyKind } from './state';
 import { S } from './strings';
 
 /** `MassSpring` comes in a module of its own, its download started with this demo's code. */
-const bodies = loadBodies();
-// A failed download is reported by `mount`, which awaits it; until then it is not an unhandled rejection.
-bodies.catch(() => undefined);
+const bodies = preloadBodies();
 
 const COLOR: Record<IntegratorName, { css: string; rgb: Rgb }> = {
   'explicit-euler': { css: '#d9534f', rgb: [0.7, 0.16, 0.12] },
@@ -31,9 +27,7 @@ const COLOR: Record<IntegratorName, { css: string; rgb: Rgb }> = {
 const SPACING = 1.5;
 
 export async function mount(ctx: DemoContext): Promise<void> {
-  const L = (k: Parameters<typeof tr>[1]) => tr(ctx.page.lang, k);
-  const { m: pageMath, s, state } = begin(ctx, S, readState);
-  const m = withBodies(pageMath, await bodies);
+  const { m, s, L, state } = await beginBodies(ctx, S, readState, bodies);
   let sims: Sim[] = start(m, state);
   let clock = 0;
   const offset = (i: number) => (i - (INTEGRATORS.length - 1) / 2) * SPACING;

@@ -2,24 +2,21 @@
 // by a target dragged in 3D (inverse, four solvers side by side). State in `state`; the rigs and solves in
 // `model`; numbers from anim-core; drawing by View3D (bones, joint axes, limits) and Plot (convergence).
 
-import { t as tr } from '../../app/i18n';
-import { loadBodies, withBodies } from '../../app/runtime';
 import { Colors, SceneBuilder, type Rgb } from '../../gpu/scene';
 import { select, slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
 import { formula, math } from '../../ui/mathml';
 import { Plot } from '../../ui/plot';
 import { drawSkeleton, drawStick, placed } from '../skeleton-view';
-import { DEG, begin, fieldset, fmt, layout, plotCanvas, readout, view3d } from '../kit';
+import { DEG, beginBodies, preloadBodies, fieldset, fmt, layout, plotCanvas, readout, view3d } from '../kit';
 import type { DemoContext } from '../types';
 import { BALL_CONE, HINGE_RANGE, forwardPose, rigOf, solveAll, targets, type Rig, type Solved } from './model';
 import { METHODS, MAX_JOINTS, readState, writeState, type Method } from './state';
 import { S } from './strings';
+import { withOwned } from '../../app/owned';
 
 /** `Skeleton` and `Bvh` come in a module of their own, its download started with this demo's code. */
-const bodies = loadBodies();
-// A failed download is reported by `mount`, which awaits it; until then it is not an unhandled rejection.
-bodies.catch(() => undefined);
+const bodies = preloadBodies();
 
 const METHOD_COLORS: Record<Method, Rgb> = { ccd: Colors.blue, fabrik: Colors.orange, 'jacobian-transpose': Colors.purple, dls: [0.1, 0.62, 0.45] };
 const css = (c: Rgb) => `rgb(${c.map((v) => Math.round(255 * v ** (1 / 2.2))).join(',')})`; // pixels only
@@ -28,9 +25,7 @@ const LIMIT = 10;
 const SHORT: Record<Method, string> = { ccd: 'CCD', fabrik: 'FABRIK', 'jacobian-transpose': 'Jᵀ', dls: 'DLS' };
 
 export async function mount(ctx: DemoContext): Promise<void> {
-  const L = (k: Parameters<typeof tr>[1]) => tr(ctx.page.lang, k);
-  const { m: pageMath, s, state } = begin(ctx, S, readState);
-  const m = withBodies(pageMath, await bodies);
+  const { m, s, L, state } = await beginBodies(ctx, S, readState, bodies);
   let rig: Rig = rigOf(state);
 
   const { host, view } = view3d(ctx, s('threeLabel'), {
@@ -82,14 +77,14 @@ export async function mount(ctx: DemoContext): Promise<void> {
     const scene = new SceneBuilder();
     let solved: Solved[] = [];
     if (state.mode === 'fk') {
-      const sk = forwardPose(m, rig, state.angles);
-      drawPose(scene, sk.worldPositions(), sk.worldRotations(), false);
-      const p = sk.worldPositions();
-      const e = rig.effectors.map((j) => `(${fmt(p[3 * j]!, 3)}; ${fmt(p[3 * j + 1]!, 3)}; ${fmt(p[3 * j + 2]!, 3)})`).join(', ');
-      replaceChildren(report, readout([[s('effector'), 'effector', e]]));
+      withOwned(forwardPose(m, rig, state.angles), (sk) => {
+        drawPose(scene, sk.worldPositions(), sk.worldRotations(), false);
+        const p = sk.worldPositions();
+        const e = rig.effectors.map((j) => `(${fmt(p[3 * j]!, 3)}; ${fmt(p[3 * j + 1]!, 3)}; ${fmt(p[3 * j + 2]!, 3)})`).join(', ');
+        replaceChildren(report, readout([[s('effector'), 'effector', e]]));
+      });
       replaceChildren(table);
       replaceChildren(notes);
-      sk.free();
     } else {
       solved = solveAll(m, rig, state);
       const chosen = solved.find((r) => r.method === state.method)!;

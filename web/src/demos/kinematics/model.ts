@@ -6,6 +6,7 @@ import type { BodiesApi } from '../../app/runtime';
 import type { KinematicsState, Limits, Method } from './state';
 import { METHODS } from './state';
 import { DEG } from '../../app/units';
+import { freeOnThrow } from '../../app/owned';
 
 type V3 = [number, number, number];
 
@@ -59,25 +60,27 @@ export const BALL_TWIST = 45 * DEG;
 
 /** The rig as a skeleton with `limits` on its rotating joints, in the rest pose. */
 export function skeleton(m: BodiesApi, rig: Rig, limits: Limits): InstanceType<BodiesApi['Skeleton']> {
-  const s = new m.Skeleton(rig.parents, rig.offsets);
-  for (const j of rig.rotating) {
-    if (limits === 'hinge') {
-      const range = j === 0 ? Math.PI : HINGE_RANGE;
-      s.setLimit(j, 'hinge', { axis: rig.axes.get(j)!, min: -range, max: range });
-    } else if (limits === 'ball') {
-      s.setLimit(j, 'ball', { axis: rig.rest.get(j)!, cone: BALL_CONE, twistMin: -BALL_TWIST, twistMax: BALL_TWIST });
+  return freeOnThrow(new m.Skeleton(rig.parents, rig.offsets), (s) => {
+    for (const j of rig.rotating) {
+      if (limits === 'hinge') {
+        const range = j === 0 ? Math.PI : HINGE_RANGE;
+        s.setLimit(j, 'hinge', { axis: rig.axes.get(j)!, min: -range, max: range });
+      } else if (limits === 'ball') {
+        s.setLimit(j, 'ball', { axis: rig.rest.get(j)!, cone: BALL_CONE, twistMin: -BALL_TWIST, twistMax: BALL_TWIST });
+      }
     }
-  }
-  return s;
+    return s;
+  });
 }
 
 /** Forward kinematics: each rotating joint turned by its angle (degrees) about its hinge axis. */
 export function forwardPose(m: BodiesApi, rig: Rig, anglesDeg: readonly number[]) {
-  const s = skeleton(m, rig, 'none');
-  rig.rotating.forEach((j, k) => {
-    s.setLocalRotation(j, m.quatFromAxisAngle(rig.axes.get(j)!, (anglesDeg[k] ?? 0) * DEG));
+  return freeOnThrow(skeleton(m, rig, 'none'), (s) => {
+    rig.rotating.forEach((j, k) => {
+      s.setLocalRotation(j, m.quatFromAxisAngle(rig.axes.get(j)!, (anglesDeg[k] ?? 0) * DEG));
+    });
+    return s;
   });
-  return s;
 }
 
 /** The start pose of every solve: each rotating joint bent 12° about its hinge axis, or all straight (the singular pose). */

@@ -4,15 +4,13 @@
 // plot's numbers in `model`; drawing by View3D (bones, axes, trail) and Plot.
 
 import { errorText } from '../../app/errors';
-import { t as tr } from '../../app/i18n';
-import { loadBodies, withBodies } from '../../app/runtime';
 import { Colors, SceneBuilder } from '../../gpu/scene';
 import { button, slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
 import { formula, math } from '../../ui/mathml';
 import { Plot } from '../../ui/plot';
 import { drawSkeleton, drawStick, placed } from '../skeleton-view';
-import { DEG, begin, fieldset, fmt, layout, player, plotCanvas, readout, view3d } from '../kit';
+import { DEG, beginBodies, preloadBodies, fieldset, fmt, layout, player, plotCanvas, readout, view3d } from '../kit';
 import type { DemoContext } from '../types';
 import { checkFileSize, differences, frameAt, openClip, trail, type Clip } from './model';
 import { SPEEDS, readState, writeState, type Interp } from './state';
@@ -20,14 +18,10 @@ import { S } from './strings';
 import WALK from './walk.bvh?raw';
 
 /** `Skeleton` and `Bvh` come in a module of their own, its download started with this demo's code. */
-const bodies = loadBodies();
-// A failed download is reported by `mount`, which awaits it; until then it is not an unhandled rejection.
-bodies.catch(() => undefined);
+const bodies = preloadBodies();
 
 export async function mount(ctx: DemoContext): Promise<void> {
-  const L = (k: Parameters<typeof tr>[1]) => tr(ctx.page.lang, k);
-  const { m: pageMath, s, state } = begin(ctx, S, readState);
-  const m = withBodies(pageMath, await bodies);
+  const { m, s, L, state } = await beginBodies(ctx, S, readState, bodies);
   let clip: Clip = openClip(m, WALK);
   let source = s('sample');
   let diff = differences(m, clip, 0);

@@ -5,6 +5,7 @@
 import type { BodiesApi } from '../../app/runtime';
 import type { Interp } from './state';
 import { DEG } from '../../app/units';
+import { freeOnThrow } from '../../app/owned';
 
 type Bvh = ReturnType<BodiesApi['Bvh']['parse']>;
 
@@ -40,30 +41,32 @@ export function sampleTimes(duration: number, frames: number, most: number): num
 
 /** Opens BVH text (throws the reader's Error, naming the line, for a bad file). */
 export function openClip(m: BodiesApi, text: string): Clip {
-  const bvh = m.Bvh.parse(text);
-  const times = sampleTimes(bvh.duration, bvh.frameCount, 400);
-  const all = bvh.samplePositions(times, 'step');
-  const lo = [Infinity, Infinity, Infinity];
-  const hi = [-Infinity, -Infinity, -Infinity];
-  for (let i = 0; i < all.length; i += 3) {
-    for (let k = 0; k < 3; k++) {
-      lo[k] = Math.min(lo[k]!, all[i + k]!);
-      hi[k] = Math.max(hi[k]!, all[i + k]!);
+  // Freed if anything below throws: the clip is handed on only once it is whole.
+  return freeOnThrow(m.Bvh.parse(text), (bvh) => {
+    const times = sampleTimes(bvh.duration, bvh.frameCount, 400);
+    const all = bvh.samplePositions(times, 'step');
+    const lo = [Infinity, Infinity, Infinity];
+    const hi = [-Infinity, -Infinity, -Infinity];
+    for (let i = 0; i < all.length; i += 3) {
+      for (let k = 0; k < 3; k++) {
+        lo[k] = Math.min(lo[k]!, all[i + k]!);
+        hi[k] = Math.max(hi[k]!, all[i + k]!);
+      }
     }
-  }
-  // The height of the figure itself (first frame), not of the ground it covers.
-  const first = bvh.worldPositions(0, 'step');
-  let top = -Infinity;
-  let bottom = Infinity;
-  for (let i = 1; i < first.length; i += 3) {
-    top = Math.max(top, first[i]!);
-    bottom = Math.min(bottom, first[i]!);
-  }
-  const height = top - bottom > 0 ? top - bottom : 1;
-  const scale = 3.4 / height;
-  const origin: [number, number, number] = [(lo[0]! + hi[0]!) / 2, lo[1]!, (lo[2]! + hi[2]!) / 2];
-  const extent = (Math.max(hi[0]! - lo[0]!, hi[2]! - lo[2]!, height) / 2) * scale;
-  return { bvh, names: bvh.jointNames(), parents: bvh.parents(), tips: bvh.endSites(), scale, origin, extent };
+    // The height of the figure itself (first frame), not of the ground it covers.
+    const first = bvh.worldPositions(0, 'step');
+    let top = -Infinity;
+    let bottom = Infinity;
+    for (let i = 1; i < first.length; i += 3) {
+      top = Math.max(top, first[i]!);
+      bottom = Math.min(bottom, first[i]!);
+    }
+    const height = top - bottom > 0 ? top - bottom : 1;
+    const scale = 3.4 / height;
+    const origin: [number, number, number] = [(lo[0]! + hi[0]!) / 2, lo[1]!, (lo[2]! + hi[2]!) / 2];
+    const extent = (Math.max(hi[0]! - lo[0]!, hi[2]! - lo[2]!, height) / 2) * scale;
+    return { bvh, names: bvh.jointNames(), parents: bvh.parents(), tips: bvh.endSites(), scale, origin, extent };
+  });
 }
 
 /** One joint's world rotation (4 numbers) at `time` by `interp`. */

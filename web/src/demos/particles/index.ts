@@ -4,8 +4,7 @@
 // over as a view of wasm memory, the agents as airplanes oriented by their quaternions) and a Plot of the
 // watched quantity.
 
-import { fill, t as tr } from '../../app/i18n';
-import { loadBodies, withBodies } from '../../app/runtime';
+import { fill } from '../../app/i18n';
 import { BODY_LAYOUT, Colors, SceneBuilder, poseBodies } from '../../gpu/scene';
 import { summarizeBodies } from '../../gpu/summary';
 import type { CameraPose, View3D } from '../../gpu/view3d';
@@ -13,16 +12,14 @@ import { button, slider, type Slider } from '../../ui/controls';
 import { h } from '../../ui/dom';
 import { formula, math } from '../../ui/mathml';
 import { Plot } from '../../ui/plot';
-import { begin, fieldset, fmt, layout, plotCanvas, readout, ticker, view3d } from '../kit';
+import { beginBodies, preloadBodies, fieldset, fmt, layout, plotCanvas, readout, ticker, view3d } from '../kit';
 import type { DemoContext } from '../types';
 import { ATTRACTOR, CROWD, FLUID, HISTORY_SECONDS, advance, apply, count, create, free, meanDensity, needsRestart, step, time, watched, type Sim } from './model';
 import { AGENTS, COUNTS, PRESETS, readState, writeState, type ParticlesState, type Preset } from './state';
 import { S } from './strings';
 
 /** The particle classes come in the bodies module, its download started with this demo's code. */
-const bodies = loadBodies();
-// A failed download is reported by `mount`, which awaits it; until then it is not an unhandled rejection.
-bodies.catch(() => undefined);
+const bodies = preloadBodies();
 
 const CAMERA: Record<Preset, CameraPose> = {
   smoke: { target: [0.9, 1.6, 0], azimuth: 0.35, elevation: 0.15, distance: 7, fit: 2.4 },
@@ -40,9 +37,7 @@ function box(scene: SceneBuilder, c: readonly number[], half: readonly number[],
 }
 
 export async function mount(ctx: DemoContext): Promise<void> {
-  const L = (k: Parameters<typeof tr>[1]) => tr(ctx.page.lang, k);
-  const { m: pageMath, s, state } = begin(ctx, S, readState);
-  const m = withBodies(pageMath, await bodies);
+  const { m, s, L, state } = await beginBodies(ctx, S, readState, bodies);
   let sim: Sim = create(m, state);
   let shown: ParticlesState = { ...state };
   let history: { t: number; y: number }[] = [];

@@ -5,6 +5,7 @@
 
 import type { BodiesApi } from '../../app/runtime';
 import type { ParticlesState } from './state';
+import { freeOnThrow } from '../../app/owned';
 
 type Api = Pick<BodiesApi, 'ParticleSystem' | 'Fluid' | 'Flock'>;
 type Emitter = InstanceType<Api['ParticleSystem']>;
@@ -27,17 +28,17 @@ export const HISTORY_SECONDS = 10;
 
 export function create(m: Api, s: ParticlesState): Sim {
   if (s.preset === 'fluid') {
-    const fluid = m.Fluid.damBreak(FLUID.columns, FLUID.rows, FLUID.spacing, s.seed, fluidOptions(s), FLUID.dt);
-    return { kind: 'fluid', preset: 'fluid', fluid };
+    return { kind: 'fluid', preset: 'fluid', fluid: m.Fluid.damBreak(FLUID.columns, FLUID.rows, FLUID.spacing, s.seed, fluidOptions(s), FLUID.dt) };
   }
   if (s.preset === 'crowd') {
-    const flock = new m.Flock(s.agents, s.seed, { ...crowdOptions(s), half: [...CROWD.half] }, CROWD.dt);
-    return { kind: 'crowd', preset: 'crowd', flock };
+    return { kind: 'crowd', preset: 'crowd', flock: new m.Flock(s.agents, s.seed, { ...crowdOptions(s), half: [...CROWD.half] }, CROWD.dt) };
   }
-  const system = new m.ParticleSystem(s.preset, s.count, s.seed);
-  const sim: Sim = { kind: 'emitter', preset: s.preset, system };
-  apply(m, sim, s);
-  return sim;
+  const preset = s.preset;
+  return freeOnThrow(new m.ParticleSystem(preset, s.count, s.seed), (system) => {
+    const sim: Sim = { kind: 'emitter', preset, system };
+    apply(m, sim, s);
+    return sim;
+  });
 }
 
 function fluidOptions(s: ParticlesState) {

@@ -4,24 +4,20 @@
 // its closed-form period. State in `state`; the runs in `model` (numbers from anim-core's RigidBody);
 // drawing by View3D (bricks, the integrated matrix's edges, ω and L) and three Plots.
 
-import { t as tr } from '../../app/i18n';
-import { loadBodies, withBodies } from '../../app/runtime';
 import { Colors, SceneBuilder, type Rgb } from '../../gpu/scene';
 import { button, slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
 import { formula, math } from '../../ui/mathml';
 import { fmtExp, fmtList } from '../../ui/numbers';
 import { Plot } from '../../ui/plot';
-import { begin, fieldset, fmt, layout, player, plotCanvas, readout, view3d } from '../kit';
+import { beginBodies, preloadBodies, fieldset, fmt, layout, player, plotCanvas, readout, view3d } from '../kit';
 import type { DemoContext } from '../types';
 import { INTEGRATORS, SIZE, flipInterval, log10Abs, sampleAt, simulate, type IntegratorName, type Runs } from './model';
 import { DURATION, STEPS_MS, readState, writeState, type SpinAxis } from './state';
 import { S } from './strings';
 
 /** `RigidBody` comes in a module of its own, its download started with this demo's code. */
-const bodies = loadBodies();
-// A failed download is reported by `mount`, which awaits it; until then it is not an unhandled rejection.
-bodies.catch(() => undefined);
+const bodies = preloadBodies();
 
 /** Each integrator's colour: in the plots (CSS) and for its box's tint and arrows in 3D (linear RGB). */
 const COLOR: Record<IntegratorName, { css: string; rgb: Rgb }> = {
@@ -41,9 +37,7 @@ const SPACING = 2.3;
 const EDGES = [[0, 1], [2, 3], [4, 5], [6, 7], [0, 2], [1, 3], [4, 6], [5, 7], [0, 4], [1, 5], [2, 6], [3, 7]] as const;
 
 export async function mount(ctx: DemoContext): Promise<void> {
-  const L = (k: Parameters<typeof tr>[1]) => tr(ctx.page.lang, k);
-  const { m: pageMath, s, state } = begin(ctx, S, readState);
-  const m = withBodies(pageMath, await bodies);
+  const { m, s, L, state } = await beginBodies(ctx, S, readState, bodies);
   let runs: Runs = simulate(m, state);
 
   const { host, view } = view3d(ctx, s('threeLabel'), { camera: { target: [0, 0, 0], azimuth: 0.3, elevation: 0.3, distance: 9, fit: 4.4 } });

@@ -1,7 +1,6 @@
 // The slerp demo: slide 18's figure live, and lerp, nlerp and slerp of two orientations side by side in 3D
 // with their angular speed. State in `state`; numbers from anim-core; drawing by View3D and Plot.
 
-import { t as tr } from '../../app/i18n';
 import { Colors, SceneBuilder } from '../../gpu/scene';
 import { slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
@@ -15,8 +14,7 @@ import { S } from './strings';
 const SAMPLES = 64;
 
 export async function mount(ctx: DemoContext): Promise<void> {
-  const L = (k: Parameters<typeof tr>[1]) => tr(ctx.page.lang, k);
-  const { m, s, state } = begin(ctx, S, readState);
+  const { m, s, L, state } = begin(ctx, S, readState);
 
   const { host, view } = view3d(ctx, s('threeLabel'), { camera: { azimuth: 0.45, elevation: 0.35, distance: 11, fit: 5.4 } });
   const values = h('div', { 'data-testid': 'slerp-readout' });

@@ -2,7 +2,6 @@
 // rotation built one step at a time about the moving axes (yaw, pitch, roll) or the fixed axes (roll,
 // pitch, yaw), arriving at the same pose; the aviation convention as a switch.
 
-import { t as tr } from '../../app/i18n';
 import { Colors, SceneBuilder } from '../../gpu/scene';
 import { button } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
@@ -15,7 +14,7 @@ import { readState, writeState } from './state';
 
 export async function mount(ctx: DemoContext): Promise<void> {
   // One mutable state, changed by the controls, written to the URL after each change.
-  const { m, s, state } = begin(ctx, S, readState);
+  const { m, s, L, state } = begin(ctx, S, readState);
 
   const { host, view } = view3d(ctx, s('view'), { camera: { azimuth: 0.75, elevation: 0.35, distance: 7 } });
   const formula = h('div', { class: 'formula' });
@@ -56,7 +55,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
       scene.segment([0, 0, 0], ax, Colors.orange).point(ax, Colors.orange)
         .segment([0, 0, 0], ay, Colors.yellow).point(ay, Colors.yellow);
     }
-    sliders.relabel(state.aviation ? [s('psi'), s('theta'), s('phi')] : [tr(ctx.page.lang, 'yaw'), tr(ctx.page.lang, 'pitch'), tr(ctx.page.lang, 'roll')]);
+    sliders.relabel(state.aviation ? [s('psi'), s('theta'), s('phi')] : [L('yaw'), L('pitch'), L('roll')]);
     void view.then((v) => v.setScene(scene.build()));
     stepLabel.textContent = `${state.step}/3`;
 

@@ -35,12 +35,11 @@ impl ParticleSystem {
         let capacity = args::whole("capacity", capacity, 1.0, MAX_PARTICLES as f64)?;
         let seed = seed(seed_value)?;
         let (e, f, g) = if preset == "smoke" { particles::smoke(0.0) } else { particles::fountain(0.0) };
-        let mean_life = 0.5 * (e.lifetime[0] + e.lifetime[1]);
         let rate = match rate {
             Some(r) => args::in_range("rate", r, 0.0, 1e8)? as f32,
-            None => capacity as f32 / mean_life,
+            None => e.filling_rate(capacity),
         };
-        let dt = args::in_range("dt", dt.unwrap_or(1.0 / 120.0), 1e-5, 0.1)? as f32;
+        let dt = args::in_range("dt", dt.unwrap_or(particles::DEFAULT_DT), 1e-5, 0.1)? as f32;
         let inner = particles::ParticleSystem::new(capacity, dt, seed, Emitter { rate, ..e }, f, g).map_err(err)?;
         Ok(ParticleSystem { inner, instances: vec![0.0; capacity * PARTICLE_FLOATS].into_boxed_slice() })
     }

@@ -66,7 +66,7 @@ impl Flock {
         let count = args::whole("count", count, 1.0, particles::crowd::MAX_AGENTS as f64)?;
         let seed = seed(seed_value)?;
         let p = flock_params(&options, FlockParams::default())?;
-        let dt = args::in_range("dt", dt.unwrap_or(1.0 / 60.0), 1e-4, 0.1)? as f32;
+        let dt = args::in_range("dt", dt.unwrap_or(particles::crowd::DEFAULT_DT), 1e-4, 0.1)? as f32;
         let inner = particles::Flock::new(count, p, dt, seed).map_err(err)?;
         Ok(Flock { inner, poses: vec![0.0; POSE_FLOATS * count].into_boxed_slice() })
     }

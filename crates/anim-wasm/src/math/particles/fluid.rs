@@ -52,7 +52,7 @@ impl Fluid {
         let spacing = args::number("spacing", spacing)? as f32;
         let seed = seed(seed_value)?;
         let p = fluid_params(&options, FluidParams::default())?;
-        let dt = args::in_range("dt", dt.unwrap_or(1.0 / 120.0), 1e-4, 0.05)? as f32;
+        let dt = args::in_range("dt", dt.unwrap_or(particles::DEFAULT_DT), 1e-4, 0.05)? as f32;
         let inner = particles::Fluid::dam_break(columns, rows, spacing, p, dt, seed).map_err(err)?;
         let n = inner.len();
         Ok(Fluid { inner, instances: vec![0.0; n * PARTICLE_FLOATS].into_boxed_slice() })
