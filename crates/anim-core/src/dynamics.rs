@@ -17,8 +17,11 @@
 
 use crate::AnimError;
 
-/// The most links a chain may have (an arm drawn on a page; the solve is `O(n³)` in the mass matrix).
-pub const MAX_LINKS: usize = 8;
+crate::bounds::count_bound!(
+    /// The most links a chain may have (an arm drawn on a page; the solve is `O(n³)` in the mass matrix).
+    MAX_LINKS,
+    LINKS_RANGE = 8
+);
 
 /// One rigid link: its mass, its length (joint to the next joint), where its centre of mass is (the
 /// distance from its joint along the link) and its moment of inertia about that centre.
@@ -74,7 +77,7 @@ impl PlanarChain {
     /// [`AnimError::OutOfRange`] for no links or too many, a mass or length outside `[1e-6, 1e6]`, a centre of mass outside the link, a negative inertia, or a gravity that is not finite.
     pub fn new(links: &[Link], gravity: f64) -> Result<Self, AnimError> {
         if links.is_empty() || links.len() > MAX_LINKS {
-            return Err(AnimError::OutOfRange { name: "links", value: links.len() as f64, range: "1 to 8 links" });
+            return Err(AnimError::OutOfRange { name: "links", value: links.len() as f64, range: LINKS_RANGE });
         }
         for l in links {
             // From a milligram and a micrometre up: below, M's entries fall towards the subnormals and the
@@ -508,8 +511,8 @@ pub fn eased_motion(
     if !(duration.is_finite() && duration > 0.0 && duration <= 600.0) {
         return Err(AnimError::OutOfRange { name: "duration", value: duration, range: "(0, 600]" });
     }
-    if !(1..=100_000).contains(&samples) {
-        return Err(AnimError::OutOfRange { name: "samples", value: samples as f64, range: "1 to 100000" });
+    if !(1..=MAX_RUN_STEPS).contains(&samples) {
+        return Err(AnimError::OutOfRange { name: "samples", value: samples as f64, range: RUN_STEPS_RANGE });
     }
     // The desired motion at time t, per joint: angle, velocity, acceleration.
     type Joints = [f64; MAX_LINKS];

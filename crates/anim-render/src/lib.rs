@@ -16,6 +16,7 @@
 pub mod body;
 mod buffer;
 mod camera;
+mod draws;
 mod mesh;
 mod options;
 mod particles;

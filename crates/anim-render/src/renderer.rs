@@ -1,11 +1,10 @@
-//! The renderer: `new / resize / set_* / render(&TextureView)`. The record it draws is in [`crate::body`],
+//! The renderer: `new / resize / set_* / render(&TextureView)`. The record it draws is in [`crate::body`], its grouping into draws in `draws`,
 //! its pipelines in `pipelines`, its buffers in `buffer`, its render targets in `targets`.
 
-use crate::body::{
-    self, Body, DrawList, Kind, LINE_VERTEX_FLOATS, Mesh, PARTICLE_FLOATS, SURFACE_VERTEX_FLOATS, SceneDataError,
-};
+use crate::body::{self, Body, Kind, LINE_VERTEX_FLOATS, PARTICLE_FLOATS, SURFACE_VERTEX_FLOATS, SceneDataError};
 use crate::buffer::GrowableBuffer;
 use crate::camera::OrbitCamera;
+use crate::draws::{DrawList, Mesh};
 use crate::mesh::{self, MeshVertex};
 use crate::options::RendererOptions;
 use crate::particles::{ParticleStyle, SpritePipelines};

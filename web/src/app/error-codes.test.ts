@@ -8,7 +8,7 @@ import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { expect, test } from 'vitest';
 import { englishWords } from '../../../tests/lib/polish-words.mjs';
-import { ERROR_CODES, errorText } from './errors';
+import { ERROR_CODES, errorText, rangePl } from './errors';
 
 const CRATES = fileURLToPath(new URL('../../../crates/', import.meta.url));
 
@@ -65,4 +65,34 @@ test('no Polish error text has an English word, and none is left as the English 
     for (const w of englishWords(pl.replace('THE ENGLISH MESSAGE', '').replace(/„[^”]*”/g, ''))) problems.push(`${code}: “${w}” in ${pl}`);
   }
   expect(problems).toEqual([]);
+});
+
+/** Every range text the Rust sources quote in an out-of-range error (`range: "…"`, or a check's last argument). */
+function rustRanges(): Set<string> {
+  const out = new Set<string>();
+  for (const crate of ['anim-core', 'anim-wasm', 'anim-render']) {
+    for (const f of rustFiles(join(CRATES, crate, 'src'))) {
+      const s = readFileSync(f, 'utf8');
+      for (const m of s.matchAll(/range: "([^"]+)"/g)) out.add(m[1]!);
+      for (const m of s.matchAll(/\b(?:out_of_range|within)\([^;]*?"([^"]+)"\)/g)) out.add(m[1]!);
+      for (const m of s.matchAll(/(?:symmetric_bound|count_bound)!\([\s\S]*?(\w+_RANGE) = ([\d.e]+)\s*\)/g)) out.add(m[0].includes('symmetric') ? `[-${m[2]}, ${m[2]}]` : `[1, ${m[2]}]`);
+    }
+  }
+  return out;
+}
+
+test('every range an error quotes reads as Polish in a Polish message', () => {
+  const ranges = rustRanges();
+  expect(ranges.size).toBeGreaterThan(30);
+  // A range with a word in it (two letters or more, not an exponent) must have been translated.
+  const worded = (r: string) => /[A-Za-z]{2,}/.test(r.replace(/\d[eE][-+]?\d+/g, ''));
+  const english = [...ranges].map((r) => [r, rangePl(r)] as const).filter(([r, pl]) => englishWords(pl).length > 0 || (worded(r) && pl === r));
+  expect(english).toEqual([]);
+  expect([...ranges].filter(worded).length).toBeGreaterThan(8);
+  expect(rangePl('[0.001, 1e4]')).toBe('[0,001; 1e4]');
+  expect(rangePl('(0, ∞)')).toBe('(0; ∞)');
+  expect(rangePl('[0.002, radius]')).toBe('[0,002; promień]');
+  expect(rangePl('1e-6 and more')).toBe('1e-6 and more');
+  const e = Object.assign(new Error('options.radius: …'), { code: 'out-of-range', argument: 'options.radius', params: { value: 5, range: "the fluid's own radius and box" } });
+  expect(errorText(e, 'pl')).toContain('promień i pudło');
 });

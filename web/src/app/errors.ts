@@ -27,7 +27,43 @@ const n = (v: string | number | undefined) => (typeof v === 'number' ? fmtShort(
 
 /** The range an `out-of-range` error names: its text, or `[min, max]` from its bounds (a semicolon between
  * them in Polish, whose numbers have decimal commas). */
-const range = (p: Params, lang: 'pl' | 'en') => (p.range !== undefined ? n(p.range) : `[${n(p.min)}${lang === 'pl' ? ';' : ','} ${n(p.max)}]`);
+const range = (p: Params, lang: 'pl' | 'en') =>
+  p.range !== undefined ? (lang === 'pl' ? rangePl(String(p.range)) : n(p.range)) : `[${n(p.min)}${lang === 'pl' ? ';' : ','} ${n(p.max)}]`;
+
+/** The ranges anim-core states in words, in Polish. */
+const RANGES_PL: Record<string, string> = {
+  'a block within the box': 'blok mieszczący się w pudle',
+  'a point index': 'indeks punktu',
+  'point indices': 'indeksy punktów',
+  'a positive rest length': 'dodatnią długość spoczynkową',
+  'at most the sum of the other two moments': 'co najwyżej sumę dwóch pozostałych momentów',
+  'finite numbers': 'liczby skończone',
+  "the flock's own perception and box": 'zasięg widzenia i pudło tego stada',
+  "the fluid's own radius and box": 'promień i pudło tej cieczy',
+  'joints with a parent': 'przeguby mające przegub nadrzędny',
+};
+/** The names that bound some ranges (`[0.002, radius]`), in Polish. */
+const RANGE_WORDS_PL: Record<string, string> = {
+  radius: 'promień',
+  '2 radius': '2 promienie',
+  length: 'długość',
+  perception: 'zasięg widzenia',
+  'lifetime min': 'najkrótszy czas życia',
+  'speed min': 'najmniejsza prędkość',
+  jointCount: 'liczba przegubów',
+};
+
+/**
+ * A range anim-core writes (`[0.001, 1e4]`, `(0, ∞)`, `[0, jointCount)`, or words) as Polish writes it: the
+ * ends separated by a semicolon, decimal commas, the named ends and the worded ranges translated.
+ */
+export function rangePl(text: string): string {
+  if (RANGES_PL[text]) return RANGES_PL[text]!;
+  const m = text.match(/^([[(])(.*), (.*)([\])])$/);
+  if (!m) return text;
+  const end = (v: string) => RANGE_WORDS_PL[v] ?? v.replace(/(\d)\.(\d)/g, '$1,$2');
+  return `${m[1]}${end(m[2]!)}; ${end(m[3]!)}${m[4]}`;
+}
 
 /** "line L, column C: " of a BVH error (nothing for a clip built from parts, line 0). */
 function at(p: Params, lang: 'pl' | 'en'): string {

@@ -21,7 +21,7 @@ mod surface;
 
 pub use crate::stepping::Stepped;
 
-use crate::bounds::{finite_vector, out_of_range, symmetric_bound};
+use crate::bounds::{count_bound, finite_vector, out_of_range, symmetric_bound};
 use glam::DVec3;
 
 symmetric_bound!(
@@ -33,8 +33,11 @@ symmetric_bound!(
 pub const SHEAR_RATIO: f64 = 0.5;
 /// The share of the structural stiffness a bending spring has in [`Material::with_stiffness`].
 pub const BEND_RATIO: f64 = 0.1;
-/// The most points a system may have (a 64 × 64 cloth is 4,096; a 16³ jelly 4,096).
-pub const MAX_POINTS: usize = 65_536;
+count_bound!(
+    /// The most points a system may have (a 64 × 64 cloth is 4,096; a 16³ jelly 4,096).
+    MAX_POINTS,
+    POINTS_RANGE = 65536
+);
 
 /// How the points are advanced in time (see the module's documentation).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -152,7 +155,7 @@ impl SpringSystem {
         integrator: Integrator,
     ) -> Result<Self, crate::AnimError> {
         if positions.is_empty() || positions.len() > MAX_POINTS {
-            return Err(out_of_range("positions", positions.len() as f64, "1 to 65536 points"));
+            return Err(out_of_range("positions", positions.len() as f64, POINTS_RANGE));
         }
         finite_vector("positions", positions.iter().flat_map(|p| p.to_array()), MAX_COORDINATE, COORDINATE_RANGE)?;
         if !(mass.is_finite() && (1e-6..=1e6).contains(&mass)) {

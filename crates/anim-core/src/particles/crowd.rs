@@ -10,8 +10,11 @@ use super::{MAX_COORDINATE, Rng, within};
 use crate::AnimError;
 use glam::{Mat3, Quat, Vec3};
 
-/// The most agents a flock may have.
-pub const MAX_AGENTS: usize = 20_000;
+crate::bounds::count_bound!(
+    /// The most agents a flock may have.
+    MAX_AGENTS,
+    AGENTS_RANGE = 20000
+);
 /// The flock's step unless given (s): 60 Hz, one step a 60 Hz frame.
 pub const DEFAULT_DT: f64 = 1.0 / 60.0;
 /// The most obstacles.
@@ -131,7 +134,7 @@ impl Flock {
     pub fn new(n: usize, params: FlockParams, dt: f32, seed: u64) -> Result<Self, AnimError> {
         params.check()?;
         if n == 0 || n > MAX_AGENTS {
-            return Err(AnimError::OutOfRange { name: "count", value: n as f64, range: "[1, 20000]" });
+            return Err(AnimError::OutOfRange { name: "count", value: n as f64, range: AGENTS_RANGE });
         }
         within("dt", dt, 1e-4, 0.1, "[1e-4, 0.1]")?;
         let mut rng = Rng::new(seed);

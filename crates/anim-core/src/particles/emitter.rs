@@ -215,7 +215,7 @@ impl ParticleSystem {
         ground: Option<Ground>,
     ) -> Result<Self, AnimError> {
         if capacity == 0 || capacity > MAX_PARTICLES {
-            return Err(out_of_range("capacity", capacity as f32, "[1, 1000000]"));
+            return Err(out_of_range("capacity", capacity as f32, super::PARTICLES_RANGE));
         }
         within("dt", dt, 1e-5, 0.1, "[1e-5, 0.1]")?;
         let v = || Vec::with_capacity(capacity);

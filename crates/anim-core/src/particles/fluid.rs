@@ -14,8 +14,11 @@ use super::{MAX_COORDINATE, Rng, out_of_range, within};
 use crate::AnimError;
 use glam::Vec3;
 
-/// The most particles a fluid may have.
-pub const MAX_FLUID_PARTICLES: usize = 20_000;
+crate::bounds::count_bound!(
+    /// The most particles a fluid may have.
+    MAX_FLUID_PARTICLES,
+    FLUID_PARTICLES_RANGE = 20000
+);
 
 /// The fluid's material and the box.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -112,7 +115,7 @@ impl Fluid {
         params.check()?;
         let n = columns.saturating_mul(rows);
         if n == 0 || n > MAX_FLUID_PARTICLES {
-            return Err(out_of_range("count", n as f32, "[1, 20000]"));
+            return Err(out_of_range("count", n as f32, FLUID_PARTICLES_RANGE));
         }
         within("spacing", spacing, 0.002, params.radius, "[0.002, radius]")?;
         within("dt", dt, 1e-4, 0.05, "[1e-4, 0.05]")?;

@@ -85,8 +85,11 @@ fn within(name: &'static str, v: f32, lo: f32, hi: f32, range: &'static str) -> 
     if v >= lo && v <= hi { Ok(()) } else { Err(out_of_range(name, v, range)) }
 }
 
-/// The most particles an emitter's system may hold.
-pub const MAX_PARTICLES: usize = 1_000_000;
+crate::bounds::count_bound!(
+    /// The most particles an emitter's system may hold.
+    MAX_PARTICLES,
+    PARTICLES_RANGE = 1000000
+);
 /// The largest coordinate (m) a particle may reach; beyond it (or not finite) it is removed and counted.
 pub const MAX_COORDINATE: f32 = 1e6;
 /// Floats per drawn particle: [`crate::layout::ParticleInstance`]'s.
