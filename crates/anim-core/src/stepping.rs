@@ -24,7 +24,7 @@ count_bound!(
     /// The most fixed steps one [`Accumulator::due`] may owe (a slow frame falls behind rather than
     /// freezing the page: the time beyond is dropped, not owed).
     MAX_STEPS_PER_ADVANCE,
-    STEPS_PER_ADVANCE_RANGE = 64
+    STEPS_PER_ADVANCE_RANGE = 1000
 );
 
 count_bound!(

@@ -123,6 +123,8 @@ pub struct SpringSystem {
     force: Vec<DVec3>,
     /// Scratch: the step's new positions, velocities and previous positions, swapped in when sound.
     next: (Vec<DVec3>, Vec<DVec3>, Vec<DVec3>),
+    /// Wall time owed to [`Self::advance`].
+    accumulator: crate::stepping::Accumulator,
 }
 
 /// Two systems are equal when their state, masses, springs, material and integrator are (the scratch
@@ -183,6 +185,7 @@ impl SpringSystem {
             integrator,
             force: vec![DVec3::ZERO; n],
             next: (vec![DVec3::ZERO; n], vec![DVec3::ZERO; n], vec![DVec3::ZERO; n]),
+            accumulator: crate::stepping::Accumulator::default(),
         })
     }
 
@@ -282,6 +285,35 @@ impl SpringSystem {
             self.force[a] -= f;
             self.force[b] += f;
         }
+    }
+
+    /// Runs the steps of `params.dt` that `elapsed` seconds of wall time owe ([`crate::stepping`]'s one
+    /// accumulator, at most `params.max_steps_per_advance`), each split into `params.substeps`; stops at a
+    /// step that would diverge (the state is the one before it, and the time owed is dropped).
+    ///
+    /// # Errors
+    /// As [`crate::stepping::Accumulator::due`] and [`StepParams::check`](crate::stepping::StepParams::check),
+    /// and a sub-step outside [`Self::step`]'s range.
+    pub fn advance(
+        &mut self,
+        elapsed: f64,
+        params: &crate::stepping::StepParams,
+    ) -> Result<crate::stepping::Advanced, crate::AnimError> {
+        params.check()?;
+        let h = params.substep_dt();
+        if !(h.is_finite() && (1e-9..=0.1).contains(&h)) {
+            return Err(out_of_range("dt", h, "[1e-9, 0.1]"));
+        }
+        let due = self.accumulator.due(elapsed, params)?;
+        for k in 0..due {
+            for _ in 0..params.substeps {
+                if self.step(h)? == Stepped::Diverged {
+                    self.accumulator = crate::stepping::Accumulator::default();
+                    return Ok(crate::stepping::Advanced { steps: k, diverged: true });
+                }
+            }
+        }
+        Ok(crate::stepping::Advanced { steps: due, diverged: false })
     }
 
     /// Advances by `dt` seconds.

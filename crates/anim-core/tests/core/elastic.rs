@@ -239,4 +239,25 @@ common::tests! {
         let by_hand = (0..s.len()).min_by(|&a, &b| s.positions()[a].distance(far).total_cmp(&s.positions()[b].distance(far))).unwrap();
         assert_eq!(s.nearest(far), by_hand);
     }
+
+    fn advance_takes_the_steps_wall_time_owes_and_stops_where_a_step_diverges() {
+        use anim_core::stepping::{Advanced, StepParams};
+        let mut a = SpringSystem::cloth(6, 1.0, 0.5, 1.0, Material::default(), Integrator::Verlet).unwrap();
+        let mut b = a.clone();
+        let p = StepParams::new(1e-3, 400).unwrap();
+        assert_eq!(a.advance(0.0165, &p).unwrap(), Advanced { steps: 16, diverged: false });
+        for _ in 0..16 {
+            assert_eq!(b.step(1e-3).unwrap(), Stepped::Ok);
+        }
+        assert_eq!(a.positions(), b.positions());
+        // The half step owed is taken with the next frame's time.
+        assert_eq!(a.advance(0.0165, &p).unwrap().steps, 17);
+        let mut stiff = SpringSystem::cloth(6, 1.0, 0.5, 1.0, Material::with_stiffness(1e6), Integrator::ExplicitEuler).unwrap();
+        let before = stiff.positions().to_vec();
+        let r = stiff.advance(1.0, &StepParams::new(0.05, 20).unwrap()).unwrap();
+        assert!(r.diverged, "{r:?}");
+        assert!(stiff.positions().iter().all(|p| p.is_finite()));
+        assert_ne!(stiff.positions(), &before[..]);
+        assert!(a.advance(-1.0, &p).is_err());
+    }
 }

@@ -3,6 +3,7 @@
 use crate::args::{self, NumberArray};
 use anim_core::AnimError;
 use anim_core::elastic::{self, Integrator, Material, SpringSystem, Stepped};
+use anim_core::stepping;
 use wasm_bindgen::prelude::*;
 
 const INTEGRATORS: [&str; 3] = ["explicit-euler", "semi-implicit-euler", "verlet"];
@@ -18,7 +19,7 @@ fn integrator(name: &str) -> Integrator {
 }
 
 /// The arguments (not material options) anim-core's elastic errors may name.
-const DIRECT: [&str; 9] = ["positions", "mass", "springs", "n", "size", "i", "at", "dt", "steps"];
+const DIRECT: [&str; 10] = ["positions", "mass", "springs", "n", "size", "i", "at", "dt", "steps", "elapsed"];
 
 fn err(e: AnimError) -> JsValue {
     args::core_error_in("options", &DIRECT, "options", e)
@@ -155,6 +156,24 @@ impl MassSpring {
     /// The index of the point nearest `p` (`[x, y, z]`): the point a pointer picks to drag.
     pub fn nearest(&self, p: NumberArray) -> Result<u32, JsValue> {
         Ok(self.inner.nearest(args::vector("p", &p)?) as u32)
+    }
+
+    /// Runs the steps of `dt` seconds that `seconds` of wall time owe (anim-core's one accumulator: the rest
+    /// is carried to the next call; at most `maxSteps`, 1 to 1000, default 400; time beyond is dropped):
+    /// `{ steps, diverged }`, `diverged` when a step would have blown up (the state is then the one before
+    /// it and nothing is owed).
+    #[wasm_bindgen(unchecked_return_type = "{ steps: number; diverged: boolean }")]
+    pub fn advance(&mut self, seconds: f64, dt: f64, max_steps: Option<f64>) -> Result<js_sys::Object, JsValue> {
+        let seconds = args::in_range("seconds", seconds, 0.0, f64::MAX)?;
+        let dt = args::number("dt", dt)?;
+        let most = args::whole("maxSteps", max_steps.unwrap_or(400.0), 1.0, stepping::MAX_STEPS_PER_ADVANCE as f64)?;
+        let params = stepping::StepParams::new(dt, most).map_err(err)?;
+        let r = self.inner.advance(seconds, &params).map_err(err)?;
+        let o = js_sys::Object::new();
+        // Setting a property on a fresh plain object cannot fail.
+        let _ = js_sys::Reflect::set(&o, &JsValue::from_str("steps"), &JsValue::from_f64(r.steps as f64));
+        let _ = js_sys::Reflect::set(&o, &JsValue::from_str("diverged"), &JsValue::from_bool(r.diverged));
+        Ok(o)
     }
 
     /// Holds point `i` at `at` (`[x, y, z]`: a dragged point), or lets it go (`null`).

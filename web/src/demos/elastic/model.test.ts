@@ -21,8 +21,9 @@ test('the default cloth: explicit Euler blows up and restarts, the symplectic tw
   expect(escaped(explicit!.system.positions())).toBe(false);
   for (const [i, sim] of [semi!, verlet!].entries()) {
     expect(sim.blowUps).toBe(0);
-    // 17 steps of 1 ms a 60 Hz frame, 120 frames.
-    expect(sim.time).toBeCloseTo(120 * 17 * 0.001, 9);
+    // 2 s of wall time in steps of 1 ms, the fractions carried from frame to frame: 2,000 steps (one may
+    // still be owed to the rounding of 1/60).
+    expect(Math.abs(sim.time - 2)).toBeLessThanOrEqual(0.001 + 1e-12);
     expect(total(sim)).toBeLessThan(e0[i + 1]!);
     const ys = Array.from({ length: CLOTH_N * CLOTH_N }, (_, k) => sim.system.positions()[3 * k + 1]!);
     expect(Math.min(...ys)).toBeLessThan(0.2);

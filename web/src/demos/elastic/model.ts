@@ -59,16 +59,16 @@ export function total(sim: Sim): number {
 }
 
 /**
- * Advances every simulation by `seconds` of simulated time in steps of `dtMs`; one that blows up starts
- * over (from the same start) and counts it. `clock` is the page's time for the energy history.
+ * Advances every simulation by `seconds` of wall time in steps of the state's `dt` (anim-core's one
+ * accumulator, at most MAX_STEPS_PER_FRAME); one that blows up starts over (from the same start) and counts
+ * it. `clock` is the page's time for the energy history.
  */
 export function advance(m: BodiesApi, s: ElasticState, sims: Sim[], seconds: number, clock: number): void {
   const dt = s.dt / 1000;
-  const steps = Math.min(MAX_STEPS_PER_FRAME, Math.max(1, Math.round(seconds / dt)));
   for (const sim of sims) {
-    const taken = sim.system.step(dt, steps);
-    sim.time += taken * dt;
-    if (taken < steps || escaped(sim.system.positions())) {
+    const r = sim.system.advance(seconds, dt, MAX_STEPS_PER_FRAME);
+    sim.time += r.steps * dt;
+    if (r.diverged || escaped(sim.system.positions())) {
       sim.blowUps++;
       sim.lastBlowUp = sim.time;
       sim.system.free();
