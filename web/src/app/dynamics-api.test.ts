@@ -8,7 +8,7 @@ import fc from 'fast-check';
 import { beforeAll, expect, test } from 'vitest';
 import { named, thrown } from './api.testkit';
 import init, * as m from '../wasm/bodies/anim_bodies.js';
-import { SEED, reachedAtLeast, runs } from './fuzz.testkit';
+import { expectNoCounterexample, reachedAtLeast, runs, SEED } from './fuzz.testkit';
 
 const G = 9.81;
 
@@ -116,6 +116,6 @@ test('generated arms and calls: finite answers or an Error naming the argument',
     }),
     { numRuns: runs(1_000), seed: SEED },
   );
-  expect(out.failed ? `${JSON.stringify(out.counterexample)}: ${(out.errorInstance as Error | undefined)?.message}` : null, `seed ${SEED} (replay with FUZZ_SEED=${SEED})`).toBe(null);
+  expectNoCounterexample(out);
   expect(answered).toBeGreaterThan(reachedAtLeast(300));
 });

@@ -8,7 +8,7 @@ import fc from 'fast-check';
 import { beforeAll, expect, test } from 'vitest';
 import { named, thrown } from './api.testkit';
 import init, * as m from '../wasm/bodies/anim_bodies.js';
-import { SEED, reachedAtLeast, runs } from './fuzz.testkit';
+import { expectNoCounterexample, reachedAtLeast, runs, SEED } from './fuzz.testkit';
 
 
 beforeAll(async () => {
@@ -134,6 +134,6 @@ test('generated sessions: finite positions or an Error naming the argument', () 
     // At least 300: the steps that run are few (about 6 in 100), and the default tier must still reach them.
     { numRuns: runs(1_000, 300), seed: SEED },
   );
-  expect(out.failed ? `${JSON.stringify(out.counterexample)}: ${(out.errorInstance as Error | undefined)?.message}` : null, `seed ${SEED} (replay with FUZZ_SEED=${SEED})`).toBe(null);
+  expectNoCounterexample(out);
   expect(stepped, "step calls that ran").toBeGreaterThan(reachedAtLeast(40));
 });

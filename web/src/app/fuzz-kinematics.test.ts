@@ -5,10 +5,10 @@
 
 import { readFileSync } from 'node:fs';
 import fc from 'fast-check';
-import { beforeAll, expect, test } from 'vitest';
+import { beforeAll, test } from 'vitest';
 import init, * as m from '../wasm/math/anim_math.js';
 import { makeBvh } from './bvh.testkit';
-import { SEED, runs } from './fuzz.testkit';
+import { expectNoCounterexample, runs, SEED } from './fuzz.testkit';
 
 
 beforeAll(async () => {
@@ -94,7 +94,7 @@ test('Skeleton under generated trees and calls: unit rotations, bone lengths kep
     }),
     { numRuns: runs(3_000), seed: SEED },
   );
-  expect(out.failed ? `${JSON.stringify(out.counterexample)}: ${(out.errorInstance as Error | undefined)?.message}` : null, `seed ${SEED} (replay with FUZZ_SEED=${SEED})`).toBe(null);
+  expectNoCounterexample(out);
 });
 
 test('Bvh.parse under truncated, mutated and random files: a clip that samples finitely, or an Error naming the line', () => {
@@ -132,5 +132,5 @@ test('Bvh.parse under truncated, mutated and random files: a clip that samples f
     }),
     { numRuns: runs(3_000), seed: SEED },
   );
-  expect(out.failed ? `${JSON.stringify(out.counterexample)?.slice(0, 400)}: ${(out.errorInstance as Error | undefined)?.message}` : null, `seed ${SEED} (replay with FUZZ_SEED=${SEED})`).toBe(null);
+  expectNoCounterexample(out, 400);
 });

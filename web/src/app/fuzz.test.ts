@@ -10,7 +10,7 @@ import { beforeAll, expect, test } from 'vitest';
 import init, * as m from '../wasm/math/anim_math.js';
 import { FAST_FUNCTIONS, withFastCalls } from './fast-math';
 import type { MathApi } from './runtime';
-import { SEED, runs } from './fuzz.testkit';
+import { expectNoCounterexample, runs, SEED } from './fuzz.testkit';
 
 let fast: MathApi;
 beforeAll(async () => {
@@ -179,7 +179,7 @@ test('QuatBuffer under generated sizes, contents and arguments: a finite result,
     }),
     { numRuns: runs(5_000), seed: SEED },
   );
-  expect(out.failed ? `${JSON.stringify(out.counterexample)}: ${(out.errorInstance as Error | undefined)?.message}` : null, `seed ${SEED} (replay with FUZZ_SEED=${SEED})`).toBe(null);
+  expectNoCounterexample(out);
 });
 
 test('the fast single-call path under generated arguments: the same numbers, bit for bit, or the same Error', () => {

@@ -5,6 +5,8 @@
 // FUZZ_SCALE=0.1 and runs a tenth of each, from a new seed every time, so the default tier still meets
 // new inputs on every run and the soak tier keeps the full count.
 
+import { expect } from 'vitest';
+
 /** The run's seed: FUZZ_SEED when set, else the clock's. */
 export const SEED = process.env.FUZZ_SEED ? Number(process.env.FUZZ_SEED) : Date.now() % 2 ** 31;
 
@@ -30,4 +32,13 @@ export function runs(full: number, floor = 1): number {
  */
 export function reachedAtLeast(full: number): number {
   return SCALE === 1 ? full : 0;
+}
+
+/**
+ * Asserts that a fast-check run (`fc.check(…)`'s result) found no counterexample; on failure the message is
+ * the counterexample (shortened to `limit` characters) and its error, with the seed to replay it.
+ */
+export function expectNoCounterexample(out: { failed: boolean; counterexample: unknown; errorInstance?: unknown }, limit = 400): void {
+  const shown = (v: unknown) => (typeof v === 'string' ? v : JSON.stringify(v))?.slice(0, limit);
+  expect(out.failed ? `${shown(out.counterexample)}: ${(out.errorInstance as Error | undefined)?.message}` : null, `seed ${SEED} (replay with FUZZ_SEED=${SEED})`).toBe(null);
 }

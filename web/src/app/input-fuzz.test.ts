@@ -23,7 +23,7 @@ import * as slerp from '../demos/slerp/state';
 import * as ypr from '../demos/ypr/state';
 import { errorText } from './errors';
 import { readPageParams } from './params';
-import { SEED, runs } from './fuzz.testkit';
+import { expectNoCounterexample, runs, SEED } from './fuzz.testkit';
 
 
 interface StateModule {
@@ -107,7 +107,7 @@ for (const [demo, mod] of Object.entries(DEMOS)) {
       }),
       { numRuns: runs(2_000), seed: SEED },
     );
-    expect(out.failed ? `${JSON.stringify(out.counterexample)?.slice(0, 300)}: ${(out.errorInstance as Error | undefined)?.message}` : null, `seed ${SEED} (replay with FUZZ_SEED=${SEED})`).toBe(null);
+    expectNoCounterexample(out, 300);
   });
 }
 
@@ -165,7 +165,7 @@ test('keyframe import: 3,000 generated files (random text and bytes, JSON of any
     fc.property(fc.oneof(fc.string({ maxLength: 80 }), bytes, fc.json(), mutated), (text) => importOutcome(text)),
     { numRuns: runs(3_000), seed: SEED },
   );
-  expect(out.failed ? `${JSON.stringify(out.counterexample)?.slice(0, 300)}: ${(out.errorInstance as Error | undefined)?.message}` : null, `seed ${SEED} (replay with FUZZ_SEED=${SEED})`).toBe(null);
+  expectNoCounterexample(out, 300);
 });
 
 test('keyframe import: JSON nested 400,000 deep is a worded error, not a stack overflow', () => {

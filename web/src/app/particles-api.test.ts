@@ -10,7 +10,7 @@ import fc from 'fast-check';
 import { beforeAll, expect, test } from 'vitest';
 import { named, thrown } from './api.testkit';
 import init, * as m from '../wasm/bodies/anim_bodies.js';
-import { SEED, reachedAtLeast, runs } from './fuzz.testkit';
+import { expectNoCounterexample, reachedAtLeast, runs, SEED } from './fuzz.testkit';
 import { BODY_LAYOUT } from '../gpu/scene';
 
 
@@ -177,7 +177,7 @@ test('generated sessions: finite instances or an Error naming the argument', () 
     }),
     { numRuns: runs(1_000), seed: SEED },
   );
-  expect(out.failed ? `${JSON.stringify(out.counterexample)}: ${(out.errorInstance as Error | undefined)?.message}` : null, `seed ${SEED} (replay with FUZZ_SEED=${SEED})`).toBe(null);
+  expectNoCounterexample(out);
   expect(stepped, 'step calls that ran').toBeGreaterThan(reachedAtLeast(100));
 });
 
@@ -221,6 +221,6 @@ test('generated fluids and flocks: finite instances and poses, or an Error namin
     }),
     { numRuns: runs(500), seed: SEED },
   );
-  expect(out.failed ? `${JSON.stringify(out.counterexample)}: ${(out.errorInstance as Error | undefined)?.message}` : null, `seed ${SEED} (replay with FUZZ_SEED=${SEED})`).toBe(null);
+  expectNoCounterexample(out);
   expect(ran, 'steps that ran').toBeGreaterThan(reachedAtLeast(50));
 });

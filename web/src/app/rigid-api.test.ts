@@ -9,7 +9,7 @@ import fc from 'fast-check';
 import { beforeAll, expect, test } from 'vitest';
 import { named, thrown } from './api.testkit';
 import init, * as m from '../wasm/bodies/anim_bodies.js';
-import { SEED, reachedAtLeast, runs } from './fuzz.testkit';
+import { expectNoCounterexample, reachedAtLeast, runs, SEED } from './fuzz.testkit';
 
 
 beforeAll(async () => {
@@ -168,6 +168,6 @@ test('generated sessions: finite state, L kept without torque, the exponential m
     }),
     { numRuns: runs(2_000), seed: SEED },
   );
-  expect(out.failed ? `${JSON.stringify(out.counterexample)}: ${(out.errorInstance as Error | undefined)?.message}` : null, `seed ${SEED} (replay with FUZZ_SEED=${SEED})`).toBe(null);
+  expectNoCounterexample(out);
   expect(stepped, 'step calls that ran').toBeGreaterThan(reachedAtLeast(300));
 });

@@ -5,12 +5,12 @@
 
 import { readFileSync } from 'node:fs';
 import fc from 'fast-check';
-import { beforeAll, expect, test } from 'vitest';
+import { beforeAll, test } from 'vitest';
 import { errorText } from '../../app/errors';
 import init, * as m from '../../wasm/math/anim_math.js';
 import { exportGltf, importGltf } from './gltf';
 import { DEFAULT_ANIMATION, fromJson, toJson } from './model';
-import { SEED, runs } from '../../app/fuzz.testkit';
+import { expectNoCounterexample, runs, SEED } from '../../app/fuzz.testkit';
 
 
 beforeAll(async () => {
@@ -62,5 +62,5 @@ test('glTF import under generated files: a valid animation, or an Error the page
     }),
     { numRuns: runs(3_000), seed: SEED },
   );
-  expect(out.failed ? `${String(out.counterexample).slice(0, 300)}: ${(out.errorInstance as Error | undefined)?.message}` : null, `seed ${SEED} (replay with FUZZ_SEED=${SEED})`).toBe(null);
+  expectNoCounterexample(out, 300);
 });
