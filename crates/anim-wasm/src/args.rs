@@ -598,6 +598,16 @@ pub fn camel(name: &str) -> String {
     out
 }
 
+/// anim-core's error about the argument it names (an [`AnimError::OutOfRange`] or
+/// [`AnimError::LengthMismatch`] carries the name), any other about `fallback`: [`core_error_in`] for a
+/// function whose arguments are all direct (no options object).
+pub fn core_error_named(fallback: &str, e: AnimError) -> JsValue {
+    match &e {
+        AnimError::OutOfRange { name, .. } | AnimError::LengthMismatch { name, .. } => core_error(name, e),
+        _ => core_error(fallback, e),
+    }
+}
+
 /// The one mapping of anim-core's errors to argument names: an [`AnimError::OutOfRange`] or
 /// [`AnimError::LengthMismatch`] about a name in `direct` is about the argument of that name; about any
 /// other name, it is about that field of `options` (camelCased); any other error is about `fallback`.

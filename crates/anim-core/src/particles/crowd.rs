@@ -92,7 +92,7 @@ impl FlockParams {
         for (c, r) in self.obstacles {
             within("obstacle", r, 0.0, 1e4, "[0, 1e4]")?;
             for k in c.to_array() {
-                within("obstacle", k, -MAX_COORDINATE, MAX_COORDINATE, "[-1e6, 1e6]")?;
+                within("obstacle", k, -MAX_COORDINATE, MAX_COORDINATE, super::COORDINATE_RANGE)?;
             }
         }
         Ok(())

@@ -4,7 +4,7 @@
 //! swirls), attractors; bounced by the ground; their size and colour interpolated over their life.
 
 use super::kernel::{self, Lanes, MAX_ATTRACTORS, StepForces};
-use super::{MAX_COORDINATE, MAX_PARTICLES, Rng, out_of_range, within};
+use super::{MAX_COORDINATE, MAX_PARTICLES, Rng, finite_vec, out_of_range, within};
 use crate::AnimError;
 use glam::Vec3;
 
@@ -108,13 +108,6 @@ pub struct ParticleSystem {
     lost: u64,
 }
 
-fn finite_vec(name: &'static str, v: Vec3) -> Result<(), AnimError> {
-    for c in v.to_array() {
-        within(name, c, -MAX_COORDINATE, MAX_COORDINATE, "[-1e6, 1e6]")?;
-    }
-    Ok(())
-}
-
 fixed_step!(ParticleSystem, "particles");
 
 impl Emitter {
@@ -187,7 +180,7 @@ impl Ground {
     /// # Errors
     /// `height` beyond ±1e6, `restitution` or `friction` outside `[0, 1]`.
     pub fn check(&self) -> Result<(), AnimError> {
-        within("height", self.height, -MAX_COORDINATE, MAX_COORDINATE, "[-1e6, 1e6]")?;
+        within("height", self.height, -MAX_COORDINATE, MAX_COORDINATE, super::COORDINATE_RANGE)?;
         within("restitution", self.restitution, 0.0, 1.0, "[0, 1]")?;
         within("friction", self.friction, 0.0, 1.0, "[0, 1]")
     }

@@ -92,6 +92,13 @@ crate::bounds::count_bound!(
 );
 /// The largest coordinate (m) a particle may reach; beyond it (or not finite) it is removed and counted.
 pub const MAX_COORDINATE: f32 = 1e6;
+/// [`MAX_COORDINATE`] as the range an error quotes (a test checks the two agree).
+pub const COORDINATE_RANGE: &str = "[-1e6, 1e6]";
+
+/// `Ok` when every component of `v` is within ±[`MAX_COORDINATE`] (the particle systems' one vector check).
+fn finite_vec(name: &'static str, v: Vec3) -> Result<(), AnimError> {
+    crate::bounds::finite_vector(name, v.to_array().map(f64::from), f64::from(MAX_COORDINATE), COORDINATE_RANGE)
+}
 /// Floats per drawn particle: [`crate::layout::ParticleInstance`]'s.
 pub const INSTANCE_FLOATS: usize = crate::layout::PARTICLE_FLOATS;
 

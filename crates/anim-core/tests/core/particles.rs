@@ -459,6 +459,11 @@ common::tests! {
         assert!(flock.advance(-1.0).is_err());
     }
 
+    fn the_coordinate_range_text_is_the_bound() {
+        let m = particles::MAX_COORDINATE;
+        assert_eq!(particles::COORDINATE_RANGE, format!("[-{m:e}, {m:e}]"));
+    }
+
     fn a_filling_rate_keeps_the_capacity_alive_over_a_mean_lifetime() {
         let (e, _, _) = particles::smoke(0.0);
         assert_eq!(e.mean_lifetime(), 4.0);

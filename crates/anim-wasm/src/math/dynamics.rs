@@ -6,16 +6,8 @@ use anim_core::AnimError;
 use anim_core::dynamics::{self, Link, PlanarChain};
 use wasm_bindgen::prelude::*;
 
-fn name_of(e: &AnimError, fallback: &'static str) -> &'static str {
-    match e {
-        AnimError::OutOfRange { name, .. } | AnimError::LengthMismatch { name, .. } => name,
-        _ => fallback,
-    }
-}
-
 fn err(e: AnimError, fallback: &'static str) -> JsValue {
-    let name = name_of(&e, fallback);
-    args::core_error(name, e)
+    args::core_error_named(fallback, e)
 }
 
 fn set(o: &js_sys::Object, key: &str, v: JsValue) {
@@ -45,13 +37,11 @@ impl PlanarArm {
         let l = args::numbers("lengths", &lengths, m.len())?;
         let links: Vec<Link> = m.iter().zip(&l).map(|(&m, &l)| Link::rod(m, l)).collect();
         let g = args::number("gravity", gravity.unwrap_or(9.81))?;
-        let inner = PlanarChain::new(&links, g).map_err(|e| {
-            let name = match name_of(&e, "masses") {
-                "length" | "com" => "lengths",
-                "gravity" => "gravity",
-                _ => "masses",
-            };
-            args::core_error(name, e)
+        // A link's length or centre of mass comes from `lengths`; its mass and inertia from `masses`.
+        let inner = PlanarChain::new(&links, g).map_err(|e| match &e {
+            AnimError::OutOfRange { name: "length" | "com", .. } => args::core_error("lengths", e),
+            AnimError::OutOfRange { name: "gravity", .. } => args::core_error("gravity", e),
+            _ => args::core_error("masses", e),
         })?;
         Ok(PlanarArm { inner })
     }

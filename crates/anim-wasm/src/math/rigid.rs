@@ -79,13 +79,7 @@ impl RigidBody {
         let q = args::nonzero_quaternion("orientation", &orientation)?;
         let v = args::vector("velocity", &velocity)?;
         let w = args::vector("angularVelocity", &angular_velocity)?;
-        self.inner.set_state(x, q, v, w).map_err(|e| {
-            let name = match &e {
-                anim_core::AnimError::OutOfRange { name, .. } => name,
-                _ => "orientation",
-            };
-            args::core_error(name, e)
-        })
+        self.inner.set_state(x, q, v, w).map_err(|e| args::core_error_named("orientation", e))
     }
 
     /// A floor at `height` (m; `null` or left out: none) that every later step ends with: the box's corners
@@ -133,11 +127,7 @@ impl RigidBody {
         let f = optional_vector("force", force)?;
         let tau = optional_vector("torque", torque)?;
         for n in 0..steps as u32 {
-            let name = |e: &anim_core::AnimError| match e {
-                anim_core::AnimError::OutOfRange { name, .. } => *name,
-                _ => "dt",
-            };
-            match self.inner.step(dt, f, tau).map_err(|e| args::core_error(name(&e), e))? {
+            match self.inner.step(dt, f, tau).map_err(|e| args::core_error_named("dt", e))? {
                 Stepped::Ok => {}
                 Stepped::Diverged => return Ok(n),
             }
