@@ -45,6 +45,10 @@ describe('the page around the demos', () => {
     assert.ok(techniques.find((t) => t.name === 'Motion capture').links >= 1);
     assert.ok(techniques.find((t) => t.name === 'Inverse kinematics').links >= 1);
     assert.ok(techniques.find((t) => t.name === 'Keyframing').links >= 1);
+    // Every card has its picture: an SVG with something drawn in it, not an empty box.
+    const bare = await page.$$eval('.cards a[data-demo]', (as) =>
+      as.filter((a) => (a.querySelector('svg.picture')?.childElementCount ?? 0) < 2).map((a) => a.dataset.demo));
+    assert.deepEqual(bare, [], 'cards without a picture');
     await page.screenshot({ path: screenshotPath('index'), fullPage: true });
   });
 

@@ -42,3 +42,41 @@ for (const [where, t] of tables) {
     expect(same.map((k) => `${k}: ${t.pl[k]}`)).toEqual([]);
   });
 }
+
+/**
+ * Calques and misused terms the Polish texts must not use (the review of the six demos of bodies), each with
+ * the term the lecture's language uses instead.
+ */
+const BANNED: [RegExp, string][] = [
+  [/wyporno/i, 'siła wyporu'],
+  [/urodzin|urodzon/i, 'emisja'],
+  [/zarod(ek|ka|kiem)/i, 'ziarno (losowania)'],
+  [/współczynnik odbicia/i, 'współczynnik restytucji'],
+  [/co do błędu/i, 'z dokładnością do'],
+  [/opadanie po współrzędnych/i, 'cykliczny spadek po współrzędnych'],
+  [/tłumione najmniejsze kwadraty/i, 'metoda najmniejszych kwadratów z tłumieniem'],
+  [/eksplo[dz]/i, 'rozbieżność'],
+  [/na prawdziwych danych/i, 'na danych BVH (przykład jest wygenerowany)'],
+];
+/** The articulated body's joint is a "przegub" in kinematics and dynamics ("staw" is the mocap skeleton's). */
+const PRZEGUB = ['../demos/kinematics/strings.ts', '../demos/dynamics/strings.ts'];
+/** In the demos of bodies a path is a "tor": "ślad" is the trace of a matrix (slide 17's quat-matrix demo uses it so). */
+const TOR = ['mocap', 'kinematics', 'particles', 'rigid-body', 'elastic', 'dynamics'].map((d) => `../demos/${d}/strings.ts`);
+
+for (const [where, t] of tables) {
+  test(`${where}: the lecture's Polish terms, no calques`, () => {
+    const found = Object.entries(t.pl).flatMap(([k, v]) => [
+      ...BANNED.filter(([r]) => r.test(v)).map(([r, use]) => `${k}: ${r} in “${v}” — use ${use}`),
+      ...(PRZEGUB.includes(where) && /\bstaw(u|y|ów|em|ie|om|ami|ach)?\b/iu.test(v) ? [`${k}: “staw” in ${v} — use przegub`] : []),
+      ...(TOR.includes(where) && /(^|[^\p{L}])ślad(u|em|y|ów)?($|[^\p{L}])/iu.test(v) ? [`${k}: “ślad” in ${v} — use tor`] : []),
+    ]);
+    expect(found).toEqual([]);
+  });
+}
+
+test('the banned-terms rule catches a calque and leaves the right term alone', () => {
+  expect(BANNED.some(([r]) => r.test('unosi je wyporność'))).toBe(true);
+  expect(BANNED.some(([r]) => r.test('unosi je siła wyporu'))).toBe(false);
+  expect(BANNED.some(([r]) => r.test('z dokładnością do błędu'))).toBe(false);
+  expect(BANNED.some(([r]) => r.test('co do błędu metody'))).toBe(true);
+});

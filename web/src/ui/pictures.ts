@@ -63,6 +63,49 @@ export function demoPicture(id: string): SVGSVGElement {
       return svg(line('M 14 64 L 14 8', GREY, 1), line('M 14 64 L 112 64', GREY, 1), line('M 14 12 A 52 52 0 0 1 66 64', ORANGE), line('M 14 12 L 66 64', BLUE, 2), dot(40, 20, ORANGE), dot(31, 29, BLUE));
     case 'keyframes':
       return svg(line('M 8 56 L 112 56', GREY, 1.5), ...[16, 48, 80, 106].map((x) => el('path', { d: `M ${x} 48 L ${x + 6} 56 L ${x} 64 L ${x - 6} 56 Z`, fill: '#e6e9ee' })), line('M 16 36 C 30 6, 60 40, 80 18 S 100 30, 106 26', ORANGE), plane(62, 26, 10, 0.9));
+    case 'mocap': {
+      // A walking figure: head, spine, two arms and two legs mid-stride, and the hips' trail.
+      return svg(
+        line('M 14 66 Q 60 58 106 66', GREY, 1.5, '3 3'),
+        dot(60, 10, '#e6e9ee', 5),
+        line('M 60 16 L 60 38', '#c8ccd6', 3),
+        line('M 60 22 L 48 34 L 44 44', BLUE, 2.5), line('M 60 22 L 72 32 L 80 40', ORANGE, 2.5),
+        line('M 60 38 L 50 52 L 44 64', BLUE, 2.5), line('M 60 38 L 70 50 L 78 62', ORANGE, 2.5),
+        ...[[60, 22], [60, 38], [48, 34], [72, 32], [50, 52], [70, 50]].map(([x, y]) => dot(x!, y!, '#f0c419', 2.5)),
+      );
+    }
+    case 'particles': {
+      // A fountain: sparks thrown up in a cone, falling back in arcs.
+      const sparks: SVGElement[] = [];
+      for (let k = 0; k < 7; k++) {
+        const dx = (k - 3) * 9;
+        sparks.push(line(`M 60 64 Q ${60 + dx} ${10 + Math.abs(k - 3) * 4} ${60 + 2 * dx} 64`, k % 2 ? ORANGE : '#f0c419', 1.5, '2 4'));
+        sparks.push(dot(60 + dx * 1.4, 22 + Math.abs(k - 3) * 6, k % 2 ? ORANGE : '#f0c419', 2));
+      }
+      return svg(line('M 8 66 L 112 66', GREY, 1.5), ...sparks);
+    }
+    case 'rigid-body': {
+      // A tumbling box: a cube drawn twice, turned, with its spin arrow.
+      const box = (x: number, y: number, deg: number, opacity: number) => {
+        const g = el('g', { transform: `translate(${x} ${y}) rotate(${deg})`, opacity });
+        g.append(el('rect', { x: -12, y: -18, width: 24, height: 36, fill: '#8c99ad', stroke: '#c8ccd6', 'stroke-width': 1.5 }), line('M -12 -18 L -4 -24 L 20 -24 L 12 -18', '#c8ccd6', 1.5));
+        return g;
+      };
+      return svg(box(36, 40, -20, 0.45), box(80, 36, 30, 1), line('M 62 10 A 22 8 0 1 1 98 10', GREEN, 2), line('M 94 6 L 98 10 L 92 13', GREEN, 2));
+    }
+    case 'elastic': {
+      // A cloth hanging from two pinned corners: a sagging grid of springs.
+      const rows: SVGElement[] = [];
+      for (let r = 0; r <= 4; r++) rows.push(line(`M 20 ${12 + 12 * r} Q 60 ${24 + 16 * r} 100 ${12 + 12 * r}`, r === 0 ? BLUE : '#8c99ad', r === 0 ? 2.5 : 1.5));
+      for (let c = 0; c <= 4; c++) rows.push(line(`M ${20 + 20 * c} 12 L ${20 + 20 * c + (c - 2) * 2} 62`, '#8c99ad', 1));
+      return svg(...rows, dot(20, 12, RED, 3.5), dot(100, 12, RED, 3.5));
+    }
+    case 'dynamics':
+      // A double pendulum: two rods, the joints, and the tip's trace.
+      return svg(line('M 40 8 L 80 8', GREY, 2), line('M 60 8 L 38 34', '#c8ccd6', 4), line('M 38 34 L 54 60', '#c8ccd6', 4), dot(60, 8, '#f0c419'), dot(38, 34, '#f0c419'), dot(54, 60, ORANGE, 3.5), line('M 54 60 C 74 70, 100 52, 96 30 S 70 20, 66 40', ORANGE, 1.5, '3 3'));
+    case 'kinematics':
+      // An arm of bones reaching its target: the chain, its joints and the target.
+      return svg(line('M 14 64 L 38 44 L 66 40 L 88 20', '#c8ccd6', 4), ...[[14, 64], [38, 44], [66, 40]].map(([x, y]) => dot(x!, y!, '#f0c419', 3.5)), dot(92, 16, '#f0c419', 6), line('M 14 64 L 40 60 L 64 56 L 86 42', PURPLE, 1.5, '3 3'));
     default:
       return svg();
   }

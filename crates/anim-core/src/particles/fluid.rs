@@ -326,6 +326,14 @@ impl Fluid {
         (k, g)
     }
 
+    /// The kinetic and potential energy together (J/kg, summed over the particles): it only falls, spent by
+    /// viscosity, the walls and the position-based relaxation itself.
+    #[must_use]
+    pub fn total_energy(&self) -> f64 {
+        let (k, g) = self.energy();
+        k + g
+    }
+
     /// Writes each particle as [`super::INSTANCE_FLOATS`] floats — position (z = 0), diameter `0.6 h`, and
     /// a colour from deep to light blue as its speed goes from 0 to 2 m/s — into `out`; returns how many.
     ///

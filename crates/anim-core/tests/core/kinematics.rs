@@ -298,4 +298,20 @@ tests! {
             assert_eq!(IkMethod::from_name(m.name()), Some(m));
         }
     }
+
+    fn a_ccd_turn_is_the_world_arc_taken_into_the_parents_frame() {
+        // The page prints q_j ← W_{p(j)}⁻¹ · Rot(s − P_j, t − P_j) · W_j: check it on a chain whose root is
+        // turned, so that the parent's frame matters. The joint nearest the effector turns first, and the
+        // later turns of its ancestors leave its local rotation as it is.
+        let mut s = arm(4);
+        s.set_local_rotation(0, DQuat::from_rotation_z(0.7) * DQuat::from_rotation_x(0.3)).unwrap();
+        s.set_local_rotation(1, DQuat::from_rotation_x(-0.4)).unwrap();
+        let pose = s.forward();
+        let (j, effector, target) = (2, 3, DVec3::new(1.0, 1.5, 0.5));
+        let rot = anim_core::quat::from_rotation_arc(pose.positions[effector] - pose.positions[j], target - pose.positions[j]).unwrap();
+        let want = (pose.rotations[1].conjugate() * rot * pose.rotations[j]).normalize();
+        let options = IkOptions { max_iterations: 1, tolerance: 0.0, damping: 0.0 };
+        ik::solve(&mut s, IkMethod::Ccd, &[IkGoal { effector, target }], &options).unwrap();
+        same_rotation(s.local_rotations()[j], want, 1e-12);
+    }
 }

@@ -477,4 +477,21 @@ common::tests! {
         assert_eq!(particles::smoke_opacity(100), 0.3);
         assert_eq!(particles::smoke_opacity(0), 0.3);
     }
+
+    fn the_dam_breaks_kinetic_energy_first_rises_then_falls_and_the_total_only_falls() {
+        let mut f = Fluid::dam_break(20, 30, 0.03, FluidParams::default(), DT, 1).unwrap();
+        let (k0, _) = f.energy();
+        let e0 = f.total_energy();
+        assert_eq!(k0, 0.0, "the column starts at rest");
+        let mut kinetic = Vec::new();
+        for _ in 0..1200 {
+            f.step();
+            kinetic.push(f.energy().0);
+            assert_eq!(f.total_energy(), f.energy().0 + f.energy().1);
+        }
+        let (peak_at, peak) = kinetic.iter().enumerate().fold((0, 0.0), |b, (i, &k)| if k > b.1 { (i, k) } else { b });
+        assert!(peak_at > 10 && peak > 1.0, "the kinetic energy rises first: peak {peak} at step {peak_at}");
+        assert!(kinetic[kinetic.len() - 1] < 0.2 * peak, "then falls: {} of {peak}", kinetic[kinetic.len() - 1]);
+        assert!(f.total_energy() < e0, "the total falls: {} from {e0}", f.total_energy());
+    }
 }

@@ -68,3 +68,21 @@ test('the point nearest a place is the one a pointer picks', () => {
   expect(sim!.system.nearest([p[3 * k]! + 1e-4, p[3 * k + 1]!, p[3 * k + 2]!])).toBe(k);
   sim!.system.free();
 });
+
+test("the page's ω bound is Gershgorin's √(2 · max Σk / m), the factor 2 included", () => {
+  const [sim] = start(m, DEFAULT_STATE);
+  const sys = sim!.system;
+  const k = [DEFAULT_STATE.stiffness, 0.5 * DEFAULT_STATE.stiffness, 0.1 * DEFAULT_STATE.stiffness];
+  const pairs = sys.springs();
+  const kinds = sys.springKinds();
+  const total = new Float64Array(sys.pointCount);
+  for (let i = 0; i < kinds.length; i++) {
+    const ki = k[kinds[i]!]!;
+    for (const end of [pairs[2 * i]!, pairs[2 * i + 1]!]) total[end] = total[end]! + ki;
+  }
+  const bound = Math.sqrt((2 * Math.max(...total)) / sys.pointMass());
+  expect(sys.frequencyBound()).toBeCloseTo(bound, 9);
+  // Without the 2 a student's estimate would be √2 too small.
+  expect(sys.frequencyBound() / Math.sqrt(Math.max(...total) / sys.pointMass())).toBeCloseTo(Math.SQRT2, 12);
+  sys.free();
+});

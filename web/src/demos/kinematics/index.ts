@@ -131,9 +131,9 @@ export async function mount(ctx: DemoContext): Promise<void> {
     const parts: (HTMLElement | null)[] = [h('p', {}, s('fkFormula')), math(formula('W_i = W_{p(i)} · q_i ,  P_i = P_{p(i)} + W_{p(i)} · o_i · W_{p(i)}^{−1}'))];
     if (state.mode === 'ik') {
       const f: Record<Method, [string, string[]]> = {
-        ccd: [s('ccdFormula'), ['q_j ← Rot(e − P_j , t − P_j) · q_j']],
+        ccd: [s('ccdFormula'), ['q_j ← W_{p(j)}^{−1} · Rot(s − P_j , t − P_j) · W_j']],
         fabrik: [s('fabrikFormula'), ['p_i ← p_{i+1} + d_i · (p_i − p_{i+1}) / ‖p_i − p_{i+1}‖ ,  p_n = t', 'p_{i+1} ← p_i + d_i · (p_{i+1} − p_i) / ‖p_{i+1} − p_i‖ ,  p_0 = P_0']],
-        'jacobian-transpose': [s('jtFormula'), ['J_{·k} = a_k × (e − P_j) ,  Δθ = α J^T e ,  α = ⟨e, J J^T e⟩ / ‖J J^T e‖^2']],
+        'jacobian-transpose': [s('jtFormula'), ['J_{·k} = a_k × (s − P_j) ,  e = t − s', 'Δθ = α J^T e ,  α = ⟨e, J J^T e⟩ / ‖J J^T e‖^2']],
         dls: [s('dlsFormula'), ['Δθ = J^T (J J^T + λ^2 I)^{−1} e']],
       };
       const [text, lines] = f[state.method];

@@ -40,7 +40,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
   const { m, s, L, state } = await beginBodies(ctx, S, readState, bodies);
   let sim: Sim = create(m, state);
   let shown: ParticlesState = { ...state };
-  let history: { t: number; y: number }[] = [];
+  let history: { t: number; ys: number[] }[] = [];
   let stepMs = 0;
   /** The crowd's body records, reused frame to frame (grown when the crowd is). */
   let agentRecords = new Float32Array(0);
@@ -124,20 +124,25 @@ export async function mount(ctx: DemoContext): Promise<void> {
 
   function drawPlot(): void {
     const t = time(sim);
-    const ys = history.map((p) => p.y);
-    const hi = sim.kind === 'crowd' ? 1 : Math.max(1e-3, ...ys) * 1.15;
+    const xs = history.map((p) => p.t);
+    const all = history.flatMap((p) => p.ys);
+    const hi = sim.kind === 'crowd' ? 1 : Math.max(1e-3, ...all) * 1.15;
+    // The fluid's energies: kinetic, potential and their total (anim-core's `Fluid.energy()`).
+    const FLUID_SERIES = [['#4a90d9', 'kinetic'], ['#e39a2d', 'potential'], ['#c8ccd4', 'total']] as const;
     plot.draw({
       x: [Math.max(0, t - HISTORY_SECONDS), Math.max(HISTORY_SECONDS, t)],
       y: [0, hi],
       xLabel: 's',
       yLabel: sim.kind === 'emitter' ? 'n' : sim.kind === 'fluid' ? 'J/kg' : '',
-      series: [{ xs: history.map((p) => p.t), ys, color: '#4a90d9', width: 2 }],
+      series: sim.kind === 'fluid'
+        ? FLUID_SERIES.map(([color, key], k) => ({ xs, ys: history.map((p) => p.ys[k] ?? 0), color, label: s(key), width: 2 }))
+        : [{ xs, ys: history.map((p) => p.ys[0] ?? 0), color: '#4a90d9', width: 2 }],
     });
   }
 
   function record(): void {
     const t = time(sim);
-    history.push({ t, y: watched(sim) });
+    history.push({ t, ys: sim.kind === 'fluid' ? Array.from(sim.fluid.energy()) : [watched(sim)] });
     while (history.length && history[0]!.t < t - HISTORY_SECONDS) history.shift();
   }
 

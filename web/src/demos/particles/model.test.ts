@@ -103,3 +103,22 @@ test('alignment orders the crowd; without it the crowd stays disordered', () => 
   free(ordered);
   free(none);
 });
+
+test("the dam break's kinetic energy first rises from rest, then falls; the total only falls", () => {
+  const sim = create(m, { ...DEFAULT_STATE, preset: 'fluid' });
+  if (sim.kind !== 'fluid') throw new Error('not a fluid');
+  const [k0, , e0] = Array.from(sim.fluid.energy());
+  expect(k0).toBe(0);
+  const kinetic: number[] = [];
+  for (let f = 0; f < 600; f++) {
+    advance(sim, 1 / 60);
+    const [k, v, e] = Array.from(sim.fluid.energy());
+    expect(e!).toBeCloseTo(k! + v!, 6);
+    kinetic.push(k!);
+  }
+  const peak = Math.max(...kinetic);
+  expect(kinetic.indexOf(peak)).toBeGreaterThan(5);
+  expect(kinetic[kinetic.length - 1]!).toBeLessThan(0.2 * peak);
+  expect(sim.fluid.energy()[2]!).toBeLessThan(e0!);
+  free(sim);
+});

@@ -43,6 +43,8 @@ export async function mount(ctx: DemoContext): Promise<void> {
   const { host, view } = view3d(ctx, s('threeLabel'), { camera: { target: [0, 0, 0], azimuth: 0.3, elevation: 0.3, distance: 9, fit: 4.4 } });
   const spinPlot = new Plot(plotCanvas(s('plotSpinLabel')), undefined, ctx.page.lang);
   const energyPlot = new Plot(plotCanvas(s('plotEnergyLabel')), undefined, ctx.page.lang);
+  // With the floor on, E includes m g y and the impacts take energy: the caption says so.
+  const energyCaption = h('figcaption', { 'data-value': 'energy-caption' });
   const detPlot = new Plot(plotCanvas(s('plotDetLabel')), undefined, ctx.page.lang);
   const table = h('div', { class: 'table-scroll' });
   const periodOut = h('div', {});
@@ -112,7 +114,10 @@ export async function mount(ctx: DemoContext): Promise<void> {
     });
     detPlot.draw({
       x: [0, DURATION], y: [-16, 2], xLabel: 's', yLabel: 'log₁₀', cursor,
-      series: runs.runs.map((r) => ({ xs, ys: Array.from(r.det, (d) => log10Abs(d - 1)), color: COLOR[r.integrator].css, label: s(SHORT[r.integrator]), width: 1.5 })),
+      series: runs.runs.flatMap((r) => [
+        { xs, ys: Array.from(r.orthogonality, log10Abs), color: COLOR[r.integrator].css, label: s(SHORT[r.integrator]), width: 1.5 },
+        { xs, ys: Array.from(r.det, (d) => log10Abs(d - 1)), color: COLOR[r.integrator].css, dash: [4, 3], width: 1 },
+      ]),
     });
   }
 
@@ -148,6 +153,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
   /** A new start or step: the runs again. */
   function rerun(): void {
     runs = simulate(m, state);
+    energyCaption.textContent = s(state.ground ? 'plotEnergyGround' : 'plotEnergy');
     drawPeriod();
     show();
   }
@@ -177,7 +183,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
     h('p', { class: 'caption' }, s('caption')),
     table,
     h('figure', {}, spinPlot.canvas, h('figcaption', {}, s('plotSpin'), ' ', s('dzhanibekovNote'))),
-    h('figure', {}, energyPlot.canvas, h('figcaption', {}, s('plotEnergy'))),
+    h('figure', {}, energyPlot.canvas, energyCaption),
     h('figure', {}, detPlot.canvas, h('figcaption', {}, s('plotDet'))),
     h('figure', {}, h('h2', {}, s('formulas')),
       h('p', {}, s('stateFormula')),

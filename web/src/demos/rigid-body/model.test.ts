@@ -73,3 +73,21 @@ test('with gravity and the floor the boxes fall, bounce and come to rest on it, 
   expect(exp.energy[last]!).toBeLessThan(-0.1);
   expect(Math.max(...Array.from(exp.energy))).toBeLessThan(1e-3);
 });
+
+test('with the floor on, the energy (kinetic + m g y) falls at the impacts: the caption that says so is true', () => {
+  const runs = simulate(m, { ...DEFAULT_STATE, ground: true });
+  const exp = byName(runs, 'exponential-map');
+  // Dropped onto the floor, the box bounces with restitution below 1 and slides with friction.
+  expect(exp.energy[exp.energy.length - 1]!).toBeLessThan(-0.05);
+  // Without the floor the same integrator keeps E to 1e-4 (the first test): the drop is the contacts'.
+});
+
+test('det R = 1 does not make a rotation: a shear has det 1 and is far from SO(3), which ‖RᵀR − I‖ shows', () => {
+  const shear = [1, 0.5, 0, 0, 1, 0, 0, 0, 1];
+  const d = m.mat3Defect(shear);
+  expect(d.determinant).toBeCloseTo(1, 15);
+  expect(d.orthogonality).toBeGreaterThan(0.4);
+  // A run's plot shows both: the matrix integrator's orthogonality defect grows with its determinant's.
+  const me = byName(simulate(m, DEFAULT_STATE), 'matrix-euler');
+  expect(me.orthogonality[me.orthogonality.length - 1]!).toBeGreaterThan(1e-6);
+});

@@ -95,10 +95,10 @@ impl Fluid {
         self.inner.time()
     }
 
-    /// `[kinetic, potential]` energy per unit mass of each particle, summed (J/kg).
+    /// `[kinetic, potential, total]` energy per unit mass of each particle, summed (J/kg).
     pub fn energy(&self) -> Vec<f64> {
         let (k, g) = self.inner.energy();
-        vec![k, g]
+        vec![k, g, self.inner.total_energy()]
     }
 
     /// Each particle's density `ρ = Σ (1 − r/h)²` in the last step (dimensionless; the rest density is the
