@@ -47,7 +47,10 @@ describe('the page around the demos', () => {
     assert.ok(techniques.find((t) => t.name === 'Keyframing').links >= 1);
     // Every card has its picture: an SVG with something drawn in it, not an empty box.
     const bare = await page.$$eval('.cards a[data-demo]', (as) =>
-      as.filter((a) => (a.querySelector('svg.picture')?.childElementCount ?? 0) < 2).map((a) => a.dataset.demo));
+      as.filter((a) => {
+        const svg = a.querySelector('svg.picture');
+        return !svg || svg.childElementCount === 0 || svg.getBBox().width < 20;
+      }).map((a) => a.dataset.demo));
     assert.deepEqual(bare, [], 'cards without a picture');
     await page.screenshot({ path: screenshotPath('index'), fullPage: true });
   });

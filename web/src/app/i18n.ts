@@ -120,7 +120,7 @@ const en: Record<StringKey, string> = {
   demoParticles: 'Particle systems: smoke, fluid, crowd',
   demoParticlesCard: 'Smoke lifted by buoyancy and a swirling wind, a fountain of sparks bouncing on the ground, a fluid after a dam break and a crowd of boids avoiding obstacles; up to 100,000 particles, the random seed in the link.',
   demoElastic: 'Elastic objects: masses and springs',
-  demoElasticCard: 'A cloth and a jelly of masses and springs, three integrators side by side, live: explicit Euler explodes, semi-implicit Euler and Verlet hold; stiffness, damping and time step, a draggable corner, the energy plot.',
+  demoElasticCard: 'A cloth and a jelly of masses and springs, three integrators side by side, live: explicit Euler diverges, semi-implicit Euler and Verlet hold; stiffness, damping and time step, a draggable corner, the energy plot.',
   demoDynamics: 'Forward and inverse dynamics',
   demoDynamicsCard: 'A pendulum and a two-rod arm: constant torques → motion (energy against work), or a gentle Hermite motion → torques by inverse dynamics → motion again, also with a wrong mass model.',
   demoKinematics: 'Forward and inverse kinematics',
