@@ -1,6 +1,8 @@
 // Building DOM without markup strings: text always goes through textContent, so nothing from the URL
 // or from a user can become HTML.
 
+import { typeset } from './typography';
+
 type Attrs = Record<string, string | number | boolean | undefined>;
 type Child = Node | string | null | undefined | false;
 
@@ -27,10 +29,12 @@ export function append(el: Element, ...children: Child[]): void {
 const SUBSCRIPT = /(?<=[\p{L}\p{N}′'])_(\{[^}]*\}|[\p{L}\p{N}]+)/gu;
 
 /**
- * Text as nodes, with each TeX-style subscript (`M_R`) as a real `<sub>` (so no underscore reaches the
- * page). Still text only: nothing becomes markup.
+ * Text as nodes, typeset (`ui/typography.ts`: non-breaking spaces after one-letter words, before units and in
+ * digit groups), with each TeX-style subscript (`M_R`) as a real `<sub>` (so no underscore reaches the page).
+ * Still text only: nothing becomes markup.
  */
-export function withSubscripts(text: string): Node[] {
+export function withSubscripts(raw: string): Node[] {
+  const text = typeset(raw);
   const out: Node[] = [];
   let last = 0;
   for (const m of text.matchAll(SUBSCRIPT)) {
