@@ -61,7 +61,7 @@ describe('kinematics: what the solvers say', () => {
     await move(page, 'a1', '-90');
     await page.waitForFunction((t) => document.querySelector('[data-value="effector"]').textContent !== t, tip);
     await settled(page);
-    assert.match(await page.locator('h1').textContent(), /Kinematyka prosta i odwrotna/);
+    assert.match(await page.locator('h1').textContent(), /Kinematyka prosta\si\sodwrotna/); // a non-breaking space after "i"
     assert.match(page.url(), /a=30,-90,/);
   });
 });
