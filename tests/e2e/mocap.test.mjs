@@ -49,7 +49,7 @@ describe('mocap: files and the slide-12 argument', () => {
     const short = arm(3).replace('0 90 0 0 0 3 2 0 0', '0 90 0 0 0 3 2 0');
     await page.setInputFiles('input[name="bvh-file"]', { name: 'short.bvh', mimeType: 'text/plain', buffer: Buffer.from(short) });
     await page.waitForFunction(() => /short\.bvh/.test(document.querySelector('[data-value="mocap-message"]').textContent));
-    assert.match(await page.locator('[data-value="mocap-message"]').textContent(), /wiersz 20, kolumna \d+: w wierszu jest 8 wartości, a kanały hierarchii wymagają 9/);
+    assert.match(await page.locator('[data-value="mocap-message"]').textContent(), /wiersz\s20,\skolumna\s\d+:\sw\swierszu\sjest\s8\swartości,\sa\skanały\shierarchii\swymagają\s9/);
   });
 
   test('a file dropped on the 3D view is read', async () => {

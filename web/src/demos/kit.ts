@@ -5,7 +5,7 @@ import { loadBodies, withBodies, type Bodies, type BodiesApi } from '../app/runt
 import { summarizeBodies } from '../gpu/summary';
 import { View3D, type CameraPose, type DragHandles } from '../gpu/view3d';
 import { button, slider, type Slider } from '../ui/controls';
-import { h, replaceChildren } from '../ui/dom';
+import { h, replaceChildren, setText } from '../ui/dom';
 import type { DemoContext } from './types';
 
 export { DEG } from '../app/units';
@@ -135,7 +135,7 @@ export function ticker(ctx: DemoContext, frame: (dt: number) => void): HTMLButto
   const L = (k: StringKey) => tr(ctx.page.lang, k);
   const b = button(L('play'), () => {
     playing = !playing;
-    b.textContent = L(playing ? 'pause' : 'play');
+    setText(b, L(playing ? 'pause' : 'play'));
     b.setAttribute('aria-pressed', String(playing));
     last = 0;
     if (playing) requestAnimationFrame(tick);

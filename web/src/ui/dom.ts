@@ -53,3 +53,8 @@ export function replaceChildren(el: Element, ...children: Child[]): void {
   el.replaceChildren();
   append(el, ...children);
 }
+
+/** Sets `el`'s text, typeset as `h()` sets it (`ui/typography.ts`): the one way a demo replaces a text. */
+export function setText(el: Node, text: string): void {
+  el.textContent = typeset(text);
+}

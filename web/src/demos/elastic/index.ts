@@ -6,7 +6,7 @@
 
 import { type Rgb, SceneBuilder } from '../../gpu/scene';
 import { button, slider } from '../../ui/controls';
-import { h, replaceChildren } from '../../ui/dom';
+import { h, replaceChildren, setText } from '../../ui/dom';
 import { formula, math } from '../../ui/mathml';
 import { Plot } from '../../ui/plot';
 import { beginBodies, preloadBodies, fieldset, fmt, layout, plotCanvas, readout, ticker, view3d } from '../kit';
@@ -97,7 +97,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
         h('td', { 'data-value': 'blow-ups' }, sim.blowUps === 0 ? s('never') : `${sim.blowUps} (${s('blewUp')} ${fmt(sim.lastBlowUp!, 3)} s ${s('restarted')})`))))));
     const blown = sims.some((sim) => sim.blowUps > 0);
     notice.hidden = !blown;
-    notice.textContent = blown ? s('notice') : '';
+    setText(notice, blown ? s('notice') : '');
   }
 
   function drawPlot(): void {

@@ -4,7 +4,7 @@
 import { fill } from '../../app/i18n';
 import { Colors, SceneBuilder } from '../../gpu/scene';
 import { slider } from '../../ui/controls';
-import { h, replaceChildren } from '../../ui/dom';
+import { h, replaceChildren, setText } from '../../ui/dom';
 import { Plot } from '../../ui/plot';
 import { DEG, begin, fieldset, fmt, fmtList, layout, player, plotCanvas, readout, view3d, yprSliders } from '../kit';
 import { listSeparator } from '../../ui/numbers';
@@ -60,11 +60,11 @@ export async function mount(ctx: DemoContext): Promise<void> {
           { xs: us, ys: us.map((u) => m.lerpAngleShortest(a, b, u) / DEG), color: '#f08c1a', label: s('short') },
         ],
       });
-      note.textContent = fill(s('wrapNote'), {
+      setText(note, fill(s('wrapNote'), {
         a: `${fmt(state.wrap[0]!, 0)}°`, b: `${fmt(state.wrap[1]!, 0)}°`,
         naive: `${fmt(Math.abs(m.lerpAngleNaive(a, b, 1) - a) / DEG, 0)}°`,
         short: `${fmt(Math.abs(m.wrapAngle(m.lerpAngleShortest(a, b, 1) - a)) / DEG, 0)}°`,
-      });
+      }));
       replaceChildren(values, readout([
         [s('naive'), 'naive', `${fmt(yn / DEG, 2)}°`],
         [s('short'), 'short', `${fmt(ys / DEG, 2)}° = ${fmt(m.wrapAngle(ys) / DEG, 2)}°`],
@@ -79,7 +79,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
       // Interpolating from the identity towards each triple: different paths to one pose.
       trail(scene, (u) => q(lerp3([0, 0, 0], state.twin, u)), -2.2, Colors.blue);
       trail(scene, (u) => q(lerp3([0, 0, 0], e, u)), 2.2, Colors.orange);
-      note.textContent = s('twinsNote');
+      setText(note, s('twinsNote'));
       replaceChildren(values, readout([
         ['(θy, θp, θr)', 'triple-a', state.twin.map((v) => `${fmt(v, 2)}°`).join(listSeparator())],
         ["(θy', θp', θr')", 'triple-b', e.map((v) => `${fmt(v, 2)}°`).join(listSeparator())],
@@ -100,8 +100,8 @@ export async function mount(ctx: DemoContext): Promise<void> {
       const midE = q(lerp3(start, state.lockEnd, 0.5)), midS = m.slerpShortest(q(start), q(state.lockEnd), 0.5);
       const midSypr = Array.from(m.quatToYpr(midS), (v) => v / DEG);
       const deg = (v: readonly number[]) => `(${v.map((x) => `${fmt(x, 0)}°`).join(listSeparator())})`;
-      note.textContent = fill(s('lockNote'), { end: deg(state.lockEnd), mid: deg(lerp3(start, state.lockEnd, 0.5)), between: `${fmt(m.rotationAngleBetween(midE, midS) / DEG, 2)}°` })
-        + fill(s(m.isGimbalLocked(state.lockEnd[1]! * DEG, 1e-6) ? 'lockNow' : 'noLockNow'), { pitch: `${fmt(state.lockEnd[1]!, 0)}°` });
+      setText(note, fill(s('lockNote'), { end: deg(state.lockEnd), mid: deg(lerp3(start, state.lockEnd, 0.5)), between: `${fmt(m.rotationAngleBetween(midE, midS) / DEG, 2)}°` })
+        + fill(s(m.isGimbalLocked(state.lockEnd[1]! * DEG, 1e-6) ? 'lockNow' : 'noLockNow'), { pitch: `${fmt(state.lockEnd[1]!, 0)}°` }));
       replaceChildren(values, readout([
         [`${s('euler')} (t)`, 'euler-now', eul.map((v) => `${fmt(v, 2)}°`).join(listSeparator())],
         [`${s('euler')}, ${s('mid')}`, 'euler-mid', lerp3(start, state.lockEnd, 0.5).map((v) => `${fmt(v, 2)}°`).join(listSeparator())],

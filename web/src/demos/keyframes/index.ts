@@ -5,7 +5,7 @@
 import { Colors, SceneBuilder } from '../../gpu/scene';
 import { prepare2d } from '../../ui/canvas2d';
 import { button, slider } from '../../ui/controls';
-import { h, replaceChildren } from '../../ui/dom';
+import { h, replaceChildren, setText } from '../../ui/dom';
 import { LiveRegion } from '../../ui/live';
 import { DEG, begin, fieldset, fmt, fmtList, layout, player, readout, view3d, yprSliders } from '../kit';
 import { factor, formula, math, mn, quaternion } from '../../ui/mathml';
@@ -129,7 +129,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
     const timeS = slider({ label: s('time'), name: 'key-time', min: 0, max: state.anim.duration, step: 0.05, value: k.time, unit: 's', onInput: (x) => {
       const old = k.time;
       k.time = x;
-      if (!timesDistinct(state.anim.keys)) { k.time = old; message.textContent = s('sameTime'); return; }
+      if (!timesDistinct(state.anim.keys)) { k.time = old; setText(message, s('sameTime')); return; }
       redraw();
     } });
     replaceChildren(keyBox,
@@ -207,7 +207,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
   const tSlider = slider({ label: s('time'), name: 'time', min: 0, max: state.anim.duration, step: 0.01, value: state.time, unit: 's', onInput: (v) => { state.time = v; update(); } });
   const play = player(ctx, state.anim.duration, () => state.time / state.anim.duration, (x) => { state.time = x * state.anim.duration; tSlider.set(Number(state.time.toFixed(2))); update(); });
   const addB = button(s('add'), () => {
-    if (state.anim.keys.some((k) => Math.abs(k.time - state.time) < 1e-9)) { message.textContent = s('sameTime'); return; }
+    if (state.anim.keys.some((k) => Math.abs(k.time - state.time) < 1e-9)) { setText(message, s('sameTime')); return; }
     const tr = track();
     const p = m.samplePositionTrack(tr.times, tr.values, tr.tangents, state.anim.position, [state.time]);
     const q = m.sampleOrientationTrack(tr.times, tr.rotations, state.anim.orientation, [state.time]);
@@ -216,18 +216,18 @@ export async function mount(ctx: DemoContext): Promise<void> {
     state.anim.keys.push(key);
     state.anim.keys = sortKeys(state.anim.keys);
     selected = state.anim.keys.indexOf(key);
-    message.textContent = '';
+    setText(message, '');
     update();
   }, { 'data-action': 'add-key' });
   const removeB = button(s('remove'), () => {
-    if (state.anim.keys.length <= 1) { message.textContent = s('needOne'); return; }
+    if (state.anim.keys.length <= 1) { setText(message, s('needOne')); return; }
     state.anim.keys.splice(selected, 1);
     selected = Math.max(0, selected - 1);
     update();
   }, { 'data-action': 'remove-key' });
   /** Says in the page's language why nothing was loaded (the animation stays as it was). */
   const refuse = (e: unknown) => {
-    message.textContent = `${s('importError')}${errorText(e, ctx.page.lang)}`;
+    setText(message, `${s('importError')}${errorText(e, ctx.page.lang)}`);
   };
   /** Replaces the animation by the one in `text`, or refuses it. */
   const load = (text: string) => {
@@ -237,7 +237,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
       state.time = Math.min(state.time, state.anim.duration);
       posSel.value = state.anim.position;
       oriSel.value = state.anim.orientation;
-      message.textContent = s('imported');
+      setText(message, s('imported'));
       update();
     } catch (e) {
       refuse(e);
@@ -258,14 +258,14 @@ export async function mount(ctx: DemoContext): Promise<void> {
     a.click();
     a.remove();
     setTimeout(() => URL.revokeObjectURL(url), 10_000);
-    gltfMessage.textContent = state.anim.orientation === 'slerp' ? s('gltfExported') : `${s('gltfExported')} ${s('gltfNoSquad')}`;
+    setText(gltfMessage, state.anim.orientation === 'slerp' ? s('gltfExported') : `${s('gltfExported')} ${s('gltfNoSquad')}`);
   }, { 'data-action': 'gltf-export' });
   const gltfIn = h('input', { type: 'file', accept: '.gltf,.glb,model/gltf+json,model/gltf-binary', 'aria-label': s('gltfImport'), 'data-action': 'gltf-import' });
   gltfIn.addEventListener('change', () => {
     const file = gltfIn.files?.[0];
     gltfIn.value = '';
     if (!file) return;
-    const refuseGltf = (e: unknown) => { gltfMessage.textContent = `${s('importError')}${errorText(e, ctx.page.lang)}`; };
+    const refuseGltf = (e: unknown) => { setText(gltfMessage, `${s('importError')}${errorText(e, ctx.page.lang)}`); };
     if (file.size > MAX_GLTF_BYTES) {
       refuseGltf(Object.assign(new Error('too large'), { code: 'file-too-large', params: { length: file.size, max: MAX_GLTF_BYTES } }));
       return;
@@ -278,7 +278,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
         state.time = Math.min(state.time, state.anim.duration);
         posSel.value = state.anim.position;
         oriSel.value = state.anim.orientation;
-        gltfMessage.textContent = [s('imported'), ...notes.map((n) => s(n === 'step-as-linear' ? 'gltfStepRead' : n === 'other-channels' ? 'gltfOtherChannels' : 'gltfTangents'))].join(' ');
+        setText(gltfMessage, [s('imported'), ...notes.map((n) => s(n === 'step-as-linear' ? 'gltfStepRead' : n === 'other-channels' ? 'gltfOtherChannels' : 'gltfTangents'))].join(' '));
         update();
       } catch (e) {
         refuseGltf(e);

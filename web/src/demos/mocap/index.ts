@@ -6,7 +6,7 @@
 import { errorText } from '../../app/errors';
 import { Colors, SceneBuilder } from '../../gpu/scene';
 import { button, slider } from '../../ui/controls';
-import { h, replaceChildren } from '../../ui/dom';
+import { h, replaceChildren, setText } from '../../ui/dom';
 import { formula, math } from '../../ui/mathml';
 import { Plot } from '../../ui/plot';
 import { drawSkeleton, drawStick, placed } from '../skeleton-view';
@@ -115,11 +115,11 @@ export async function mount(ctx: DemoContext): Promise<void> {
     try {
       const next = openClip(m, text);
       useClip(next, `${s('loaded')}: ${name}`);
-      message.textContent = source;
+      setText(message, source);
       message.classList.remove('error');
     } catch (e) {
       // The clip shown stays; the message says why the file was refused, in the page's language.
-      message.textContent = `${name}: ${errorText(e, ctx.page.lang)}`;
+      setText(message, `${name}: ${errorText(e, ctx.page.lang)}`);
       message.classList.add('error');
     }
   }
@@ -129,11 +129,11 @@ export async function mount(ctx: DemoContext): Promise<void> {
     try {
       checkFileSize(file.size);
     } catch (e) {
-      message.textContent = `${file.name}: ${errorText(e, ctx.page.lang)}`;
+      setText(message, `${file.name}: ${errorText(e, ctx.page.lang)}`);
       message.classList.add('error');
       return;
     }
-    file.text().then((t) => load(t, file.name), (e: unknown) => { message.textContent = errorText(e, ctx.page.lang); });
+    file.text().then((t) => load(t, file.name), (e: unknown) => { setText(message, errorText(e, ctx.page.lang)); });
   }
 
   const fileIn = h('input', { type: 'file', accept: '.bvh,text/plain', name: 'bvh-file', 'aria-label': s('file') });

@@ -4,7 +4,7 @@
 
 import { Colors, SceneBuilder } from '../../gpu/scene';
 import { slider } from '../../ui/controls';
-import { h, replaceChildren } from '../../ui/dom';
+import { h, replaceChildren, setText } from '../../ui/dom';
 import { frac, math, matrix, mn, mo, num, row } from '../../ui/mathml';
 import { DEG, begin, fieldset, fmt, fmtList, layout, readout, view3d } from '../kit';
 import { exactForm } from '../../ui/numbers';
@@ -72,7 +72,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
       } catch {
         // Flying straight up or down: the world's up is parallel to the view, no orientation follows.
       }
-      note.textContent = s('upNote');
+      setText(note, s('upNote'));
       replaceChildren(values, readout([
         [s('forward'), 'forward', fmtList(forward, 3)],
         [s('upVec'), 'up', fmtList(up, 3)],
@@ -96,7 +96,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
         const col = [avg[k]!, avg[3 + k]!, avg[6 + k]!];
         scene.body({ kind: 'arrow', rotation: m.quatFromTwoVectors([0, 1, 0], col), scale: 2 * d.columnLengths[k]!, tint: c });
       });
-      note.textContent = s('avgNote');
+      setText(note, s('avgNote'));
       replaceChildren(formula, math(
         frac(mn('1'), mn('2')), mo('['), matrix([[0, 0, 1], [0, 1, 0], [-1, 0, 0]].map((r) => r.map((v) => mn(String(v).replace('-', '−'))))), mo('+'),
         matrix([[0, -1, 0], [1, 0, 0], [0, 0, 1]].map((r) => r.map((v) => mn(String(v).replace('-', '−'))))), mo(']'), mo('='), matrix([0, 1, 2].map((r) => [0, 1, 2].map((c) => exactCell(avg[3 * r + c]!))))),

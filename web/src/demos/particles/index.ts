@@ -9,7 +9,7 @@ import { BODY_LAYOUT, Colors, SceneBuilder, poseBodies } from '../../gpu/scene';
 import { summarizeBodies } from '../../gpu/summary';
 import type { CameraPose, View3D } from '../../gpu/view3d';
 import { button, slider, type Slider } from '../../ui/controls';
-import { h } from '../../ui/dom';
+import { h, setText } from '../../ui/dom';
 import { formula, math } from '../../ui/mathml';
 import { Plot } from '../../ui/plot';
 import { beginBodies, preloadBodies, fieldset, fmt, layout, plotCanvas, readout, ticker, view3d } from '../kit';
@@ -154,8 +154,8 @@ export async function mount(ctx: DemoContext): Promise<void> {
 
   function describe(): void {
     const p = state.preset;
-    caption.textContent = s(p === 'smoke' ? 'captionSmoke' : p === 'fountain' ? 'captionFountain' : p === 'fluid' ? 'captionFluid' : 'captionCrowd');
-    plotCaption.textContent = s(sim.kind === 'emitter' ? 'plotEmitter' : sim.kind === 'fluid' ? 'plotFluid' : 'plotCrowd');
+    setText(caption, s(p === 'smoke' ? 'captionSmoke' : p === 'fountain' ? 'captionFountain' : p === 'fluid' ? 'captionFluid' : 'captionCrowd'));
+    setText(plotCaption, s(sim.kind === 'emitter' ? 'plotEmitter' : sim.kind === 'fluid' ? 'plotFluid' : 'plotCrowd'));
     const lines = sim.kind === 'emitter'
       ? [s('formulaEmitter'), 'v ← v + Δt (g + b (1 − t/T) e_y + c (u(x, t) − v)) ,  x ← x + Δt v', 'u = w (1 + γ n(t)) + A (sin(z) + cos(y), sin(x) + cos(z), sin(y) + cos(x))']
       : sim.kind === 'fluid'
@@ -210,7 +210,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
   const newSeed = button(s('newSeed'), () => {
     // The next seed in a fixed sequence (not Math.random: the run stays reproducible from the link).
     state.seed = (state.seed * 7919 + 17) % 1_000_000;
-    seedOut.textContent = String(state.seed);
+    setText(seedOut, String(state.seed));
     changed();
   }, { class: 'small', 'data-action': 'seed' });
 

@@ -4,7 +4,7 @@
 import { formatParam } from '../../app/params';
 import { Colors, SceneBuilder } from '../../gpu/scene';
 import { button, slider } from '../../ui/controls';
-import { h, replaceChildren } from '../../ui/dom';
+import { h, replaceChildren, setText } from '../../ui/dom';
 import { formula, math, mathInline, mi, mn, num, quaternionInline } from '../../ui/mathml';
 import { DEG, begin, fieldset, fmt, fmtList, layout, readout, view3d } from '../kit';
 import { listSeparator } from '../../ui/numbers';
@@ -119,10 +119,10 @@ export async function mount(ctx: DemoContext): Promise<void> {
         const ok = got.length === want.length && got.every((g, i) => Math.abs(g - want[i]!) < 1e-3);
         verdict.className = ok ? 'ok' : 'bad';
         const want1 = (v: number) => { const e = exactForm(v); return e === null ? fmt(v) : `${e} ≈ ${fmt(v)}`; };
-        verdict.textContent = ok ? s('correct') : `${s('wrong')}${typeof expected === 'number' ? want1(expected) : `(${Array.from(expected, want1).join(listSeparator())})`}`;
+        setText(verdict, ok ? s('correct') : `${s('wrong')}${typeof expected === 'number' ? want1(expected) : `(${Array.from(expected, want1).join(listSeparator())})`}`);
       } catch (e) {
         verdict.className = 'bad';
-        verdict.textContent = `${s('unreadable')}${errorText(e, ctx.page.lang)}`;
+        setText(verdict, `${s('unreadable')}${errorText(e, ctx.page.lang)}`);
       }
     }, { 'data-action': 'check' });
     input.addEventListener('keydown', (e) => { if (e.key === 'Enter') checkB.click(); });

@@ -6,7 +6,7 @@
 
 import { Colors, SceneBuilder, type Rgb } from '../../gpu/scene';
 import { button, slider } from '../../ui/controls';
-import { h, replaceChildren } from '../../ui/dom';
+import { h, replaceChildren, setText } from '../../ui/dom';
 import { formula, math } from '../../ui/mathml';
 import { fmtExp, fmtList } from '../../ui/numbers';
 import { Plot } from '../../ui/plot';
@@ -129,7 +129,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
       [s('measured'), 'measured-period', interval === null ? '—' : `${fmt(2 * interval, 3)} s`],
     ]));
     const diverged = runs.runs.filter((r) => r.divergedAt !== null);
-    notice.textContent = diverged.length ? `${diverged.map((r) => `${s(r.integrator)}: ${s('diverged')} ${fmt(r.divergedAt!, 2)} s`).join('; ')}. ${s('divergedNote')}` : '';
+    setText(notice, diverged.length ? `${diverged.map((r) => `${s(r.integrator)}: ${s('diverged')} ${fmt(r.divergedAt!, 2)} s`).join('; ')}. ${s('divergedNote')}` : '');
     notice.hidden = diverged.length === 0;
   }
 
@@ -153,7 +153,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
   /** A new start or step: the runs again. */
   function rerun(): void {
     runs = simulate(m, state);
-    energyCaption.textContent = s(state.ground ? 'plotEnergyGround' : 'plotEnergy');
+    setText(energyCaption, s(state.ground ? 'plotEnergyGround' : 'plotEnergy'));
     drawPeriod();
     show();
   }

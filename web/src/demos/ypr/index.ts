@@ -4,7 +4,7 @@
 
 import { Colors, SceneBuilder } from '../../gpu/scene';
 import { button } from '../../ui/controls';
-import { h, replaceChildren } from '../../ui/dom';
+import { h, replaceChildren, setText } from '../../ui/dom';
 import { math, matrix, matrix3, mo, row, sub } from '../../ui/mathml';
 import { DEG, begin, fieldset, fmt, fmtList, layout, readout, slideNote, view3d, yprSliders } from '../kit';
 import { listSeparator } from '../../ui/numbers';
@@ -57,7 +57,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
     }
     sliders.relabel(state.aviation ? [s('psi'), s('theta'), s('phi')] : [L('yaw'), L('pitch'), L('roll')]);
     void view.then((v) => v.setScene(scene.build()));
-    stepLabel.textContent = `${state.step}/3`;
+    setText(stepLabel, `${state.step}/3`);
 
     const cell = (t: string) => row(...t.split(' ').map((w) => sub(w[0]!, w.slice(2))));
     replaceChildren(
