@@ -48,7 +48,7 @@ const pl = {
   demoQuatMatrix: 'Kwaternion ↔ macierz',
   demoQuatMatrixCard: 'Wzory ze slajdu 17 po podstawieniu liczb; od której składowej zaczyna odporna metoda i dlaczego naiwna zawodzi blisko 180°.',
   demoKeyframes: 'Klatki kluczowe',
-  demoMocap: 'Motion capture: nagranie ruchu BVH',
+  demoMocap: 'Przechwytywanie ruchu (motion capture): nagranie BVH',
   demoMocapCard: 'Plik BVH odtwarzany, przewijany i zwalniany; między klatkami slerp każdego stawu, interpolacja kątów Eulera albo skok — i wykres, jak bardzo się różnią (slajd 12 na danych BVH; przykład wygenerowany, własne nagranie można wczytać).',
   demoRigid: 'Bryła sztywna w ruchu swobodnym',
   demoRigidCard: 'Wirujący prostopadłościan całkowany czterema metodami obok siebie: metoda Eulera na macierzy i na kwaternionie (z normalizacją i bez), odwzorowanie wykładnicze — energia, det R i ‖q‖ na wykresach, efekt Dżanibekowa i jego okres ze wzoru.',
