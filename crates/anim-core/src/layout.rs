@@ -1,4 +1,4 @@
-//! The records the simulations hand to the GPU, each defined once: a `#[repr(C)]` struct of `f32`s whose
+//! The records the simulations hand to the GPU (and the light the sky demo animates), each defined once: a `#[repr(C)]` struct of `f32`s whose
 //! field order is the record's layout. anim-render re-exports them (its particle, surface and pose
 //! pipelines read these strides), the render module's `bodyLayout()` exports their float counts, and the
 //! page reads them from there; a test on each side fails if a copy disagrees.
@@ -37,6 +37,24 @@ pub struct Pose {
     pub orientation: [f32; 4],
 }
 
+/// A scene's light (what the sky demo animates): the direction towards the key light, its colour times its
+/// intensity, the ambient light and the background, all linear RGB.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Lighting {
+    /// Towards the key light (any length but zero; the renderer normalises it).
+    pub direction: [f32; 3],
+    /// The key light's colour times its intensity, linear RGB.
+    pub key: [f32; 3],
+    /// The ambient light, linear RGB.
+    pub ambient: [f32; 3],
+    /// The background (the sky), linear RGB.
+    pub background: [f32; 3],
+}
+
+/// Floats per [`Lighting`].
+pub const LIGHTING_FLOATS: usize = size_of::<Lighting>() / size_of::<f32>();
+
 /// Floats per [`ParticleInstance`].
 pub const PARTICLE_FLOATS: usize = size_of::<ParticleInstance>() / size_of::<f32>();
 /// Floats per [`SurfaceVertex`].
@@ -67,6 +85,16 @@ impl Record for SurfaceVertex {
         out[..3].copy_from_slice(&self.position);
         out[3..6].copy_from_slice(&self.normal);
         out[6..9].copy_from_slice(&self.color);
+    }
+}
+
+impl Record for Lighting {
+    const FLOATS: usize = LIGHTING_FLOATS;
+    fn write(&self, out: &mut [f32]) {
+        out[..3].copy_from_slice(&self.direction);
+        out[3..6].copy_from_slice(&self.key);
+        out[6..9].copy_from_slice(&self.ambient);
+        out[9..12].copy_from_slice(&self.background);
     }
 }
 
@@ -105,7 +133,11 @@ mod tests {
 
     #[test]
     fn each_record_is_its_fields_floats_in_order_with_no_padding() {
-        assert_eq!((PARTICLE_FLOATS, SURFACE_VERTEX_FLOATS, POSE_FLOATS), (8, 9, 7));
+        assert_eq!((PARTICLE_FLOATS, SURFACE_VERTEX_FLOATS, POSE_FLOATS, LIGHTING_FLOATS), (8, 9, 7, 12));
+        let l = Lighting { direction: [1.0, 2.0, 3.0], key: [4.0, 5.0, 6.0], ambient: [7.0, 8.0, 9.0], background: [10.0, 11.0, 12.0] };
+        let mut out = [0.0; 12];
+        l.write(&mut out);
+        assert_eq!(out, [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 11.0, 12.0]);
         let p = ParticleInstance { position: [1.0, 2.0, 3.0], diameter: 4.0, color: [5.0, 6.0, 7.0, 8.0] };
         let mut out = [0.0; 8];
         p.write(&mut out);

@@ -21,6 +21,8 @@
 //!   Verlet), pinned and dragged points, the ground.
 //! - [`particles`]: particle systems (an emitter with forces: smoke, a fountain), a position-based
 //!   fluid, a flock of boids; `f32` struct-of-arrays, seeded, `simd128` in wasm.
+//! - [`sky`]: the outline's "other" row: a light animated by keyframes (a day's sun, its colour and
+//!   intensity on slides 4–5's curves) and clouds as Perlin noise's fBm carried by the wind.
 //! - [`stepping`]: the one stepping contract of the simulations: step parameters, the accumulator of
 //!   `advance(elapsed)`, the divergence rule and its bound.
 //! - [`layout`]: the records the simulations hand to the GPU (particle, surface vertex, pose), once.
@@ -51,6 +53,7 @@ pub mod particles;
 pub mod quat;
 pub mod rigid;
 pub mod skeleton;
+pub mod sky;
 pub mod stepping;
 pub mod track;
 

@@ -21,4 +21,5 @@ mod preconditions;
 mod properties;
 mod rigid;
 mod sample_clip;
+mod sky;
 mod vectors;
