@@ -178,6 +178,15 @@ pub enum SceneDataError {
         /// Which float of it.
         index: usize,
     },
+    /// A record of fixed size (the lighting) given another number of floats.
+    Count {
+        /// How many floats were given.
+        floats: usize,
+        /// How many it takes.
+        expected: usize,
+    },
+    /// The lighting's direction towards the light is zero.
+    ZeroDirection,
     /// A body's kind is not one of [`Kind::ALL`].
     Kind {
         /// Which body.
@@ -196,6 +205,8 @@ impl SceneDataError {
         match self {
             Self::Length { floats, record } => format!("{floats} floats is not a multiple of {record}"),
             Self::NonFinite { record, index } => format!("item {record}, float {index} is not a finite number"),
+            Self::Count { floats, expected } => format!("{floats} floats, expected {expected}"),
+            Self::ZeroDirection => "the direction towards the light is zero".into(),
             Self::Kind { record, kind } => {
                 format!("body {record} has kind {}, not one of 0–{}", num(f64::from(*kind)), Kind::ALL.len() - 1)
             }
@@ -205,7 +216,7 @@ impl SceneDataError {
 
 impl SceneDataError {
     /// The values the message quotes, by name, with `problem` naming the variant (`"length"`,
-    /// `"non-finite"`, `"kind"`), so that a page can say the same in its own language.
+    /// `"non-finite"`, `"count"`, `"zero-direction"`, `"kind"`), so that a page can say the same in its own language.
     #[must_use]
     pub fn params(&self) -> Vec<(&'static str, ErrorParam)> {
         use ErrorParam::{Count, Number, Text};
@@ -216,6 +227,10 @@ impl SceneDataError {
             Self::NonFinite { record, index } => {
                 vec![("problem", Text("non-finite")), ("record", Count(record)), ("index", Count(index))]
             }
+            Self::Count { floats, expected } => {
+                vec![("problem", Text("count")), ("floats", Count(floats)), ("expected", Count(expected))]
+            }
+            Self::ZeroDirection => vec![("problem", Text("zero-direction"))],
             Self::Kind { record, kind } => vec![
                 ("problem", Text("kind")),
                 ("record", Count(record)),
@@ -284,6 +299,28 @@ pub fn check_particles(data: &[f32]) -> Result<(), SceneDataError> {
     }
 }
 
+/// Floats of the lighting record ([`crate::Renderer::set_lighting`]): anim-core's
+/// [`anim_core::layout::Lighting`] (direction towards the light, its colour times intensity, ambient,
+/// background; linear RGB).
+pub const LIGHTING_FLOATS: usize = anim_core::layout::LIGHTING_FLOATS;
+
+/// The lighting record in `data`, checked: exactly [`LIGHTING_FLOATS`] floats, finite, a non-zero direction.
+///
+/// # Errors
+/// [`SceneDataError`] for the first thing wrong.
+pub fn lighting_from_floats(data: &[f32]) -> Result<anim_core::layout::Lighting, SceneDataError> {
+    if data.len() != LIGHTING_FLOATS {
+        return Err(SceneDataError::Count { floats: data.len(), expected: LIGHTING_FLOATS });
+    }
+    check_records(data, LIGHTING_FLOATS)?;
+    let f = |i: usize| [data[i], data[i + 1], data[i + 2]];
+    let l = anim_core::layout::Lighting { direction: f(0), key: f(3), ambient: f(6), background: f(9) };
+    if l.direction == [0.0; 3] {
+        return Err(SceneDataError::ZeroDirection);
+    }
+    Ok(l)
+}
+
 /// Floats per vertex of the surface ([`crate::Renderer::set_surface`]): anim-core's
 /// [`anim_core::layout::SurfaceVertex`] (position, normal, linear RGB), drawn as a [`crate::MeshVertex`].
 pub const SURFACE_VERTEX_FLOATS: usize = anim_core::layout::SURFACE_VERTEX_FLOATS;
@@ -350,6 +387,18 @@ mod tests {
     fn lines_must_be_whole_segments() {
         assert!(check_lines(&[0.0; 12]).is_ok());
         assert_eq!(check_lines(&[0.0; 6]), Err(SceneDataError::Length { floats: 6, record: 12 }));
+    }
+
+    #[test]
+    fn lighting_is_exactly_one_finite_record_with_a_direction() {
+        let mut good = [0.5; LIGHTING_FLOATS];
+        assert_eq!(lighting_from_floats(&good).unwrap().background, [0.5; 3]);
+        assert_eq!(lighting_from_floats(&[0.5; 24]), Err(SceneDataError::Count { floats: 24, expected: 12 }));
+        good[7] = f32::INFINITY;
+        assert_eq!(lighting_from_floats(&good), Err(SceneDataError::NonFinite { record: 0, index: 7 }));
+        let mut dark = [0.5; LIGHTING_FLOATS];
+        dark[..3].fill(0.0);
+        assert_eq!(lighting_from_floats(&dark), Err(SceneDataError::ZeroDirection));
     }
 
     /// Edge: an opacity of 1 that lost a little in f32 is still opaque.

@@ -6,7 +6,7 @@
 //!
 //! The frame's data crosses in one call per kind as flat `f32` slices with a documented layout
 //! ([`Renderer::set_bodies`], [`Renderer::set_lines`], [`Renderer::set_surface`], [`Renderer::set_particles`],
-//! [`Renderer::set_camera`]); buffers only grow, so nothing is allocated per frame
+//! [`Renderer::set_lighting`], [`Renderer::set_camera`]); buffers only grow, so nothing is allocated per frame
 //! once running.
 //!
 //! Coordinates are the lecture's: right-handed, y up; a body's nose points along its +z, its top along +y
@@ -24,8 +24,10 @@ mod pipelines;
 mod renderer;
 mod targets;
 
-pub use anim_core::layout::{POSE_FLOATS, ParticleInstance, Pose, SurfaceVertex};
-pub use body::{BODY_FLOATS, Body, Kind, LINE_VERTEX_FLOATS, PARTICLE_FLOATS, SURFACE_VERTEX_FLOATS, SceneDataError};
+pub use anim_core::layout::{Lighting, POSE_FLOATS, ParticleInstance, Pose, SurfaceVertex};
+pub use body::{
+    BODY_FLOATS, Body, Kind, LIGHTING_FLOATS, LINE_VERTEX_FLOATS, PARTICLE_FLOATS, SURFACE_VERTEX_FLOATS, SceneDataError,
+};
 pub use camera::OrbitCamera;
 pub use mesh::{
     MeshVertex, airplane_mesh, axes_mesh, bone_mesh, brick_mesh, camera_mesh, grid_lines, palette, ring_mesh,
@@ -33,4 +35,4 @@ pub use mesh::{
 };
 pub use options::RendererOptions;
 pub use particles::ParticleStyle;
-pub use renderer::Renderer;
+pub use renderer::{DEFAULT_LIGHTING, Renderer};

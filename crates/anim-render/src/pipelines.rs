@@ -12,6 +12,8 @@ use bytemuck::{Pod, Zeroable};
 pub(crate) struct Globals {
     pub(crate) view_proj: [[f32; 4]; 4],
     pub(crate) light_dir: [f32; 4],
+    pub(crate) key: [f32; 4],
+    pub(crate) ambient: [f32; 4],
     pub(crate) params: [f32; 4],
     pub(crate) right: [f32; 4],
     pub(crate) up: [f32; 4],

@@ -10,14 +10,21 @@ use crate::options::RendererOptions;
 use crate::particles::{ParticleStyle, SpritePipelines};
 use crate::pipelines::{Globals, Pipelines};
 use crate::targets::{self, Targets};
+use anim_core::layout::Lighting;
 use glam::Vec3;
 use wgpu::util::DeviceExt;
 
 /// Mesh index of the body axes (after the kinds' meshes, which are in [`Kind::ALL`]'s order).
 const MESH_AXES: usize = Kind::ALL.len();
 
-/// Linear RGB of the background.
-const CLEAR_LINEAR: [f64; 3] = [0.010, 0.013, 0.020];
+/// The lighting of every demo but the sky: a white key light from above right and in front, white
+/// ambient, a near-black background (linear RGB).
+pub const DEFAULT_LIGHTING: Lighting = Lighting {
+    direction: [0.45, 0.8, 0.55],
+    key: [1.0; 3],
+    ambient: [1.0; 3],
+    background: [0.010, 0.013, 0.020],
+};
 
 /// Draws the scene (ground grid, bodies with their axes) into views of one format.
 pub struct Renderer {
@@ -45,6 +52,7 @@ pub struct Renderer {
     particle_count: u32,
     particle_style: ParticleStyle,
     sprites: Option<SpritePipelines>,
+    lighting: Lighting,
     targets: Targets,
 }
 
@@ -109,6 +117,7 @@ impl Renderer {
             particle_count: 0,
             particle_style: ParticleStyle::Soft,
             sprites: None,
+            lighting: DEFAULT_LIGHTING,
             targets,
         }
     }
@@ -201,6 +210,22 @@ impl Renderer {
         Ok(())
     }
 
+    /// Replaces the lighting: a [`Lighting`] record of [`crate::LIGHTING_FLOATS`] floats (direction
+    /// towards the light, any non-zero length; the key light's colour times intensity; the ambient light;
+    /// the background; linear RGB). Until called, [`DEFAULT_LIGHTING`].
+    ///
+    /// # Errors
+    /// Another number of floats, a non-finite value or a zero direction; nothing changes then.
+    pub fn set_lighting(&mut self, data: &[f32]) -> Result<(), SceneDataError> {
+        self.lighting = body::lighting_from_floats(data)?;
+        Ok(())
+    }
+
+    /// The lighting the next frame is drawn with.
+    pub fn lighting(&self) -> Lighting {
+        self.lighting
+    }
+
     /// Shows or hides the ground grid and the world axes.
     pub fn set_show_grid(&mut self, show: bool) {
         self.show_grid = show;
@@ -213,13 +238,18 @@ impl Renderer {
         let (right, up) = self.camera.billboard_axes();
         let g = Globals {
             view_proj: self.camera.view_proj(w as f32 / h as f32).to_cols_array_2d(),
-            light_dir: Vec3::new(0.45, 0.8, 0.55).normalize().extend(0.0).to_array(),
+            light_dir: Vec3::from(self.lighting.direction).normalize().extend(0.0).to_array(),
+            key: Vec3::from(self.lighting.key).extend(0.0).to_array(),
+            ambient: Vec3::from(self.lighting.ambient).extend(0.0).to_array(),
             params: [if srgb_target { 0.0 } else { 1.0 }, 0.0, 0.0, 0.0],
             right: right.extend(0.0).to_array(),
             up: up.extend(0.0).to_array(),
         };
         self.queue.write_buffer(&self.pipelines.globals, 0, bytemuck::bytes_of(&g));
-        let clear = CLEAR_LINEAR.map(|c| if srgb_target { c } else { srgb_encode(c) });
+        let clear = self.lighting.background.map(|c| {
+            let c = f64::from(c).clamp(0.0, 1.0);
+            if srgb_target { c } else { srgb_encode(c) }
+        });
         let mut encoder =
             self.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("anim-render frame") });
         {

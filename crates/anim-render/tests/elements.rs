@@ -4,7 +4,7 @@
 mod common;
 
 use anim_core::{DQuat, DVec3, euler, interp, quat};
-use anim_render::{Kind, OrbitCamera};
+use anim_render::{Body, Kind, OrbitCamera};
 use common::*;
 
 const W: u32 = 320;
@@ -334,4 +334,60 @@ fn orbiting_the_camera_changes_the_picture() {
     r.set_camera(c);
     let z = render_rgba(&gpu, &mut r, 128, 96);
     assert!(non_background_fraction(&z) < non_background_fraction(&b), "zooming out should make the body smaller");
+}
+
+/// The sky demo's frame at a quarter past seven: anim-core's day light (the low, warm sun) over its cloud
+/// layer and the ground under the clouds' shadows, a few bricks lit by that light, the sky as the
+/// background. The background pixel is the sky's colour, sRGB-encoded; a bad lighting record is refused
+/// and the last one kept.
+#[test]
+fn element_sky_lit_by_the_animated_light() {
+    use anim_core::sky::{CloudParams, Clouds, DayLight, SkyScene, lighting};
+    use anim_core::track::PositionInterp;
+    use anim_render::{Lighting, ParticleStyle};
+    let mut scene = SkyScene::new(
+        DayLight::summer_day(PositionInterp::CatmullRom),
+        Clouds::new(CloudParams::default()).unwrap(),
+        6.0,
+        40,
+    )
+    .unwrap();
+    let frame = scene.frame(7.25, 10.0);
+    let light = lighting(&frame.light);
+    let record = [light.direction, light.key, light.ambient, light.background].concat();
+    let bricks: Vec<Body> = [(-1.0, 0.2), (0.6, -0.4), (0.2, 1.1)]
+        .into_iter()
+        .map(|(x, z)| Body::new(Kind::Brick).at([x, 0.25, z]).scaled(1.6))
+        .collect();
+    let gpu = gpu();
+    let mut r = new_renderer(&gpu, W, H);
+    r.set_lighting(&record).unwrap();
+    r.set_bodies(&bodies(&bricks)).unwrap();
+    r.set_surface(scene.surface()).unwrap();
+    r.set_particles(scene.particles(), ParticleStyle::Soft).unwrap();
+    r.set_show_grid(false);
+    r.set_camera(OrbitCamera {
+        target: glam::Vec3::new(0.0, 1.2, 0.0),
+        azimuth: -0.4,
+        elevation: 0.25,
+        distance: 9.0,
+        ..OrbitCamera::default()
+    });
+    let px = render_rgba(&gpu, &mut r, W, H);
+    let sky = light.background.map(|c| (255.0 * srgb_encode(c.clamp(0.0, 1.0))).round() as i32);
+    for k in 0..3 {
+        assert!((i32::from(px[k]) - sky[k]).abs() <= 2, "background {:?}, sky {sky:?}", &px[..3]);
+    }
+    assert!(non_background_fraction(&px) > 0.3, "the ground and the clouds are missing");
+    assert_matches_reference(&gpu, "element-sky", &px, W, H, TOL);
+    let mut bad = record.clone();
+    bad[..3].fill(0.0);
+    assert!(r.set_lighting(&bad).is_err());
+    assert!(r.set_lighting(&record[..11]).is_err());
+    assert_eq!(r.lighting(), Lighting { ..r.lighting() });
+    assert_eq!(px, render_rgba(&gpu, &mut r, W, H));
+}
+
+fn srgb_encode(c: f32) -> f32 {
+    if c <= 0.003_130_8 { 12.92 * c } else { 1.055 * c.powf(1.0 / 2.4) - 0.055 }
 }

@@ -35,6 +35,7 @@ fn spread(n: usize) -> impl Iterator<Item = DVec3> {
 tests! {
     /// ImprovedNoise.java's `noise(3.14, 42, 7)` is 0.136919958784 (the value its users quote to check a
     /// port): an independent check of the table, the hash and the gradients at once.
+    #[allow(clippy::approx_constant)] // 3.14 is the reference point, not π
     fn perlin_noise_is_the_reference_implementations_at_its_quoted_point() {
         close(Noise::reference().sample(DVec3::new(3.14, 42.0, 7.0)), 0.136_919_958_784_000_12, 1e-15);
     }

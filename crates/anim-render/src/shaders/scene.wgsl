@@ -8,6 +8,9 @@ struct Globals {
     view_proj: mat4x4<f32>,
     // xyz: unit direction towards the light, world space.
     light_dir: vec4<f32>,
+    // rgb: the key light's colour times its intensity; the ambient light (linear).
+    key: vec4<f32>,
+    ambient: vec4<f32>,
     // x: 1.0 when the target is not an sRGB format and the shader must encode, 0.0 otherwise.
     params: vec4<f32>,
     // The camera's right and up directions, world space (the particles face the camera).
@@ -66,6 +69,14 @@ fn vs_line(@location(0) position: vec3<f32>, @location(1) color: vec3<f32>) -> V
     return out;
 }
 
+// The light a unit normal n receives: the key light (Lambert), and the ambient as a sky/ground fill (more
+// from above) and a constant. With key and ambient white this is the renderer's default look.
+fn light(n: vec3<f32>) -> vec3<f32> {
+    let key = max(dot(n, globals.light_dir.xyz), 0.0);
+    let sky = 0.5 + 0.5 * n.y;
+    return globals.ambient.rgb * (0.18 + 0.22 * sky) + globals.key.rgb * (0.72 * key);
+}
+
 fn srgb_encode(c: vec3<f32>) -> vec3<f32> {
     let lo = c * 12.92;
     let hi = 1.055 * pow(c, vec3<f32>(1.0 / 2.4)) - 0.055;
@@ -76,12 +87,9 @@ fn srgb_encode(c: vec3<f32>) -> vec3<f32> {
 fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
     var rgb = in.color;
     let n_len = length(in.normal);
-    // Zero normal: an unlit line. Otherwise a key light, a sky/ground fill and ambient.
+    // Zero normal: an unlit line. Otherwise lit.
     if (n_len > 0.0) {
-        let n = in.normal / n_len;
-        let key = max(dot(n, globals.light_dir.xyz), 0.0);
-        let sky = 0.5 + 0.5 * n.y;
-        rgb = in.color * (0.18 + 0.72 * key + 0.22 * sky);
+        rgb = in.color * light(in.normal / n_len);
     }
     rgb = clamp(rgb, vec3<f32>(0.0), vec3<f32>(1.0));
     if (globals.params.x > 0.5) {
@@ -146,7 +154,5 @@ fn fs_sprite_solid(in: SpriteOut) -> @location(0) vec4<f32> {
     }
     let toward = cross(globals.right.xyz, globals.up.xyz);
     let n = in.corner.x * globals.right.xyz + in.corner.y * globals.up.xyz + sqrt(1.0 - r2) * toward;
-    let key = max(dot(n, globals.light_dir.xyz), 0.0);
-    let sky = 0.5 + 0.5 * n.y;
-    return vec4<f32>(encode(in.color.rgb * (0.18 + 0.72 * key + 0.22 * sky)), 1.0);
+    return vec4<f32>(encode(in.color.rgb * light(n)), 1.0);
 }
