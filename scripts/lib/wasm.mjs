@@ -8,14 +8,14 @@ import { ROOT, capture, log, run } from './run.mjs';
 /**
  * The modules and their cargo features (none given: the crate's defaults): the whole math API for course
  * authors, the renderer once per wgpu backend with the math every page needs, and the classes of bodies
- * (`Skeleton`, `Bvh`, `RigidBody`, `PlanarArm`, `MassSpring`, `ParticleSystem`, `Fluid`, `Flock`) that only
+ * (`Skeleton`, `Bvh`, `RigidBody`, `PlanarArm`, `MassSpring`, `ParticleSystem`, `Fluid`, `Flock`, `Sky`) that only
  * the demos of bodies load, beside their page's module.
  */
 export const MODULES = [
   { name: 'math', outName: 'anim_math', features: [], lane: 'a' },
   { name: 'webgpu', outName: 'anim_render_webgpu', features: ['math', 'render-webgpu'], lane: 'a' },
   { name: 'webgl', outName: 'anim_render_webgl', features: ['math', 'render-webgl'], lane: 'b' },
-  { name: 'bodies', outName: 'anim_bodies', features: ['articulated', 'dynamics'], lane: 'a' },
+  { name: 'bodies', outName: 'anim_bodies', features: ['articulated', 'dynamics', 'sky'], lane: 'a' },
 ];
 
 /**

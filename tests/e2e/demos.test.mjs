@@ -40,11 +40,15 @@ describe('the page around the demos', () => {
     // The lecture's map: every technique of slides 1–3 links to its demos or says it has none yet.
     const techniques = await page.$$eval('.outline li[data-technique]', (lis) =>
       lis.map((li) => ({ name: li.dataset.technique, links: li.querySelectorAll('a').length, none: li.querySelectorAll('.none-yet').length })));
-    assert.equal(techniques.length, 12);
+    assert.equal(techniques.length, 13);
     for (const t of techniques) assert.ok((t.links > 0) !== (t.none > 0), `${t.name}: needs demo links or "no demo yet"`);
     assert.ok(techniques.find((t) => t.name === 'Motion capture').links >= 1);
     assert.ok(techniques.find((t) => t.name === 'Inverse kinematics').links >= 1);
     assert.ok(techniques.find((t) => t.name === 'Keyframing').links >= 1);
+    // Every technique of the outline has a demo now; the articulated body links all three of its demos.
+    assert.deepEqual(techniques.filter((t) => t.none > 0).map((t) => t.name), []);
+    assert.equal(techniques.find((t) => t.name === 'Articulated rigid body').links, 3);
+    assert.equal(techniques.find((t) => t.name === 'Others: lighting, clouds, etc.').links, 1);
     // Every card has its picture: an SVG with something drawn in it, not an empty box.
     const bare = await page.$$eval('.cards a[data-demo]', (as) =>
       as.filter((a) => {

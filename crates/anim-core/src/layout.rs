@@ -134,7 +134,12 @@ mod tests {
     #[test]
     fn each_record_is_its_fields_floats_in_order_with_no_padding() {
         assert_eq!((PARTICLE_FLOATS, SURFACE_VERTEX_FLOATS, POSE_FLOATS, LIGHTING_FLOATS), (8, 9, 7, 12));
-        let l = Lighting { direction: [1.0, 2.0, 3.0], key: [4.0, 5.0, 6.0], ambient: [7.0, 8.0, 9.0], background: [10.0, 11.0, 12.0] };
+        let l = Lighting {
+            direction: [1.0, 2.0, 3.0],
+            key: [4.0, 5.0, 6.0],
+            ambient: [7.0, 8.0, 9.0],
+            background: [10.0, 11.0, 12.0],
+        };
         let mut out = [0.0; 12];
         l.write(&mut out);
         assert_eq!(out, [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 11.0, 12.0]);

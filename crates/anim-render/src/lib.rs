@@ -26,7 +26,8 @@ mod targets;
 
 pub use anim_core::layout::{Lighting, POSE_FLOATS, ParticleInstance, Pose, SurfaceVertex};
 pub use body::{
-    BODY_FLOATS, Body, Kind, LIGHTING_FLOATS, LINE_VERTEX_FLOATS, PARTICLE_FLOATS, SURFACE_VERTEX_FLOATS, SceneDataError,
+    BODY_FLOATS, Body, Kind, LIGHTING_FLOATS, LINE_VERTEX_FLOATS, PARTICLE_FLOATS, SURFACE_VERTEX_FLOATS,
+    SceneDataError,
 };
 pub use camera::OrbitCamera;
 pub use mesh::{

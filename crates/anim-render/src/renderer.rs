@@ -19,12 +19,8 @@ const MESH_AXES: usize = Kind::ALL.len();
 
 /// The lighting of every demo but the sky: a white key light from above right and in front, white
 /// ambient, a near-black background (linear RGB).
-pub const DEFAULT_LIGHTING: Lighting = Lighting {
-    direction: [0.45, 0.8, 0.55],
-    key: [1.0; 3],
-    ambient: [1.0; 3],
-    background: [0.010, 0.013, 0.020],
-};
+pub const DEFAULT_LIGHTING: Lighting =
+    Lighting { direction: [0.45, 0.8, 0.55], key: [1.0; 3], ambient: [1.0; 3], background: [0.010, 0.013, 0.020] };
 
 /// Draws the scene (ground grid, bodies with their axes) into views of one format.
 pub struct Renderer {

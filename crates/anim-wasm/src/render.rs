@@ -191,6 +191,16 @@ impl CanvasRenderer {
         self.renderer.set_particles(data, style).map_err(|e| bad_scene_data("particles", &e))
     }
 
+    /// Replaces the lighting: `bodyLayout().lightingFloats` (12) floats, the direction towards the key
+    /// light (any non-zero length), its colour times its intensity, the ambient light and the background
+    /// (linear RGB; what `Sky.lighting(hour)` gives). Until called, the renderer's white light from above
+    /// right and its near-black background. Throws (and keeps the previous lighting) on another length, a
+    /// non-finite number or a zero direction.
+    #[wasm_bindgen(js_name = setLighting)]
+    pub fn set_lighting(&mut self, data: &[f32]) -> Result<(), JsValue> {
+        self.renderer.set_lighting(data).map_err(|e| bad_scene_data("lighting", &e))
+    }
+
     /// Shows or hides the ground grid and world axes.
     #[wasm_bindgen(js_name = setShowGrid)]
     pub fn set_show_grid(&mut self, show: bool) {
@@ -372,6 +382,9 @@ pub struct BodyLayout {
     /// Floats per agent pose of `Flock.poses()` (x, y, z, then w, x, y, z).
     #[wasm_bindgen(js_name = poseFloats)]
     pub pose_floats: u32,
+    /// Floats of the lighting record of `setLighting` (what `Sky.lighting(hour)` gives).
+    #[wasm_bindgen(js_name = lightingFloats)]
+    pub lighting_floats: u32,
     /// Position x, y, z.
     pub position: u32,
     /// Scale.
@@ -404,6 +417,7 @@ pub fn body_layout() -> BodyLayout {
         surface_vertex_floats: anim_render::SURFACE_VERTEX_FLOATS as u32,
         particle_floats: anim_render::PARTICLE_FLOATS as u32,
         pose_floats: anim_render::POSE_FLOATS as u32,
+        lighting_floats: anim_render::LIGHTING_FLOATS as u32,
         position: at(core::mem::offset_of!(Body, position)),
         scale: at(core::mem::offset_of!(Body, scale)),
         rotation: at(core::mem::offset_of!(Body, rotation)),

@@ -16,6 +16,7 @@ export const DEMOS = {
   dynamics: ['t', '2.5'],
   elastic: ['body', 'jelly'],
   particles: ['preset', 'fluid'],
+  sky: ['hour', '18'],
 };
 
 /** Sets the control `name` to `value` (a select's option or an input's value), firing its events. */

@@ -6,12 +6,12 @@ export type RenderModule = typeof import('../wasm/webgpu/anim_render_webgpu.js')
 export type MathModule = typeof import('../wasm/math/anim_math.js');
 export type BodiesModule = typeof import('../wasm/bodies/anim_bodies.js');
 /** The classes of the bodies module. */
-export type Bodies = Pick<BodiesModule, 'Skeleton' | 'Bvh' | 'RigidBody' | 'PlanarArm' | 'MassSpring' | 'ParticleSystem' | 'Fluid' | 'Flock'>;
+export type Bodies = Pick<BodiesModule, 'Skeleton' | 'Bvh' | 'RigidBody' | 'PlanarArm' | 'MassSpring' | 'ParticleSystem' | 'Fluid' | 'Flock' | 'Sky'>;
 /** The batch paths: only in the math-only module (no page calls them; course authors' bulk work). */
 export type BatchApi = Pick<MathModule, 'slerpBatch' | 'nlerpBatch' | 'quatMulBatch' | 'quatToMat3Batch' | 'QuatBuffer'>;
 /**
  * The JS math API every page's module has. The classes of bodies (`Skeleton`, `Bvh`, `RigidBody`, `PlanarArm`,
- * `MassSpring`, `ParticleSystem`, `Fluid`, `Flock`) are only in the math-only module and the bodies one (see
+ * `MassSpring`, `ParticleSystem`, `Fluid`, `Flock`, `Sky`) are only in the math-only module and the bodies one (see
  * `loadBodies`); the batch paths only in the math-only module.
  */
 export type MathApi = Omit<MathModule, 'default' | 'initSync' | keyof Bodies | keyof BatchApi>;

@@ -117,6 +117,12 @@ function sceneData(a: string, p: Params, lang: 'pl' | 'en'): string {
   if (p.problem === 'length') {
     return lang === 'pl' ? `${a}: ${countPl(p.floats, NUMBERS)} to nie wielokrotność ${n(p.record)}` : `${a}: ${n(p.floats)} floats is not a multiple of ${n(p.record)}`;
   }
+  if (p.problem === 'count') {
+    return lang === 'pl' ? `${a}: ${countPl(p.floats, NUMBERS)}, a potrzeba ${n(p.expected)}` : `${a}: ${n(p.floats)} floats, expected ${n(p.expected)}`;
+  }
+  if (p.problem === 'zero-direction') {
+    return lang === 'pl' ? `${a}: kierunek do światła jest zerowy` : `${a}: the direction towards the light is zero`;
+  }
   if (p.problem === 'non-finite') {
     return lang === 'pl' ? `${a}: element ${n(p.record)}, liczba ${n(p.index)} nie jest skończona` : `${a}: item ${n(p.record)}, float ${n(p.index)} is not a finite number`;
   }
@@ -201,6 +207,7 @@ const TEXTS: Record<string, { pl: Text; en: Text }> = {
   'not-a-quat-buffer': { pl: (a) => `${a} musi być niezwolnionym obiektem QuatBuffer`, en: (a) => `${a} must be a QuatBuffer (not freed)` },
   'bad-count': { pl: (a, p) => `${a} musi być liczbą całkowitą od 1 do ${n(p.max)}, jest ${n(p.value)}`, en: (a, p) => `${a} must be a whole number from 1 to ${n(p.max)}, got ${n(p.value)}` },
   'too-many-buffers': { pl: (a) => `${a}: ten moduł utworzył już 4\u00a0294\u00a0967\u00a0295 buforów; wczytaj go ponownie`, en: (a) => `${a}: this module has made 4,294,967,295 buffers; reload it` },
+  'missing-pair': { pl: (a, p) => `${a}: potrzebne razem z ${n(p.with)}`, en: (a, p) => `${a} is needed with ${n(p.with)}` },
   'too-many': { pl: (a, p) => `${a} może mieć najwyżej ${countPl(p.max, ['element', 'elementy', 'elementów'])}`, en: (a, p) => `${a} holds at most ${n(p.max)}` },
   'bad-euler-axes': { pl: (a) => `${a} musi być trzema osiami spośród X, Y, Z bez dwóch jednakowych obok siebie (np. „YXZ” albo „ZXZ”)`, en: (a) => `${a} must be three of X, Y, Z with no two neighbours equal (like “YXZ” or “ZXZ”)` },
   antipodal: { pl: (a) => `${a} = −a: wzór ze slajdu 18 daje tu 0/0 (każdy wielki okrąg jest najkrótszy)`, en: (a) => `${a} = −a: slide 18’s formula is 0/0 there (every great circle is a shortest one)` },

@@ -10,7 +10,7 @@ function exportsOf(file: string): Set<string> {
   return new Set([...dts.matchAll(/^export (?:function (\w+)\(|class (\w+) |enum (\w+) )/gm)].map((m) => (m[1] ?? m[2] ?? m[3])!));
 }
 
-const BODIES = ['Skeleton', 'Bvh', 'RigidBody', 'PlanarArm', 'MassSpring', 'ParticleSystem', 'Fluid', 'Flock'];
+const BODIES = ['Skeleton', 'Bvh', 'RigidBody', 'PlanarArm', 'MassSpring', 'ParticleSystem', 'Fluid', 'Flock', 'Sky'];
 const BATCH = ['slerpBatch', 'nlerpBatch', 'quatMulBatch', 'quatToMat3Batch', 'QuatBuffer'];
 const math = exportsOf('math/anim_math.d.ts');
 const bodies = exportsOf('bodies/anim_bodies.d.ts');
@@ -25,7 +25,7 @@ test('the render modules leave out the classes of bodies and the batch paths, an
   }
 });
 
-test('the bodies module has Skeleton, Bvh, RigidBody, PlanarArm, MassSpring and the particle systems, the panic report, and none of the math API', () => {
+test('the bodies module has Skeleton, Bvh, RigidBody, PlanarArm, MassSpring, the particle systems and the Sky, the panic report, and none of the math API', () => {
   expect(BODIES.filter((n) => !bodies.has(n))).toEqual([]);
   expect(bodies.has('lastPanic')).toBe(true);
   expect([...bodies].filter((n) => !BODIES.includes(n) && !['lastPanic', 'start', '__panicForTests', 'initSync'].includes(n))).toEqual([]);

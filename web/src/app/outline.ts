@@ -21,18 +21,19 @@ export const OUTLINE: readonly OutlineSlide[] = [
     slide: 1, pl: 'Techniki pochodzące z animacji tradycyjnej', en: 'Techniques from traditional animation',
     techniques: [
       { pl: 'Klatka kluczowa (keyframing)', en: 'Keyframing', demos: ['keyframes', 'hermite', 'slerp'] },
-      { pl: 'Motion capture', en: 'Motion capture', demos: ['mocap'] },
+      { pl: 'Motion capture (przechwytywanie ruchu)', en: 'Motion capture', demos: ['mocap'] },
     ],
   },
   {
     slide: 2, pl: 'Animacja modelowana', en: 'Modelled animation',
     techniques: [
       { pl: 'System cząstek (dym, płyn, tłum)', en: 'Particle systems (smoke, fluid, crowd)', demos: ['particles'] },
-      { pl: 'Bryła sztywna (rigid body): jej orientacja', en: 'Rigid body: its orientation', demos: ['orientation', 'ypr', 'euler-troubles', 'quaternions', 'quat-matrix', 'rigid-body'] },
-      { pl: 'Przegubowa bryła sztywna (articulated rigid body)', en: 'Articulated rigid body', demos: ['kinematics'] },
+      { pl: 'Bryła sztywna (rigid body): jej ruch', en: 'Rigid body: its motion', demos: ['rigid-body'] },
+      { pl: 'Bryła sztywna (rigid body): jej orientacja', en: 'Rigid body: its orientation', demos: ['orientation', 'ypr', 'euler-troubles', 'quaternions', 'quat-matrix', 'slerp', 'rigid-body'] },
+      { pl: 'Przegubowa bryła sztywna (articulated rigid body)', en: 'Articulated rigid body', demos: ['kinematics', 'dynamics', 'mocap'] },
       { pl: 'Obiekty elastyczne', en: 'Elastic objects', demos: ['elastic'] },
       { pl: 'Zmiana punktu widokowego kamery (camera viewpoint)', en: 'Camera viewpoint', demos: ['follow', 'orientation'] },
-      { pl: 'Inne: oświetlenie, chmury itd.', en: 'Others: lighting, clouds, etc.', demos: [] },
+      { pl: 'Inne: oświetlenie, chmury itd.', en: 'Others: lighting, clouds, etc.', demos: ['sky'] },
     ],
   },
   {

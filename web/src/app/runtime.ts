@@ -1,7 +1,7 @@
 // The wasm the page runs: one module with the math API and the renderer for the chosen backend
 // (WebGPU, or WebGL2 where WebGPU is missing), or the math-only module where neither exists; and, for the
 // demos of bodies alone, a small module with `Skeleton`, `Bvh`, `RigidBody`, `PlanarArm`, `MassSpring` and
-// the particle systems (`ParticleSystem`, `Fluid`, `Flock`) beside it.
+// the particle systems (`ParticleSystem`, `Fluid`, `Flock`) and the `Sky` beside it.
 // Each is downloaded at most once.
 
 import type { BackendChoice } from './params';
@@ -83,7 +83,7 @@ export function loadBodies(): Promise<Bodies> {
   return once('bodies', async () => {
     const m = await import('../wasm/bodies/anim_bodies.js');
     await instantiated(m, m.default());
-    return { Skeleton: m.Skeleton, Bvh: m.Bvh, RigidBody: m.RigidBody, PlanarArm: m.PlanarArm, MassSpring: m.MassSpring, ParticleSystem: m.ParticleSystem, Fluid: m.Fluid, Flock: m.Flock };
+    return { Skeleton: m.Skeleton, Bvh: m.Bvh, RigidBody: m.RigidBody, PlanarArm: m.PlanarArm, MassSpring: m.MassSpring, ParticleSystem: m.ParticleSystem, Fluid: m.Fluid, Flock: m.Flock, Sky: m.Sky };
   });
 }
 

@@ -17,6 +17,7 @@ export const DEMOS: readonly DemoInfo[] = [
   { id: 'elastic', title: 'demoElastic', card: 'demoElasticCard', slides: '2', load: () => import('./elastic/index') },
   { id: 'dynamics', title: 'demoDynamics', card: 'demoDynamicsCard', slides: '3, 4', load: () => import('./dynamics/index') },
   { id: 'kinematics', title: 'demoKinematics', card: 'demoKinematicsCard', slides: '2–3', load: () => import('./kinematics/index') },
+  { id: 'sky', title: 'demoSky', card: 'demoSkyCard', slides: '2, 4–5', load: () => import('./sky/index') },
   { id: 'keyframes', title: 'demoKeyframes', card: 'demoKeyframesCard', slides: '1, 4–5, 18', load: () => import('./keyframes/index') },
 ];
 

@@ -12,7 +12,7 @@ beforeAll(async () => {
 
 test('the record layout is the renderer\'s', () => {
   const l = render.bodyLayout();
-  const fields = ['floats', 'lineVertexFloats', 'surfaceVertexFloats', 'particleFloats', 'poseFloats', 'position', 'scale', 'rotation', 'tint', 'tintAmount', 'kind', 'opacity', 'axes', 'up'] as const;
+  const fields = ['floats', 'lineVertexFloats', 'surfaceVertexFloats', 'particleFloats', 'poseFloats', 'lightingFloats', 'position', 'scale', 'rotation', 'tint', 'tintAmount', 'kind', 'opacity', 'axes', 'up'] as const;
   expect(Object.fromEntries(fields.map((f) => [f, l[f]]))).toEqual(BODY_LAYOUT);
   l.free();
 });

@@ -7,7 +7,7 @@
 
 /** Offsets (in floats) of a body record's fields, and the record sizes. */
 export const BODY_LAYOUT = {
-  floats: 16, lineVertexFloats: 6, surfaceVertexFloats: 9, particleFloats: 8, poseFloats: 7,
+  floats: 16, lineVertexFloats: 6, surfaceVertexFloats: 9, particleFloats: 8, poseFloats: 7, lightingFloats: 12,
   position: 0, scale: 3, rotation: 4, tint: 8, tintAmount: 11, kind: 12, opacity: 13, axes: 14, up: 15,
 } as const;
 

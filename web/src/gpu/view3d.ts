@@ -62,6 +62,8 @@ export class View3D {
    * into its own), and after a restart only if it is still attached.
    */
   private particles: Float32Array = new Float32Array(0);
+  /** The scene's lighting record (gpu/scene.ts's `lightingFloats`), or null for the renderer's own. */
+  private lighting: Float32Array | null = null;
   private particleStyle: ParticleStyle = 'soft';
   private frameRequested = false;
   private firstFrameDone = false;
@@ -163,12 +165,13 @@ export class View3D {
   }
 
   /** Replaces the scene (see gpu/scene.ts for the layout) and schedules a frame. */
-  setScene(scene: { bodies: Float32Array; lines: Float32Array; surface?: Float32Array; particles?: Float32Array; particleStyle?: ParticleStyle }): void {
+  setScene(scene: { bodies: Float32Array; lines: Float32Array; surface?: Float32Array; particles?: Float32Array; particleStyle?: ParticleStyle; lighting?: Float32Array }): void {
     this.bodies = scene.bodies;
     this.lines = scene.lines;
     this.surface = scene.surface ?? new Float32Array(0);
     this.particles = scene.particles ?? new Float32Array(0);
     this.particleStyle = scene.particleStyle ?? 'soft';
+    if (scene.lighting) this.lighting = scene.lighting;
     const summarize = this.opts.summarize;
     // Built only when the (throttled) region announces, not every frame of a playing demo.
     if (summarize) this.summary.set(() => summarize(scene.bodies));
@@ -177,6 +180,7 @@ export class View3D {
       this.renderer.setLines(scene.lines);
       this.renderer.setSurface(this.surface);
       this.renderer.setParticles(this.particles, this.particleStyle);
+      if (this.lighting) this.renderer.setLighting(this.lighting);
       this.requestRender();
     }
   }
@@ -258,6 +262,7 @@ export class View3D {
     this.renderer.setLines(this.lines);
     this.renderer.setSurface(this.surface);
     this.renderer.setParticles(this.particles, this.particleStyle);
+    if (this.lighting) this.renderer.setLighting(this.lighting);
     this.requestRender();
   }
 

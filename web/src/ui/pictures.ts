@@ -106,6 +106,16 @@ export function demoPicture(id: string): SVGSVGElement {
     case 'kinematics':
       // An arm of bones reaching its target: the chain, its joints and the target.
       return svg(line('M 14 64 L 38 44 L 66 40 L 88 20', '#c8ccd6', 4), ...[[14, 64], [38, 44], [66, 40]].map(([x, y]) => dot(x!, y!, '#f0c419', 3.5)), dot(92, 16, '#f0c419', 6), line('M 14 64 L 40 60 L 64 56 L 86 42', PURPLE, 1.5, '3 3'));
+    case 'sky': {
+      // The sun's arc over the horizon through its keys, a cloud, and the cloud's shadow on the ground.
+      const keys = [[14, 62], [34, 30], [60, 16], [86, 30], [106, 62]].map(([x, y]) => dot(x!, y!, '#f0c419', 2.5));
+      const cloud = ['M 40 44 a 8 8 0 0 1 14 -6 a 10 10 0 0 1 18 2 a 7 7 0 0 1 4 12 L 44 52 a 6 6 0 0 1 -4 -8 Z'];
+      return svg(
+        line('M 14 62 Q 60 -8 106 62', '#f0c419', 1.5, '3 3'), ...keys, dot(86, 30, ORANGE, 6),
+        el('path', { d: cloud[0]!, fill: '#dde3ec', stroke: '#c8ccd6', 'stroke-width': 1 }),
+        line('M 8 66 L 112 66', GREEN, 2), line('M 30 66 L 62 66', '#1d3b12', 4),
+      );
+    }
     default:
       return svg();
   }

@@ -82,6 +82,13 @@ impl Default for CloudParams {
     }
 }
 
+/// The wind of `speed` (m/s) blowing towards `direction` (radians from +x towards +z).
+#[must_use]
+pub fn wind_towards(speed: f64, direction: f64) -> DVec2 {
+    let (s, c) = direction.sin_cos();
+    DVec2::new(speed * c, speed * s)
+}
+
 impl CloudParams {
     /// `Ok` when every field is within its range.
     ///
@@ -145,6 +152,24 @@ impl Clouds {
         let t = t.clamp(-MAX_TIME, MAX_TIME);
         let at = (DVec2::new(x, z) - p.wind * t) / p.scale;
         self.noise.fbm(DVec3::new(at.x, at.y, p.evolution * t), p.octaves)
+    }
+
+    /// The field along the line `z` from `x0` to `x1` at time `t`, `samples` points (at least 2), once for
+    /// each number of octaves from 1 to the layer's: row `k − 1` (of `samples` values) is the fBm of the first
+    /// `k` octaves, each row normalised by its own amplitudes. How each octave adds finer detail to the last.
+    #[must_use]
+    pub fn octave_profile(&self, x0: f64, x1: f64, z: f64, t: f64, samples: usize) -> Vec<f64> {
+        let samples = samples.max(2);
+        let mut out = Vec::with_capacity(self.params.octaves.count * samples);
+        for count in 1..=self.params.octaves.count {
+            let octaves = Octaves { count, ..self.params.octaves };
+            let layer = Clouds { params: CloudParams { octaves, ..self.params }, noise: self.noise.clone() };
+            out.extend((0..samples).map(|i| {
+                let x = x0 + (x1 - x0) * i as f64 / (samples - 1) as f64;
+                layer.field(x, z, t)
+            }));
+        }
+        out
     }
 
     /// The density at `(x, z)` at time `t`, 0 (clear) to 1 (a full cloud).

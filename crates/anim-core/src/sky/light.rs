@@ -3,8 +3,8 @@
 //! (linear, Catmull–Rom, ease in/out; [`crate::track`]). Colours are linear RGB: interpolating in linear
 //! light is what mixing two lights does (sRGB values are not proportional to light).
 
-use crate::track::{PositionInterp, PositionKey, PositionTrack};
 use crate::AnimError;
+use crate::track::{PositionInterp, PositionKey, PositionTrack};
 use glam::DVec3;
 
 /// The sun's distance from the scene's centre on its path (m): far enough to be behind the scene of a few
@@ -57,6 +57,12 @@ impl LightState {
         self.color * self.intensity
     }
 
+    /// The sun's elevation above the horizon (radians; negative below it).
+    #[must_use]
+    pub fn elevation(&self) -> f64 {
+        self.direction.y.clamp(-1.0, 1.0).asin()
+    }
+
     /// The ambient light: the sky's colour and [`NIGHT_AMBIENT`].
     #[must_use]
     pub fn ambient(&self) -> DVec3 {
@@ -90,6 +96,17 @@ pub fn srgb_to_linear(rgb: [u8; 3]) -> DVec3 {
         if c <= 0.04045 { c / 12.92 } else { ((c + 0.055) / 1.055).powf(2.4) }
     };
     DVec3::new(f(rgb[0]), f(rgb[1]), f(rgb[2]))
+}
+
+/// A linear RGB colour in sRGB, each channel in [0, 1] (kept there first): the inverse of
+/// [`srgb_to_linear`], for a page's CSS colours.
+#[must_use]
+pub fn linear_to_srgb(rgb: DVec3) -> DVec3 {
+    let f = |c: f64| {
+        let c = c.clamp(0.0, 1.0);
+        if c <= 0.003_130_8 { 12.92 * c } else { 1.055 * c.powf(1.0 / 2.4) - 0.055 }
+    };
+    DVec3::new(f(rgb.x), f(rgb.y), f(rgb.z))
 }
 
 impl DayLight {

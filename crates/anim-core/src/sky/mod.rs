@@ -41,7 +41,12 @@ crate::bounds::interval!(
 #[must_use]
 pub fn lighting(light: &LightState) -> Lighting {
     let f = |v: DVec3| v.as_vec3().to_array();
-    Lighting { direction: f(light.direction), key: f(light.key()), ambient: f(light.ambient()), background: f(light.sky) }
+    Lighting {
+        direction: f(light.direction),
+        key: f(light.key()),
+        ambient: f(light.ambient()),
+        background: f(light.sky),
+    }
 }
 
 /// What one frame of the sky shows, beside its records.

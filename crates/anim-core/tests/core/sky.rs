@@ -180,6 +180,21 @@ tests! {
         assert!(worst > 1e-3, "an evolving field should not be a pure drift (residual {worst})");
     }
 
+    /// Row k of the profile is the field with k octaves; the last row is the layer's own field.
+    fn the_octave_profile_adds_one_octave_a_row() {
+        let clouds = Clouds::new(CloudParams::default()).unwrap();
+        let count = clouds.params().octaves.count;
+        let rows = clouds.octave_profile(-6.0, 6.0, 0.5, 3.0, 13);
+        assert_eq!(rows.len(), count * 13);
+        for i in 0..13 {
+            let x = -6.0 + i as f64;
+            assert_eq!(rows[(count - 1) * 13 + i], clouds.field(x, 0.5, 3.0));
+            let one = Clouds::new(CloudParams { octaves: Octaves { count: 1, ..Octaves::default() }, ..CloudParams::default() }).unwrap();
+            assert_eq!(rows[i], one.field(x, 0.5, 3.0));
+        }
+        assert_ne!(rows[..13], rows[13..26]);
+    }
+
     fn cloud_density_is_zero_below_the_threshold_and_one_a_softness_above() {
         let clouds = Clouds::new(CloudParams::default()).unwrap();
         let threshold = clouds.params().threshold;
@@ -233,6 +248,32 @@ tests! {
         // 128/255 = 0.50196 → ((0.50196 + 0.055)/1.055)^2.4 = 0.21586; 10/255 is on the linear part.
         close(srgb_to_linear([128, 0, 0]).x, 0.215_860_500_113_899_26, 1e-12);
         close(srgb_to_linear([10, 0, 0]).x, 10.0 / 255.0 / 12.92, 1e-15);
+    }
+
+    fn linear_to_srgb_undoes_srgb_to_linear_for_every_8_bit_value() {
+        use anim_core::sky::light::linear_to_srgb;
+        for c in 0..=255u8 {
+            let back = linear_to_srgb(srgb_to_linear([c, 0, 255]));
+            close(back.x * 255.0, f64::from(c), 1e-9);
+            close(back.z, 1.0, 1e-12);
+        }
+        // Out of range is kept to [0, 1] first (1.055 − 0.055 is 1 less an ulp in binary).
+        close((linear_to_srgb(DVec3::new(-1.0, 2.0, 0.0)) - DVec3::new(0.0, 1.0, 0.0)).length(), 0.0, 1e-15);
+    }
+
+    fn the_wind_blows_towards_its_direction() {
+        use anim_core::sky::clouds::wind_towards;
+        let w = wind_towards(2.0, std::f64::consts::FRAC_PI_2);
+        close(w.x, 0.0, 1e-15);
+        close(w.y, 2.0, 1e-15);
+        close(wind_towards(0.5, 0.0).x, 0.5, 0.0);
+    }
+
+    fn the_elevation_is_the_keys_on_every_key() {
+        let day = DayLight::summer_day(PositionInterp::CatmullRom);
+        for k in day.keys() {
+            close(day.at(k.hour).elevation(), k.elevation, 1e-12);
+        }
     }
 
     /// Every curve passes through every key: the sun where the key puts it, with the key's colour,

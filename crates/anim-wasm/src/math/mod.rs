@@ -1,7 +1,7 @@
 //! The JS math API (exported to JavaScript), one file per anim-core module. Each function checks its
 //! arguments ([`crate::args`]) and calls anim-core; nothing is computed here. Feature `math` gives the
 //! quaternion, angle, curve and track functions; feature `batch` the batch paths and `QuatBuffer`; feature `articulated` the `Skeleton` and `Bvh`
-//! classes, feature `dynamics` `RigidBody`, `PlanarArm`, `MassSpring`, `ParticleSystem`, `Fluid` and `Flock` (see Cargo.toml for which module has which).
+//! classes, feature `dynamics` `RigidBody`, `PlanarArm`, `MassSpring`, `ParticleSystem`, `Fluid` and `Flock`; feature `sky` the `Sky` (see Cargo.toml for which module has which).
 
 #[cfg(feature = "batch")]
 mod batch;
@@ -33,5 +33,11 @@ mod rigid;
 mod scratch;
 #[cfg(feature = "articulated")]
 mod skeleton;
+#[cfg(feature = "sky")]
+mod sky;
 #[cfg(feature = "math")]
 mod track;
+
+/// Seeds are whole numbers a JS number holds exactly.
+#[cfg(any(feature = "dynamics", feature = "sky"))]
+pub(crate) const MAX_SEED: f64 = 9_007_199_254_740_991.0;

@@ -14,8 +14,6 @@ use wasm_bindgen::prelude::*;
 
 /// The most steps one `step` call takes.
 const MAX_STEPS: f64 = 10_000.0;
-/// Seeds are whole numbers a JS number holds exactly.
-const MAX_SEED: f64 = 9_007_199_254_740_991.0;
 
 /// The arguments (not options) anim-core's particle errors may name.
 const DIRECT: [&str; 6] = ["capacity", "dt", "elapsed", "count", "spacing", "columns"];
@@ -29,7 +27,7 @@ fn err(e: AnimError) -> JsValue {
 }
 
 fn seed(seed: f64) -> Result<u64, JsValue> {
-    Ok(args::whole("seed", seed, 0.0, MAX_SEED)? as u64)
+    Ok(args::whole("seed", seed, 0.0, crate::math::MAX_SEED)? as u64)
 }
 
 /// `steps` calls of `step` (1 to 10,000; default 1).
