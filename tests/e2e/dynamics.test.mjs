@@ -36,7 +36,27 @@ describe('dynamics: inverse, and the controls', () => {
     assert.ok((await value(page, 'max-error')) < 1e-4, 'the replay is off by more than 1e-4°');
     await page.locator('[name="err"]').first().fill('10');
     await page.waitForFunction(() => new URLSearchParams(location.search).get('err') === '10');
-    assert.ok((await value(page, 'max-error')) > 1, 'a 10% mass error should throw the open-loop replay off by degrees');
+    const open = await value(page, 'max-error');
+    assert.ok(open > 1, 'a 10% mass error should throw the open-loop replay off by degrees');
+    // Feedback closes the drift: PD and computed torque each bring it under a tenth.
+    for (const kind of ['pd', 'computed-torque']) {
+      await page.selectOption('select[name="fb"]', kind);
+      await page.waitForFunction((k) => new URLSearchParams(location.search).get('fb') === k, kind);
+      const closed = await value(page, 'max-error');
+      assert.ok(closed < open / 10, `${kind}: ${closed}° off against ${open}° open loop`);
+    }
+  });
+
+  test('a free pendulum shows its small-oscillation, exact and simulated periods, which agree as the theory says', async () => {
+    // Let go horizontally (θ₀ = 90° from hanging): T/T₀ = 2K(1/√2)/π = 1.18034.
+    const { page } = await app.open('demo=dynamics&backend=webgl2&lang=pl&links=1&s=0,0');
+    const [small, exact, simulated] = [await value(page, 'period-small'), await value(page, 'period-exact'), await value(page, 'period-simulated')];
+    assert.ok(Math.abs(exact / small - 1.18034) < 1e-4, `T/T₀ = ${exact / small}`);
+    assert.ok(Math.abs(simulated / exact - 1) < 1e-3, `simulated ${simulated} s against ${exact} s`);
+    assert.match(await page.locator('[data-value="amplitude"]').textContent(), /90,0°/);
+    // A torque makes it no free pendulum: the periods go.
+    await page.locator('[name="tau-1"]').first().fill('2');
+    await page.waitForFunction(() => !document.querySelector('[data-value="period-small"]'));
   });
 
   test('a pendulum has no second joint to set; the choice is kept in the link', async () => {

@@ -66,5 +66,9 @@ describe('elastic: dragging, the jelly, the link', () => {
     assert.ok(after < start - 0.1 * Math.abs(start), `the jelly's energy went from ${start} J to ${after} J: it did not land`);
     assert.equal(await cell(page, 'verlet', 'blow-ups'), 'none');
     assert.equal(new URL(page.url()).searchParams.get('k'), '800');
+    // Explicit Euler's growth a step is |1 ± iωΔt| = √(1 + (ωΔt)²) of the shown ω·Δt.
+    const omegaDt = joules(await page.locator('[data-value="omega-dt"]').textContent());
+    const growth = joules(await page.locator('[data-value="euler-growth"]').textContent());
+    assert.ok(Math.abs(growth - Math.hypot(1, omegaDt)) < 2e-3 * omegaDt + 1e-6, `|1 ± iωΔt| shown ${growth}, ωΔt ${omegaDt}`);
   });
 });

@@ -43,6 +43,8 @@ describe('rigid-body: the numbers the page states', () => {
     const period = shownNumber((await page.locator('[data-value="period"]').textContent()));
     const measured = shownNumber((await page.locator('[data-value="measured-period"]').textContent()));
     assert.ok(Math.abs(measured / period - 1) < 0.01, `period ${period} s, measured ${measured} s`);
+    // Past its divergence the matrix rule has no step to grow by.
+    assert.match(await page.locator('[data-value="det-growth"]').textContent(), /rozbiegła się/);
   });
 
   test('a spin about the largest axis has no flips; a smaller step is kept in the link', async () => {
@@ -53,5 +55,8 @@ describe('rigid-body: the numbers the page states', () => {
     assert.equal(new URL(page.url()).searchParams.get('axis'), 'largest');
     assert.equal(await page.locator('[data-value="measured-period"]').textContent(), '—');
     assert.equal(await page.locator('[data-value="rigid-notice"]').isHidden(), true, 'nothing diverges at 1 ms');
+    // The matrix rule's det growth this step: 1 + |ω|²Δt², above 1 while the body spins, tiny at 1 ms.
+    const growth = shownNumber(await page.locator('[data-value="det-growth"]').textContent());
+    assert.ok(growth > 1 && growth < 1.01, `det(I + Δt[ω]×) = ${growth}`);
   });
 });

@@ -426,6 +426,84 @@ impl PlanarChain {
     }
 }
 
+/// The periods of a physical pendulum (a one-link chain) let go at rest from some angle: the
+/// small-oscillation period of its linearisation and the exact one of the full swing.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PendulumPeriods {
+    /// The swing's amplitude: the start's angle from the hanging rest, in `[0, π)` (rad).
+    pub amplitude: f64,
+    /// `T₀ = 2π √(I_O / (m g c))` (s), `I_O = I + m c²` the moment about the pivot, `c` the centre of mass's
+    /// distance from it: the period of `θ̈ = −(m g c / I_O) sin θ` with `sin θ ≈ θ`.
+    pub small: f64,
+    /// The full swing's period (s), `T = T₀ · (2/π) K(sin(θ₀/2)) = T₀ / AGM(1, cos(θ₀/2))` (`K` the complete
+    /// elliptic integral of the first kind, by Gauss's arithmetic–geometric mean): longer than `T₀` by
+    /// about `θ₀²/16`.
+    pub exact: f64,
+}
+
+impl PlanarChain {
+    /// The periods of this one-link chain swinging freely (no torque) from rest at joint angle `start`
+    /// (rad, from +x as the joint's angle is): the amplitude is `start`'s angle from the hanging rest
+    /// (`−π/2`, or `+π/2` for a gravity along +y). `None` where it does not swing: no gravity, the centre of
+    /// mass on the pivot, or a start upright (amplitude π, balanced: no period).
+    ///
+    /// # Errors
+    /// [`AnimError::OutOfRange`] for a chain of more than one link (name `links`) or a `start` that is not
+    /// finite.
+    pub fn pendulum_periods(&self, start: f64) -> Result<Option<PendulumPeriods>, AnimError> {
+        if self.len() != 1 {
+            return Err(AnimError::OutOfRange { name: "links", value: self.len() as f64, range: "1 (a pendulum)" });
+        }
+        if !start.is_finite() {
+            return Err(AnimError::OutOfRange { name: "start", value: start, range: "finite numbers" });
+        }
+        let l = self.links[0];
+        let stiffness = l.mass * self.gravity.abs() * l.com;
+        let pivot_inertia = l.inertia + l.mass * l.com * l.com;
+        let rest = -core::f64::consts::FRAC_PI_2 * self.gravity.signum();
+        // The angle from the rest, wrapped into [0, π].
+        let amplitude = (start - rest).rem_euclid(core::f64::consts::TAU);
+        let amplitude = amplitude.min(core::f64::consts::TAU - amplitude);
+        // Upright (or within round-off of it) is an equilibrium, not a swing.
+        if stiffness <= 0.0 || stiffness.is_nan() || core::f64::consts::PI - amplitude < 1e-12 {
+            return Ok(None);
+        }
+        let small = core::f64::consts::TAU * (pivot_inertia / stiffness).sqrt();
+        let k = (0.5 * amplitude).sin();
+        let exact = small * crate::rigid::elliptic_k(k * k) / core::f64::consts::FRAC_PI_2;
+        Ok(Some(PendulumPeriods { amplitude, small, exact }))
+    }
+}
+
+impl Trajectory {
+    /// The period of joint `joint`'s swing in this run of steps `dt` (s): twice the mean interval between
+    /// its turning points, the times its velocity changes sign (each placed between its two samples by
+    /// linear interpolation, so that the period is not rounded to the step); `None` for fewer than two.
+    ///
+    /// # Errors
+    /// [`AnimError::OutOfRange`] for a joint the run does not have or a `dt` that is not positive.
+    pub fn swing_period(&self, joint: usize, dt: f64) -> Result<Option<f64>, AnimError> {
+        let samples = self.energy.len();
+        let n = self.velocities.len().checked_div(samples).unwrap_or(0);
+        if joint >= n {
+            return Err(AnimError::OutOfRange { name: "joint", value: joint as f64, range: "[0, links)" });
+        }
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(AnimError::OutOfRange { name: "dt", value: dt, range: "(0, 1]" });
+        }
+        let v: Vec<f64> = self.velocities.iter().skip(joint).step_by(n).copied().collect();
+        let mut turns = Vec::new();
+        for k in 1..v.len() {
+            let (a, b) = (v[k - 1], v[k]);
+            // A strict change of sign: the start at rest (exactly 0) is no turning point.
+            if a * b < 0.0 {
+                turns.push((k as f64 - 1.0 + a / (a - b)) * dt);
+            }
+        }
+        Ok(crate::rigid::mean_interval(&turns).map(|half| 2.0 * half))
+    }
+}
+
 crate::bounds::count_bound!(
     /// The most steps one [`PlanarChain::simulate`] takes.
     MAX_RUN_STEPS,
@@ -485,14 +563,78 @@ pub struct EasedMotion {
     pub max_error: f64,
 }
 
+/// How the torques given to the real chain are formed from the model's inverse dynamics while a desired
+/// motion `θ_d(t)` is followed, with the tracking error `e = θ_d − θ`, `ė = θ̇_d − θ̇`.
+///
+/// With feedback the controller is digital, as on a real arm: it reads the state at the start of every
+/// step and holds its torque over the step (a zero-order hold at the rate `1/Δt`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Feedback {
+    /// Open loop: `τ = ID_model(θ_d, θ̇_d, θ̈_d)`, the model's torques replayed with no look at the state (a
+    /// model error makes the motion drift away, and nothing brings it back).
+    None,
+    /// PD on top of the feed-forward torques: `τ = ID_model(θ_d, θ̇_d, θ̈_d) + K_p e + K_d ė` (`kp` in
+    /// N·m/rad, `kd` in N·m·s/rad, the same for every joint).
+    Pd {
+        /// The stiffness of the correction, N·m/rad.
+        kp: f64,
+        /// Its damping, N·m·s/rad.
+        kd: f64,
+    },
+    /// Computed torque (inverse dynamics in the loop): `τ = ID_model(θ, θ̇, θ̈_d + K_d ė + K_p e)`. With an
+    /// exact model the error obeys `ë + K_d ė + K_p e = 0` (`kp` in s⁻², `kd` in s⁻¹; `K_d = 2√K_p` is
+    /// critically damped); a model error leaves a small residue instead of a drift.
+    ComputedTorque {
+        /// s⁻².
+        kp: f64,
+        /// s⁻¹.
+        kd: f64,
+    },
+}
+
+impl Feedback {
+    /// PD gains for the demo's arms (links of 1–2 kg and about a metre; `M`'s diagonal from 0.2 to 3 kg·m²):
+    /// `K_p = 300` N·m/rad, `K_d = 20` N·m·s/rad. The held torque of a sampled loop is stable while
+    /// `K_d Δt / M < 2` for the lightest joint: 0.5 at the demo's longest step of 5 ms.
+    pub const DEFAULT_PD: Self = Self::Pd { kp: 300.0, kd: 20.0 };
+    /// Computed torque with a critically damped error of natural frequency 10 rad/s: `K_p = 100` s⁻²,
+    /// `K_d = 20` s⁻¹ (the error settles in about half a second, well within the demo's motions).
+    pub const DEFAULT_COMPUTED_TORQUE: Self = Self::ComputedTorque { kp: 100.0, kd: 20.0 };
+
+    /// The name the JS API uses: `"none"`, `"pd"`, `"computed-torque"`.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::None => "none",
+            Self::Pd { .. } => "pd",
+            Self::ComputedTorque { .. } => "computed-torque",
+        }
+    }
+
+    fn check(self) -> Result<(), AnimError> {
+        let (kp, kd) = match self {
+            Self::None => return Ok(()),
+            Self::Pd { kp, kd } | Self::ComputedTorque { kp, kd } => (kp, kd),
+        };
+        for (name, v) in [("kp", kp), ("kd", kd)] {
+            // Beyond 1e6 the correction of a milliradian is a kilonewton-metre: RK4 at the demo's steps diverges.
+            if !(v.is_finite() && (0.0..=1e6).contains(&v)) {
+                return Err(AnimError::OutOfRange { name, value: v, range: "[0, 1e6]" });
+            }
+        }
+        Ok(())
+    }
+}
+
 /// The eased motion of [`EasedMotion`] for `chain`; `model` is the chain the torques are computed for (the
-/// same one, or one with wrong masses to show what an open-loop replay does with a model error).
+/// same one, or one with wrong masses to show what an open-loop replay does with a model error), and
+/// `feedback` how they are given ([`Feedback`]; `EasedMotion::torques` holds the torques applied).
 ///
 /// # Errors
 /// [`AnimError::LengthMismatch`] for angles of the wrong length or a model with another number of links;
-/// [`AnimError::OutOfRange`] for a duration outside `(0, 600]`, `samples` outside `1..=100_000`, or angles
-/// that are not finite; [`AnimError::Diverged`] when the replay leaves [`crate::stepping`]'s bound (too long
-/// a step for the chain).
+/// [`AnimError::OutOfRange`] for a duration outside `(0, 600]`, `samples` outside `1..=100_000`, angles
+/// that are not finite, or gains outside `[0, 1e6]`; [`AnimError::Diverged`] when the replay leaves
+/// [`crate::stepping`]'s bound (too long a step for the chain, or too stiff a gain for the step).
 pub fn eased_motion(
     chain: &PlanarChain,
     model: &PlanarChain,
@@ -500,6 +642,7 @@ pub fn eased_motion(
     to: &[f64],
     duration: f64,
     samples: usize,
+    feedback: Feedback,
 ) -> Result<EasedMotion, AnimError> {
     use crate::hermite::{ease_in, ease_in_acceleration, ease_in_velocity};
     let n = chain.len();
@@ -514,6 +657,7 @@ pub fn eased_motion(
     if !(1..=MAX_RUN_STEPS).contains(&samples) {
         return Err(AnimError::OutOfRange { name: "samples", value: samples as f64, range: RUN_STEPS_RANGE });
     }
+    feedback.check()?;
     // The desired motion at time t, per joint: angle, velocity, acceleration.
     type Joints = [f64; MAX_LINKS];
     let desired = |t: f64| -> Result<(Joints, Joints, Joints), AnimError> {
@@ -544,17 +688,38 @@ pub fn eased_motion(
     let mut qd = vec![0.0; n];
     for k in 0..=samples {
         let t = k as f64 * dt;
-        let (d, _, _) = desired(t)?;
+        let (d, dv, da) = desired(t)?;
         out.times.push(t);
         out.desired.extend_from_slice(&d[..n]);
-        out.torques.extend(torque(t));
         out.replayed.extend_from_slice(&q);
         for i in 0..n {
             out.max_error = out.max_error.max((q[i] - d[i]).abs());
         }
+        // The controller's reading of this sample: the held correction (PD) or the whole held torque
+        // (computed torque); open loop reads nothing.
+        let e: Vec<f64> = (0..n).map(|i| d[i] - q[i]).collect();
+        let ed: Vec<f64> = (0..n).map(|i| dv[i] - qd[i]).collect();
+        let held = match feedback {
+            Feedback::None => None,
+            Feedback::Pd { kp, kd } => Some((0..n).map(|i| kp * e[i] + kd * ed[i]).collect::<Vec<f64>>()),
+            Feedback::ComputedTorque { kp, kd } => {
+                let a: Vec<f64> = (0..n).map(|i| da[i] + kd * ed[i] + kp * e[i]).collect();
+                let mut tau = vec![0.0; n];
+                model.rnea(&q, &qd, &a, model.gravity, &mut tau);
+                Some(tau)
+            }
+        };
+        let applied = |h: f64| -> Vec<f64> {
+            match (&held, feedback) {
+                (Some(tau), Feedback::ComputedTorque { .. }) => tau.clone(),
+                (Some(c), _) => torque(t + h).iter().zip(c).map(|(f, c)| f + c).collect(),
+                (None, _) => torque(t + h),
+            }
+        };
+        out.torques.extend(applied(0.0));
         if k < samples {
-            // The torques are a function of time: RK4 samples them where it samples the state.
-            chain.step(&mut q, &mut qd, dt, |h| torque(t + h))?;
+            // The feed-forward torques are a function of time: RK4 samples them where it samples the state.
+            chain.step(&mut q, &mut qd, dt, applied)?;
             // A stiff chain (a light link carrying heavy ones) with too few samples makes RK4 diverge.
             if !crate::stepping::is_bounded(q.iter().chain(&qd).copied()) {
                 return Err(crate::stepping::diverged(METHOD, k));

@@ -54,11 +54,38 @@ test('an eased motion replays from its torques, and a wrong model does not', () 
   const exact = a.easedMotion([-Math.PI / 2, 0], [0.4, 1.3], 2, 200);
   expect(exact.times.length).toBe(201);
   expect(exact.maxError).toBeLessThan(1e-6);
-  const wrong = a.easedMotion([-Math.PI / 2, 0], [0.4, 1.3], 2, 200, 1.1);
+  const wrong = a.easedMotion([-Math.PI / 2, 0], [0.4, 1.3], 2, 200, { modelScale: 1.1 });
   expect(wrong.maxError).toBeGreaterThan(0.05);
   // The torques differ by the model's error, not by chance.
   expect(Math.abs(wrong.torques[0]! / exact.torques[0]! - 1.1)).toBeLessThan(1e-9);
   a.free();
+});
+
+test('feedback closes the drift of a wrong model; the default gains are anim-core\'s', () => {
+  const a = new m.PlanarArm([2, 1], [1, 0.8]);
+  const run = (options: Parameters<typeof a.easedMotion>[4]) => a.easedMotion([-Math.PI / 2, 0], [0.4, 1.3], 2, 1000, options).maxError;
+  const open = run({ modelScale: 1.1 });
+  expect(run({ modelScale: 1.1, feedback: 'pd' })).toBeLessThan(open / 10);
+  expect(run({ modelScale: 1.1, feedback: 'computed-torque' })).toBeLessThan(open / 10);
+  // The defaults are the gains given explicitly.
+  expect(run({ modelScale: 1.1, feedback: 'pd', gains: m.PlanarArm.feedbackGains('pd') })).toBe(run({ modelScale: 1.1, feedback: 'pd' }));
+  expect(Array.from(m.PlanarArm.feedbackGains('none'))).toEqual([0, 0]);
+  a.free();
+});
+
+test('a pendulum let go horizontally swings 1.18034 times slower than its small-oscillation period says', () => {
+  // A uniform rod about its end: T₀ = 2π √(2L / 3g); T/T₀ = 2K(1/√2)/π (K(sin 45°) = 1.8540746773, A&S 17.3).
+  const a = new m.PlanarArm([2], [1]);
+  const p = a.pendulumPeriods(0)!;
+  expect(p.small).toBeCloseTo(2 * Math.PI * Math.sqrt(2 / (3 * G)), 12);
+  expect(p.exact / p.small).toBeCloseTo((2 * 1.8540746773013719) / Math.PI, 12);
+  const swing = a.simulate([0], [0], [0], 1e-3, 10000).swingPeriod!;
+  expect(Math.abs(swing / p.exact - 1)).toBeLessThan(1e-6);
+  expect(a.pendulumPeriods(Math.PI / 2)).toBeUndefined();
+  a.free();
+  const arm2 = new m.PlanarArm([1, 1], [1, 1]);
+  expect(thrown(() => arm2.pendulumPeriods(0)).code).toBe('out-of-range');
+  arm2.free();
 });
 
 test('bad arguments throw an Error naming them', () => {
@@ -72,7 +99,10 @@ test('bad arguments throw an Error naming them', () => {
   expect(thrown(() => a.simulate([0, 0], [0, 0], [0, 0], 0, 10)).argument).toBe('dt');
   expect(thrown(() => a.simulate([0, 0], [0, 0], [0, 0], 0.01, 2.5)).argument).toBe('steps');
   expect(thrown(() => a.easedMotion([0, 0], [1, 1], 0, 10)).argument).toBe('duration');
-  expect(thrown(() => a.easedMotion([0, 0], [1, 1], 1, 10, 0)).argument).toBe('modelScale');
+  expect(thrown(() => a.easedMotion([0, 0], [1, 1], 1, 10, { modelScale: 0 })).argument).toBe('options.modelScale');
+  expect(thrown(() => a.easedMotion([0, 0], [1, 1], 1, 10, { feedback: 'pid' as never })).argument).toBe('options.feedback');
+  expect(thrown(() => a.easedMotion([0, 0], [1, 1], 1, 10, { feedback: 'pd', gains: [-1, 0] })).argument).toBe('options.gains');
+  expect(thrown(() => a.easedMotion([0, 0], [1, 1], 1, 10, { feedback: 'pd', gains: [1] })).argument).toBe('options.gains');
   a.free();
 });
 

@@ -61,6 +61,8 @@ test('no Polish error text has an English word, and none is left as the English 
     const e = Object.assign(new Error('THE ENGLISH MESSAGE'), { code, argument: 'arg', params: SAMPLE });
     const pl = errorText(e, 'pl');
     if (pl === 'THE ENGLISH MESSAGE') problems.push(`${code}: the English message`);
+    // Polish quotes with „…”, never with the typewriter's ".
+    if (pl.includes('"')) problems.push(`${code}: a " in ${pl}`);
     // What wgpu said stays in its words, and „…” quotes a file's own keyword (BVH's „Frames:”).
     for (const w of englishWords(pl.replace('THE ENGLISH MESSAGE', '').replace(/„[^”]*”/g, ''))) problems.push(`${code}: “${w}” in ${pl}`);
   }

@@ -38,6 +38,16 @@ test('the keyframe import and the answer reader speak Polish too', () => {
   expect(errorText(thrown(() => parseExpression('x')), 'pl')).toBe('nie rozumiem „x”');
 });
 
+test('a BVH file refused keeps its reason, in Polish too', () => {
+  setNumberLanguage('pl');
+  const open = 'HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n  JOINT Spine\n  {\n    OFFSET 0 1 0\n    CHANNELS 3 Zrotation Xrotation Yrotation\n    End Site\n    {\n      OFFSET 0 1 0\n    }\n  }\n';
+  expect(errorText(thrown(() => m.Bvh.parse(open)), 'pl')).toMatch(/^wiersz \d+, kolumna \d+: nawiasy klamrowe nie tworzą par: plik kończy się wewnątrz stawu \(brakuje „}”\)$/);
+  expect(errorText(thrown(() => m.Bvh.parse(open)), 'en')).toMatch(/unbalanced braces: the file ends inside a joint \(a '}' is missing\)$/);
+  const twice = 'HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 2 Zrotation Zrotation\n  End Site\n  {\n    OFFSET 0 1 0\n  }\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n0 0\n';
+  expect(errorText(thrown(() => m.Bvh.parse(twice)), 'pl')).toMatch(/zła hierarchia: kanał jest wymieniony dwa razy$/);
+  setNumberLanguage('en');
+});
+
 test('an error without a known code keeps its own message', () => {
   expect(errorText(new Error('something else'), 'pl')).toBe('something else');
   expect(errorText('text', 'pl')).toBe('text');

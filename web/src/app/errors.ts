@@ -41,6 +41,7 @@ const RANGES_PL: Record<string, string> = {
   "the flock's own perception and box": 'zasięg widzenia i pudło tego stada',
   "the fluid's own radius and box": 'promień i pudło tej cieczy',
   'joints with a parent': 'przeguby mające przegub nadrzędny',
+  '1 (a pendulum)': '1 (wahadło)',
 };
 /** The names that bound some ranges (`[0.002, radius]`), in Polish. */
 const RANGE_WORDS_PL: Record<string, string> = {
@@ -51,6 +52,7 @@ const RANGE_WORDS_PL: Record<string, string> = {
   'lifetime min': 'najkrótszy czas życia',
   'speed min': 'najmniejsza prędkość',
   jointCount: 'liczba przegubów',
+  links: 'liczba prętów',
 };
 
 /**
@@ -78,6 +80,10 @@ function countPl(count: Params[string], forms: [string, string, string]): string
   return `${n(count)} ${form === 'one' ? forms[0] : form === 'few' ? forms[1] : form === 'many' ? forms[2] : forms[1]}`;
 }
 const NUMBERS: [string, string, string] = ['liczba', 'liczby', 'liczb'];
+/** A list of quoted words (`"a", "b"`, as Rust and the JSON reader quote them) with Polish quotation marks: „a”, „b”. */
+const quotedPl = (v: Params[string]): string => n(v).replace(/"([^"]*)"/g, '„$1”');
+/** `count` followed by the English noun, with an `s` unless the count is 1. */
+const countEn = (count: Params[string], noun: string): string => `${n(count)} ${noun}${Number(count) === 1 ? '' : 's'}`;
 
 /** `v`'s Polish text in `table`, or `v` itself (a word the table does not have is shown as given). */
 function polishOr(table: Record<string, string>, v: Params[string]): string {
@@ -104,6 +110,9 @@ const REASONS_PL: Record<string, string> = {
   'outside its buffer': 'wychodzi poza swój bufor',
   'a value is not finite': 'jedna z wartości nie jest skończona',
   count: 'liczba wartości nie pasuje do liczby czasów',
+  "the file ends inside a joint (a '}' is missing)": 'plik kończy się wewnątrz stawu (brakuje „}”)',
+  "a '}' with no '{' before it": '„}” bez „{” przed nim',
+  'a channel is listed twice': 'kanał jest wymieniony dwa razy',
 };
 
 /** A reason of REASONS_PL in Polish; a glTF accessor's "type X, expected Y" too. */
@@ -160,33 +169,33 @@ const TEXTS: Record<string, { pl: Text; en: Text }> = {
   'empty-interval': { pl: (_a, p) => `przedział [${n(p.u0)}, ${n(p.u1)}] jest pusty: u₁ musi być większe od u₀`, en: (_a, p) => `the interval [${n(p.u0)}, ${n(p.u1)}] is empty: u₁ must be greater than u₀` },
   'out-of-range': { pl: (a, p) => `${a} = ${n(p.value)} leży poza ${range(p, 'pl')}`, en: (a, p) => `${a} = ${n(p.value)} is outside ${range(p, 'en')}` },
   unreadable: { pl: (_a, p) => `nie rozumiem „${n(p.text)}”`, en: (_a, p) => `cannot read “${n(p.text)}”` },
-  'json-too-large': { pl: (_a, p) => `tekst ma ${n(p.length)} znaków, więcej niż ${n(p.max)}`, en: (_a, p) => `the text has ${n(p.length)} characters, more than ${n(p.max)}` },
+  'json-too-large': { pl: (_a, p) => `tekst ma ${countPl(p.length, ['znak', 'znaki', 'znaków'])}, więcej niż ${n(p.max)}`, en: (_a, p) => `the text has ${countEn(p.length, 'character')}, more than ${n(p.max)}` },
   'json-file-too-large': { pl: (_a, p) => `plik ma ${n(p.length)} bajtów, więcej niż ${n(p.max)}`, en: (_a, p) => `the file has ${n(p.length)} bytes, more than ${n(p.max)}` },
   'file-too-large': { pl: (_a, p) => `plik ma ${n(p.length)} bajtów, więcej niż ${n(p.max)}`, en: (_a, p) => `the file has ${n(p.length)} bytes, more than ${n(p.max)}` },
   'not-a-string': { pl: (a) => `${a} musi być tekstem`, en: (a) => `${a} must be a string` },
   'gltf-syntax': { pl: () => 'to nie jest ani JSON glTF, ani plik .glb', en: () => 'this is neither glTF JSON nor a .glb file' },
-  'gltf-version': { pl: () => 'czytany jest tylko glTF 2.0 (asset.version musi być "2.0")', en: () => 'only glTF 2.0 is read (asset.version must be "2.0")' },
+  'gltf-version': { pl: () => 'czytany jest tylko glTF 2.0 (asset.version musi być „2.0”)', en: () => 'only glTF 2.0 is read (asset.version must be “2.0”)' },
   'gltf-no-animation': { pl: () => 'plik nie ma animacji położenia ani obrotu węzła', en: () => 'the file has no animation of a node’s translation or rotation' },
   'gltf-accessor': { pl: (_a, p) => `akcesor ${n(p.index)} jest błędny (${reasonPl(p.why)})`, en: (_a, p) => `accessor ${n(p.index)} is bad (${n(p.why)})` },
   'gltf-buffer': { pl: () => 'bufor pliku jest uszkodzony albo go brak', en: () => 'a buffer of the file is damaged or missing' },
   'gltf-external': { pl: () => 'plik odwołuje się do innych plików: zapisz go z osadzonymi buforami albo jako .glb', en: () => 'the file refers to other files: save it with embedded buffers, or as .glb' },
   'gltf-interpolation': { pl: (_a, p) => `nieznana interpolacja ${n(p.what)}`, en: (_a, p) => `unknown interpolation ${n(p.what)}` },
-  'gltf-keys': { pl: (_a, p) => `więcej niż ${n(p.max)} kluczy`, en: (_a, p) => `more than ${n(p.max)} keys` },
+  'gltf-keys': { pl: (_a, p) => `więcej niż ${countPl(p.max, ['klucz', 'klucze', 'kluczy'])}`, en: (_a, p) => `more than ${n(p.max)} keys` },
   'gltf-times': { pl: () => 'czasy kluczy muszą rosnąć i być wspólne dla położenia i obrotu', en: () => 'key times must increase, and be shared by translation and rotation' },
   'bvh-expected': { pl: (_a, p) => `${at(p, 'pl')}oczekiwano ${polishOr(EXPECTED_PL, p.expected)}, jest ${p.found === 'end of file' ? 'koniec pliku' : n(p.found)}`, en: (_a, p) => `${at(p, 'en')}expected ${n(p.expected)}, found ${n(p.found)}` },
   'bvh-unknown-channel': { pl: (_a, p) => `${at(p, 'pl')}nieznany kanał „${n(p.found)}” (dozwolone: Xposition, Yposition, Zposition, Xrotation, Yrotation, Zrotation)`, en: (_a, p) => `${at(p, 'en')}unknown channel “${n(p.found)}” (expected Xposition, Yposition, Zposition, Xrotation, Yrotation or Zrotation)` },
   'bvh-not-a-number': { pl: (_a, p) => `${at(p, 'pl')}oczekiwano liczby (w granicach ±1e12), jest „${n(p.found)}”`, en: (_a, p) => `${at(p, 'en')}expected a number (within ±1e12), found “${n(p.found)}”` },
   'bvh-wrong-count': { pl: (_a, p) => `${at(p, 'pl')}w wierszu jest ${n(p.count)} wartości, a kanały hierarchii wymagają ${n(p.expected)}`, en: (_a, p) => `${at(p, 'en')}the row has ${n(p.count)} values, the hierarchy’s channels need ${n(p.expected)}` },
   'bvh-no-motion': { pl: () => 'plik kończy się bez sekcji MOTION', en: () => 'the file ends without a MOTION section' },
-  'bvh-unbalanced': { pl: (_a, p) => `${at(p, 'pl')}nawiasy klamrowe nie tworzą par`, en: (_a, p) => `${at(p, 'en')}unbalanced braces` },
-  'bvh-too-many-joints': { pl: (_a, p) => `więcej niż ${n(p.max)} stawów`, en: (_a, p) => `more than ${n(p.max)} joints` },
-  'bvh-too-many-frames': { pl: (_a, p) => `więcej niż ${n(p.max)} klatek (lub wartości) ruchu`, en: (_a, p) => `more than ${n(p.max)} frames (or values) of motion` },
-  'bvh-frame-count': { pl: (_a, p) => `${at(p, 'pl')}„Frames:” podaje ${n(p.expected)}, a plik ma ${n(p.count)} wierszy ruchu`, en: (_a, p) => `${at(p, 'en')}Frames: says ${n(p.expected)}, the file has ${n(p.count)} rows of motion` },
-  'bvh-hierarchy': { pl: (_a, p) => `${at(p, 'pl')}hierarchia nie jest drzewem albo kanał powtarza się`, en: (_a, p) => `${at(p, 'en')}the hierarchy is not a tree, or a channel is listed twice` },
+  'bvh-unbalanced': { pl: (_a, p) => `${at(p, 'pl')}nawiasy klamrowe nie tworzą par${p.why ? `: ${reasonPl(p.why)}` : ''}`, en: (_a, p) => `${at(p, 'en')}unbalanced braces${p.why ? `: ${n(p.why)}` : ''}` },
+  'bvh-too-many-joints': { pl: (_a, p) => `więcej niż ${countPl(p.max, ['staw', 'stawy', 'stawów'])}`, en: (_a, p) => `more than ${n(p.max)} joints` },
+  'bvh-too-many-frames': { pl: (_a, p) => `więcej niż ${countPl(p.max, ['klatka', 'klatki', 'klatek'])} (lub wartości) ruchu`, en: (_a, p) => `more than ${n(p.max)} frames (or values) of motion` },
+  'bvh-frame-count': { pl: (_a, p) => `${at(p, 'pl')}„Frames:” podaje ${n(p.expected)}, a plik ma ${countPl(p.count, ['wiersz', 'wiersze', 'wierszy'])} ruchu`, en: (_a, p) => `${at(p, 'en')}Frames: says ${n(p.expected)}, the file has ${countEn(p.count, 'row')} of motion` },
+  'bvh-hierarchy': { pl: (_a, p) => `${at(p, 'pl')}zła hierarchia: ${p.why ? reasonPl(p.why) : 'nie jest drzewem albo kanał się powtarza'}`, en: (_a, p) => `${at(p, 'en')}a bad hierarchy: ${p.why ? n(p.why) : 'not a tree, or a channel listed twice'}` },
   'json-syntax': { pl: () => 'to nie jest poprawny JSON', en: () => 'this is not valid JSON' },
   'json-not-object': { pl: () => 'oczekiwano obiektu JSON', en: () => 'expected a JSON object' },
-  'json-format': { pl: () => 'pole format musi mieć wartość "animation-basics-keyframes"', en: () => 'format must be "animation-basics-keyframes"' },
-  'json-choice': { pl: (_a, p) => `pole ${n(p.what)} musi być jedną z wartości: ${n(p.values)}`, en: (_a, p) => `${n(p.what)} must be one of ${n(p.values)}` },
+  'json-format': { pl: () => 'pole format musi mieć wartość „animation-basics-keyframes”', en: () => 'format must be “animation-basics-keyframes”' },
+  'json-choice': { pl: (_a, p) => `pole ${n(p.what)} musi być jedną z wartości: ${quotedPl(p.values)}`, en: (_a, p) => `${n(p.what)} must be one of ${n(p.values)}` },
   'json-duration': { pl: () => 'duration musi być liczbą z przedziału (0, 600]', en: () => 'duration must be a number in (0, 600]' },
   'json-keys': { pl: () => 'pole „keys” musi być tablicą od 1 do 100 kluczy', en: () => 'keys must be an array of 1 to 100 keys' },
   'json-key-object': { pl: (_a, p) => `${n(p.what)} musi być obiektem`, en: (_a, p) => `${n(p.what)} must be an object` },
@@ -198,7 +207,7 @@ const TEXTS: Record<string, { pl: Text; en: Text }> = {
   'shape-mismatch': { pl: (a, p) => `${a} musi mieć kształt pierwszego punktu (${countPl(p.expected, NUMBERS)}), ma ${countPl(p.actual, NUMBERS)}`, en: (a, p) => `${a} must have the shape of the first point (${n(p.expected)} numbers), got ${n(p.actual)}` },
   'not-a-float32array': { pl: (a) => `${a} musi być tablicą Float32Array`, en: (a) => `${a} must be a Float32Array` },
   'not-a-number-or-float32array': { pl: (a) => `${a} musi być liczbą albo tablicą Float32Array`, en: (a) => `${a} must be a number or a Float32Array` },
-  'not-a-choice': { pl: (a, p) => `${a} musi mieć jedną z wartości: ${n(p.values)}`, en: (a, p) => `${a} must be one of ${n(p.values)}` },
+  'not-a-choice': { pl: (a, p) => `${a} musi mieć jedną z wartości: ${quotedPl(p.values)}`, en: (a, p) => `${a} must be one of ${n(p.values)}` },
   'not-whole-items': { pl: (a, p) => `${a}: po ${countPl(p.per, NUMBERS)} na element, a jest ich ${n(p.actual)}`, en: (a, p) => `${a} must hold ${n(p.per)} numbers per item, got ${n(p.actual)}` },
   'not-an-object': { pl: (a) => `${a} musi być obiektem`, en: (a) => `${a} must be an object` },
   'not-an-integer': { pl: (a, p) => `${a} musi być liczbą całkowitą, jest ${n(p.value)}`, en: (a, p) => `${a} must be a whole number, got ${n(p.value)}` },

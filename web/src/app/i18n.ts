@@ -1,5 +1,7 @@
 // Every string of the UI, in Polish (the lecture's language) and English.
 
+import { fmt, fmtCount } from '../ui/numbers';
+
 export type Lang = 'pl' | 'en';
 
 const pl = {
@@ -155,9 +157,17 @@ export function browserLang(languages: readonly string[]): Lang {
 export const PAGE_TABLES = { pl, en } as const;
 
 /**
- * `text` with each `{name}` replaced by `values[name]`; a name without a value is left as written (`{name}`),
- * so that a missing value shows in the page rather than vanishing.
+ * `text` with each `{name}` replaced by `values[name]` (a number as a whole number, digits grouped); a
+ * count with its noun is `{name:form|form|form}`, the noun's forms in the language's plural order
+ * (Polish `{n:cząstka|cząstki|cząstek}`, English `{n:particle|particles}`, see `pluralForm`), filled with
+ * the count and the form its number takes. A name without a value is left as written (`{name}`), so that
+ * a missing value shows in the page rather than vanishing.
  */
-export function fill(text: string, values: Readonly<Record<string, string>>): string {
-  return text.replace(/\{(\w+)\}/g, (whole, k: string) => values[k] ?? whole);
+export function fill(text: string, values: Readonly<Record<string, string | number>>): string {
+  return text.replace(/\{(\w+)(?::([^{}]+))?\}/g, (whole, k: string, forms: string | undefined) => {
+    const v = values[k];
+    if (v === undefined) return whole;
+    if (forms === undefined) return typeof v === 'number' ? fmt(v, 0) : v;
+    return fmtCount(Number(v), forms.split('|'));
+  });
 }

@@ -32,9 +32,15 @@ for (const [where, t] of tables) {
   // Every Polish string, shown or not (an error, a note for one case): the browser audit reads only what
   // a page shows by default.
   test(`${where}: no English word in a Polish string`, () => {
-    // `{name}` is a placeholder the page fills with a number or a word of the same language.
-    const english = Object.entries(t.pl).flatMap(([k, v]) => englishWords(v.replace(/\{\w+\}/g, ' ')).map((w) => `${k}: “${w}” in ${v}`));
+    // `{name}` is a placeholder the page fills with a number or a word of the same language; `{name:a|b|c}`
+    // a count and its noun's forms, which are read as words.
+    const words = (v: string) => v.replace(/\{\w+(?::([^{}]*))?\}/g, (_w, forms: string | undefined) => ` ${(forms ?? '').replace(/\|/g, ' ')} `);
+    const english = Object.entries(t.pl).flatMap(([k, v]) => englishWords(words(v)).map((w) => `${k}: “${w}” in ${v}`));
     expect(english).toEqual([]);
+  });
+
+  test(`${where}: Polish quotes with „…”, not with "`, () => {
+    expect(Object.entries(t.pl).filter(([, v]) => v.includes('"')).map(([k, v]) => `${k}: ${v}`)).toEqual([]);
   });
 
   test(`${where}: no Polish string left in English`, () => {

@@ -132,11 +132,28 @@ export function mathInline(...c: Arg[]): M {
 }
 
 /** Names written upright, as one identifier: functions and operators of the slides. */
-const FUNCTIONS = new Set(['sin', 'cos', 'arccos', 'slerp', 'lerp', 'Tr', 'det', 'Rot', 'exp']);
+const FUNCTIONS = new Set(['sin', 'cos', 'arccos', 'slerp', 'lerp', 'Tr', 'det', 'Rot', 'exp', 'fBm', 'clamp', 'AGM']);
+
+/** Combining accents a formula may put on a letter (`θ̇`, `θ̈`: time derivatives), and the spacing mark each is drawn with. */
+const ACCENTS: Readonly<Record<string, string>> = { '\u0307': '˙', '\u0308': '¨', '\u0302': 'ˆ', '\u0303': '˜', '\u0304': '¯' };
+
+/** One letter of a formula, italic, under its combining accents (`θ̈` → `<mover accent>θ ¨</mover>`). */
+function letter(cluster: string): M {
+  const [base = '', ...marks] = [...cluster];
+  let e = mi(base);
+  for (const mark of marks) {
+    const accent = mo(ACCENTS[mark] ?? mark);
+    accent.setAttribute('stretchy', 'false');
+    e = el('mover', e, accent);
+    e.setAttribute('accent', 'true');
+  }
+  return e;
+}
 
 /**
  * A formula written in a compact linear notation, as MathML: single letters are variables (italic), known
- * names (`sin`, `cos`, `arccos`, `slerp`, `Tr`) upright, digits numbers, `x_i` / `x_{ij}` subscripts,
+ * names (`sin`, `cos`, `arccos`, `slerp`, `Tr`) upright, a letter with combining accents (`θ̇`, `θ̈`) under
+ * them, digits numbers, `x_i` / `x_{ij}` subscripts,
  * `x^2` / `(…)^{−1}` superscripts (on the thing just before), everything else an operator (`+ − · = ( ) ‖ ∘`).
  * Pieces of MathML can be spliced in with `{0}`, `{1}`, … from `parts` (numbers, matrices); a piece used twice
  * appears twice (a copy). Text only: nothing becomes markup.
@@ -151,14 +168,15 @@ export function formula(src: string, ...parts: M[]): M {
     if (!used.has(i)) { used.add(i); return p; }
     return p.cloneNode(true) as M;
   };
-  const TOKEN = /(\s{2,})|\s|\{(\d+)\}|(\p{L}+)|(\d+(?:[.,]\d+)?)|([_^])(\{[^}]*\}|[\p{L}\p{N}−*-]+)|(.)/gu;
+  const TOKEN = /(\s{2,})|\s|\{(\d+)\}|((?:\p{L}\p{M}*)+)|(\d+(?:[.,]\d+)?)|([_^])(\{[^}]*\}|[\p{L}\p{N}−*-]+)|(.)/gu;
   for (const m of src.matchAll(TOKEN)) {
     const [, gap, part, word, number, script, scriptBody, op] = m;
     if (gap !== undefined) out.push(mspace(1));
     else if (part !== undefined) out.push(piece(Number(part)));
     else if (word !== undefined) {
+      const letters = word.match(/\p{L}\p{M}*/gu) ?? [];
       if (FUNCTIONS.has(word) || word.length === 1) out.push(mi(word));
-      else for (const ch of word) out.push(mi(ch));
+      else for (const l of letters) out.push(letter(l));
     } else if (number !== undefined) out.push(mn(number));
     else if (script !== undefined) {
       const base = out.pop() ?? mi('');

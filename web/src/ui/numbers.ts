@@ -12,8 +12,22 @@ export function setNumberLanguage(l: Lang): void {
   lang = l;
 }
 
-/** A number's text with the page's decimal separator (a comma in Polish). */
-const localize = (s: string): string => (lang === 'pl' ? s.replace('.', ',') : s);
+/** Integer parts of at least this many digits are written in groups of three ("100 000", not "100000"); a
+ * four-digit one stays whole ("1000"), as Polish typesetting (and the SI's) has it. */
+const GROUPED_DIGITS = 5;
+const NBSP = '\u00a0';
+
+/** `digits`' groups of three from the right, joined by a non-breaking space. */
+function group(digits: string): string {
+  if (digits.length < GROUPED_DIGITS) return digits;
+  return digits.replace(/\B(?=(\d{3})+$)/g, NBSP);
+}
+
+/** A number's text with the page's decimal separator (a comma in Polish) and its integer part grouped. */
+const localize = (s: string): string => {
+  const grouped = s.replace(/\d+/, group);
+  return lang === 'pl' ? grouped.replace('.', ',') : grouped;
+};
 
 /** The separator between the numbers of a list. */
 export const listSeparator = (): string => (lang === 'pl' ? '; ' : ', ');
@@ -24,6 +38,26 @@ export const listSeparator = (): string => (lang === 'pl' ? '; ' : ', ');
  */
 export function fmt(v: number, digits = 4): string {
   return localize((Math.abs(v) < 0.5 * 10 ** -digits ? 0 : v).toFixed(digits).replace('-', '−'));
+}
+
+/** The plural categories whose forms a count's text lists, in order: Polish one, few, many (1 cząstka,
+ * 2 cząstki, 5 cząstek; a fraction, `other`, takes the few form: 2,5 cząstki); English one, other. */
+const PLURAL_ORDER: Readonly<Record<Lang, readonly Intl.LDMLPluralRule[]>> = { pl: ['one', 'few', 'many'], en: ['one', 'other'] };
+const rules: Partial<Record<Lang, Intl.PluralRules>> = {};
+
+/** The form of a noun for `count` in the page's language, from its forms in PLURAL_ORDER's order (a missing one: the last). */
+export function pluralForm(count: number, forms: readonly string[]): string {
+  const rule = rules[lang] ?? new Intl.PluralRules(lang);
+  rules[lang] = rule;
+  const category = rule.select(count);
+  const order = PLURAL_ORDER[lang];
+  const k = order.indexOf(category);
+  return forms[k >= 0 ? k : Math.min(1, forms.length - 1)] ?? forms[forms.length - 1] ?? '';
+}
+
+/** `count` (a whole number, grouped) and its noun's form for it: `fmtCount(5, ['cząstka', 'cząstki', 'cząstek'])` is "5 cząstek". */
+export function fmtCount(count: number, forms: readonly string[]): string {
+  return `${fmt(count, 0)} ${pluralForm(count, forms)}`;
 }
 
 /** `[a, b, c, …]` (Polish: `[a; b; c; …]`) to `digits` decimals. */

@@ -410,6 +410,14 @@ impl SpringSystem {
         (2.0 * total.iter().fold(0.0f64, |a, &b| a.max(b)) / self.mass).sqrt()
     }
 
+    /// How much one undamped explicit Euler step enlarges a vibration of angular frequency `omega`
+    /// (rad/s) with step `dt` (s): the modulus of its eigenvalues `1 ± iωΔt`, `√(1 + ω²Δt²)`, always above 1
+    /// (the energy, a square, grows by its square each step). Why explicit Euler is stable for no `Δt`.
+    #[must_use]
+    pub fn explicit_euler_growth(omega: f64, dt: f64) -> f64 {
+        (omega * dt).hypot(1.0)
+    }
+
     /// `(kinetic, spring, gravity)` energy (J; gravity's zero at y = 0).
     #[must_use]
     pub fn energy(&self) -> (f64, f64, f64) {

@@ -49,8 +49,9 @@ fn symmetric_top_period(perp: f64, axial: f64, e2: f64, l2: f64) -> Option<f64> 
     (precession > 0.0 && precession.is_finite()).then(|| std::f64::consts::TAU / precession)
 }
 
-/// `K(k) = π / (2 AGM(1, √(1 − k²)))` for `0 ≤ k² < 1`.
-fn elliptic_k(k2: f64) -> f64 {
+/// The complete elliptic integral of the first kind, `K(k) = π / (2 AGM(1, √(1 − k²)))` for `0 ≤ k² < 1`
+/// (the torque-free period here, the pendulum's full swing in [`crate::dynamics`]).
+pub(crate) fn elliptic_k(k2: f64) -> f64 {
     let (mut a, mut b) = (1.0f64, (1.0 - k2).sqrt());
     // The AGM converges quadratically: 1e-15 relative after 6 rounds from k² = 0.999999; 40 bounds it.
     for _ in 0..40 {

@@ -31,6 +31,7 @@ mod analytic;
 mod contact;
 
 pub use crate::stepping::{MAX_STATE, STATE_RANGE, Stepped};
+pub(crate) use analytic::elliptic_k;
 pub use analytic::{mean_interval, sign_changes, torque_free_period};
 pub use contact::{Ground, RESTING_SPEED};
 
@@ -52,6 +53,25 @@ pub enum Integrator {
     /// `q ← exp(½ ω Δt) q` with `ω` at the half step: a unit step, so `q` stays unit without
     /// renormalisation; second order.
     ExponentialMap,
+}
+
+impl Integrator {
+    /// The factor by which one step of this rule multiplies `det R` at angular velocity `ω` (rad/s) and
+    /// step `dt` (s), `R` the matrix the body is drawn with:
+    /// - [`Integrator::MatrixEuler`]: `det(I + Δt [ω]×) = 1 + |ω|²Δt²` (the eigenvalues of `I + Δt [ω]×`
+    ///   are `1` and `1 ± i|ω|Δt`), so `det R` grows every step, faster the faster the body spins;
+    /// - [`Integrator::QuaternionEuler`] without renormalising: `(1 + |ω|²Δt²/4)³`, since
+    ///   `‖q + ½Δt ω q‖ = ‖q‖ √(1 + |ω|²Δt²/4)` and `det R(q) = ‖q‖⁶`;
+    /// - renormalised, or [`Integrator::ExponentialMap`]: exactly 1.
+    #[must_use]
+    pub fn det_growth(self, omega: DVec3, dt: f64) -> f64 {
+        let a = omega.length_squared() * dt * dt;
+        match self {
+            Self::MatrixEuler => 1.0 + a,
+            Self::QuaternionEuler { renormalize: false } => (1.0 + 0.25 * a).powi(3),
+            Self::QuaternionEuler { renormalize: true } | Self::ExponentialMap => 1.0,
+        }
+    }
 }
 
 /// A rigid body: mass, principal moments of inertia on the body's own axes, and its state.

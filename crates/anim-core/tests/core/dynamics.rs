@@ -7,7 +7,7 @@
 use crate::common;
 use crate::common::*;
 use anim_core::AnimError;
-use anim_core::dynamics::{Link, MAX_LINKS, PlanarChain, eased_motion};
+use anim_core::dynamics::{Feedback, Link, MAX_LINKS, PlanarChain, eased_motion};
 use anim_core::hermite::{ease_in_acceleration, ease_in_velocity};
 use std::f64::consts::{FRAC_PI_2, PI};
 
@@ -136,6 +136,57 @@ common::tests! {
         close(measured, period, 2e-5 * period);
     }
 
+    fn pendulum_periods_give_the_textbook_small_period_and_the_elliptic_one_of_a_wide_swing() {
+        let link = Link::rod(2.0, 1.5);
+        let chain = PlanarChain::new(&[link], G).unwrap();
+        // A uniform rod about its end: T₀ = 2π √(2L / 3g).
+        let t0 = 2.0 * PI * (2.0 * 1.5 / (3.0 * G)).sqrt();
+        let small = chain.pendulum_periods(-FRAC_PI_2 + 0.01).unwrap().unwrap();
+        close(small.small, t0, 1e-14 * t0);
+        close(small.amplitude, 0.01, 1e-15);
+        // The series T = T₀ (1 + θ₀²/16 + 11 θ₀⁴/3072 + …) for a small amplitude.
+        close(small.exact, t0 * (1.0 + 1e-4 / 16.0 + 11e-8 / 3072.0), 1e-12 * t0);
+        // Let go horizontally (θ₀ = 90°): T / T₀ = 2 K(1/√2) / π = 1.18034059901610 (Abramowitz & Stegun 17.3,
+        // K(sin 45°) = 1.85407467730137), from either side, and a start given a turn further round alike.
+        for start in [0.0, -PI, 2.0 * PI] {
+            let wide = chain.pendulum_periods(start).unwrap().unwrap();
+            close(wide.amplitude, FRAC_PI_2, 1e-12);
+            close(wide.exact / wide.small, 1.180_340_599_016_10, 1e-13);
+        }
+    }
+
+    fn pendulum_periods_against_the_simulated_swing_of_a_wide_amplitude() {
+        // RK4 at 1 ms from 60° off the hanging rest, 10 s: the run's turning points against the elliptic period.
+        let chain = PlanarChain::new(&[Link::rod(2.0, 1.0)], G).unwrap();
+        let start = -FRAC_PI_2 + PI / 3.0;
+        let p = chain.pendulum_periods(start).unwrap().unwrap();
+        let run = chain.simulate(&[start], &[0.0], &[0.0], 1e-3, 10_000).unwrap();
+        let measured = run.swing_period(0, 1e-3).unwrap().unwrap();
+        close(measured, p.exact, 1e-6 * p.exact);
+        // 60° makes the swing 7.3% slower than the small-oscillation period says.
+        assert!(measured / p.small > 1.07 && measured / p.small < 1.08, "{}", measured / p.small);
+    }
+
+    fn pendulum_periods_of_an_upright_start_or_no_gravity_are_none_and_of_an_arm_an_error() {
+        let chain = PlanarChain::new(&[Link::rod(2.0, 1.0)], G).unwrap();
+        assert_eq!(chain.pendulum_periods(FRAC_PI_2).unwrap(), None);
+        let weightless = PlanarChain::new(&[Link::rod(2.0, 1.0)], 0.0).unwrap();
+        assert_eq!(weightless.pendulum_periods(0.0).unwrap(), None);
+        // Gravity along +y: the rest is at +π/2.
+        let up = PlanarChain::new(&[Link::rod(2.0, 1.0)], -G).unwrap();
+        close(up.pendulum_periods(FRAC_PI_2 - 0.2).unwrap().unwrap().amplitude, 0.2, 1e-14);
+        assert!(matches!(arm(2.0, 1.0, 1.0, 0.8).pendulum_periods(0.0), Err(AnimError::OutOfRange { name: "links", .. })));
+        assert!(matches!(chain.pendulum_periods(f64::NAN), Err(AnimError::OutOfRange { name: "start", .. })));
+    }
+
+    fn swing_period_of_a_run_without_two_turning_points_is_none() {
+        let chain = PlanarChain::new(&[Link::rod(2.0, 1.0)], G).unwrap();
+        // At rest hanging: the velocity stays 0, no turning point.
+        let run = chain.simulate(&[-FRAC_PI_2], &[0.0], &[0.0], 1e-3, 100).unwrap();
+        assert_eq!(run.swing_period(0, 1e-3).unwrap(), None);
+        assert!(matches!(run.swing_period(1, 1e-3), Err(AnimError::OutOfRange { name: "joint", .. })));
+    }
+
     fn an_arm_hanging_at_rest_needs_no_torque() {
         let chain = arm(2.0, 1.0, 1.0, 0.8);
         let tau = chain.inverse_dynamics(&[-FRAC_PI_2, 0.0], &[0.0, 0.0], &[0.0, 0.0]).unwrap();
@@ -165,7 +216,7 @@ common::tests! {
         // sub-steps' times: measured 9e-8 rad at 200 samples over 2 s (the torque jumps at both ends).
         let chain = arm(2.0, 1.0, 1.0, 0.8);
         let (from, to) = ([-FRAC_PI_2, 0.0], [0.4, 1.3]);
-        let m = eased_motion(&chain, &chain, &from, &to, 2.0, 200).unwrap();
+        let m = eased_motion(&chain, &chain, &from, &to, 2.0, 200, Feedback::None).unwrap();
         assert_eq!(m.times.len(), 201);
         eprintln!("eased motion replayed from its torques: {:e} rad off at most", m.max_error);
         assert!(m.max_error < 1e-6, "replayed {:e} rad off", m.max_error);
@@ -186,9 +237,40 @@ common::tests! {
         // The torques of a model whose links are 10% heavier, fed to the real arm: the motion overshoots.
         let chain = arm(2.0, 1.0, 1.0, 0.8);
         let model = arm(2.2, 1.0, 1.1, 0.8);
-        let m = eased_motion(&chain, &model, &[-FRAC_PI_2, 0.0], &[0.4, 1.3], 2.0, 200).unwrap();
+        let m = eased_motion(&chain, &model, &[-FRAC_PI_2, 0.0], &[0.4, 1.3], 2.0, 200, Feedback::None).unwrap();
         eprintln!("torques of a model 10% heavier: {} rad off", m.max_error);
         assert!(m.max_error > 0.05, "only {} rad off", m.max_error);
+    }
+
+    fn feedback_closes_the_drift_of_a_wrong_model() {
+        // The same 10%-heavy model as open loop above, its torques given through feedback read every 2 ms
+        // step (the demo's 1000 samples over 2 s): PD on top of them, or inverse dynamics in the loop
+        // (computed torque, ω_n = 10 rad/s).
+        let chain = arm(2.0, 1.0, 1.0, 0.8);
+        let model = arm(2.2, 1.0, 1.1, 0.8);
+        let run = |f| eased_motion(&chain, &model, &[-FRAC_PI_2, 0.0], &[0.4, 1.3], 2.0, 1000, f).unwrap();
+        let open = run(Feedback::None).max_error;
+        let pd = run(Feedback::DEFAULT_PD).max_error;
+        let ct = run(Feedback::DEFAULT_COMPUTED_TORQUE).max_error;
+        eprintln!("10% model error: open loop {open:.4} rad, PD {pd:.5} rad, computed torque {ct:.5} rad");
+        assert!(pd < open / 10.0, "PD {pd} against open loop {open}");
+        assert!(ct < open / 10.0, "computed torque {ct} against open loop {open}");
+        // With the exact model, computed torque follows to what the held torque costs over a step.
+        let exact = eased_motion(&chain, &chain, &[-FRAC_PI_2, 0.0], &[0.4, 1.3], 2.0, 1000, Feedback::DEFAULT_COMPUTED_TORQUE).unwrap();
+        assert!(exact.max_error < 5e-3, "{}", exact.max_error);
+        // Zero gains of PD are the open loop, to the step's own difference (the feed-forward is the same).
+        close(run(Feedback::Pd { kp: 0.0, kd: 0.0 }).max_error, open, 1e-12);
+    }
+
+    fn feedback_gains_beyond_their_range_are_named() {
+        let chain = arm(2.0, 1.0, 1.0, 0.8);
+        let bad = |f| match eased_motion(&chain, &chain, &[0.0, 0.0], &[1.0, 1.0], 1.0, 10, f) {
+            Err(AnimError::OutOfRange { name, .. }) => name,
+            other => panic!("{other:?}"),
+        };
+        assert_eq!(bad(Feedback::Pd { kp: -1.0, kd: 0.0 }), "kp");
+        assert_eq!(bad(Feedback::ComputedTorque { kp: 1.0, kd: f64::NAN }), "kd");
+        assert_eq!(bad(Feedback::Pd { kp: 2e6, kd: 0.0 }), "kp");
     }
 
     fn bad_chains_and_arguments_are_named() {
@@ -209,7 +291,7 @@ common::tests! {
         assert_eq!(name(chain.step(&mut q, &mut qd, 0.0, |_| vec![0.0, 0.0]).unwrap_err()), "dt");
         assert_eq!(name(chain.step(&mut q, &mut qd, 0.01, |_| vec![0.0]).unwrap_err()), "tau");
         assert_eq!(q, vec![0.1, 0.2], "nothing changes on an error");
-        assert_eq!(name(eased_motion(&chain, &chain, &[0.0, 0.0], &[1.0, 1.0], 0.0, 10).unwrap_err()), "duration");
+        assert_eq!(name(eased_motion(&chain, &chain, &[0.0, 0.0], &[1.0, 1.0], 0.0, 10, Feedback::None).unwrap_err()), "duration");
     }
 
     fn a_massless_inertia_link_with_its_mass_at_the_joint_still_solves() {

@@ -47,6 +47,20 @@ common::tests! {
         assert!(total(&s) > 7.0 * 0.5 * k * 0.01, "it grew: {}", total(&s));
     }
 
+    fn explicit_euler_growth_is_the_eigenvalue_modulus_whose_square_the_energy_takes_each_step() {
+        // ω = √(k/m) = 10 rad/s, Δt = 0.01: |1 ± 0.1i| = √1.01; the oscillator's energy ratio per step is its square.
+        let (k, m, dt) = (100.0f64, 1.0, 0.01);
+        let g = SpringSystem::explicit_euler_growth((k / m).sqrt(), dt);
+        assert!((g - 1.01f64.sqrt()).abs() < 1e-15, "{g}");
+        let mut s = oscillator(k, m, Integrator::ExplicitEuler);
+        let e0 = total(&s);
+        assert_eq!(s.step(dt).unwrap(), Stepped::Ok);
+        assert!((total(&s) / e0 - g * g).abs() < 1e-12, "{} vs {}", total(&s) / e0, g * g);
+        // Above 1 for any step, and exactly 1 only without one.
+        assert!(SpringSystem::explicit_euler_growth(1.0, 1e-4) > 1.0);
+        assert_eq!(SpringSystem::explicit_euler_growth(0.0, 0.01), 1.0);
+    }
+
     fn the_symplectic_integrators_keep_the_energy_bounded_over_10000_steps() {
         for i in [Integrator::SemiImplicitEuler, Integrator::Verlet] {
             let mut s = oscillator(100.0, 1.0, i);

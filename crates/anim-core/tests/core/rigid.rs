@@ -72,6 +72,26 @@ fn drop_box(b: &mut RigidBody, ground: Ground, dt: f64, seconds: f64) -> f64 {
 }
 
 common::tests! {
+    fn det_growth_is_what_one_step_does_to_det_r() {
+        // From the identity, ω = I⁻¹ L exactly; one step multiplies det R by det(I + Δt[ω]×) = 1 + |ω|²Δt²
+        // (matrix Euler) or ‖q‖⁶'s growth (the quaternion without renormalising); glam's determinant checks it.
+        for integrator in ALL {
+            let mut b = tumbling(integrator);
+            let w = b.angular_velocity();
+            let dt = 0.05;
+            let want = integrator.det_growth(w, dt);
+            assert_eq!(b.step(dt, DVec3::ZERO, DVec3::ZERO).unwrap(), Stepped::Ok);
+            let got = b.rotation_defect().1;
+            assert!((got - want).abs() < 1e-13, "{integrator:?}: det R {got}, det_growth {want}");
+        }
+        let w = DVec3::new(1.0, 2.0, 2.0);
+        let skew = anim_core::DMat3::from_cols_array(&[0.0, w.z, -w.y, -w.z, 0.0, w.x, w.y, -w.x, 0.0]);
+        let direct = (anim_core::DMat3::IDENTITY + skew * 0.1).determinant();
+        assert!((Integrator::MatrixEuler.det_growth(w, 0.1) - direct).abs() < 1e-15, "{direct}");
+        assert!((direct - 1.09).abs() < 1e-14, "1 + 9 · 0.01 = {direct}");
+        assert_eq!(Integrator::ExponentialMap.det_growth(w, 0.1), 1.0);
+    }
+
     fn cuboid_inertia_is_the_textbook_formula() {
         let i = cuboid_inertia(6.0, DVec3::new(1.0, 2.0, 3.0)).unwrap();
         assert_eq!(i, DVec3::new(6.0 * 13.0 / 12.0, 6.0 * 10.0 / 12.0, 6.0 * 5.0 / 12.0));

@@ -9,7 +9,7 @@ use std::cell::RefCell;
 use wasm_bindgen::prelude::*;
 
 /// The JS `Error` for a file the reader refused: `"text: line L, column C: …"` with code `bvh-…` and
-/// params `line`, `column` (and `expected`, `found` where the kind has them).
+/// params `line`, `column` (and `expected`, `found`, `count`, `max` or the reason `why` where the kind has them).
 fn parse_error(e: &bvh::BvhError) -> JsValue {
     let mut params = vec![("line", ErrorParam::Count(e.line)), ("column", ErrorParam::Count(e.column))];
     let mut found: Option<String> = None;
@@ -27,7 +27,9 @@ fn parse_error(e: &bvh::BvhError) -> JsValue {
         BvhErrorKind::TooManyJoints(max) | BvhErrorKind::TooManyFrames(max) => {
             params.push(("max", ErrorParam::Count(*max)));
         }
-        BvhErrorKind::MissingMotion | BvhErrorKind::Unbalanced(_) | BvhErrorKind::BadHierarchy(_) => {}
+        // The reason in words (which brace, which rule of the tree), worded in the page's language by its table.
+        BvhErrorKind::Unbalanced(why) | BvhErrorKind::BadHierarchy(why) => params.push(("why", ErrorParam::Text(why))),
+        BvhErrorKind::MissingMotion => {}
     }
     let err = args::fail("text", e.code(), format!("text: {e}"), &params);
     if let Some(f) = found

@@ -3,11 +3,31 @@
 
 use crate::args::{self, NumberArray};
 use anim_core::AnimError;
-use anim_core::dynamics::{self, Link, PlanarChain};
+use anim_core::dynamics::{self, Feedback, Link, PlanarChain};
+
+#[wasm_bindgen]
+extern "C" {
+    /// `easedMotion`'s options; each field checked when read.
+    #[wasm_bindgen(
+        typescript_type = "{ modelScale?: number; feedback?: 'none' | 'pd' | 'computed-torque'; gains?: ArrayLike<number> }"
+    )]
+    pub type EasedMotionOptions;
+}
+
+/// The feedback of `easedMotion` by its JS names.
+const FEEDBACK: [&str; 3] = ["none", "pd", "computed-torque"];
 use wasm_bindgen::prelude::*;
 
 fn err(e: AnimError, fallback: &'static str) -> JsValue {
     args::core_error_named(fallback, e)
+}
+
+/// `[K_p, K_d]` of a feedback (`[0, 0]` for none).
+fn gains_of(f: Feedback) -> Vec<f64> {
+    match f {
+        Feedback::Pd { kp, kd } | Feedback::ComputedTorque { kp, kd } => vec![kp, kd],
+        Feedback::None => vec![0.0, 0.0],
+    }
 }
 
 fn set(o: &js_sys::Object, key: &str, v: JsValue) {
@@ -91,14 +111,16 @@ impl PlanarArm {
     }
 
     /// `steps` RK4 steps of `dt` seconds from angles `q0` and velocities `qd0` under constant torques
-    /// `tau` (anim-core's `PlanarChain::simulate`): `{ angles, velocities, energy, energyChange, work }`, the
+    /// `tau` (anim-core's `PlanarChain::simulate`): `{ angles, velocities, energy, energyChange, work,
+    /// swingPeriod }`, the
     /// first two `n` numbers per time (`steps + 1` times, the start included), `energy` `T + V` per time,
     /// `energyChange` `E − E(0)` and `work` the
     /// torques' work since the start, `Σ τᵢ (θᵢ − θᵢ(0))` (equal to `energy[k] − energy[0]` with no
-    /// friction). A run that leaves the finite numbers is refused with code `diverged` (method `rk4`, the
+    /// friction), `swingPeriod` joint 1's period (twice the mean time between its velocity's sign changes;
+    /// `undefined` for fewer than two). A run that leaves the finite numbers is refused with code `diverged` (method `rk4`, the
     /// step).
     #[wasm_bindgen(
-        unchecked_return_type = "{ angles: Float64Array; velocities: Float64Array; energy: Float64Array; energyChange: Float64Array; work: Float64Array }"
+        unchecked_return_type = "{ angles: Float64Array; velocities: Float64Array; energy: Float64Array; energyChange: Float64Array; work: Float64Array; swingPeriod: number | undefined }"
     )]
     pub fn simulate(
         &self,
@@ -120,7 +142,29 @@ impl PlanarArm {
         set(&o, "energy", f64s(&run.energy));
         set(&o, "energyChange", f64s(&run.energy_change));
         set(&o, "work", f64s(&run.work));
+        let period = run.swing_period(0, dt).map_err(|e| err(e, "dt"))?;
+        set(&o, "swingPeriod", period.map_or(JsValue::UNDEFINED, JsValue::from_f64));
         Ok(o)
+    }
+
+    /// A pendulum's periods when let go at rest from joint angle `start` (rad; a one-link arm only, code
+    /// `out-of-range` naming `links` otherwise): `{ amplitude, small, exact }` — the angle from the hanging rest, the
+    /// small-oscillation period `2π √(I_O / (m g c))` and the full swing's `T₀ / AGM(1, cos(θ₀/2))` (s) —
+    /// or `undefined` where it does not swing (no gravity, or upright). anim-core's `pendulum_periods`.
+    #[wasm_bindgen(
+        js_name = pendulumPeriods,
+        unchecked_return_type = "{ amplitude: number; small: number; exact: number } | undefined"
+    )]
+    pub fn pendulum_periods(&self, start: f64) -> Result<JsValue, JsValue> {
+        let start = args::number("start", start)?;
+        let Some(p) = self.inner.pendulum_periods(start).map_err(|e| err(e, "start"))? else {
+            return Ok(JsValue::UNDEFINED);
+        };
+        let o = js_sys::Object::new();
+        set(&o, "amplitude", JsValue::from_f64(p.amplitude));
+        set(&o, "small", JsValue::from_f64(p.small));
+        set(&o, "exact", JsValue::from_f64(p.exact));
+        Ok(o.into())
     }
 
     /// Each link's angle from the +x axis, `φᵢ = q₁ + … + qᵢ` (what a drawing turns each rod by).
@@ -130,11 +174,31 @@ impl PlanarArm {
         self.inner.link_angles(&q).map_err(|e| err(e, "q"))
     }
 
+    /// The default gains `[K_p, K_d]` of `easedMotion`'s `feedback` (`"pd"`: N·m/rad and N·m·s/rad;
+    /// `"computed-torque"`: s⁻² and s⁻¹; `"none"`: `[0, 0]`), anim-core's `Feedback::DEFAULT_PD` and
+    /// `DEFAULT_COMPUTED_TORQUE`.
+    #[wasm_bindgen(js_name = feedbackGains)]
+    pub fn feedback_gains(
+        #[wasm_bindgen(unchecked_param_type = "'none' | 'pd' | 'computed-torque'")] feedback: JsValue,
+    ) -> Result<Vec<f64>, JsValue> {
+        Ok(match args::choice("feedback", &feedback, &FEEDBACK)? {
+            "pd" => gains_of(Feedback::DEFAULT_PD),
+            "computed-torque" => gains_of(Feedback::DEFAULT_COMPUTED_TORQUE),
+            _ => gains_of(Feedback::None),
+        })
+    }
+
     /// Slide 4's ease-in from rest at `from` to rest at `to` (angles per joint) over `duration` seconds,
     /// `samples` steps: `{ times, desired, torques, replayed, maxError }` — the desired angles, the torques
     /// inverse dynamics gives for them, and the angles forward dynamics reaches from `from` under those
-    /// torques (RK4; `n` numbers per time). With `modelScale` ≠ 1 (default 1) the torques are computed for
-    /// an arm whose masses are that many times the real ones (an open-loop replay with a model error).
+    /// torques (RK4; `n` numbers per time). `options`:
+    /// - `modelScale` (0.1–10, default 1): the torques are computed for an arm whose masses are that many
+    ///   times the real ones (an open-loop replay with a model error);
+    /// - `feedback` (default `"none"`) closes the loop, the state read every step and the torque held over
+    ///   it: `"pd"` adds `K_p e + K_d ė` to the model's torques, `"computed-torque"` gives
+    ///   `ID_model(θ, θ̇, θ̈_d + K_d ė + K_p e)`; `torques` are then the torques applied;
+    /// - `gains` `[K_p, K_d]` (N·m/rad and N·m·s/rad for PD, s⁻² and s⁻¹ for computed torque; each in
+    ///   `[0, 1e6]`; default `feedbackGains(feedback)`).
     #[wasm_bindgen(
         js_name = easedMotion,
         unchecked_return_type = "{ times: Float64Array; desired: Float64Array; torques: Float64Array; replayed: Float64Array; maxError: number }"
@@ -145,22 +209,45 @@ impl PlanarArm {
         to: NumberArray,
         duration: f64,
         samples: f64,
-        model_scale: Option<f64>,
+        options: Option<EasedMotionOptions>,
     ) -> Result<js_sys::Object, JsValue> {
+        // Left out, or anything not an object (refused by `Options::new` with `not-an-object`).
+        let options: JsValue = options.map_or(JsValue::UNDEFINED, JsValue::from);
         let n = self.inner.len();
         let (from, to) = (args::numbers("from", &from, n)?, args::numbers("to", &to, n)?);
         let duration = args::number("duration", duration)?;
         let samples = args::whole("samples", samples, 1.0, dynamics::MAX_RUN_STEPS as f64)?;
-        let scale = args::in_range("modelScale", model_scale.unwrap_or(1.0), 0.1, 10.0)?;
+        let o = args::Options::new("options", &options)?;
+        let scale = args::in_range(&o.field("modelScale"), o.number("modelScale")?.unwrap_or(1.0), 0.1, 10.0)?;
         let links: Vec<Link> = self
             .inner
             .links()
             .iter()
             .map(|l| Link { mass: l.mass * scale, inertia: l.inertia * scale, ..*l })
             .collect();
-        let model = PlanarChain::new(&links, self.inner.gravity()).map_err(|e| args::core_error("modelScale", e))?;
-        let m = dynamics::eased_motion(&self.inner, &model, &from, &to, duration, samples)
-            .map_err(|e| err(e, "duration"))?;
+        let model =
+            PlanarChain::new(&links, self.inner.gravity()).map_err(|e| args::core_error(&o.field("modelScale"), e))?;
+        let feedback = o.get("feedback");
+        let kind =
+            if feedback.is_undefined() { "none" } else { args::choice(&o.field("feedback"), &feedback, &FEEDBACK)? };
+        let gains = o.get("gains");
+        // Two numbers exactly (checked), so the pair is the whole of them.
+        let gains = if gains.is_undefined() { None } else { Some(args::numbers(&o.field("gains"), &gains, 2)?) }
+            .map(|v| [v[0], v[1]]);
+        let feedback = match (kind, gains) {
+            ("pd", Some([kp, kd])) => Feedback::Pd { kp, kd },
+            ("pd", None) => Feedback::DEFAULT_PD,
+            ("computed-torque", Some([kp, kd])) => Feedback::ComputedTorque { kp, kd },
+            ("computed-torque", None) => Feedback::DEFAULT_COMPUTED_TORQUE,
+            _ => Feedback::None,
+        };
+        let m =
+            dynamics::eased_motion(&self.inner, &model, &from, &to, duration, samples, feedback).map_err(
+                |e| match e {
+                    AnimError::OutOfRange { name: "kp" | "kd", .. } => args::core_error(&o.field("gains"), e),
+                    e => err(e, "duration"),
+                },
+            )?;
         let o = js_sys::Object::new();
         set(&o, "times", f64s(&m.times));
         set(&o, "desired", f64s(&m.desired));

@@ -219,6 +219,15 @@ impl MassSpring {
         self.inner.frequency_bound()
     }
 
+    /// How much one undamped explicit Euler step of `dt` (s, in `[MIN_DT, MAX_DT]` of anim-core's stepping)
+    /// enlarges the fastest vibration this system can have (`frequencyBound()`): `|1 ± iωΔt| = √(1 + ω²Δt²)`,
+    /// above 1 for every step (anim-core's `SpringSystem::explicit_euler_growth`).
+    #[wasm_bindgen(js_name = explicitEulerGrowth)]
+    pub fn explicit_euler_growth(&self, dt: f64) -> Result<f64, JsValue> {
+        let dt = args::in_range("dt", dt, stepping::MIN_DT, stepping::MAX_DT)?;
+        Ok(SpringSystem::explicit_euler_growth(self.inner.frequency_bound(), dt))
+    }
+
     /// `[kinetic, spring, gravity]` energy (J; gravity's zero at y = 0).
     pub fn energy(&self) -> Vec<f64> {
         let (k, s, g) = self.inner.energy();

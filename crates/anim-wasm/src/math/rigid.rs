@@ -3,6 +3,7 @@
 use crate::args::{self, NumberArray};
 use anim_core::DVec3;
 use anim_core::rigid::{self, Ground, Integrator, Stepped};
+use anim_core::stepping;
 use wasm_bindgen::prelude::*;
 
 /// The integrators by their JS names.
@@ -233,6 +234,25 @@ impl RigidBody {
         let t = args::any_numbers("times", &times)?;
         let v = args::numbers("values", &values, t.len())?;
         rigid::sign_changes(&t, &v).map_err(|e| args::core_error("values", e))
+    }
+
+    /// The factor by which one step of `integrator` multiplies `det R` at the world angular velocity `omega`
+    /// (rad/s) and the step `dt` (s, in `[MIN_DT, MAX_DT]` of anim-core's stepping): `"matrix-euler"`
+    /// `det(I + Δt [ω]×) = 1 + |ω|²Δt²`, `"quaternion-euler-unnormalized"` `(1 + |ω|²Δt²/4)³` (`det R = ‖q‖⁶`),
+    /// the others exactly 1 (anim-core's `Integrator::det_growth`).
+    #[wasm_bindgen(js_name = detGrowth)]
+    pub fn det_growth(
+        #[wasm_bindgen(
+            unchecked_param_type = "'matrix-euler' | 'quaternion-euler' | 'quaternion-euler-unnormalized' | 'exponential-map'"
+        )]
+        integrator_name: JsValue,
+        omega: NumberArray,
+        dt: f64,
+    ) -> Result<f64, JsValue> {
+        let chosen = args::choice("integrator", &integrator_name, &INTEGRATORS)?;
+        let w = args::vector("omega", &omega)?;
+        let dt = args::in_range("dt", dt, stepping::MIN_DT, stepping::MAX_DT)?;
+        args::finite_number("omega", integrator(chosen).det_growth(w, dt))
     }
 
     /// The mean interval between successive `times`, or `undefined` for fewer than two.

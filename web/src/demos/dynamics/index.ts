@@ -7,13 +7,14 @@
 import { Colors, SceneBuilder } from '../../gpu/scene';
 import { button, select, slider, type Slider } from '../../ui/controls';
 import { h } from '../../ui/dom';
+import { fill } from '../../app/i18n';
 import { formula, math } from '../../ui/mathml';
 import { fmtExp, fmtList } from '../../ui/numbers';
 import { Plot } from '../../ui/plot';
 import { DEG, beginBodies, preloadBodies, fieldset, fmt, layout, player, plotCanvas, readout, view3d } from '../kit';
 import type { DemoContext } from '../types';
 import { LENGTHS, arm, run, sampleAt, series, type Run } from './model';
-import { readState, writeState, type Mode } from './state';
+import { readState, writeState, type FeedbackKind, type Mode } from './state';
 import { S } from './strings';
 
 /** `PlanarArm` comes in a module of its own, its download started with this demo's code. */
@@ -78,6 +79,13 @@ export async function mount(ctx: DemoContext): Promise<void> {
       rows.push([s('energy'), 'energy', `${fmt(result.energyChange[k]!, 4)} J`]);
       rows.push([s('work'), 'work', `${fmt(result.work[k]!, 4)} J`]);
       rows.push([s('balance'), 'balance', `${fmtExp(result.energyChange[k]! - result.work[k]!, 2)} J`]);
+    }
+    if (result.periods) {
+      const p = result.periods;
+      rows.push([s('amplitude'), 'amplitude', `${fmt(p.amplitude / DEG, 1)}°`]);
+      rows.push([s('periodSmall'), 'period-small', `${fmt(p.small, 4)} s`]);
+      rows.push([s('periodExact'), 'period-exact', `${fmt(p.exact, 4)} s`]);
+      rows.push([s('periodSimulated'), 'period-simulated', p.simulated === null ? '—' : `${fmt(p.simulated, 4)} s`]);
     }
     if (result.maxError !== null) {
       const deg = result.maxError / DEG;
@@ -159,10 +167,21 @@ export async function mount(ctx: DemoContext): Promise<void> {
   const to2 = angle('g-2', s('to2'), () => state.to[1], (v) => { state.to[1] = v; });
   const duration = slider({ label: s('duration'), name: 'duration', min: 0.5, max: 5, step: 0.1, value: state.duration, unit: 's', onInput: (v) => { state.duration = v; rerun(); } });
   const modelError = slider({ label: s('modelError'), name: 'err', min: -30, max: 30, step: 1, value: state.modelError, unit: '%', onInput: (v) => { state.modelError = v; rerun(); } });
+  const feedbackSel = select<FeedbackKind>({
+    name: 'fb', label: s('feedback'), value: state.feedback,
+    options: [['none', s('feedbackNone')], ['pd', s('feedbackPd')], ['computed-torque', s('feedbackCt')]],
+    onChange: (v) => { state.feedback = v; rerun(); },
+  }).element;
   const secondJoint: Slider[] = [start2, torque2, from2, to2];
+  /** The default gains anim-core's feedback uses, for the formulas' text. */
+  function gainTexts(): Record<string, string> {
+    const [pdKp, pdKd] = m.PlanarArm.feedbackGains('pd');
+    const [ctKp, ctKd] = m.PlanarArm.feedbackGains('computed-torque');
+    return { pdKp: fmt(pdKp!, 0), pdKd: fmt(pdKd!, 0), ctKp: fmt(ctKp!, 0), ctKd: fmt(ctKd!, 0) };
+  }
 
   const forwardOnly = [fieldset(s('startGroup'), start1.element, start2.element), fieldset(s('torqueGroup'), torque1.element, torque2.element), energyFigure];
-  const inverseOnly = [fieldset(s('motionGroup'), from1.element, from2.element, to1.element, to2.element, duration.element, modelError.element, h('p', { class: 'caption' }, s('modelNote')))];
+  const inverseOnly = [fieldset(s('motionGroup'), from1.element, from2.element, to1.element, to2.element, duration.element, modelError.element, h('p', { class: 'caption' }, s('modelNote')), feedbackSel, h('p', { class: 'caption' }, s('feedbackNote')))];
 
   const timeSlider = slider({ label: s('time'), name: 't', min: 0, max: 10, step: 0.01, value: state.time, unit: 's', onInput: (v) => { state.time = v; show(); } });
   const play = player(ctx, () => result.duration, () => state.time / result.duration, (u) => {
@@ -184,12 +203,17 @@ export async function mount(ctx: DemoContext): Promise<void> {
     energyFigure,
     h('figure', {}, h('h2', {}, s('formulas')),
       h('p', {}, s('eom')),
-      math(formula('M(θ) θ′′ + b(θ, θ′) = τ ,  θ′′ = M(θ)^{−1} (τ − b(θ, θ′))')),
+      math(formula('M(θ) θ̈ + b(θ, θ̇) = τ ,  θ̈ = M(θ)^{−1} (τ − b(θ, θ̇))')),
+      h('p', {}, s('pendulumPeriod')),
+      math(formula('T_0 = 2π √(I_O / (m g c)) ,  I_O = I + m c^2 ,  T = T_0 / AGM(1, cos(θ_0 / 2)) ≈ T_0 (1 + θ_0^2 / 16)')),
       h('p', {}, s('twoLink')),
       math(formula('M_{11} = m_1 c_1^2 + m_2 (l_1^2 + c_2^2 + 2 l_1 c_2 cos θ_2) + I_1 + I_2')),
       math(formula('M_{12} = M_{21} = m_2 (c_2^2 + l_1 c_2 cos θ_2) + I_2 ,  M_{22} = m_2 c_2^2 + I_2')),
-      math(formula('b_1 = −m_2 l_1 c_2 sin θ_2 (2 θ_1′ θ_2′ + (θ_2′)^2) + (m_1 c_1 + m_2 l_1) g cos θ_1 + m_2 c_2 g cos(θ_1 + θ_2)')),
-      math(formula('b_2 = m_2 l_1 c_2 sin θ_2 (θ_1′)^2 + m_2 c_2 g cos(θ_1 + θ_2)')),
+      math(formula('b_1 = −m_2 l_1 c_2 sin θ_2 (2 θ̇_1 θ̇_2 + (θ̇_2)^2) + (m_1 c_1 + m_2 l_1) g cos θ_1 + m_2 c_2 g cos(θ_1 + θ_2)')),
+      math(formula('b_2 = m_2 l_1 c_2 sin θ_2 (θ̇_1)^2 + m_2 c_2 g cos(θ_1 + θ_2)')),
+      h('p', {}, fill(s('feedbackFormula'), gainTexts())),
+      math(formula('e = θ_d − θ ,  τ_{PD} = τ̂(θ_d , θ̇_d , θ̈_d) + K_p e + K_d ė')),
+      math(formula('τ_{CT} = M̂(θ) (θ̈_d + K_d ė + K_p e) + b̂(θ, θ̇)')),
       h('p', {}, s('ease')),
       math(formula('θ_d(t) = θ_A H_0(s) + θ_B H_3(s) ,  H_0 = (1 + 2s)(1 − s)^2 ,  H_3 = s^2 (3 − 2s)')),
       h('p', { class: 'caption' }, s('numerics'))),

@@ -31,6 +31,9 @@ export interface Run {
   work: Float64Array | null;
   /** Inverse: max |replayed − desired| (rad). */
   maxError: number | null;
+  /** A free pendulum (one link, no torque): the small-oscillation and exact periods (s) for its amplitude
+   * (rad), and the period the run swings with (anim-core's, from its turning points); null otherwise. */
+  periods: { amplitude: number; small: number; exact: number; simulated: number | null } | null;
   /** Seconds the run lasts. */
   duration: number;
 }
@@ -70,15 +73,17 @@ function forward(a: InstanceType<BodiesApi['PlanarArm']>, s: DynamicsState): Run
   }
   const torques = new Float64Array(n * count);
   for (let k = 0; k < count; k++) torques.set(tau, n * k);
-  return { links: n, times, angles, desired: null, torques, energyChange, work, maxError: null, duration: FORWARD_SECONDS };
+  const free = n === 1 && tau[0] === 0 ? a.pendulumPeriods(q0[0]!) : undefined;
+  const periods = free ? { ...free, simulated: r.swingPeriod ?? null } : null;
+  return { links: n, times, angles, desired: null, torques, energyChange, work, maxError: null, periods, duration: FORWARD_SECONDS };
 }
 
 function inverse(a: InstanceType<BodiesApi['PlanarArm']>, s: DynamicsState): Run {
   const n = s.links;
   const from = s.from.slice(0, n).map((d) => d * DEG);
   const to = s.to.slice(0, n).map((d) => d * DEG);
-  const r = a.easedMotion(from, to, s.duration, INVERSE_SAMPLES, 1 + s.modelError / 100);
-  return { links: n, times: r.times, angles: r.replayed, desired: r.desired, torques: r.torques, energyChange: null, work: null, maxError: r.maxError, duration: s.duration };
+  const r = a.easedMotion(from, to, s.duration, INVERSE_SAMPLES, { modelScale: 1 + s.modelError / 100, feedback: s.feedback });
+  return { links: n, times: r.times, angles: r.replayed, desired: r.desired, torques: r.torques, energyChange: null, work: null, maxError: r.maxError, periods: null, duration: s.duration };
 }
 
 /** The sample shown at time `t` (the last one at or before it, clamped to the run). */

@@ -5,6 +5,8 @@
 import { choice, int, num, pair, readParams, writeParams, type Schema } from '../../app/params';
 
 export type Mode = 'forward' | 'inverse';
+/** How the inverse run's torques reach the arm: open loop, PD on top, or computed torque (anim-core's `Feedback`). */
+export type FeedbackKind = 'none' | 'pd' | 'computed-torque';
 /** Seconds a forward run lasts. */
 export const FORWARD_SECONDS = 10;
 
@@ -22,6 +24,8 @@ export interface DynamicsState {
   duration: number;
   /** Inverse: the model's masses are off by this many percent. */
   modelError: number;
+  /** Inverse: the feedback that closes the loop (`fb=`). */
+  feedback: FeedbackKind;
   /** The moment shown, s. */
   time: number;
 }
@@ -35,6 +39,7 @@ const SCHEMA: Schema<DynamicsState> = {
   to: pair([30, 75], -180, 180).at('g'),
   duration: num(2, 0.5, 5, 2),
   modelError: num(0, -30, 30, 1).at('err'),
+  feedback: choice<FeedbackKind>(['none', 'pd', 'computed-torque'], 'none').at('fb'),
   time: num(0, 0, FORWARD_SECONDS, 2).at('t'),
 };
 

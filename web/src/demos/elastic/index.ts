@@ -116,7 +116,8 @@ export async function mount(ctx: DemoContext): Promise<void> {
     drawPlot();
   }
 
-  /** The step's numbers: a point's mass and the bound of ω·Δt that decides the symplectic rules' stability. */
+  /** The step's numbers: a point's mass, the bound of ω·Δt that decides the symplectic rules' stability, and the
+   * factor by which explicit Euler enlarges that vibration every step. */
   function drawNumbers(): void {
     const system = sims[0]!.system;
     const bound = system.frequencyBound();
@@ -124,6 +125,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
       [s('pointMass'), 'point-mass', `${fmt(1000 * system.pointMass(), 3)} g`],
       [s('omegaBound'), 'omega-bound', `${fmt(bound, 0)} rad/s`],
       [s('omegaDt'), 'omega-dt', fmt((bound * state.dt) / 1000, 3)],
+      [s('eulerGrowth'), 'euler-growth', fmt(system.explicitEulerGrowth(state.dt / 1000), 6)],
     ]));
   }
 

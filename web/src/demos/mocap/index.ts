@@ -48,7 +48,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
   function showInfo(): void {
     replaceChildren(info, h('dl', { class: 'readout' },
       h('dt', {}, s('joints')), h('dd', { 'data-testid': 'mocap-joints' }, String(clip.bvh.jointCount)),
-      h('dt', {}, s('frames')), h('dd', { 'data-testid': 'mocap-frames' }, String(clip.bvh.frameCount)),
+      h('dt', {}, s('frames')), h('dd', { 'data-testid': 'mocap-frames' }, fmt(clip.bvh.frameCount, 0)),
       h('dt', {}, s('frameTime')), h('dd', {}, `${fmt(clip.bvh.frameTime * 1000, 2)} ms`),
       h('dt', {}, s('duration')), h('dd', {}, `${fmt(clip.bvh.duration, 3)} s`)));
   }
@@ -182,7 +182,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
     h('p', { class: 'caption' }, s('caption')),
     h('figure', {}, plot.canvas, peak, h('figcaption', {}, s('plot'), ' ', s('wrapNote'))),
     h('figure', {}, h('h2', {}, s('formulas')),
-      h('p', {}, s('channels')), math(formula('R = R_z(θ_1) · R_x(θ_2) · R_y(θ_3) ,  P = P_{parent} + W_{parent} · (o + t)')),
+      h('p', {}, s('channels')), math(formula('R = R_z(θ_1) · R_x(θ_2) · R_y(θ_3) ,  P_i = P_{p(i)} + W_{p(i)} · (o_i + t_i)')),
       h('p', {}, s('between')), math(formula('q(u) = slerp(q_k , q_{k+1} , u)')), math(formula('q_{Euler}(u) = R((1 − u) θ_k + u θ_{k+1})'))),
   ]);
   update();

@@ -32,7 +32,7 @@ export const S = strings(
     peak: 'największa różnica',
     toPeak: 'przejdź do niej',
     formulas: 'Wzory',
-    channels: 'Obrót stawu z kanałów w kolejności z pliku (stopnie), np. Zrotation Xrotation Yrotation:',
+    channels: 'Obrót stawu i z kanałów w kolejności z pliku (stopnie), np. Zrotation Xrotation Yrotation, i jego położenie: położenie rodzica p(i) plus obrócone przez orientację W rodzica przesunięcie o_i z hierarchii i przesunięcie t_i z kanałów (zwykle tylko korzenia):',
     between: 'Między klatkami k i k+1, u ∈ [0, 1):',
   },
   {
@@ -66,7 +66,7 @@ export const S = strings(
     peak: 'largest difference',
     toPeak: 'go to it',
     formulas: 'Formulas',
-    channels: 'A joint’s rotation from its channels in the file’s order (degrees), e.g. Zrotation Xrotation Yrotation:',
+    channels: 'Joint i’s rotation from its channels in the file’s order (degrees), e.g. Zrotation Xrotation Yrotation, and its position: its parent p(i)’s position plus the hierarchy’s offset o_i and the channels’ translation t_i (usually the root’s only), turned by the parent’s orientation W:',
     between: 'Between frames k and k+1, u ∈ [0, 1):',
   },
 );

@@ -59,10 +59,10 @@ export async function mount(ctx: DemoContext): Promise<void> {
 
   /** The view's text alternative (throttled by the view): what the particles are doing now. */
   function summary(agents: Float32Array): string {
-    const fillIn = (key: 'summaryEmitter' | 'summaryFluid' | 'summaryCrowd', values: Record<string, string>) => fill(s(key), values);
+    const fillIn = (key: 'summaryEmitter' | 'summaryFluid' | 'summaryCrowd', values: Record<string, string | number>) => fill(s(key), values);
     if (sim.kind === 'crowd') {
       const named = summarizeBodies(agents.subarray(agents.length - BODY_LAYOUT.floats), ctx.page.lang, (q) => m.quatToYpr(q));
-      return `${fillIn('summaryCrowd', { n: fmt(count(sim), 0), order: fmt(sim.flock.polarization(), 2) })} ${named}`;
+      return `${fillIn('summaryCrowd', { n: count(sim), order: fmt(sim.flock.polarization(), 2) })} ${named}`;
     }
     const inst = sim.kind === 'emitter' ? sim.system.instances() : sim.fluid.instances();
     let top = 0, far = 0, front = -Infinity;
@@ -71,9 +71,9 @@ export async function mount(ctx: DemoContext): Promise<void> {
       far = Math.max(far, Math.abs(inst[i]!), Math.abs(inst[i + 2]!));
       front = Math.max(front, inst[i]!);
     }
-    if (sim.kind === 'fluid') return fillIn('summaryFluid', { n: fmt(count(sim), 0), top: fmt(top, 2), front: fmt(front, 2) });
+    if (sim.kind === 'fluid') return fillIn('summaryFluid', { n: count(sim), top: fmt(top, 2), front: fmt(front, 2) });
     const what = s(sim.preset);
-    return fillIn('summaryEmitter', { what: what.charAt(0).toUpperCase() + what.slice(1), n: fmt(count(sim), 0), top: fmt(top, 2), far: fmt(far, 2) });
+    return fillIn('summaryEmitter', { what: what.charAt(0).toUpperCase() + what.slice(1), n: count(sim), top: fmt(top, 2), far: fmt(far, 2) });
   }
 
   function drawScene(): void {

@@ -139,10 +139,15 @@ export async function mount(ctx: DemoContext): Promise<void> {
     const exp = runs.runs.find((r) => r.integrator === 'exponential-map')!;
     const q = exp.orientation.subarray(4 * k, 4 * k + 4);
     const w = m.quatRotate(m.quatConj(q), exp.omega.subarray(3 * k, 3 * k + 3));
+    // The matrix rule's own ω (its R has drifted, so its ω is not the exponential map's).
+    const matrix = runs.runs.find((r) => r.integrator === 'matrix-euler')!;
     replaceChildren(values, readout([
       [s('time'), 'time', `${fmt(runs.times[k]!, 2)} s`],
       [s('qExp'), 'q', fmtList(q, 4)],
       [s('omegaBody'), 'omega-body', fmtList(w, 3)],
+      [s('detGrowth'), 'det-growth', matrix.divergedAt !== null && runs.times[k]! >= matrix.divergedAt
+        ? `${s('diverged')} ${fmt(matrix.divergedAt, 2)} s`
+        : fmt(m.RigidBody.detGrowth('matrix-euler', matrix.omega.subarray(3 * k, 3 * k + 3), state.dt / 1000), 8)],
     ]));
     drawScene(k);
     drawTable(k);
