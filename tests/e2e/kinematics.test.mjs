@@ -55,6 +55,18 @@ describe('kinematics: what the solvers say', () => {
     assert.deepEqual(reached, ['no', 'no', 'no', 'no']);
   });
 
+  test('the planar arm: the exact solution\u2019s two elbows, and every method at one of them', async () => {
+    const { page } = await app.open('demo=kinematics&backend=webgl2&lang=pl&rig=planar&iterations=500');
+    // Bones 2 and 1.6 reaching (2.2, 2.4): cos θ₂ = (d² − l₁² − l₂²) / (2 l₁ l₂), θ₂ = ±51.35°.
+    const bend = (Math.acos((2.2 ** 2 + 2.4 ** 2 - 4 - 2.56) / (2 * 2 * 1.6)) * 180) / Math.PI;
+    const down = await page.locator('[data-value="exact-down"]').textContent();
+    assert.ok(down.includes(bend.toFixed(2).replace('.', ',')), `θ₂ = ${bend.toFixed(2)}° expected in ${down}`);
+    const distances = await page.$$eval('[data-value$="-from-exact"]', (els) => els.map((e) => Number.parseFloat(e.textContent.replace(',', '.'))));
+    assert.equal(distances.length, 4);
+    for (const d of distances) assert.ok(d < 1e-3, `an elbow ${d} from the exact one`);
+    assert.equal(await page.locator('[name="t1-z"]').count(), 0, 'the planar arm\u2019s target has no z');
+  });
+
   test('forward mode: a joint slider moves the tip; the Polish page speaks Polish', async () => {
     const { page } = await app.open('demo=kinematics&backend=webgl2&lang=pl&mode=fk');
     const tip = await page.locator('[data-value="effector"]').textContent();

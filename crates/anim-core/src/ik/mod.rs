@@ -9,6 +9,9 @@
 //! - [`IkMethod::JacobianTranspose`]: `Δθ = α Jᵀe` with Buss's step `α = ⟨e, JJᵀe⟩ / ‖JJᵀe‖²`.
 //! - [`IkMethod::DampedLeastSquares`]: `Δθ = Jᵀ (JJᵀ + λ² I)⁻¹ e`, `λ` = [`IkOptions::damping`].
 //!
+//! [`two_link`] is the closed form of the two-link planar arm (the law of cosines, elbow up and down): the
+//! reference the four iterative solvers are compared with.
+//!
 //! The Jacobian's column for a rotational degree of freedom about the world axis `a` at joint `j` and an
 //! effector at `P_e` is `a × (P_e − P_j)` when `j` is an ancestor of the effector, zero otherwise; free and
 //! ball joints have three (the world axes), hinges one. Every solver takes up to [`MAX_GOALS`] effectors
@@ -20,8 +23,10 @@
 mod ccd;
 mod fabrik;
 mod jacobian;
+mod two_link;
 
 pub use crate::limits::{JointLimit, TWIST_UNDEFINED_EPSILON, swing_angle, swing_twist, twist_angle};
+pub use two_link::{MAX_TWO_LINK_LENGTH, TwoLink, TwoLinkPose, two_link};
 
 use crate::AnimError;
 use crate::skeleton::{Pose, Skeleton};

@@ -40,12 +40,92 @@ fn solve(s: &mut Skeleton, m: IkMethod, effector: usize, target: DVec3, iteratio
     ik::solve(s, m, &[IkGoal { effector, target }], &options).unwrap()
 }
 
+/// Two points of the plane within `tol` of each other, coordinate by coordinate.
+fn close2(a: [f64; 2], b: [f64; 2], tol: f64) {
+    close(a[0], b[0], tol);
+    close(a[1], b[1], tol);
+}
+
 fn all_finite(s: &Skeleton) -> bool {
     let pose = s.forward();
     pose.positions.iter().all(|p| p.is_finite()) && s.local_rotations().iter().all(|q| q.is_finite())
 }
 
 tests! {
+    fn two_link_closed_form_gives_the_law_of_cosines_worked_example() {
+        // l₁ = l₂ = 1, target (1, 1): d² = 2, cos θ₂ = 0, θ₂ = ∓90°; elbow up θ₁ = 90° (elbow at (0, 1)),
+        // elbow down θ₁ = 0 (elbow at (1, 0)).
+        let r = ik::two_link(1.0, 1.0, [1.0, 1.0]).unwrap();
+        assert!(r.reachable);
+        close(r.elbow_up.angles[0], FRAC_PI_2, 1e-15);
+        close(r.elbow_up.angles[1], -FRAC_PI_2, 1e-15);
+        close(r.elbow_down.angles[0], 0.0, 1e-15);
+        close(r.elbow_down.angles[1], FRAC_PI_2, 1e-15);
+        close2(r.elbow_up.elbow, [0.0, 1.0], 1e-15);
+        close2(r.elbow_down.elbow, [1.0, 0.0], 1e-15);
+        let (up, d) = r.nearest([0.1, 0.9]);
+        assert!(up);
+        close(d, 0.1f64.hypot(0.1), 1e-15);
+        assert!(!r.nearest([0.9, -0.1]).0);
+    }
+
+    fn two_link_closed_form_reaches_every_reachable_target_with_both_elbows() {
+        let mut rng = Rng::new(31);
+        for _ in 0..2000 {
+            let (l1, l2) = (rng.range(0.1, 3.0), rng.range(0.1, 3.0));
+            let d = rng.range((l1 - l2).abs(), l1 + l2);
+            let a = rng.range(-PI, PI);
+            let target = [d * a.cos(), d * a.sin()];
+            let r = ik::two_link(l1, l2, target).unwrap();
+            assert!(r.reachable);
+            for p in [r.elbow_up, r.elbow_down] {
+                // Forward kinematics written out here, not the function's own tip.
+                let [t1, t2] = p.angles;
+                let tip = [l1 * t1.cos() + l2 * (t1 + t2).cos(), l1 * t1.sin() + l2 * (t1 + t2).sin()];
+                close2(tip, target, 1e-9 * (l1 + l2));
+                close(p.elbow[0].hypot(p.elbow[1]), l1, 1e-12 * l1);
+            }
+            assert!(r.elbow_up.angles[1] <= 0.0 && r.elbow_down.angles[1] >= 0.0);
+        }
+    }
+
+    fn two_link_closed_form_of_a_target_beyond_reach_stretches_and_of_one_inside_folds() {
+        let far = ik::two_link(1.0, 0.5, [3.0, 0.0]).unwrap();
+        assert!(!far.reachable);
+        close2(far.elbow_up.tip, [1.5, 0.0], 1e-15);
+        assert_eq!(far.elbow_up, far.elbow_down);
+        // d = 0.2 < l₁ − l₂ = 0.5: folded, the tip on the target's side at 0.5.
+        let near = ik::two_link(1.0, 0.5, [0.0, 0.2]).unwrap();
+        assert!(!near.reachable);
+        close2(near.elbow_down.tip, [0.0, 0.5], 1e-12);
+        // At the base: any direction, still finite.
+        let base = ik::two_link(1.0, 1.0, [0.0, 0.0]).unwrap();
+        assert!(base.reachable && base.elbow_up.tip.iter().all(|c| c.abs() < 1e-12));
+        assert!(matches!(ik::two_link(0.0, 1.0, [1.0, 0.0]), Err(AnimError::OutOfRange { name: "l1", .. })));
+        assert!(matches!(ik::two_link(1.0, f64::NAN, [1.0, 0.0]), Err(AnimError::OutOfRange { name: "l2", .. })));
+        assert!(matches!(ik::two_link(1.0, 1.0, [f64::INFINITY, 0.0]), Err(AnimError::OutOfRange { name: "target", .. })));
+    }
+
+    fn every_iterative_solver_ends_at_one_of_the_two_closed_form_elbows() {
+        // A planar two-bone chain (base, elbow, tip along +y; lengths 2 and 1.6) reaching (2.2, 2.4).
+        let target = DVec3::new(2.2, 2.4, 0.0);
+        let r = ik::two_link(2.0, 1.6, [target.x, target.y]).unwrap();
+        for m in IkMethod::ALL {
+            let mut s = Skeleton::chain(&[DVec3::ZERO, DVec3::new(0.0, 2.0, 0.0), DVec3::new(0.0, 1.6, 0.0)]).unwrap();
+            s.set_local_rotation(0, DQuat::from_rotation_z(-0.2)).unwrap();
+            s.set_local_rotation(1, DQuat::from_rotation_z(0.2)).unwrap();
+            let report = solve(&mut s, m, 2, target, 500);
+            assert!(report.reached, "{m:?}: {}", report.error);
+            let elbow = s.forward().positions[1];
+            let nearest = [r.elbow_up.elbow, r.elbow_down.elbow]
+                .iter()
+                .map(|e| (elbow - DVec3::new(e[0], e[1], 0.0)).length())
+                .fold(f64::INFINITY, f64::min);
+            assert!(nearest < 1e-4, "{m:?}: the elbow is {nearest} from both closed-form elbows");
+            close(r.nearest([elbow.x, elbow.y]).1, nearest, 1e-15);
+        }
+    }
+
     fn forward_matches_nalgebra_isometries_on_random_trees() {
         let mut rng = Rng::new(11);
         for _ in 0..200 {

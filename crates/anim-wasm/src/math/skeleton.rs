@@ -214,3 +214,55 @@ impl Skeleton {
         Ok(o.into())
     }
 }
+
+/// One answer of `twoLinkIk` as `{ angles, elbow, tip }` (`Float64Array`s of 2).
+fn two_link_pose(p: &ik::TwoLinkPose) -> JsValue {
+    let o = js_sys::Object::new();
+    let set = |k: &str, v: &[f64]| {
+        let _ = js_sys::Reflect::set(&o, &JsValue::from_str(k), &js_sys::Float64Array::from(v).into());
+    };
+    set("angles", &p.angles);
+    set("elbow", &p.elbow);
+    set("tip", &p.tip);
+    o.into()
+}
+
+/// The closed-form reference of the IK solvers, as a static function of `Skeleton`.
+#[wasm_bindgen]
+impl Skeleton {
+    /// The two-link planar arm in closed form (the law of cosines; anim-core's `ik::two_link`): bones `l1`,
+    /// `l2` (in `(0, 1e6]`) from a base at the origin reaching for `target` `[x, y]` in their plane →
+    /// `{ reachable, elbowUp, elbowDown }`, each answer `{ angles: [θ₁, θ₂], elbow: [x, y], tip: [x, y] }`
+    /// (`θ₁` from +x counter-clockwise, `θ₂` relative to bone 1; elbow up `θ₂ ≤ 0`, down `θ₂ ≥ 0`). Beyond the
+    /// reach both are the arm stretched (or folded) towards the target, and `reachable` is false. The
+    /// reference the iterative solvers of `solveIk` are compared with: given their `elbows` (`[x, y]` pairs,
+    /// default none), `nearest` says for each which answer it is nearer (`"up"` or `"down"`) and how far.
+    #[wasm_bindgen(
+        js_name = twoLinkIk,
+        unchecked_return_type = "{ reachable: boolean; elbowUp: { angles: Float64Array; elbow: Float64Array; tip: Float64Array }; elbowDown: { angles: Float64Array; elbow: Float64Array; tip: Float64Array }; nearest: { branch: 'up' | 'down'; distance: number }[] }"
+    )]
+    pub fn two_link_ik(l1: f64, l2: f64, target: NumberArray, elbows: Option<NumberArray>) -> Result<JsValue, JsValue> {
+        let t = args::numbers("target", &target, 2)?;
+        let r = ik::two_link(l1, l2, [t[0], t[1]]).map_err(|e| args::core_error_named("target", e))?;
+        let e = elbows.map_or(Ok(Vec::new()), |e| args::any_numbers("elbows", &e))?;
+        args::whole_items("elbows", e.len(), 2, "elbow")?;
+        let nearest = js_sys::Array::new();
+        for p in e.chunks_exact(2) {
+            let (up, d) = r.nearest([p[0], p[1]]);
+            let n = js_sys::Object::new();
+            let _ = js_sys::Reflect::set(
+                &n,
+                &JsValue::from_str("branch"),
+                &JsValue::from_str(if up { "up" } else { "down" }),
+            );
+            let _ = js_sys::Reflect::set(&n, &JsValue::from_str("distance"), &JsValue::from_f64(d));
+            nearest.push(&n);
+        }
+        let o = js_sys::Object::new();
+        let _ = js_sys::Reflect::set(&o, &JsValue::from_str("nearest"), &nearest);
+        let _ = js_sys::Reflect::set(&o, &JsValue::from_str("reachable"), &JsValue::from_bool(r.reachable));
+        let _ = js_sys::Reflect::set(&o, &JsValue::from_str("elbowUp"), &two_link_pose(&r.elbow_up));
+        let _ = js_sys::Reflect::set(&o, &JsValue::from_str("elbowDown"), &two_link_pose(&r.elbow_down));
+        Ok(o.into())
+    }
+}

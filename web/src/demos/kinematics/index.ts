@@ -5,12 +5,12 @@
 import { Colors, SceneBuilder, type Rgb } from '../../gpu/scene';
 import { select, slider } from '../../ui/controls';
 import { h, replaceChildren } from '../../ui/dom';
-import { formula, math } from '../../ui/mathml';
+import { formula, math, mi } from '../../ui/mathml';
 import { Plot } from '../../ui/plot';
 import { drawSkeleton, drawStick, placed } from '../skeleton-view';
 import { DEG, beginBodies, preloadBodies, fieldset, fmt, layout, plotCanvas, readout, view3d } from '../kit';
 import type { DemoContext } from '../types';
-import { BALL_CONE, HINGE_RANGE, forwardPose, rigOf, solveAll, targets, type Rig, type Solved } from './model';
+import { BALL_CONE, HINGE_RANGE, closedForm, forwardPose, rigOf, solveAll, targets, type Rig, type Solved } from './model';
 import { METHODS, MAX_JOINTS, readState, writeState, type Method } from './state';
 import { S } from './strings';
 import { withOwned } from '../../app/owned';
@@ -34,6 +34,8 @@ export async function mount(ctx: DemoContext): Promise<void> {
       points: () => (state.mode === 'ik' ? targets(rig, state) : []),
       drag: (i, p) => {
         const c = p.map((v) => Math.min(LIMIT, Math.max(-LIMIT, Number(v.toFixed(3))))) as [number, number, number];
+        // The planar arm's target stays in its plane.
+        if (rig.planar) c[2] = 0;
         if (i === 0) state.target = c;
         else state.target2 = c;
         targetSliders[i]?.forEach((sl, k) => { sl.set(c[k]!); });
@@ -102,17 +104,27 @@ export async function mount(ctx: DemoContext): Promise<void> {
         [`${s(state.method)}: ${s('iters')}`, 'iterations', String(chosen.iterations)],
         [s('error'), 'error', fmt(chosen.error, 6)],
       ]));
+      const exact = closedForm(m, rig, state, solved);
+      const branch = (b: 'up' | 'down') => s(b === 'up' ? 'elbowUp' : 'elbowDown');
+      const angles = (a: ArrayLike<number>) => `${fmt(a[0]! / DEG, 2)}°; ${fmt(a[1]! / DEG, 2)}°`;
       replaceChildren(table, h('table', { class: 'readout-table' },
-        h('thead', {}, h('tr', {}, h('th', {}, s('solver')), h('th', {}, s('iters')), h('th', {}, s('error')), h('th', {}, s('reached')))),
-        h('tbody', {}, ...solved.map((r) => h('tr', { 'data-method': r.method, class: r.method === state.method ? 'chosen' : '' },
+        h('thead', {}, h('tr', {}, h('th', {}, s('solver')), h('th', {}, s('iters')), h('th', {}, s('error')), h('th', {}, s('reached')),
+          ...(exact ? [h('th', {}, s('nearestElbow')), h('th', {}, s('fromClosed'))] : []))),
+        h('tbody', {}, ...solved.map((r, i) => h('tr', { 'data-method': r.method, class: r.method === state.method ? 'chosen' : '' },
           h('th', { scope: 'row' }, h('span', { class: `swatch swatch-${r.method}`, 'aria-hidden': 'true' }), ' ', SHORT[r.method]),
           h('td', { 'data-value': `${r.method}-iterations` }, String(r.iterations)),
           h('td', { 'data-value': `${r.method}-error` }, fmt(r.error, 6)),
-          h('td', { 'data-value': `${r.method}-reached` }, yes(r.reached)))))));
+          h('td', { 'data-value': `${r.method}-reached` }, yes(r.reached)),
+          ...(exact ? [h('td', { 'data-value': `${r.method}-elbow` }, branch(exact.nearest[i]!.branch)), h('td', { 'data-value': `${r.method}-from-exact` }, fmt(exact.nearest[i]!.distance, 6))] : []))),
+          ...(exact ? (['up', 'down'] as const).map((b) => h('tr', { 'data-method': `exact-${b}` },
+            h('th', { scope: 'row' }, `${s('closedForm')}, ${branch(b)}`),
+            h('td', { colspan: '5', 'data-value': `exact-${b}` }, `${s('closedAngles')} = ${angles((b === 'up' ? exact.up : exact.down).angles)}`))) : [])),
+        ));
       replaceChildren(notes,
         chosen.reachable ? null : h('p', { class: 'note', 'data-value': 'unreachable' }, s('unreachable')),
         state.start === 'straight' ? h('p', { class: 'note' }, s('singular')) : null,
         rig.effectors.length === 2 ? h('p', { class: 'note' }, s('treeNote')) : null,
+        rig.planar ? h('p', { class: 'note' }, s('planarNote')) : null,
         state.limits !== 'none' ? h('p', { class: 'note' }, s('limitNote')) : null);
       const floor = -6;
       const lg = (e: number) => Math.max(floor, e > 0 ? Math.log10(e) : floor); // pixels only
@@ -138,6 +150,11 @@ export async function mount(ctx: DemoContext): Promise<void> {
       };
       const [text, lines] = f[state.method];
       parts.push(h('p', {}, text), ...lines.map((l) => math(formula(l))));
+      if (rig.planar) {
+        parts.push(h('p', {}, s('closedFormula')),
+          math(formula('d^2 = x^2 + y^2 ,  cos θ_2 = (d^2 − l_1^2 − l_2^2) / (2 l_1 l_2) ,  θ_2 = ± arccos(…)')),
+          math(formula('θ_1 = {0}(y, x) − {0}(l_2 sin θ_2 , l_1 + l_2 cos θ_2)', mi('atan2'))));
+      }
     }
     replaceChildren(formulaBox, ...parts);
   }
@@ -146,7 +163,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
     const rebuild = () => { rig = rigOf(state); render(); };
     const top = fieldset(s('rig'),
       select({ name: 'mode', label: s('mode'), value: state.mode, options: [['fk', s('modeFk')], ['ik', s('modeIk')]], onChange: (v) => { state.mode = v; render(); } }).element,
-      select({ name: 'rig', label: s('rig'), value: state.rig, options: [['arm', s('rigArm')], ['tree', s('rigTree')]], onChange: (v) => { state.rig = v; rebuild(); } }).element,
+      select({ name: 'rig', label: s('rig'), value: state.rig, options: [['arm', s('rigArm')], ['tree', s('rigTree')], ['planar', s('rigPlanar')]], onChange: (v) => { state.rig = v; rebuild(); } }).element,
       state.rig === 'arm' ? slider({ label: s('joints'), name: 'joints', min: 3, max: MAX_JOINTS, step: 1, value: state.joints, onInput: (v) => { state.joints = v; rebuild(); } }).element : null);
     if (state.mode === 'fk') {
       const axisName = (j: number) => { const a = rig.axes.get(j)!; return a[1] ? s('axisY') : a[2] ? s('axisZ') : s('axisX'); };
@@ -155,7 +172,8 @@ export async function mount(ctx: DemoContext): Promise<void> {
         onInput: (v) => { state.angles[k] = v; update(); },
       }).element)), report];
     }
-    const xyz = (name: string, value: [number, number, number], set: (v: [number, number, number]) => void) => ['x', 'y', 'z'].map((axis, k) => slider({
+    // The planar arm's target has no z: it lies in the arm's plane.
+    const xyz = (name: string, value: [number, number, number], set: (v: [number, number, number]) => void) => (rig.planar ? ['x', 'y'] : ['x', 'y', 'z']).map((axis, k) => slider({
       label: axis, name: `${name}-${axis}`, min: -LIMIT, max: LIMIT, step: 0.01, value: value[k]!,
       onInput: (v) => { const c: [number, number, number] = [...value]; c[k] = v; value = c; set(c); update(); },
     }));

@@ -5,7 +5,7 @@
 import { readFileSync } from 'node:fs';
 import { beforeAll, expect, test } from 'vitest';
 import init, * as m from '../../wasm/math/anim_math.js';
-import { armRig, forwardPose, rigOf, solveAll, treeRig } from './model';
+import { PLANAR_LENGTHS, armRig, closedForm, forwardPose, rigOf, solveAll, treeRig } from './model';
 import { DEFAULT_STATE } from './state';
 
 beforeAll(async () => {
@@ -56,4 +56,23 @@ test('forward mode: two joints of an arm turned about z put the tip where the cl
   expect(p[9]!).toBeCloseTo(-Math.sin(a) * (1.05 + 0.9), 12);
   expect(p[10]!).toBeCloseTo(1.2 + Math.cos(a) * (1.05 + 0.9), 12);
   sk.free();
+});
+
+test('the planar arm: every solver ends at one of the two exact elbows the law of cosines gives', () => {
+  const state = { ...DEFAULT_STATE, rig: 'planar' as const, iterations: 500 };
+  const rig = rigOf(state);
+  const solved = solveAll(m, rig, state);
+  const exact = closedForm(m, rig, state, solved)!;
+  expect(exact.reachable).toBe(true);
+  // Independently: cos θ₂ = (d² − l₁² − l₂²) / (2 l₁ l₂) for (2.2, 2.4) and bones 2, 1.6.
+  const [l1, l2] = PLANAR_LENGTHS;
+  const cos2 = (2.2 ** 2 + 2.4 ** 2 - l1 ** 2 - l2 ** 2) / (2 * l1 * l2);
+  expect(exact.down.angles[1]).toBeCloseTo(Math.acos(cos2), 12);
+  expect(exact.up.angles[1]).toBeCloseTo(-Math.acos(cos2), 12);
+  for (const [i, r] of solved.entries()) {
+    expect(r.reached).toBe(true);
+    expect(exact.nearest[i]!.distance).toBeLessThan(1e-3);
+  }
+  // The other rigs have no closed form.
+  expect(closedForm(m, armRig(3), DEFAULT_STATE, solved)).toBeNull();
 });

@@ -23,6 +23,8 @@ export interface Rig {
   rest: Map<number, V3>;
   /** The end effectors: one for the arm, two (the hands) for the tree. */
   effectors: number[];
+  /** The planar two-link arm's bone lengths (its targets lie in the plane z = 0); absent for the others. */
+  planar?: [number, number];
 }
 
 const Y: V3 = [0, 1, 0];
@@ -48,8 +50,18 @@ export function treeRig(): Rig {
   return { parents, offsets, rotating, axes, rest, effectors: [4, 7] };
 }
 
+/** The lengths of the planar arm's two bones: the default target (2.2, 2.4) is within their reach. */
+export const PLANAR_LENGTHS: [number, number] = [2, 1.6];
+
+/** Two bones along +y, both joints turning about z: the arm of the two-link closed form, in the plane z = 0. */
+export function planarRig(): Rig {
+  const [l1, l2] = PLANAR_LENGTHS;
+  const Z: V3 = [0, 0, 1];
+  return { parents: [-1, 0, 1], offsets: [0, 0, 0, 0, l1, 0, 0, l2, 0], rotating: [0, 1], axes: new Map([[0, Z], [1, Z]]), rest: new Map([[0, Y], [1, Y]]), effectors: [2], planar: PLANAR_LENGTHS };
+}
+
 export function rigOf(s: Pick<KinematicsState, 'rig' | 'joints'>): Rig {
-  return s.rig === 'tree' ? treeRig() : armRig(s.joints);
+  return s.rig === 'tree' ? treeRig() : s.rig === 'planar' ? planarRig() : armRig(s.joints);
 }
 
 /** Hinge limits of the demo: ±120° (the base ±180°). */
@@ -105,7 +117,27 @@ export interface Solved {
 
 /** The targets of the state's rig: one for the arm, two for the tree. */
 export function targets(rig: Rig, s: Pick<KinematicsState, 'target' | 'target2'>): V3[] {
+  if (rig.planar) return [[s.target[0], s.target[1], 0]];
   return rig.effectors.length === 2 ? [s.target, s.target2] : [s.target];
+}
+
+/** The planar arm's closed form (anim-core's `ik::two_link`) for the state's target, and for each solver which
+ * of its two elbows the solver's elbow (joint 1) is nearer and how far from it; null for the other rigs. */
+export interface ClosedForm {
+  reachable: boolean;
+  up: { angles: Float64Array; elbow: Float64Array };
+  down: { angles: Float64Array; elbow: Float64Array };
+  /** Per solver, in `solved`'s order. */
+  nearest: { branch: 'up' | 'down'; distance: number }[];
+}
+
+export function closedForm(m: BodiesApi, rig: Rig, s: Pick<KinematicsState, 'target' | 'target2'>, solved: readonly Solved[]): ClosedForm | null {
+  if (!rig.planar) return null;
+  const [t] = targets(rig, s);
+  // Each solver's elbow is joint 1 (x, y of its world position; the arm stays in its plane).
+  const elbows = solved.flatMap((x) => [x.positions[3]!, x.positions[4]!]);
+  const r = m.Skeleton.twoLinkIk(rig.planar[0], rig.planar[1], [t![0], t![1]], elbows);
+  return { reachable: r.reachable, up: r.elbowUp, down: r.elbowDown, nearest: r.nearest };
 }
 
 /**

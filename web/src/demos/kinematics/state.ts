@@ -4,7 +4,8 @@
 import { choice, int, num, numbers, readParams, triple, writeParams, type Schema } from '../../app/params';
 
 export type Mode = 'fk' | 'ik';
-export type RigKind = 'arm' | 'tree';
+/** An arm of 3–8 joints, a torso with two arms, or the two-link planar arm whose closed form is the reference. */
+export type RigKind = 'arm' | 'tree' | 'planar';
 export type Method = 'ccd' | 'fabrik' | 'jacobian-transpose' | 'dls';
 export type Limits = 'none' | 'hinge' | 'ball';
 export type Start = 'bent' | 'straight';
@@ -36,7 +37,7 @@ export interface KinematicsState {
 
 const SCHEMA: Schema<KinematicsState> = {
   mode: choice<Mode>(['fk', 'ik'], 'ik'),
-  rig: choice<RigKind>(['arm', 'tree'], 'arm'),
+  rig: choice<RigKind>(['arm', 'tree', 'planar'], 'arm'),
   joints: int(5, 3, MAX_JOINTS),
   angles: numbers([30, 25, -40, 35, 20, -15, 10, 5], -180, 180, 1).at('a'),
   method: choice<Method>(METHODS, 'fabrik'),
