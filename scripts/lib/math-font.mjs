@@ -18,7 +18,9 @@ const SOURCE = join(ROOT, 'node_modules', '@fontsource', 'noto-sans-math', 'file
 export const MATH_TEXT =
   ' !()*+,-./0123456789:;<=>?[]{}|~_' +
   'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz' +
-  '°±²³·ΔΣαβγθλπρστφψω‖′…←→↦∈−√∘≈≡⊂⋅×⟨⟩ℚℝ';
+  '°±²³·ΔΠΣαβγδθλπρστφψω‖′…←→↦∈−√∘≈≡⊂⋅×⟨⟩ℓℚℝ' +
+  // The accents a formula's letters carry (θ̇, θ̈, M̂): drawn as <mover> over the letter.
+  '¨¯˙ˆ˜';
 
 /** The mathematical italic form of a Latin or Greek letter, or '' (h's is U+210E, outside the block). */
 export function italic(c) {
@@ -27,6 +29,8 @@ export function italic(c) {
   if (p >= 0x41 && p <= 0x5a) return String.fromCodePoint(0x1d434 + p - 0x41);
   if (p >= 0x61 && p <= 0x7a) return String.fromCodePoint(0x1d44e + p - 0x61);
   if (p >= 0x3b1 && p <= 0x3c9) return String.fromCodePoint(0x1d6fc + p - 0x3b1);
+  // Capital Greek too (MathML Core draws a one-letter <mi>Σ</mi> as 𝛴); U+03A2 has no letter.
+  if (p >= 0x391 && p <= 0x3a9 && p !== 0x3a2) return String.fromCodePoint(0x1d6e2 + p - 0x391);
   return '';
 }
 

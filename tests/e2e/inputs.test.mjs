@@ -24,7 +24,7 @@ describe('keyframe files opened with the file picker', () => {
       writeFileSync(huge, '');
       truncateSync(huge, 100_000_000);
       const files = [
-        [huge, null, lang === 'pl' ? /^Nie wczytano: plik ma 100\s?000\s?000 bajtów, więcej niż 1\s?000\s?000$/ : /^Not loaded: the file has 100,?000,?000 bytes, more than 1,?000,?000$/],
+        [huge, null, lang === 'pl' ? /^Nie wczytano: plik ma 100\s?000\s?000 bajtów, więcej niż 1\s?000\s?000$/ : /^Not loaded: the file has 100[,\s]?000[,\s]?000 bytes, more than 1[,\s]?000[,\s]?000$/],
         ['cut.json', Buffer.from(exported.slice(0, exported.length >> 1)), lang === 'pl' ? /^Nie wczytano: to nie jest poprawny JSON$/ : /^Not loaded: this is not valid JSON$/],
         ['noise.json', Buffer.from(Array.from({ length: 4096 }, (_, i) => (i * 7919) % 256)), lang === 'pl' ? /^Nie wczytano: / : /^Not loaded: /],
       ];

@@ -36,8 +36,8 @@ describe('rigid-body: the numbers the page states', () => {
   test('the default start: two methods diverge, named with their times; the periods agree', async () => {
     const { page } = await app.open('demo=rigid-body&backend=webgl2&lang=pl&t=12');
     const notice = await page.locator('[data-value="rigid-notice"]').textContent();
-    assert.match(notice, /jawna\smetoda\sEulera\sna\smacierzy:\srozbiegła\ssię\sw\st\s=\s\d+,\d\d\ss/);
-    assert.match(notice, /metoda\sEulera\sna\skwaternionie,\sbez\snormalizacji:\srozbiegła\ssię\sw\st\s=\s\d+,\d\d\ss/);
+    assert.match(notice, /jawna\smetoda\sEulera\sdla\smacierzy\sobrotu:\srozbiegła\ssię\sw\st\s=\s\d+,\d\d\ss/);
+    assert.match(notice, /metoda\sEulera\sdla\skwaternionu,\sbez\snormalizacji:\srozbiegła\ssię\sw\st\s=\s\d+,\d\d\ss/);
     assert.doesNotMatch(notice, /odwzorowanie wykładnicze/);
     assert.match(await cell(page, 'quaternion-euler-unnormalized', 'status'), /rozbiegła się/);
     const period = shownNumber((await page.locator('[data-value="period"]').textContent()));

@@ -2,7 +2,8 @@
 
 import { fmt, fmtCount } from '../ui/numbers';
 
-export type Lang = 'pl' | 'en';
+export type { Lang } from './lang';
+import type { Lang } from './lang';
 
 const pl = {
   siteTitle: 'Podstawy animacji — interaktywne demonstracje',
@@ -53,7 +54,7 @@ const pl = {
   demoMocap: 'Przechwytywanie ruchu (motion capture): nagranie BVH',
   demoMocapCard: 'Plik BVH odtwarzany, przewijany i zwalniany; między klatkami slerp każdego stawu, interpolacja kątów Eulera albo skok — i wykres, jak bardzo się różnią (slajd 12 na danych BVH; przykład wygenerowany, własne nagranie można wczytać).',
   demoRigid: 'Bryła sztywna w ruchu swobodnym',
-  demoRigidCard: 'Wirujący prostopadłościan całkowany czterema metodami obok siebie: metoda Eulera na macierzy i na kwaternionie (z normalizacją i bez), odwzorowanie wykładnicze — energia, det R i ‖q‖ na wykresach, efekt Dżanibekowa i jego okres ze wzoru.',
+  demoRigidCard: 'Wirujący prostopadłościan całkowany czterema metodami obok siebie: jawna metoda Eulera dla macierzy obrotu i dla kwaternionu (z normalizacją i bez), odwzorowanie wykładnicze — energia, det R i ‖q‖ na wykresach, efekt Dżanibekowa i jego okres ze wzoru.',
   demoParticles: 'Systemy cząstek: dym, płyn, tłum',
   demoParticlesCard: 'Dym unoszony siłą wyporu i wiatrem z wirami, fontanna iskier odbijających się od podłoża, płyn po przerwaniu tamy i tłum boidów omijających przeszkody; do 100 000 cząstek, ziarno losowania w linku.',
   demoElastic: 'Obiekty elastyczne: masy i sprężyny',

@@ -63,6 +63,8 @@ const BANNED: [RegExp, string][] = [
   [/tłumione najmniejsze kwadraty/i, 'metoda najmniejszych kwadratów z tłumieniem'],
   [/eksplo[dz]/i, 'rozbieżność'],
   [/na prawdziwych danych/i, 'na danych BVH (przykład jest wygenerowany)'],
+  [/Eulera na (macierzy|kwaternion)/i, 'metoda Eulera dla macierzy obrotu / dla kwaternionu'],
+  [/macierz mas\b/i, 'macierz bezwładności'],
 ];
 /** The articulated body's joint is a "przegub" in kinematics and dynamics ("staw" is the mocap skeleton's). */
 const PRZEGUB = ['../demos/kinematics/strings.ts', '../demos/dynamics/strings.ts'];
@@ -75,6 +77,7 @@ for (const [where, t] of tables) {
       ...BANNED.filter(([r]) => r.test(v)).map(([r, use]) => `${k}: ${r} in “${v}” — use ${use}`),
       ...(PRZEGUB.includes(where) && /\bstaw(u|y|ów|em|ie|om|ami|ach)?\b/iu.test(v) ? [`${k}: “staw” in ${v} — use przegub`] : []),
       ...(TOR.includes(where) && /(^|[^\p{L}])ślad(u|em|y|ów)?($|[^\p{L}])/iu.test(v) ? [`${k}: “ślad” in ${v} — use tor`] : []),
+      ...(TOR.includes(where) && /odchyle/iu.test(v) ? [`${k}: “odchylenie” in ${v} — it is yaw only (wychylenie, kąt, zmiana)`] : []),
     ]);
     expect(found).toEqual([]);
   });

@@ -174,8 +174,10 @@ export function formula(src: string, ...parts: M[]): M {
     if (gap !== undefined) out.push(mspace(1));
     else if (part !== undefined) out.push(piece(Number(part)));
     else if (word !== undefined) {
-      const letters = word.match(/\p{L}\p{M}*/gu) ?? [];
-      if (FUNCTIONS.has(word) || word.length === 1) out.push(mi(word));
+      // Decomposed, so that a letter with a precomposed accent (ė, U+0117) is drawn as e under ˙ like θ̇.
+      const w = word.normalize('NFD');
+      const letters = w.match(/\p{L}\p{M}*/gu) ?? [];
+      if (FUNCTIONS.has(w) || [...w].length === 1) out.push(mi(w));
       else for (const l of letters) out.push(letter(l));
     } else if (number !== undefined) out.push(mn(number));
     else if (script !== undefined) {

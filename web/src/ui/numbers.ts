@@ -3,7 +3,7 @@
 // URL and the JSON export always keep the point (app/params.ts, keyframes/model.ts): only what is shown
 // changes. The page sets the language once, at start.
 
-import type { Lang } from '../app/i18n';
+import type { Lang } from '../app/lang';
 
 let lang: Lang = 'en';
 

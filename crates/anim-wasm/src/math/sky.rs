@@ -187,6 +187,21 @@ impl Sky {
         Ok(out)
     }
 
+    /// The clouds' fixed constants, for a page that writes their formulas: `{ softness, shadowDarkness }` —
+    /// the density's ramp `d = clamp((f − threshold)/softness, 0, 1)` and the ground's transmittance
+    /// `1 − shadowDarkness · d` (anim-core's `sky::clouds::SOFTNESS`, `SHADOW_DARKNESS`).
+    #[wasm_bindgen(unchecked_return_type = "{ softness: number; shadowDarkness: number }")]
+    pub fn constants() -> JsValue {
+        let o = js_sys::Object::new();
+        let _ = js_sys::Reflect::set(&o, &JsValue::from_str("softness"), &JsValue::from_f64(sky::clouds::SOFTNESS));
+        let _ = js_sys::Reflect::set(
+            &o,
+            &JsValue::from_str("shadowDarkness"),
+            &JsValue::from_f64(sky::clouds::SHADOW_DARKNESS),
+        );
+        o.into()
+    }
+
     /// A linear RGB colour (`[r, g, b]`) in sRGB, each channel kept to [0, 1] first: for CSS.
     #[wasm_bindgen(js_name = linearToSrgb)]
     pub fn linear_to_srgb(rgb: NumberArray) -> Result<Vec<f64>, JsValue> {

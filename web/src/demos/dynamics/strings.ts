@@ -57,7 +57,7 @@ export const S = strings(
     desired1: 'zadany 1',
     desired2: 'zadany 2',
     formulas: 'Wzory',
-    eom: 'Równania ruchu (M — macierz mas, b — siły Coriolisa, odśrodkowe i ciężkości):',
+    eom: 'Równania ruchu (M — macierz bezwładności, b — momenty, czyli siły uogólnione, od sił Coriolisa, odśrodkowych i siły ciężkości):',
     pendulumPeriod: 'Wahadło (jeden pręt) puszczone bez momentu: dla małych wychyleń sin θ ≈ θ i ruch jest harmoniczny z okresem T₀ (I_O — moment bezwładności względem osi obrotu); przy amplitudzie θ₀ okres jest dłuższy, dokładnie T₀ razy (2/π)K(sin(θ₀/2)), gdzie K to całka eliptyczna zupełna pierwszego rodzaju, liczona średnią arytmetyczno-geometryczną AGM:',
     twoLink: 'Dla dwóch prętów (masy m, długości l, środki mas c, momenty bezwładności I):',
     ease: 'Ruch zadany w trybie odwrotnym: łagodne ruszenie i zatrzymanie z krzywej Hermite’a (slajd 4) od θ_A do θ_B, s = t/T:',

@@ -2,7 +2,7 @@ import { strings } from '../../app/strings';
 
 export const S = strings(
   {
-    lead: 'Obiekty elastyczne (slajd 2) jako układ mas i sprężyn: punkty materialne połączone sprężynami strukturalnymi (rozciąganie), ścinającymi (po przekątnych) i zginającymi (co drugi punkt), z tłumieniem, pod działaniem ciężkości, nad podłożem. To samo ciało, ten sam krok czasowy, trzy metody całkowania obok siebie — i widać, kiedy jawna metoda Eulera staje się rozbieżna, gdy rośnie sztywność albo Δt.',
+    lead: 'Obiekty elastyczne (ciała sprężyste, slajd 2) jako układ mas i sprężyn: punkty materialne połączone sprężynami strukturalnymi (rozciąganie), ścinającymi (po przekątnych) i zginającymi (co drugi punkt), z tłumieniem, pod działaniem siły ciężkości, nad podłożem. To samo ciało, ten sam krok czasowy, trzy metody całkowania obok siebie — i widać, kiedy jawna metoda Eulera staje się rozbieżna, gdy rośnie sztywność albo Δt.',
     body: 'Ciało',
     cloth: 'tkanina 16 × 16 zawieszona za dwa rogi',
     jelly: 'galaretka 5 × 5 × 5 spadająca na podłoże',
@@ -32,7 +32,7 @@ export const S = strings(
     notice: 'Punkty odleciały dalej niż 20 m (albo stan przestałby być skończony): symulacja tej metody zaczęła od nowa.',
     threeLabel: 'Trzy takie same ciała, każde całkowane inną metodą; przeciągnij wolny róg tkaniny',
     caption: 'Od lewej: jawna metoda Eulera, półjawna metoda Eulera, metoda Verleta. Tkanina: przeciągnij jej wolny róg (kulki) — punkt zostaje tam, gdzie go puścisz, aż do „puść przeciągnięte punkty”. Galaretka: linie to sprężyny strukturalne.',
-    plot: 'Całkowita energia E = kinetyczna + sprężyn + ciężkości (J) w ostatnich 10 s. Z tłumieniem powinna maleć; jawna metoda Eulera dodaje energię (dla jednej sprężyny bez tłumienia dokładnie razy 1 + ω²Δt² w każdym kroku), aż nastąpi rozbieżność.',
+    plot: 'Całkowita energia E = kinetyczna + sprężystości + potencjalna siły ciężkości (J) w ostatnich 10 s. Z tłumieniem powinna maleć; jawna metoda Eulera dodaje energię (dla jednej sprężyny bez tłumienia dokładnie razy 1 + ω²Δt² w każdym kroku), aż nastąpi rozbieżność.',
     plotLabel: 'Wykres energii trzech symulacji w czasie',
     stability: 'Metody symplektyczne są stabilne, dopóki ωΔt < 2 dla najszybszego drgania, a ω_max ≤ √(2 · max Σk / m) (oszacowanie Gerszgorina: Σk — suma sztywności sprężyn jednego punktu, m — jego masa). Jawna metoda Eulera bez tłumienia nie jest stabilna dla żadnego Δt: wartości własne jej kroku to 1 ± iωΔt, a |1 ± iωΔt| = √(1 + ω²Δt²) > 1, więc każdy krok oddala stan od okręgu w przestrzeni fazowej. Sztywną tkaninę stabilizuje niejawna metoda Eulera (Baraff i Witkin 1998), za cenę układu równań w każdym kroku.',
     formulas: 'Wzory',

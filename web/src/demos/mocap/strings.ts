@@ -32,7 +32,7 @@ export const S = strings(
     peak: 'największa różnica',
     toPeak: 'przejdź do niej',
     formulas: 'Wzory',
-    channels: 'Obrót stawu i z kanałów w kolejności z pliku (stopnie), np. Zrotation Xrotation Yrotation, i jego położenie: położenie rodzica p(i) plus obrócone przez orientację W rodzica przesunięcie o_i z hierarchii i przesunięcie t_i z kanałów (zwykle tylko korzenia):',
+    channels: 'Obrót i-tego stawu z kanałów w kolejności z pliku (stopnie), np. Zrotation Xrotation Yrotation, i jego położenie: położenie rodzica p(i) plus obrócone przez orientację W rodzica przesunięcie o_i z hierarchii i przesunięcie t_i z kanałów (zwykle tylko korzenia):',
     between: 'Między klatkami k i k+1, u ∈ [0, 1):',
   },
   {

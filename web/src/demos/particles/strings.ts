@@ -34,7 +34,7 @@ export const S = strings(
     polarization: 'uporządkowanie |Σ v/‖v‖| / n',
     threeLabel: 'Układ cząstek w trzech wymiarach; przeciągnij, by obrócić kamerę',
     captionSmoke: 'Dym: cząstki rosną i bledną przez 3–5 s życia; unosi je siła wyporu, która słabnie, gdy stygną, a znosi wiatr wzdłuż osi x z porywami. Wiry to przepływ bez źródeł (dywergencja zero), przesunięty dla każdej cząstki inaczej — dlatego smuga się rozchodzi.',
-    captionFountain: 'Fontanna: iskry wyrzucone w górę w stożku 12° spadają pod wpływem ciężkości i odbijają się od podłoża, tracąc część prędkości (współczynnik restytucji). Punkt nad fontanną przyciąga je (albo odpycha przy ujemnej sile) z siłą malejącą z kwadratem odległości.',
+    captionFountain: 'Fontanna: iskry wyrzucone w górę w stożku 12° spadają pod wpływem siły ciężkości i odbijają się od podłoża, tracąc część prędkości (współczynnik restytucji). Punkt nad fontanną przyciąga je (albo odpycha przy ujemnej sile) z siłą malejącą z kwadratem odległości.',
     captionFluid: 'Płyn w pudełku 2 × 1,2 m, widziany z boku: słup cieczy przy lewej ściance runął i rozlał się po dnie. Kolor rośnie z prędkością cząstki. Średnia gęstość ustala się poniżej ρ₀ = 3: ciśnienie bliskie Pₙ zawsze odpycha, więc spoczynek to równowaga Pₙ > 0 i P < 0 — napięcie powierzchniowe, które trzyma ciecz razem.',
     captionCrowd: 'Tłum: każdy agent (samolocik) skręca według trzech reguł Reynoldsa, liczonych tylko z sąsiadów w promieniu 0,6 m, omija dwie kule i ściany pudełka. Jego orientacja to kwaternion, który obraca oś +z samolotu na kierunek prędkości, bez przechyłu.',
     plotEmitter: 'Liczba żywych cząstek w ostatnich 10 s: rośnie, aż emisja zrówna się z wygasaniem (tempo × średni czas życia) albo pojemność się zapełni.',

@@ -8,6 +8,7 @@ import { type Rgb, SceneBuilder } from '../../gpu/scene';
 import { button, slider } from '../../ui/controls';
 import { h, replaceChildren, setText } from '../../ui/dom';
 import { formula, math, mn } from '../../ui/mathml';
+import { fmtList, listSeparator } from '../../ui/numbers';
 import { Plot, type Series } from '../../ui/plot';
 import { beginBodies, preloadBodies, DEG, fieldset, fmt, layout, plotCanvas, readout, ticker, view3d } from '../kit';
 import type { DemoContext } from '../types';
@@ -35,6 +36,9 @@ function clock(hour: number): string {
 
 export async function mount(ctx: DemoContext): Promise<void> {
   const { m, s, L, state } = await beginBodies(ctx, S, readState, bodies);
+  /** The clouds' fixed constants (anim-core's), for the formulas. */
+  const constants = m.Sky.constants();
+  const sep = listSeparator().trim();
   const sky = createSky(m, state);
   let time = 0;
   let curves: DayCurves = dayCurves(sky);
@@ -90,8 +94,8 @@ export async function mount(ctx: DemoContext): Promise<void> {
       [s('elevation'), 'elevation', `${fmt(l[LIGHT.elevation]! / DEG, 1)}°`],
       [s('intensity'), 'intensity', fmt(l[LIGHT.intensity]!, 3)],
       [s('rawIntensity'), 'raw-intensity', fmt(raw, 3)],
-      [s('lightColor'), 'light-color', h('span', {}, swatch(l.subarray(LIGHT.color, LIGHT.color + 3)), ` ${fmt(l[LIGHT.color]!, 3)}, ${fmt(l[LIGHT.color + 1]!, 3)}, ${fmt(l[LIGHT.color + 2]!, 3)}`)],
-      [s('skyColor'), 'sky-color', h('span', {}, swatch(l.subarray(LIGHT.sky, LIGHT.sky + 3)), ` ${fmt(l[LIGHT.sky]!, 3)}, ${fmt(l[LIGHT.sky + 1]!, 3)}, ${fmt(l[LIGHT.sky + 2]!, 3)}`)],
+      [s('lightColor'), 'light-color', h('span', {}, swatch(l.subarray(LIGHT.color, LIGHT.color + 3)), ` ${fmtList(l.subarray(LIGHT.color, LIGHT.color + 3), 3)}`)],
+      [s('skyColor'), 'sky-color', h('span', {}, swatch(l.subarray(LIGHT.sky, LIGHT.sky + 3)), ` ${fmtList(l.subarray(LIGHT.sky, LIGHT.sky + 3), 3)}`)],
       a === b ? [s('atKey'), 'segment', clock(a.hour)] : [s('between'), 'segment', `${clock(a.hour)} – ${clock(b.hour)}`],
     ];
     replaceChildren(lightNumbers, readout(rows));
@@ -209,9 +213,10 @@ export async function mount(ctx: DemoContext): Promise<void> {
       h('p', {}, s('fbm')),
       math(formula('fBm(p) = Σ_{i=0}^{n−1} γ^i n(λ^i p + i δ) / Σ_{i=0}^{n−1} γ^i')),
       h('p', {}, s('advection')),
-      math(formula('f(x, z, t) = fBm((x − w_x t)/s, (z − w_z t)/s, e t),   d = clamp((f − θ)/0.3, 0, 1)')),
+      // A decimal comma in the constant: the arguments are then separated by semicolons, as Polish writes lists.
+      math(formula(`f(x, z, t) = fBm((x − w_x t)/s, (z − w_z t)/s, e t),   d = clamp((f − θ)/{0}${sep} 0${sep} 1)`, mn(fmt(constants.softness, 1)))),
       h('p', {}, s('shadow')),
-      math(formula('T = 1 − 0.6 d(x + ℓ_x h/ℓ_y, z + ℓ_z h/ℓ_y)')),
+      math(formula('T = 1 − {0} d(x + ℓ_x h/ℓ_y, z + ℓ_z h/ℓ_y)', mn(fmt(constants.shadowDarkness, 1)))),
       h('p', { class: 'caption' }, s('shadowNote')),
       live),
   ]);

@@ -54,3 +54,21 @@ test('the state\'s options reach the clouds: a higher threshold, less cover', ()
   expect(sky.octaveProfile(-6, 6, 0, 0, 11).length).toBe(33);
   sky.free();
 });
+
+test('the constants the formulas print are the ones the clouds use: d = clamp((f − θ)/softness, 0, 1)', () => {
+  const { softness, shadowDarkness } = m.Sky.constants();
+  const threshold = 0.05;
+  const sky = new m.Sky({ seed: 3, threshold });
+  let ramp = 0;
+  for (let i = 0; i < 400; i++) {
+    const [x, z, t] = [(i % 20) * 0.37 - 3, Math.floor(i / 20) * 0.41 - 4, i * 0.01];
+    const want = Math.min(1, Math.max(0, (sky.field(x, z, t) - threshold) / softness));
+    expect(sky.density(x, z, t)).toBeCloseTo(want, 12);
+    if (want > 0 && want < 1) ramp++;
+  }
+  // Some points on the ramp itself, not only clear sky and full cloud.
+  expect(ramp).toBeGreaterThan(5);
+  expect(shadowDarkness).toBeGreaterThan(0);
+  expect(shadowDarkness).toBeLessThanOrEqual(1);
+  sky.free();
+});
