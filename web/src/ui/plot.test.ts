@@ -1,5 +1,6 @@
 import { expect, test } from 'vitest';
-import { ticks } from './plot';
+import { fmtShort } from './numbers';
+import { tickDigits, ticks } from './plot';
 
 const near = (got: number[], want: number[]) => {
   expect(got.length).toBe(want.length);
@@ -25,4 +26,16 @@ test('ticks: an empty or reversed range gives its start alone', () => {
   expect(ticks(3, 3)).toEqual([3]);
   expect(ticks(5, 1)).toEqual([5]);
   expect(ticks(Number.NaN, 1)).toEqual([Number.NaN]);
+});
+
+test('tick labels have the decimals that tell them apart: 0.00025 steps are not all 0.000', () => {
+  const small = ticks(0, 0.00115);
+  const digits = tickDigits(small);
+  expect(digits).toBe(5);
+  const labels = small.map((v) => fmtShort(v, digits));
+  expect(new Set(labels).size).toBe(labels.length);
+  // Ordinary ranges keep the three decimals the labels always had (fmtShort drops trailing zeros).
+  expect(tickDigits(ticks(0, 1))).toBe(3);
+  expect(tickDigits(ticks(-200, 200))).toBe(3);
+  expect(tickDigits([1])).toBe(3);
 });

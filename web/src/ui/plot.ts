@@ -46,6 +46,18 @@ export interface PlotSpec {
 
 const PAD = { l: 44, r: 12, t: 12, b: 30 };
 
+/** The decimals that tell `ticks`' labels apart: the fewest (at least 3 where they suffice, as the labels
+ * always had) that write their step exactly, so that 0.00025 steps do not all print as 0.000. */
+export function tickDigits(values: readonly number[]): number {
+  if (values.length < 2) return 3;
+  const step = Math.abs(values[1]! - values[0]!);
+  for (let d = 0; d <= 12; d++) {
+    const scaled = step * 10 ** d;
+    if (Math.abs(scaled - Math.round(scaled)) < 1e-6 * Math.max(1, scaled)) return Math.max(3, d);
+  }
+  return 12;
+}
+
 /** "Nice" tick values in [lo, hi]: about `n` of them, at steps of 1, 2, 2.5 or 5 times a power of ten. */
 export function ticks(lo: number, hi: number, n = 5): number[] {
   const span = hi - lo;
@@ -107,13 +119,16 @@ export class Plot {
     g.strokeStyle = gridLine;
     g.fillStyle = muted;
     g.lineWidth = 1;
-    for (const t of ticks(spec.x[0], spec.x[1])) {
+    const xTicks = ticks(spec.x[0], spec.x[1]);
+    const yTicks = ticks(spec.y[0], spec.y[1]);
+    const [xDigits, yDigits] = [tickDigits(xTicks), tickDigits(yTicks)];
+    for (const t of xTicks) {
       g.beginPath(); g.moveTo(sx(t), PAD.t); g.lineTo(sx(t), h - PAD.b); g.stroke();
-      g.textAlign = 'center'; g.fillText(fmtShort(t), sx(t), h - PAD.b + 14);
+      g.textAlign = 'center'; g.fillText(fmtShort(t, xDigits), sx(t), h - PAD.b + 14);
     }
-    for (const t of ticks(spec.y[0], spec.y[1])) {
+    for (const t of yTicks) {
       g.beginPath(); g.moveTo(PAD.l, sy(t)); g.lineTo(w - PAD.r, sy(t)); g.stroke();
-      g.textAlign = 'right'; g.fillText(fmtShort(t), PAD.l - 5, sy(t) + 4);
+      g.textAlign = 'right'; g.fillText(fmtShort(t, yDigits), PAD.l - 5, sy(t) + 4);
     }
     g.strokeStyle = axis;
     if (spec.y[0] < 0 && spec.y[1] > 0) { g.beginPath(); g.moveTo(PAD.l, sy(0)); g.lineTo(w - PAD.r, sy(0)); g.stroke(); }

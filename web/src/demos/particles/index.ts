@@ -126,7 +126,8 @@ export async function mount(ctx: DemoContext): Promise<void> {
     const t = time(sim);
     const xs = history.map((p) => p.t);
     const all = history.flatMap((p) => p.ys);
-    const hi = sim.kind === 'crowd' ? 1 : Math.max(1e-3, ...all) * 1.15;
+    // A count's axis goes at least to 10 (nothing born yet draws an empty plot, not ticks of 0.001 particles).
+    const hi = sim.kind === 'crowd' ? 1 : Math.max(sim.kind === 'emitter' ? 10 : 1e-3, ...all) * 1.15;
     // The fluid's energies: kinetic, potential and their total (anim-core's `Fluid.energy()`).
     const FLUID_SERIES = [['#4a90d9', 'kinetic'], ['#e39a2d', 'potential'], ['#c8ccd4', 'total']] as const;
     plot.draw({
