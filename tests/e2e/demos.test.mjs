@@ -6,6 +6,7 @@ import assert from 'node:assert/strict';
 import { canvasShot, framesDrawn, nextFrame, settled, usePlayground } from './lib/app.mjs';
 import { colourCount, differentFraction, screenshotPath } from './lib/browser.mjs';
 import { DEMOS, move, readouts } from './lib/demos.mjs';
+import { PLAYING } from './lib/sessions.mjs';
 
 const app = usePlayground();
 
@@ -25,6 +26,9 @@ for (const backend of ['webgpu', 'webgl2']) {
         const afterShot = await canvasShot(page, `${demo}-${backend}-after`);
         const changed = differentFraction(before, afterShot, `${demo}-${backend}`);
         assert.ok(changed > 0.003, `${demo}: moving ${control} changed only ${(changed * 100).toFixed(2)}% of the pixels`);
+        // A demo with a player has its frame loop played (play.test.mjs) and its long sessions measured (the soak tier).
+        const hasPlayer = (await page.locator('button.play').count()) > 0;
+        assert.equal(hasPlayer, demo in PLAYING, `${demo}: ${hasPlayer ? 'has a player but is not' : 'is'} in PLAYING (tests/e2e/lib/sessions.mjs)`);
       });
     }
   });

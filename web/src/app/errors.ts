@@ -80,6 +80,7 @@ function countPl(count: Params[string], forms: [string, string, string]): string
   return `${n(count)} ${form === 'one' ? forms[0] : form === 'few' ? forms[1] : form === 'many' ? forms[2] : forms[1]}`;
 }
 const NUMBERS: [string, string, string] = ['liczba', 'liczby', 'liczb'];
+const BYTES: [string, string, string] = ['bajt', 'bajty', 'bajtów'];
 /** A list of quoted words (`"a", "b"`, as Rust and the JSON reader quote them) with Polish quotation marks: „a”, „b”. */
 const quotedPl = (v: Params[string]): string => n(v).replace(/"([^"]*)"/g, '„$1”');
 /** `count` followed by the English noun, with an `s` unless the count is 1. */
@@ -170,8 +171,9 @@ const TEXTS: Record<string, { pl: Text; en: Text }> = {
   'out-of-range': { pl: (a, p) => `${a} = ${n(p.value)} leży poza ${range(p, 'pl')}`, en: (a, p) => `${a} = ${n(p.value)} is outside ${range(p, 'en')}` },
   unreadable: { pl: (_a, p) => `nie rozumiem „${n(p.text)}”`, en: (_a, p) => `cannot read “${n(p.text)}”` },
   'json-too-large': { pl: (_a, p) => `tekst ma ${countPl(p.length, ['znak', 'znaki', 'znaków'])}, więcej niż ${n(p.max)}`, en: (_a, p) => `the text has ${countEn(p.length, 'character')}, more than ${n(p.max)}` },
-  'json-file-too-large': { pl: (_a, p) => `plik ma ${n(p.length)} bajtów, więcej niż ${n(p.max)}`, en: (_a, p) => `the file has ${n(p.length)} bytes, more than ${n(p.max)}` },
-  'file-too-large': { pl: (_a, p) => `plik ma ${n(p.length)} bajtów, więcej niż ${n(p.max)}`, en: (_a, p) => `the file has ${n(p.length)} bytes, more than ${n(p.max)}` },
+  'json-file-too-large': { pl: (_a, p) => `plik ma ${countPl(p.length, BYTES)}, więcej niż ${n(p.max)}`, en: (_a, p) => `the file has ${countEn(p.length, 'byte')}, more than ${n(p.max)}` },
+  'file-too-large': { pl: (_a, p) => `plik ma ${countPl(p.length, BYTES)}, więcej niż ${n(p.max)}`, en: (_a, p) => `the file has ${countEn(p.length, 'byte')}, more than ${n(p.max)}` },
+  'no-great-circle': { pl: (a) => `${a}: kwaterniony są równe albo przeciwne (±a), więc przez oba przechodzi każde koło wielkie, nie jedno`, en: (a) => `${a}: the quaternions are equal or opposite (±a), so every great circle passes through both, not one` },
   'not-a-string': { pl: (a) => `${a} musi być tekstem`, en: (a) => `${a} must be a string` },
   'gltf-syntax': { pl: () => 'to nie jest ani JSON glTF, ani plik .glb', en: () => 'this is neither glTF JSON nor a .glb file' },
   'gltf-version': { pl: () => 'czytany jest tylko glTF 2.0 (asset.version musi być „2.0”)', en: () => 'only glTF 2.0 is read (asset.version must be “2.0”)' },
