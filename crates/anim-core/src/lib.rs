@@ -54,6 +54,7 @@ pub mod quat;
 pub mod rigid;
 pub mod skeleton;
 pub mod sky;
+pub mod sphere;
 pub mod stepping;
 pub mod track;
 

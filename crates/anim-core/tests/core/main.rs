@@ -22,4 +22,5 @@ mod properties;
 mod rigid;
 mod sample_clip;
 mod sky;
+mod sphere;
 mod vectors;

@@ -36,6 +36,8 @@ mod skeleton;
 #[cfg(feature = "sky")]
 mod sky;
 #[cfg(feature = "math")]
+mod sphere;
+#[cfg(feature = "math")]
 mod track;
 
 /// Seeds are whole numbers a JS number holds exactly.
