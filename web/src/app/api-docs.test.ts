@@ -38,3 +38,13 @@ test('the README table lists nothing the module does not export', () => {
   const all = new Set(exported);
   expect([...documented()].filter((n) => !all.has(n))).toEqual([]);
 });
+
+test('every row of the API table has its two cells (a | inside a formula is written \\|)', () => {
+  const start = readme.indexOf('## The JS math API');
+  const end = readme.indexOf('\n## ', start + 1);
+  const rows = readme.slice(start, end).split('\n').filter((l) => l.startsWith('| `'));
+  expect(rows.length).toBeGreaterThan(40);
+  // Cells split at the pipes that are not escaped: `| name | text |` is four pieces.
+  const broken = rows.filter((r) => r.split(/(?<!\\)\|/).length !== 4).map((r) => r.slice(0, 60));
+  expect(broken).toEqual([]);
+});
