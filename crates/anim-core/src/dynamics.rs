@@ -601,21 +601,51 @@ impl Feedback {
     /// `K_d = 20` s⁻¹ (the error settles in about half a second, well within the demo's motions).
     pub const DEFAULT_COMPUTED_TORQUE: Self = Self::ComputedTorque { kp: 100.0, kd: 20.0 };
 
+    /// Open loop and the two controllers with their default gains, in the order the JS API lists them.
+    pub const ALL: [Self; 3] = [Self::None, Self::DEFAULT_PD, Self::DEFAULT_COMPUTED_TORQUE];
+    /// Their names ([`Feedback::name`]), for a choice argument.
+    pub const NAMES: [&'static str; 3] = ["none", "pd", "computed-torque"];
+
     /// The name the JS API uses: `"none"`, `"pd"`, `"computed-torque"`.
     #[must_use]
     pub fn name(self) -> &'static str {
         match self {
-            Self::None => "none",
-            Self::Pd { .. } => "pd",
-            Self::ComputedTorque { .. } => "computed-torque",
+            Self::None => Self::NAMES[0],
+            Self::Pd { .. } => Self::NAMES[1],
+            Self::ComputedTorque { .. } => Self::NAMES[2],
+        }
+    }
+
+    /// The feedback named `name` ([`Feedback::name`]) with its default gains, or `None`.
+    #[must_use]
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|f| f.name() == name)
+    }
+
+    /// `(K_p, K_d)`; `(0, 0)` for open loop.
+    #[must_use]
+    pub fn gains(self) -> (f64, f64) {
+        match self {
+            Self::None => (0.0, 0.0),
+            Self::Pd { kp, kd } | Self::ComputedTorque { kp, kd } => (kp, kd),
+        }
+    }
+
+    /// The same kind of feedback with the gains `kp`, `kd` (open loop has none and stays open loop).
+    #[must_use]
+    pub fn with_gains(self, kp: f64, kd: f64) -> Self {
+        match self {
+            Self::None => Self::None,
+            Self::Pd { .. } => Self::Pd { kp, kd },
+            Self::ComputedTorque { .. } => Self::ComputedTorque { kp, kd },
         }
     }
 
     fn check(self) -> Result<(), AnimError> {
-        let (kp, kd) = match self {
-            Self::None => return Ok(()),
-            Self::Pd { kp, kd } | Self::ComputedTorque { kp, kd } => (kp, kd),
-        };
+        if self == Self::None {
+            return Ok(());
+        }
+        let (kp, kd) = self.gains();
         for (name, v) in [("kp", kp), ("kd", kd)] {
             // Beyond 1e6 the correction of a milliradian is a kilonewton-metre: RK4 at the demo's steps diverges.
             if !(v.is_finite() && (0.0..=1e6).contains(&v)) {

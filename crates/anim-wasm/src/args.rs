@@ -69,6 +69,11 @@ pub fn nums(xs: &[f64]) -> String {
     format!("[{}]", items.join(", "))
 }
 
+/// Sets field `key` of `o`, a fresh plain object a function returns (setting a property on one cannot fail).
+pub fn set_field(o: &js_sys::Object, key: &str, v: impl Into<JsValue>) {
+    let _ = js_sys::Reflect::set(o, &JsValue::from_str(key), &v.into());
+}
+
 /// A finite number.
 pub fn number(name: &str, v: f64) -> Result<f64, JsValue> {
     if v.is_finite() {

@@ -3,7 +3,7 @@
 // that message is what the page shows, with the advice to reload (a module that panicked is not to be
 // trusted further).
 
-import { fmtShort } from '../ui/numbers';
+import { fmtShort, pluralFormIn } from '../ui/numbers';
 import { t, type Lang } from './i18n';
 
 /**
@@ -75,16 +75,14 @@ function at(p: Params, lang: 'pl' | 'en'): string {
 
 /** `count` followed by the Polish noun's form for it: `forms` is [1, 2–4, 5 and more] (liczba, liczby, liczb). */
 function countPl(count: Params[string], forms: [string, string, string]): string {
-  const c = Number(count);
-  const form = new Intl.PluralRules('pl').select(c);
-  return `${n(count)} ${form === 'one' ? forms[0] : form === 'few' ? forms[1] : form === 'many' ? forms[2] : forms[1]}`;
+  return `${n(count)} ${pluralFormIn('pl', Number(count), forms)}`;
 }
 const NUMBERS: [string, string, string] = ['liczba', 'liczby', 'liczb'];
 const BYTES: [string, string, string] = ['bajt', 'bajty', 'bajtów'];
 /** A list of quoted words (`"a", "b"`, as Rust and the JSON reader quote them) with Polish quotation marks: „a”, „b”. */
 const quotedPl = (v: Params[string]): string => n(v).replace(/"([^"]*)"/g, '„$1”');
-/** `count` followed by the English noun, with an `s` unless the count is 1. */
-const countEn = (count: Params[string], noun: string): string => `${n(count)} ${noun}${Number(count) === 1 ? '' : 's'}`;
+/** `count` followed by the English noun, with an `s` where the count takes the plural. */
+const countEn = (count: Params[string], noun: string): string => `${n(count)} ${pluralFormIn('en', Number(count), [noun, `${noun}s`])}`;
 
 /** `v`'s Polish text in `table`, or `v` itself (a word the table does not have is shown as given). */
 function polishOr(table: Record<string, string>, v: Params[string]): string {

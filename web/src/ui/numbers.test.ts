@@ -2,7 +2,7 @@
 // Polish plural forms (Intl.PluralRules('pl'): one, few, many) where a count has a noun.
 import { afterEach, expect, test } from 'vitest';
 import { fill } from '../app/i18n';
-import { fmt, fmtCount, fmtShort, pluralForm, setNumberLanguage } from './numbers';
+import { fmt, fmtCount, fmtShort, pluralForm, pluralFormIn, setNumberLanguage } from './numbers';
 
 const nb = (s: string) => s.replace(/~/g, '\u00a0');
 
@@ -30,6 +30,9 @@ test('Polish counts take the noun form their number asks for: 1 cząstka, 2–4 
   setNumberLanguage('en');
   expect(fmtCount(1, ['particle', 'particles'])).toBe('1 particle');
   expect(fmtCount(3, ['particle', 'particles'])).toBe('3 particles');
+  // A text in a language of its own (an error's) takes that language's forms whatever the page's.
+  expect(pluralFormIn('pl', 3, forms)).toBe('cząstki');
+  expect(pluralFormIn('en', 1, ['byte', 'bytes'])).toBe('byte');
 });
 
 test('fill puts a count and its noun form into a text, and leaves a name without a value as written', () => {

@@ -45,14 +45,17 @@ export function fmt(v: number, digits = 4): string {
 const PLURAL_ORDER: Readonly<Record<Lang, readonly Intl.LDMLPluralRule[]>> = { pl: ['one', 'few', 'many'], en: ['one', 'other'] };
 const rules: Partial<Record<Lang, Intl.PluralRules>> = {};
 
-/** The form of a noun for `count` in the page's language, from its forms in PLURAL_ORDER's order (a missing one: the last). */
-export function pluralForm(count: number, forms: readonly string[]): string {
-  const rule = rules[lang] ?? new Intl.PluralRules(lang);
-  rules[lang] = rule;
-  const category = rule.select(count);
-  const order = PLURAL_ORDER[lang];
-  const k = order.indexOf(category);
+/** The form of a noun for `count` in language `l`, from its forms in PLURAL_ORDER's order (a missing one: the last). */
+export function pluralFormIn(l: Lang, count: number, forms: readonly string[]): string {
+  const rule = rules[l] ?? new Intl.PluralRules(l);
+  rules[l] = rule;
+  const k = PLURAL_ORDER[l].indexOf(rule.select(count));
   return forms[k >= 0 ? k : Math.min(1, forms.length - 1)] ?? forms[forms.length - 1] ?? '';
+}
+
+/** The form of a noun for `count` in the page's language ([`pluralFormIn`]). */
+export function pluralForm(count: number, forms: readonly string[]): string {
+  return pluralFormIn(lang, count, forms);
 }
 
 /** `count` (a whole number, grouped) and its noun's form for it: `fmtCount(5, ['cząstka', 'cząstki', 'cząstek'])` is "5 cząstek". */

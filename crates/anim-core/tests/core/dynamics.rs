@@ -271,6 +271,13 @@ common::tests! {
         assert_eq!(bad(Feedback::Pd { kp: -1.0, kd: 0.0 }), "kp");
         assert_eq!(bad(Feedback::ComputedTorque { kp: 1.0, kd: f64::NAN }), "kd");
         assert_eq!(bad(Feedback::Pd { kp: 2e6, kd: 0.0 }), "kp");
+        // Every name reads back as its feedback with the default gains; open loop takes no gains.
+        for f in Feedback::ALL {
+            assert_eq!(Feedback::from_name(f.name()), Some(f));
+        }
+        assert_eq!(Feedback::from_name("pid"), None);
+        assert_eq!(Feedback::DEFAULT_PD.with_gains(1.0, 2.0), Feedback::Pd { kp: 1.0, kd: 2.0 });
+        assert_eq!(Feedback::None.with_gains(1.0, 2.0).gains(), (0.0, 0.0));
     }
 
     fn bad_chains_and_arguments_are_named() {

@@ -14,25 +14,15 @@ extern "C" {
     pub type EasedMotionOptions;
 }
 
-/// The feedback of `easedMotion` by its JS names.
-const FEEDBACK: [&str; 3] = ["none", "pd", "computed-torque"];
 use wasm_bindgen::prelude::*;
 
 fn err(e: AnimError, fallback: &'static str) -> JsValue {
     args::core_error_named(fallback, e)
 }
 
-/// `[K_p, K_d]` of a feedback (`[0, 0]` for none).
-fn gains_of(f: Feedback) -> Vec<f64> {
-    match f {
-        Feedback::Pd { kp, kd } | Feedback::ComputedTorque { kp, kd } => vec![kp, kd],
-        Feedback::None => vec![0.0, 0.0],
-    }
-}
-
-fn set(o: &js_sys::Object, key: &str, v: JsValue) {
-    // Setting a property on a fresh plain object cannot fail.
-    let _ = js_sys::Reflect::set(o, &JsValue::from_str(key), &v);
+/// The feedback of a name `args::choice` has accepted from `Feedback::NAMES` (with its default gains).
+fn feedback_named(name: &str) -> Feedback {
+    Feedback::from_name(name).unwrap_or(Feedback::None)
 }
 
 fn f64s(v: &[f64]) -> JsValue {
@@ -137,13 +127,13 @@ impl PlanarArm {
         let steps = args::whole("steps", steps, 1.0, dynamics::MAX_RUN_STEPS as f64)?;
         let run = self.inner.simulate(&q0, &qd0, &tau, dt, steps).map_err(|e| err(e, "dt"))?;
         let o = js_sys::Object::new();
-        set(&o, "angles", f64s(&run.angles));
-        set(&o, "velocities", f64s(&run.velocities));
-        set(&o, "energy", f64s(&run.energy));
-        set(&o, "energyChange", f64s(&run.energy_change));
-        set(&o, "work", f64s(&run.work));
+        args::set_field(&o, "angles", f64s(&run.angles));
+        args::set_field(&o, "velocities", f64s(&run.velocities));
+        args::set_field(&o, "energy", f64s(&run.energy));
+        args::set_field(&o, "energyChange", f64s(&run.energy_change));
+        args::set_field(&o, "work", f64s(&run.work));
         let period = run.swing_period(0, dt).map_err(|e| err(e, "dt"))?;
-        set(&o, "swingPeriod", period.map_or(JsValue::UNDEFINED, JsValue::from_f64));
+        args::set_field(&o, "swingPeriod", period.map_or(JsValue::UNDEFINED, JsValue::from_f64));
         Ok(o)
     }
 
@@ -161,9 +151,9 @@ impl PlanarArm {
             return Ok(JsValue::UNDEFINED);
         };
         let o = js_sys::Object::new();
-        set(&o, "amplitude", JsValue::from_f64(p.amplitude));
-        set(&o, "small", JsValue::from_f64(p.small));
-        set(&o, "exact", JsValue::from_f64(p.exact));
+        args::set_field(&o, "amplitude", JsValue::from_f64(p.amplitude));
+        args::set_field(&o, "small", JsValue::from_f64(p.small));
+        args::set_field(&o, "exact", JsValue::from_f64(p.exact));
         Ok(o.into())
     }
 
@@ -181,11 +171,8 @@ impl PlanarArm {
     pub fn feedback_gains(
         #[wasm_bindgen(unchecked_param_type = "'none' | 'pd' | 'computed-torque'")] feedback: JsValue,
     ) -> Result<Vec<f64>, JsValue> {
-        Ok(match args::choice("feedback", &feedback, &FEEDBACK)? {
-            "pd" => gains_of(Feedback::DEFAULT_PD),
-            "computed-torque" => gains_of(Feedback::DEFAULT_COMPUTED_TORQUE),
-            _ => gains_of(Feedback::None),
-        })
+        let (kp, kd) = feedback_named(args::choice("feedback", &feedback, &Feedback::NAMES)?).gains();
+        Ok(vec![kp, kd])
     }
 
     /// Slide 4's ease-in from rest at `from` to rest at `to` (angles per joint) over `duration` seconds,
@@ -228,19 +215,17 @@ impl PlanarArm {
         let model =
             PlanarChain::new(&links, self.inner.gravity()).map_err(|e| args::core_error(&o.field("modelScale"), e))?;
         let feedback = o.get("feedback");
-        let kind =
-            if feedback.is_undefined() { "none" } else { args::choice(&o.field("feedback"), &feedback, &FEEDBACK)? };
-        let gains = o.get("gains");
-        // Two numbers exactly (checked), so the pair is the whole of them.
-        let gains = if gains.is_undefined() { None } else { Some(args::numbers(&o.field("gains"), &gains, 2)?) }
-            .map(|v| [v[0], v[1]]);
-        let feedback = match (kind, gains) {
-            ("pd", Some([kp, kd])) => Feedback::Pd { kp, kd },
-            ("pd", None) => Feedback::DEFAULT_PD,
-            ("computed-torque", Some([kp, kd])) => Feedback::ComputedTorque { kp, kd },
-            ("computed-torque", None) => Feedback::DEFAULT_COMPUTED_TORQUE,
-            _ => Feedback::None,
+        let mut feedback = if feedback.is_undefined() {
+            Feedback::None
+        } else {
+            feedback_named(args::choice(&o.field("feedback"), &feedback, &Feedback::NAMES)?)
         };
+        let gains = o.get("gains");
+        if !gains.is_undefined() {
+            // Two numbers exactly (checked), so the pair is the whole of them.
+            let g = args::numbers(&o.field("gains"), &gains, 2)?;
+            feedback = feedback.with_gains(g[0], g[1]);
+        }
         let m =
             dynamics::eased_motion(&self.inner, &model, &from, &to, duration, samples, feedback).map_err(
                 |e| match e {
@@ -249,11 +234,11 @@ impl PlanarArm {
                 },
             )?;
         let o = js_sys::Object::new();
-        set(&o, "times", f64s(&m.times));
-        set(&o, "desired", f64s(&m.desired));
-        set(&o, "torques", f64s(&m.torques));
-        set(&o, "replayed", f64s(&m.replayed));
-        set(&o, "maxError", JsValue::from_f64(m.max_error));
+        args::set_field(&o, "times", f64s(&m.times));
+        args::set_field(&o, "desired", f64s(&m.desired));
+        args::set_field(&o, "torques", f64s(&m.torques));
+        args::set_field(&o, "replayed", f64s(&m.replayed));
+        args::set_field(&o, "maxError", JsValue::from_f64(m.max_error));
         Ok(o)
     }
 }

@@ -203,14 +203,11 @@ impl Skeleton {
         })?;
         self.inner.forward_into(&mut self.pose);
         let o = js_sys::Object::new();
-        let set = |k: &str, v: JsValue| {
-            let _ = js_sys::Reflect::set(&o, &JsValue::from_str(k), &v);
-        };
-        set("iterations", JsValue::from_f64(report.iterations as f64));
-        set("error", JsValue::from_f64(report.error));
-        set("reached", JsValue::from_bool(report.reached));
-        set("reachable", JsValue::from_bool(report.reachable));
-        set("history", js_sys::Float64Array::from(report.history.as_slice()).into());
+        args::set_field(&o, "iterations", JsValue::from_f64(report.iterations as f64));
+        args::set_field(&o, "error", JsValue::from_f64(report.error));
+        args::set_field(&o, "reached", JsValue::from_bool(report.reached));
+        args::set_field(&o, "reachable", JsValue::from_bool(report.reachable));
+        args::set_field(&o, "history", js_sys::Float64Array::from(report.history.as_slice()));
         Ok(o.into())
     }
 }
@@ -219,7 +216,7 @@ impl Skeleton {
 fn two_link_pose(p: &ik::TwoLinkPose) -> JsValue {
     let o = js_sys::Object::new();
     let set = |k: &str, v: &[f64]| {
-        let _ = js_sys::Reflect::set(&o, &JsValue::from_str(k), &js_sys::Float64Array::from(v).into());
+        args::set_field(&o, k, js_sys::Float64Array::from(v));
     };
     set("angles", &p.angles);
     set("elbow", &p.elbow);
@@ -250,19 +247,15 @@ impl Skeleton {
         for p in e.chunks_exact(2) {
             let (up, d) = r.nearest([p[0], p[1]]);
             let n = js_sys::Object::new();
-            let _ = js_sys::Reflect::set(
-                &n,
-                &JsValue::from_str("branch"),
-                &JsValue::from_str(if up { "up" } else { "down" }),
-            );
-            let _ = js_sys::Reflect::set(&n, &JsValue::from_str("distance"), &JsValue::from_f64(d));
+            args::set_field(&n, "branch", JsValue::from_str(if up { "up" } else { "down" }));
+            args::set_field(&n, "distance", JsValue::from_f64(d));
             nearest.push(&n);
         }
         let o = js_sys::Object::new();
-        let _ = js_sys::Reflect::set(&o, &JsValue::from_str("nearest"), &nearest);
-        let _ = js_sys::Reflect::set(&o, &JsValue::from_str("reachable"), &JsValue::from_bool(r.reachable));
-        let _ = js_sys::Reflect::set(&o, &JsValue::from_str("elbowUp"), &two_link_pose(&r.elbow_up));
-        let _ = js_sys::Reflect::set(&o, &JsValue::from_str("elbowDown"), &two_link_pose(&r.elbow_down));
+        args::set_field(&o, "nearest", nearest);
+        args::set_field(&o, "reachable", JsValue::from_bool(r.reachable));
+        args::set_field(&o, "elbowUp", two_link_pose(&r.elbow_up));
+        args::set_field(&o, "elbowDown", two_link_pose(&r.elbow_down));
         Ok(o.into())
     }
 }

@@ -153,8 +153,8 @@ impl Sky {
         let f = self.inner.frame(hour, time);
         let o = js_sys::Object::new();
         // Setting a property on a fresh plain object cannot fail.
-        let _ = js_sys::Reflect::set(&o, &JsValue::from_str("cover"), &JsValue::from_f64(f.cover));
-        let _ = js_sys::Reflect::set(&o, &JsValue::from_str("sunshine"), &JsValue::from_f64(f.sunshine));
+        args::set_field(&o, "cover", JsValue::from_f64(f.cover));
+        args::set_field(&o, "sunshine", JsValue::from_f64(f.sunshine));
         Ok(o)
     }
 
@@ -193,12 +193,8 @@ impl Sky {
     #[wasm_bindgen(unchecked_return_type = "{ softness: number; shadowDarkness: number }")]
     pub fn constants() -> JsValue {
         let o = js_sys::Object::new();
-        let _ = js_sys::Reflect::set(&o, &JsValue::from_str("softness"), &JsValue::from_f64(sky::clouds::SOFTNESS));
-        let _ = js_sys::Reflect::set(
-            &o,
-            &JsValue::from_str("shadowDarkness"),
-            &JsValue::from_f64(sky::clouds::SHADOW_DARKNESS),
-        );
+        args::set_field(&o, "softness", JsValue::from_f64(sky::clouds::SOFTNESS));
+        args::set_field(&o, "shadowDarkness", JsValue::from_f64(sky::clouds::SHADOW_DARKNESS));
         o.into()
     }
 

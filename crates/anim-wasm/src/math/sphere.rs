@@ -60,18 +60,15 @@ pub fn sphere_slice(n: NumberArray, pole: Option<NumberArray>) -> Result<JsValue
     let n = args::unit_quaternion("n", &n)?;
     let image = sphere::slice(n, pole_of(pole)?).ok_or_else(|| args::overflow("n, pole"))?;
     let o = js_sys::Object::new();
-    let set = |k: &str, v: JsValue| {
-        let _ = js_sys::Reflect::set(&o, &JsValue::from_str(k), &v);
-    };
     match image {
         Projected::Sphere { center, radius } => {
-            set("kind", JsValue::from_str("sphere"));
-            set("center", js_sys::Float64Array::from(out_vec3(center).as_slice()).into());
-            set("radius", JsValue::from_f64(radius));
+            args::set_field(&o, "kind", JsValue::from_str("sphere"));
+            args::set_field(&o, "center", js_sys::Float64Array::from(out_vec3(center).as_slice()));
+            args::set_field(&o, "radius", JsValue::from_f64(radius));
         }
         Projected::Plane { normal } => {
-            set("kind", JsValue::from_str("plane"));
-            set("normal", js_sys::Float64Array::from(out_vec3(normal).as_slice()).into());
+            args::set_field(&o, "kind", JsValue::from_str("plane"));
+            args::set_field(&o, "normal", js_sys::Float64Array::from(out_vec3(normal).as_slice()));
         }
     }
     Ok(o.into())
