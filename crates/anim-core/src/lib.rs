@@ -59,4 +59,4 @@ pub mod stepping;
 pub mod track;
 
 pub use error::{AnimError, ErrorParam};
-pub use glam::{DMat3, DQuat, DVec3};
+pub use glam::{DMat3, DQuat, DVec3, DVec4};

@@ -121,3 +121,36 @@ pub fn slice(n: DQuat, pole: DQuat) -> Option<Projected> {
     let center = v / m.w;
     Some(Projected::Sphere { center, radius: (1.0 + center.length_squared()).sqrt() })
 }
+
+/// The image of any point `x` of ℝ⁴ (not only of S³) by the central projection from `pole` onto the 3-space
+/// through the origin orthogonal to it: the line from the pole through `x` meets that 3-space at
+/// `v / (1 + w)` (`(w, v)` the turned point). On S³ it is [`project`]'s stereographic projection; a straight
+/// line of ℝ⁴ — lerp's chord from `q₁` to `q₂`, or the ray from the origin through a chord point to nlerp's
+/// point on S³ — becomes a straight line of ℝ³. `pole` is normalised first, `x` is not. `None` for points
+/// with no finite image: on (or past) the 3-space through the pole parallel to the target one (`1 + w` below
+/// 1e-12, the pole itself among them), or non-finite.
+#[must_use]
+pub fn project_point(x: DVec4, pole: DQuat) -> Option<DVec3> {
+    let pole = quat::normalize(pole).ok()?;
+    if !x.is_finite() {
+        return None;
+    }
+    let t = DVec4::from(turn(pole) * DQuat::from_vec4(x));
+    // 1 + w written as (|t + 1|² + 1 − |t|²) / 2: the same number, but on S³ (|t| = 1 to round-off) it keeps
+    // the digits that 1 + w loses to cancellation next to the pole.
+    let denom = 0.5 * (t.distance_squared(DVec4::from(MINUS_ONE)) + 1.0 - t.length_squared());
+    if denom < 1e-12 {
+        return None;
+    }
+    Some(t.truncate() / denom)
+}
+
+/// The path through `points` (in ℝ⁴, in order) as straight segments of ℝ³: the [`project_point`] images of
+/// each two consecutive points, kept where both have an image within `radius` of the origin. A path that runs
+/// through (or far towards) the pole is so broken into the pieces that can be drawn; sampled densely, a great
+/// circle through the pole comes out as the two ends of its line, cut at `radius`.
+#[must_use]
+pub fn project_segments(points: &[DVec4], pole: DQuat, radius: f64) -> Vec<[DVec3; 2]> {
+    let images: Vec<_> = points.iter().map(|&x| project_point(x, pole).filter(|v| v.length() <= radius)).collect();
+    images.windows(2).filter_map(|w| Some([w[0]?, w[1]?])).collect()
+}

@@ -46,6 +46,7 @@ export const FORMULAS = {
   hermite: ['H0=(1+2u)(1−u)2', 'H1=u(1−u)2', 'H2=−u2(1−u)', 'H3=u2(3−2u)', 'q(u)=x0H0(u)+v0H1(u)+v1H2(u)+x1H3(u)', 'q(u)=p0H0+3(p1−p0)H1+3(p3−p2)H2+p3H3'],
   quaternions: ['‖q‖²=q02+q12+q22+q32', 'θ=2arccosq0', 'u=(q1;q2;q3)/sin(θ/2)', 'q*=q0−q1i−q2j−q3k', 'q−1=q*/‖q‖²', 'ℝ3⊂ℚ'],
   'quat-matrix': ['MR=', 'm2,1+m1,2', 'm3,2−m2,3', 'TrM', 'i↦qiq−1'],
+  'quaternion-sphere': ['σ(q)=v/(1+w)', 'lerp=(1−α)q1+αq2', 'cosφ=q1·q2'],
   slerp: ['slerp(q1,q2,α)=sin((1−α)φ)sinφ·q1+sin(αφ)sinφ·q2', 'cosφ=q1·q2'],
   follow: ['ci+1=(1−α)ci+αTi+1', 'vi=(ci−ci−1)/Δt', 'c′i+1=ci+viΔt=2ci−ci−1', 'ci+1=(1−α)(2ci−ci−1)+αTi+1', 'α=1−e−Δt/τ'],
   keyframes: ['u=(t−t', 'Δt=t', 'H0=', 'q(t)=slerp(slerp(q'],

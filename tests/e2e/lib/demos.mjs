@@ -9,6 +9,7 @@ export const DEMOS = {
   quaternions: ['angle', '160'],
   'quat-matrix': ['angle', '120'],
   slerp: ['t', '1'],
+  'quaternion-sphere': ['t', '0.9'],
   keyframes: ['time', '4.5'],
   kinematics: ['t1-x', '-2.5'],
   mocap: ['t', '2.3'],

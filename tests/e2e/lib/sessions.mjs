@@ -68,7 +68,7 @@ export const SETTLE_MS = 2000;
  * The demos with a player, and the control the player moves; `step` for a live simulation, whose frame is
  * its one-frame step button (the same model, scene and drawing as a played frame).
  */
-export const PLAYING = { slerp: 't', keyframes: 'time', follow: 'time', 'euler-troubles': 't', hermite: 'u', mocap: 't', 'rigid-body': 't', dynamics: 't', elastic: 'step', particles: 'step', sky: 'hour' };
+export const PLAYING = { slerp: 't', 'quaternion-sphere': 't', keyframes: 'time', follow: 'time', 'euler-troubles': 't', hermite: 'u', mocap: 't', 'rigid-body': 't', dynamics: 't', elastic: 'step', particles: 'step', sky: 'hour' };
 /**
  * The default tier's long session on each backend (tests/e2e/sessions.test.mjs): the two cheapest to play
  * here (frames of 3–7 ms), one demo on each so that two demos' frame paths are played long. Every other

@@ -81,7 +81,49 @@ test('the slices: i, j, k on the unit sphere, 1, i, j on the plane z = 0; from a
   if (tilted.kind === 'sphere') expect(tilted.radius ** 2).toBeCloseTo(1 + tilted.center.reduce((a, c) => a + c * c, 0), 12);
 });
 
+test('central projection: any point of ℝ⁴ to [x, y, z] / (1 + w) from −1, lerp’s chord onto a straight line', () => {
+  const x = [0.5, 0.2, -0.4, 0.6];
+  const img = m.centralProjection(x)!;
+  [0.2, -0.4, 0.6].forEach((v, i) => { expect(img[i]).toBeCloseTo(v / 1.5, 15); });
+  expect(m.centralProjection([-1, 0, 0, 0])).toBeUndefined();
+  // On the sphere it is the stereographic projection, from any pole.
+  const random = rng(19);
+  for (let k = 0; k < 100; k++) {
+    const [q, pole] = [random(), random()];
+    const [a, b] = [m.centralProjection(q, pole), m.stereographic(q, pole)];
+    if (!a || !b || Math.hypot(...b) > 1e6) continue;
+    for (let c = 0; c < 3; c++) expect(Math.abs(a[c]! - b[c]!)).toBeLessThan(1e-9 * (1 + Math.hypot(...b)));
+  }
+  // Slide 18's chord from 1 to i lies on the x axis, lerp(1/3) at 1/5.
+  const third = m.centralProjection(m.lerp([1, 0, 0, 0], [0, 1, 0, 0], 1 / 3))!;
+  expect(Array.from(third)).toEqual([expect.closeTo(0.2, 15), 0, 0]);
+});
+
+test('segments: a path through the pole is cut at the radius, one far from it kept whole', () => {
+  const circle = m.greatCircle([1, 0, 0, 0], [0, 1, 0, 0], 360);
+  const closed = new Float64Array([...circle, ...circle.subarray(0, 4)]);
+  const cut = m.stereographicSegments(closed, null, 2);
+  // tan(θ/2) ≤ 2 keeps |θ| ≤ 2·atan 2 of the 360 samples: one run of segments, on the x axis.
+  const kept = Math.floor((360 * 2 * Math.atan(2)) / Math.PI);
+  expect(Math.abs(cut.length / 6 - kept)).toBeLessThanOrEqual(2);
+  for (let k = 0; k < cut.length; k += 3) {
+    expect(Math.abs(cut[k]!)).toBeLessThanOrEqual(2);
+    expect([cut[k + 1], cut[k + 2]]).toEqual([0, 0]);
+  }
+  // From −j the same circle misses the pole: it becomes the unit circle of the yz plane (1 at −y, i at z).
+  const whole = m.stereographicSegments(closed, [0, 0, -1, 0]);
+  expect(whole.length).toBe(6 * 360);
+  for (let k = 0; k < whole.length; k += 3) {
+    expect(Math.hypot(whole[k]!, whole[k + 1]!, whole[k + 2]!)).toBeCloseTo(1, 12);
+    expect(Math.abs(whole[k]!)).toBeLessThan(1e-15);
+  }
+  expect(Array.from(whole.subarray(0, 3))).toEqual([0, expect.closeTo(-1, 15), 0]);
+});
+
 test('bad input: an Error naming the argument', () => {
+  expect(thrown(() => m.stereographicSegments([1, 0, 0], null)).argument).toBe('points');
+  expect(thrown(() => m.stereographicSegments([1, 0, 0, 0, 0, 1, 0, 0], null, 0)).argument).toBe('radius');
+  expect(thrown(() => m.centralProjection([1, 0, 0, 0], [0, 0, 0, 0])).argument).toBe('pole');
   expect(thrown(() => m.stereographic([0, 0, 0, 0])).argument).toBe('q');
   expect(thrown(() => m.stereographic([1, 0, 0, 0], [0, 0, 0])).argument).toBe('pole');
   expect(thrown(() => m.stereographicInverse([1, Number.NaN, 0])).argument).toBe('x[1]');

@@ -115,6 +115,14 @@ export class SceneBuilder {
     return this;
   }
 
+  /** Separate segments, 6 numbers each (two ends), as the math API's `stereographicSegments` gives them. */
+  segments(ends: ArrayLike<number>, color: Rgb): this {
+    for (let i = 0; i + 5 < ends.length; i += 6) {
+      this.l.push(ends[i]!, ends[i + 1]!, ends[i + 2]!, ...color, ends[i + 3]!, ends[i + 4]!, ends[i + 5]!, ...color);
+    }
+    return this;
+  }
+
   segment(a: Vec3, b: Vec3, color: Rgb): this {
     return this.polyline([a, b], color);
   }

@@ -132,7 +132,7 @@ export function mathInline(...c: Arg[]): M {
 }
 
 /** Names written upright, as one identifier: functions and operators of the slides. */
-const FUNCTIONS = new Set(['sin', 'cos', 'arccos', 'slerp', 'lerp', 'Tr', 'det', 'Rot', 'exp', 'fBm', 'clamp', 'AGM']);
+const FUNCTIONS = new Set(['sin', 'cos', 'arccos', 'slerp', 'lerp', 'nlerp', 'Tr', 'det', 'Rot', 'exp', 'fBm', 'clamp', 'AGM']);
 
 /** Combining accents a formula may put on a letter (`θ̇`, `θ̈`: time derivatives), and the spacing mark each is drawn with. */
 const ACCENTS: Readonly<Record<string, string>> = { '\u0307': '˙', '\u0308': '¨', '\u0302': 'ˆ', '\u0303': '˜', '\u0304': '¯' };

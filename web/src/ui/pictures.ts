@@ -61,6 +61,10 @@ export function demoPicture(id: string): SVGSVGElement {
     }
     case 'slerp':
       return svg(line('M 14 64 L 14 8', GREY, 1), line('M 14 64 L 112 64', GREY, 1), line('M 14 12 A 52 52 0 0 1 66 64', ORANGE), line('M 14 12 L 66 64', BLUE, 2), dot(40, 20, ORANGE), dot(31, 29, BLUE));
+    case 'quaternion-sphere':
+      // The projected sphere: its equator, a great circle, slerp's arc and lerp's chord, q and −q opposite.
+      return svg(el('circle', { cx: 60, cy: 36, r: 28, fill: 'none', stroke: GREY, 'stroke-width': 1.5 }), el('ellipse', { cx: 60, cy: 36, rx: 28, ry: 9, fill: 'none', stroke: ZBLUE, 'stroke-width': 1 }),
+        line('M 35 23 A 28 28 0 0 1 85 23', ORANGE), line('M 35 23 L 85 23', '#e6e9ee', 1.5), dot(35, 23, BLUE), dot(85, 23, PURPLE), dot(85, 49, PURPLE, 3), dot(60, 9, '#f0c419', 3));
     case 'keyframes':
       return svg(line('M 8 56 L 112 56', GREY, 1.5), ...[16, 48, 80, 106].map((x) => el('path', { d: `M ${x} 48 L ${x + 6} 56 L ${x} 64 L ${x - 6} 56 Z`, fill: '#e6e9ee' })), line('M 16 36 C 30 6, 60 40, 80 18 S 100 30, 106 26', ORANGE), plane(62, 26, 10, 0.9));
     case 'mocap': {

@@ -5,9 +5,11 @@
 //! after their edge.
 
 use crate::common::*;
-use anim_core::interp::slerp;
-use anim_core::sphere::{MINUS_ONE, POLE_DISTANCE, Projected, great_circle, project, slice, unproject};
-use anim_core::{DQuat, DVec3};
+use anim_core::interp::{lerp, nlerp, slerp};
+use anim_core::sphere::{
+    MINUS_ONE, POLE_DISTANCE, Projected, great_circle, project, project_point, project_segments, slice, unproject,
+};
+use anim_core::{DQuat, DVec3, DVec4};
 
 /// A random unit quaternion at least 0.1 (in ℝ⁴) away from `pole`.
 fn away_from(rng: &mut Rng, pole: DQuat) -> DQuat {
@@ -147,5 +149,81 @@ tests! {
                 }
             }
         }
+    }
+
+    fn central_projection_on_the_sphere_is_the_stereographic_one() {
+        let mut rng = Rng::new(11);
+        for _ in 0..200 {
+            let pole = rng.unit_quat();
+            for _ in 0..10 {
+                let q = away_from(&mut rng, pole);
+                let (a, b) = (project_point(q.into(), pole).unwrap(), project(q, pole).unwrap());
+                assert!((a - b).length() < 1e-12 * (1.0 + b.length()), "{a} vs {b}");
+            }
+        }
+        // Not normalised: from −1, (w, v) ↦ v / (1 + w) for any point, the origin of ℝ⁴ to the origin.
+        let x = DVec4::new(0.2, -0.4, 0.6, 0.5);
+        assert!((project_point(x, MINUS_ONE).unwrap() - DVec3::new(0.2, -0.4, 0.6) / 1.5).length() < 1e-15);
+        assert_eq!(project_point(DVec4::ZERO, MINUS_ONE).unwrap(), DVec3::ZERO);
+    }
+
+    fn lerp_chord_becomes_a_straight_segment_and_nlerp_stays_on_the_circle() {
+        let mut rng = Rng::new(13);
+        for _ in 0..200 {
+            let pole = rng.unit_quat();
+            let (a, b) = (away_from(&mut rng, pole), away_from(&mut rng, pole));
+            // The chord's ends must see the pole from one side: a chord through the pole's far half-space
+            // would cross the 3-space at infinity.
+            if (a + b).dot(pole) > 0.0 || a.dot(b) < -0.9 {
+                continue;
+            }
+            let (pa, pb) = (project(a, pole).unwrap(), project(b, pole).unwrap());
+            let dir = (pb - pa).normalize();
+            let (p0, p1, p2) = (pa, project(slerp(a, b, 0.5), pole).unwrap(), pb);
+            let (center, radius, _) = circle(p0, p1, p2);
+            for k in 1..10 {
+                let t = f64::from(k) / 10.0;
+                let p = project_point(lerp(a, b, t).into(), pole).unwrap();
+                let off = (p - pa) - dir * (p - pa).dot(dir);
+                assert!(off.length() < 1e-9 * (1.0 + pa.length() + pb.length()), "lerp({t}) off the chord's line");
+                let n = project(nlerp(a, b, t), pole).unwrap();
+                assert!(((n - center).length() - radius).abs() < 1e-9 * (1.0 + radius), "nlerp({t}) off the circle");
+            }
+        }
+        // Slide 18's chord from 1 to i, from −1: lerp(1/3) = (2/3, 1/3) lands at (1/3)/(5/3) = 1/5 on the x axis,
+        // and nlerp(1/3) = (2, 1)/√5 at 1/(√5 + 2) = √5 − 2.
+        let (one, i) = (DQuat::IDENTITY, DQuat::from_xyzw(1.0, 0.0, 0.0, 0.0));
+        let l = project_point(lerp(one, i, 1.0 / 3.0).into(), MINUS_ONE).unwrap();
+        assert!((l - DVec3::new(0.2, 0.0, 0.0)).length() < 1e-15, "{l}");
+        let n = project(nlerp(one, i, 1.0 / 3.0), MINUS_ONE).unwrap();
+        assert!((n.x - (5f64.sqrt() - 2.0)).abs() < 1e-15 && n.y == 0.0 && n.z == 0.0, "{n}");
+    }
+
+    fn central_projection_has_no_image_at_the_pole_or_past_it() {
+        assert!(project_point(DVec4::new(0.0, 0.0, 0.0, -1.0), MINUS_ONE).is_none());
+        assert!(project_point(DVec4::new(0.3, 0.0, 0.0, -1.5), MINUS_ONE).is_none());
+        assert!(project_point(DVec4::new(f64::NAN, 0.0, 0.0, 0.0), MINUS_ONE).is_none());
+        assert!(project_point(DVec4::ZERO, DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0)).is_none());
+    }
+
+    fn segments_of_a_great_circle_through_the_pole_are_its_line_cut_at_the_radius() {
+        // The circle of 1 and i passes through −1: its image is the x axis, cut at ±3.
+        let circle = great_circle(DQuat::IDENTITY, DQuat::from_xyzw(1.0, 0.0, 0.0, 0.0), 720).unwrap();
+        let path: Vec<DVec4> = circle.iter().chain(circle.first()).map(|&q| q.into()).collect();
+        let segments = project_segments(&path, MINUS_ONE, 3.0);
+        // Kept: the samples within 2·atan 3 of 1 (tan(θ/2) ≤ 3 there), joined in one run.
+        let kept = 720.0 * 4.0 * 3f64.atan() / core::f64::consts::TAU;
+        assert!((segments.len() as f64 - (kept - 1.0)).abs() < 2.0, "{} segments, {kept} points", segments.len());
+        let far = segments.iter().flatten().map(|p| p.x.abs()).fold(0.0, f64::max);
+        assert!(far <= 3.0 && far > 2.9, "reaches {far}");
+        for p in segments.iter().flatten() {
+            assert!(p.y.abs() < 1e-15 && p.z.abs() < 1e-15, "{p} off the x axis");
+        }
+        // Far from the pole every sample is kept: the circle of i and j (the unit circle of the xy plane).
+        let circle = great_circle(DQuat::from_xyzw(1.0, 0.0, 0.0, 0.0), DQuat::from_xyzw(0.0, 1.0, 0.0, 0.0), 90).unwrap();
+        let path: Vec<DVec4> = circle.iter().chain(circle.first()).map(|&q| q.into()).collect();
+        let segments = project_segments(&path, MINUS_ONE, 3.0);
+        assert_eq!(segments.len(), 90);
+        assert!(segments.iter().flatten().all(|p| (p.length() - 1.0).abs() < 1e-15));
     }
 }

@@ -2,8 +2,8 @@
 //! images (anim-core's `sphere`; slides 13, 14, 16, 18). Quaternions `[w, x, y, z]`; a `pole` left out is −1.
 
 use crate::args::{self, NumberArray, out_quat, out_vec3};
-use anim_core::DQuat;
 use anim_core::sphere::{self, Projected};
+use anim_core::{DQuat, DVec4, ErrorParam};
 use wasm_bindgen::prelude::*;
 
 /// The most points one `greatCircle` call returns.
@@ -72,4 +72,49 @@ pub fn sphere_slice(n: NumberArray, pole: Option<NumberArray>) -> Result<JsValue
         }
     }
     Ok(o.into())
+}
+
+/// The most points one `stereographicSegments` call projects.
+const MAX_PATH_POINTS: usize = 1_000_000;
+
+/// The image of any point `x` of ℝ⁴ (`[w, x, y, z]`, not normalised: a point of lerp's chord too) by the
+/// central projection from `pole` (default −1) onto the 3-space orthogonal to it, `[x, y, z] / (1 + w)` from
+/// −1: on the unit sphere the stereographic projection, and straight lines of ℝ⁴ go to straight lines.
+/// `undefined` where the point has no finite image (`1 + w` below 1e-12 after the turn: the pole and beyond).
+#[wasm_bindgen(js_name = centralProjection)]
+pub fn central_projection(x: NumberArray, pole: Option<NumberArray>) -> Result<Option<Vec<f64>>, JsValue> {
+    let x = args::quaternion("x", &x)?;
+    Ok(sphere::project_point(x.into(), pole_of(pole)?).map(out_vec3))
+}
+
+/// The path through `points` (flat `[w, x, y, z]` per point, in ℝ⁴, up to 1,000,000 points) drawn in ℝ³ as
+/// straight segments, 6 numbers each (two ends): the `centralProjection` images of consecutive points, kept
+/// where both lie within `radius` (default 1e6) of the origin, so a path through the pole is cut into the
+/// pieces that can be drawn.
+#[wasm_bindgen(js_name = stereographicSegments)]
+pub fn stereographic_segments(
+    points: NumberArray,
+    pole: Option<NumberArray>,
+    radius: Option<f64>,
+) -> Result<Vec<f64>, JsValue> {
+    let v = args::any_numbers("points", &points)?;
+    args::whole_items("points", v.len(), 4, "point")?;
+    if v.len() / 4 > MAX_PATH_POINTS {
+        return Err(args::fail(
+            "points",
+            "too-many",
+            format!("points holds at most {MAX_PATH_POINTS}"),
+            &[("max", ErrorParam::Count(MAX_PATH_POINTS))],
+        ));
+    }
+    let pole = pole_of(pole)?;
+    let radius = match radius {
+        Some(r) => args::in_range("radius", r, 1e-6, 1e12)?,
+        None => 1e6,
+    };
+    let path: Vec<_> = v.chunks_exact(4).map(|c| DVec4::new(c[1], c[2], c[3], c[0])).collect();
+    Ok(sphere::project_segments(&path, pole, radius)
+        .into_iter()
+        .flat_map(|[a, b]| [a.x, a.y, a.z, b.x, b.y, b.z])
+        .collect())
 }
