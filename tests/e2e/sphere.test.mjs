@@ -10,7 +10,7 @@ const app = usePlayground();
 // A list as the page writes it: `[a, b]` in English, `[a; b]` with decimal commas in Polish.
 const parse = (s) => JSON.parse((s.includes(';') ? s.replaceAll(',', '.').replaceAll(';', ',') : s).replaceAll('−', '-'));
 const value = async (page, key) => parse(await page.locator(`[data-value="${key}"]`).textContent());
-const close = (a, b, tol, what) => a.forEach((v, i) => assert.ok(Math.abs(v - b[i]) <= tol, `${what}: ${a} vs ${b}`));
+const close = (a, b, tol, what) => a.forEach((v, i) => { assert.ok(Math.abs(v - b[i]) <= tol, `${what}: ${a} vs ${b}`); });
 
 /** The page around world point `p` (a square of `r` client pixels each way), decoded. */
 async function around(page, p, r, name) {

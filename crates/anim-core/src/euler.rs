@@ -263,6 +263,37 @@ impl EulerOrder {
     }
 }
 
+impl EulerOrder {
+    /// Whether the first and last axes are the same (`ZXZ`, …: proper Euler angles) rather than all three
+    /// different (`YXZ`, …: Tait–Bryan angles).
+    #[must_use]
+    pub fn is_proper(&self) -> bool {
+        self.axes[0] == self.axes[2]
+    }
+
+    /// How far the middle angle `b` is from this order's gimbal lock, where the first and last rotations
+    /// turn about one axis and a degree of freedom is lost: `|cos b|` for Tait–Bryan orders (lock at
+    /// `b = ±90°`), `|sin b|` for proper Euler orders (lock at `b = 0°` or `180°`). 0 at the lock, 1 farthest.
+    #[must_use]
+    pub fn lock_distance(&self, b: f64) -> f64 {
+        if self.is_proper() { b.sin().abs() } else { b.cos().abs() }
+    }
+
+    /// The other triple of the same rotation (slide 12's pair, for any order): `(a + π, π − b, c + π)` for
+    /// Tait–Bryan orders, `(a + π, −b, c + π)` for proper Euler orders, each wrapped into `(−π, π]`.
+    ///
+    /// Intrinsic Tait–Bryan: `R_a(π)·R_b(π − b)·R_c(π) = R_a(π)·R_b(π)·R_c(π)·R_b(b) = R_b(b)`, since
+    /// conjugating by a half turn about one axis reverses the other two and `R_x(π)R_y(π)R_z(π) = I`
+    /// in any order; proper: `R_a(π)·R_b(−b)·R_a(π) = R_b(b)`. Extrinsic orders compose the same three
+    /// factors reversed, and the same identities hold.
+    #[must_use]
+    pub fn equivalent(&self, a: f64, b: f64, c: f64) -> (f64, f64, f64) {
+        let pi = core::f64::consts::PI;
+        let middle = if self.is_proper() { -b } else { pi - b };
+        (wrap_angle(a + pi), wrap_angle(middle), wrap_angle(c + pi))
+    }
+}
+
 /// The aviation convention of the slide-10 caption: yaw `ψ` positive to the right, pitch `θ` positive nose
 /// up, roll `φ` positive right wing down, about axes z forward, x right, y down.
 ///

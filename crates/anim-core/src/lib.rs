@@ -38,6 +38,7 @@
 pub mod batch;
 mod bounds;
 pub mod bvh;
+pub mod convention;
 pub mod dynamics;
 pub mod elastic;
 pub mod error;

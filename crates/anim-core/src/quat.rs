@@ -170,6 +170,39 @@ pub fn to_axis_angle(q: DQuat) -> Result<(DVec3, f64), AnimError> {
     Ok((v / s, angle))
 }
 
+/// The rotation vector `θ·u` of a rotation (the "scaled axis", the log map doubled): `θ ∈ [0, π]` about the
+/// unit axis `u`, so of `q` and `−q` the one with `w ≥ 0` is read (one rotation, one vector). The angle is
+/// `2·atan2(‖v‖, |w|)`, full precision near 0, where `2·arccos w` loses half its digits; the identity gives 0.
+/// At `θ = π` both `u` and `−u` are right; the one of `q`'s sign with `w ≥ 0` (or `−q` at `w = 0`'s first
+/// non-zero component positive, [`canonical`]) is returned.
+///
+/// # Errors
+/// [`AnimError::ZeroQuaternion`] when `‖q‖ < ZERO_NORM_EPSILON`.
+pub fn to_rotation_vector(q: DQuat) -> Result<DVec3, AnimError> {
+    let q = canonical(normalize(q)?);
+    let v = DVec3::new(q.x, q.y, q.z);
+    let s = v.length();
+    // The identity: no axis, the zero vector.
+    if s == 0.0 {
+        return Ok(DVec3::ZERO);
+    }
+    Ok(v * (2.0 * s.atan2(q.w) / s))
+}
+
+/// The rotation of the rotation vector `r = θ·u` (angle `‖r‖` radians about `r`'s direction); the zero vector
+/// is the identity. Any length is accepted: `‖r‖ + 2π` is the same rotation (as `−q`).
+#[must_use]
+pub fn from_rotation_vector(r: DVec3) -> DQuat {
+    let angle = r.length();
+    // Below this the axis is lost in round-off; sin(θ/2)/θ = 1/2 to every digit there (its next term is θ²/48).
+    if angle < 1e-8 {
+        return DQuat::from_xyzw(r.x * 0.5, r.y * 0.5, r.z * 0.5, 1.0).normalize();
+    }
+    let (s, c) = (angle * 0.5).sin_cos();
+    let u = r / angle;
+    DQuat::from_xyzw(u.x * s, u.y * s, u.z * s, c)
+}
+
 /// Rotates `v` by `q`: `q·v·q⁻¹` with `v` as the pure quaternion `v1·i + v2·j + v3·k` (slide 16).
 ///
 /// Any non-zero `q` is accepted: its norm cancels in `q·v·q⁻¹`, so `q` and `s·q` rotate alike; it is

@@ -10,6 +10,7 @@ export const DEMOS = {
   'quat-matrix': ['angle', '120'],
   slerp: ['t', '1'],
   'quaternion-sphere': ['t', '0.9'],
+  convert: ['text', '0,5; 0,5; 0,5; 0,5'],
   keyframes: ['time', '4.5'],
   kinematics: ['t1-x', '-2.5'],
   mocap: ['t', '2.3'],

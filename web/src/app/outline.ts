@@ -29,7 +29,7 @@ export const OUTLINE: readonly OutlineSlide[] = [
     techniques: [
       { pl: 'System cząstek (dym, płyn, tłum)', en: 'Particle systems (smoke, fluid, crowd)', demos: ['particles'] },
       { pl: 'Bryła sztywna (rigid body): jej ruch', en: 'Rigid body: its motion', demos: ['rigid-body'] },
-      { pl: 'Bryła sztywna (rigid body): jej orientacja', en: 'Rigid body: its orientation', demos: ['orientation', 'ypr', 'euler-troubles', 'quaternions', 'quat-matrix', 'slerp', 'quaternion-sphere', 'rigid-body'] },
+      { pl: 'Bryła sztywna (rigid body): jej orientacja', en: 'Rigid body: its orientation', demos: ['orientation', 'ypr', 'euler-troubles', 'quaternions', 'quat-matrix', 'slerp', 'quaternion-sphere', 'convert', 'rigid-body'] },
       { pl: 'Przegubowa bryła sztywna (articulated rigid body)', en: 'Articulated rigid body', demos: ['kinematics', 'dynamics', 'mocap'] },
       { pl: 'Obiekty elastyczne', en: 'Elastic objects', demos: ['elastic'] },
       { pl: 'Zmiana punktu widokowego kamery (camera viewpoint)', en: 'Camera viewpoint', demos: ['follow', 'orientation'] },

@@ -100,6 +100,19 @@ export function numberChoice(values: readonly number[], def: number): Param<numb
   return param((p, key, invalid) => Number(c.read(p, key, invalid)), (v) => String(v));
 }
 
+/** Free text (a pasted value), at most `max` characters; longer is refused as malformed. */
+export function text(def: string, max = 400): Param<string> {
+  return param((p, key, invalid) => {
+    const v = p.get(key);
+    if (v === null) return def;
+    if (v.length > max) {
+      invalid.push(key);
+      return def;
+    }
+    return v;
+  }, (v) => v);
+}
+
 /** `1` or `0`. */
 export function flag(def: boolean): Param<boolean> {
   const c = choice(['0', '1'] as const, def ? '1' : '0');

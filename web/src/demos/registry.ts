@@ -11,6 +11,7 @@ export const DEMOS: readonly DemoInfo[] = [
   { id: 'quaternions', title: 'demoQuat', card: 'demoQuatCard', slides: '13–16', load: () => import('./quaternions/index') },
   { id: 'quat-matrix', title: 'demoQuatMatrix', card: 'demoQuatMatrixCard', slides: '17', load: () => import('./quat-matrix/index') },
   { id: 'slerp', title: 'demoSlerp', card: 'demoSlerpCard', slides: '18', load: () => import('./slerp/index') },
+  { id: 'convert', title: 'demoConvert', card: 'demoConvertCard', slides: '8–17', load: () => import('./convert/index') },
   { id: 'quaternion-sphere', title: 'demoSphere', card: 'demoSphereCard', slides: '13, 14, 16, 18', load: () => import('./quaternion-sphere/index') },
   { id: 'mocap', title: 'demoMocap', card: 'demoMocapCard', slides: '1, 12', load: () => import('./mocap/index') },
   { id: 'particles', title: 'demoParticles', card: 'demoParticlesCard', slides: '2', load: () => import('./particles/index') },

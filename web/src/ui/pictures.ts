@@ -61,6 +61,13 @@ export function demoPicture(id: string): SVGSVGElement {
     }
     case 'slerp':
       return svg(line('M 14 64 L 14 8', GREY, 1), line('M 14 64 L 112 64', GREY, 1), line('M 14 12 A 52 52 0 0 1 66 64', ORANGE), line('M 14 12 L 66 64', BLUE, 2), dot(40, 20, ORANGE), dot(31, 29, BLUE));
+    case 'convert': {
+      // One rotation, two notations: a quaternion's four numbers ⇄ a matrix's nine.
+      const t = el('text', { x: 34, y: 44, 'text-anchor': 'middle', 'font-size': 20, fill: '#e6e9ee', 'font-family': 'serif', 'font-style': 'italic' });
+      t.textContent = '(w, x, y, z)';
+      return svg(t, line('M 30 56 L 90 56', ORANGE, 2), line('M 84 51 L 90 56 L 84 61', ORANGE, 2), line('M 36 62 L 30 56 L 36 51', BLUE, 2),
+        ...[0, 1, 2].flatMap((r) => [0, 1, 2].map((c) => el('rect', { x: 82 + 10 * c, y: 10 + 10 * r, width: 7, height: 7, fill: r === c ? ORANGE : GREY }))));
+    }
     case 'quaternion-sphere':
       // The projected sphere: its equator, a great circle, slerp's arc and lerp's chord, q and −q opposite.
       return svg(el('circle', { cx: 60, cy: 36, r: 28, fill: 'none', stroke: GREY, 'stroke-width': 1.5 }), el('ellipse', { cx: 60, cy: 36, rx: 28, ry: 9, fill: 'none', stroke: ZBLUE, 'stroke-width': 1 }),

@@ -8,6 +8,7 @@ common::browser!();
 mod against_nalgebra;
 mod batch;
 mod bvh;
+mod convention;
 mod demo_math;
 mod dynamics;
 mod elastic;

@@ -160,3 +160,27 @@ pub fn gimbal_rings(yaw: f64, pitch: f64, roll: f64) -> Result<Vec<f64>, JsValue
     let (y, p, r) = angles(yaw, pitch, roll)?;
     Ok(euler::gimbal_rings(Ypr::new(y, p, r)).iter().flat_map(|q| out_quat(*q)).collect())
 }
+
+/// The other triple `[a, b, c]` of the same rotation in the order `axes` (slide 12's pair, for any of the 24):
+/// `(a + π, π − b, c + π)` for Tait–Bryan orders, `(a + π, −b, c + π)` for proper Euler orders, wrapped
+/// into (−π, π].
+#[wasm_bindgen(js_name = equivalentEuler)]
+pub fn equivalent_euler(
+    axes: js_sys::JsString,
+    intrinsic: js_sys::Boolean,
+    a: f64,
+    b: f64,
+    c: f64,
+) -> Result<Vec<f64>, JsValue> {
+    let o = order(&axes, &intrinsic)?;
+    let (a, b, c) = o.equivalent(args::number("a", a)?, args::number("b", b)?, args::number("c", c)?);
+    Ok(vec![a, b, c])
+}
+
+/// How far the middle angle `b` of the order `axes` is from its gimbal lock: `|cos b|` for Tait–Bryan orders
+/// (lock at ±90°), `|sin b|` for proper Euler orders (lock at 0° and 180°); 0 at the lock.
+#[wasm_bindgen(js_name = eulerLockDistance)]
+pub fn euler_lock_distance(axes: js_sys::JsString, b: f64) -> Result<f64, JsValue> {
+    let o = order(&axes, &JsValue::TRUE)?;
+    Ok(o.lock_distance(args::number("b", b)?))
+}

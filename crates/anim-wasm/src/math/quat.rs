@@ -95,3 +95,36 @@ pub fn look_rotation(forward: NumberArray, up: NumberArray) -> Result<Vec<f64>, 
         .map(|q| out_quat(quat::canonical(q)))
         .map_err(|e| args::core_error(if f == anim_core::DVec3::ZERO { "forward" } else { "up" }, e))
 }
+
+/// The rotation vector `θ·u` of a non-zero quaternion (`θ` in [0, π] radians about the unit axis `u`; `q` and
+/// `−q` give one vector, the identity the zero vector).
+#[wasm_bindgen(js_name = quatToRotationVector)]
+pub fn quat_to_rotation_vector(q: NumberArray) -> Result<Vec<f64>, JsValue> {
+    let q = args::nonzero_quaternion("q", &q)?;
+    quat::to_rotation_vector(q).map(out_vec3).map_err(|e| args::core_error("q", e))
+}
+
+/// The unit quaternion of the rotation vector `r` (angle `‖r‖` radians about `r`; the zero vector is the
+/// identity).
+#[wasm_bindgen(js_name = quatFromRotationVector)]
+pub fn quat_from_rotation_vector(r: NumberArray) -> Result<Vec<f64>, JsValue> {
+    let r = args::vector("r", &r)?;
+    Ok(out_quat(quat::from_rotation_vector(r)))
+}
+
+/// The rotation `q` written in the frame with `axis` (`"x"`, `"y"` or `"z"`) mirrored, a left-handed frame:
+/// `(w, −M v)`, the mirrored axis's component kept and the other two negated. Unity's frame is ours with x
+/// mirrored (same up y, same forward z): `quatMirror(q, "x")`.
+#[wasm_bindgen(js_name = quatMirror)]
+pub fn quat_mirror(
+    q: NumberArray,
+    #[wasm_bindgen(unchecked_param_type = "'x' | 'y' | 'z'")] axis: JsValue,
+) -> Result<Vec<f64>, JsValue> {
+    let q = args::quaternion("q", &q)?;
+    let axis = match args::choice("axis", &axis, &["x", "y", "z"])? {
+        "x" => 0,
+        "y" => 1,
+        _ => 2,
+    };
+    Ok(out_quat(anim_core::convention::mirror(q, axis)))
+}
