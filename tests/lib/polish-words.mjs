@@ -9,6 +9,7 @@ export const ALLOWED = [
   /Yaw, pitch, roll/g, /\((?:yaw|pitch|roll|keyframing|rigid body|articulated rigid body|camera viewpoint)\)/g, /Motion capture/g, /gimbal lock/gi, /ease[- ]in(?:\/out|-out)?/gi, /„[Uu]p”/g,
   /\b(?:slerp|lerp|nlerp|squad|Hermite(?:’a)?|Bézier(?:a)?|Catmull-Rom|JSON|WebGPU|WebGL2|Horn|Shepperd|fps)\b/g,
   /\b[a-z]+[A-Z][A-Za-z0-9]*\b/g, // API names such as mat3ToYpr
+  /\b(?:three\.js|gl-matrix|glTF(?:ast)?|Unity)\b/g, /\b[\w.]*[A-Z][\w.]*\(/g, /„rotation”/g, // tools and the code they take
   /\b(?:LINEAR|STEP|CUBICSPLINE)\b/g, /\((?:translation, rotation)\)/g, // the glTF spec's own names
 ];
 

@@ -191,9 +191,13 @@ pub fn to_rotation_vector(q: DQuat) -> Result<DVec3, AnimError> {
 
 /// The rotation of the rotation vector `r = θ·u` (angle `‖r‖` radians about `r`'s direction); the zero vector
 /// is the identity. Any length is accepted: `‖r‖ + 2π` is the same rotation (as `−q`).
+///
+/// A length beyond the largest double (about 1.8e308) has no angle: then the result is NaN.
 #[must_use]
 pub fn from_rotation_vector(r: DVec3) -> DQuat {
-    let angle = r.length();
+    // ‖r‖ from r over its largest component: r's squares would overflow from about 1e154.
+    let big = r.abs().max_element();
+    let angle = if big > 0.0 && big.is_finite() { big * (r / big).length() } else { r.length() };
     // Below this the axis is lost in round-off; sin(θ/2)/θ = 1/2 to every digit there (its next term is θ²/48).
     if angle < 1e-8 {
         return DQuat::from_xyzw(r.x * 0.5, r.y * 0.5, r.z * 0.5, 1.0).normalize();

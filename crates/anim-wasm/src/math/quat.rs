@@ -109,7 +109,8 @@ pub fn quat_to_rotation_vector(q: NumberArray) -> Result<Vec<f64>, JsValue> {
 #[wasm_bindgen(js_name = quatFromRotationVector)]
 pub fn quat_from_rotation_vector(r: NumberArray) -> Result<Vec<f64>, JsValue> {
     let r = args::vector("r", &r)?;
-    Ok(out_quat(quat::from_rotation_vector(r)))
+    // NaN only where ‖r‖ itself passes the largest double.
+    args::finite("r", out_quat(quat::from_rotation_vector(r)))
 }
 
 /// The rotation `q` written in the frame with `axis` (`"x"`, `"y"` or `"z"`) mirrored, a left-handed frame:

@@ -181,5 +181,5 @@ test('gimbal lock is flagged with the other triple: the lecture’s pitch 90°, 
   expect(lock.ypr.lock).toBeLessThan(1e-9);
   const ident = convert(api, [1, 0, 0, 0], { order: 'ZXZ', kind: 'intrinsic' });
   expect(ident.euler.lock).toBeLessThan(1e-12);
-  expect(apart(m.eulerToQuat('ZXZ', true, ...ident.euler.other), [1, 0, 0, 0])).toBeLessThan(1e-12);
+  expect(apart(m.eulerToQuat('ZXZ', true, ident.euler.other[0]!, ident.euler.other[1]!, ident.euler.other[2]!), [1, 0, 0, 0])).toBeLessThan(1e-12);
 });
