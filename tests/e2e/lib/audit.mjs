@@ -46,6 +46,7 @@ export const FORMULAS = {
   hermite: ['H0=(1+2u)(1−u)2', 'H1=u(1−u)2', 'H2=−u2(1−u)', 'H3=u2(3−2u)', 'q(u)=x0H0(u)+v0H1(u)+v1H2(u)+x1H3(u)', 'q(u)=p0H0+3(p1−p0)H1+3(p3−p2)H2+p3H3'],
   quaternions: ['‖q‖²=q02+q12+q22+q32', 'θ=2arccosq0', 'u=(q1;q2;q3)/sin(θ/2)', 'q*=q0−q1i−q2j−q3k', 'q−1=q*/‖q‖²', 'ℝ3⊂ℚ'],
   'quat-matrix': ['MR=', 'm2,1+m1,2', 'm3,2−m2,3', 'TrM', 'i↦qiq−1'],
+  convert: ['q=(cos(θ/2),sin(θ/2)·u)', 'R=Ry(θy)·Rx(θp)·Rz(θr)'],
   'quaternion-sphere': ['σ(q)=v/(1+w)', 'lerp=(1−α)q1+αq2', 'cosφ=q1·q2'],
   slerp: ['slerp(q1,q2,α)=sin((1−α)φ)sinφ·q1+sin(αφ)sinφ·q2', 'cosφ=q1·q2'],
   follow: ['ci+1=(1−α)ci+αTi+1', 'vi=(ci−ci−1)/Δt', 'c′i+1=ci+viΔt=2ci−ci−1', 'ci+1=(1−α)(2ci−ci−1)+αTi+1', 'α=1−e−Δt/τ'],
@@ -71,8 +72,13 @@ export function pageText(page) {
     const attrs = [...document.querySelectorAll('[aria-label], [placeholder], [title], option')].map((e) =>
       [e.getAttribute('aria-label'), e.getAttribute('placeholder'), e.getAttribute('title'), e.tagName === 'OPTION' ? e.textContent : null].filter(Boolean).join(' | '),
     );
+    // Code to paste (the converter's snippets) is in its language's syntax, decimal points and all: left out.
+    const codes = [...document.querySelectorAll('code')].map((c) => [c, c.style.display]);
+    for (const [c] of codes) c.style.display = 'none';
     // biome-ignore lint/performance/useDomNodeTextContent: innerText is the text shown (hidden parts left out), which is the point
-    return `${document.body.innerText}\n${attrs.join('\n')}`;
+    const shown = document.body.innerText;
+    for (const [c, display] of codes) c.style.display = display;
+    return `${shown}\n${attrs.join('\n')}`;
   });
 }
 

@@ -10,7 +10,7 @@ export const DEMOS = {
   'quat-matrix': ['angle', '120'],
   slerp: ['t', '1'],
   'quaternion-sphere': ['t', '0.9'],
-  convert: ['text', '0,5; 0,5; 0,5; 0,5'],
+  convert: ['text', '10, 80, -40'],
   keyframes: ['time', '4.5'],
   kinematics: ['t1-x', '-2.5'],
   mocap: ['t', '2.3'],

@@ -6,6 +6,7 @@ import { errorText } from '../../app/errors';
 import { SceneBuilder } from '../../gpu/scene';
 import { button, select } from '../../ui/controls';
 import { h, replaceChildren, setText } from '../../ui/dom';
+import { formula, math, matrix3, mn, quaternion } from '../../ui/mathml';
 import { listSeparator } from '../../ui/numbers';
 import { DEG, begin, fieldset, fmt, fmtList, layout, view3d } from '../kit';
 import type { DemoContext } from '../types';
@@ -25,6 +26,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
   const message = h('p', { class: 'note', role: 'status', 'data-value': 'read-note' });
   const outputs = h('div', { 'data-testid': 'convert-outputs' });
   const codeBox = h('div', { 'data-testid': 'convert-snippets' });
+  const formulaBox = h('div', { 'data-value': 'convert-formulas' });
   let last: Read | null = null;
 
   const angle = (rad: number) => (state.unit === 'deg' ? `${fmt(rad / DEG, 4)}°` : fmt(rad, 6));
@@ -71,6 +73,20 @@ export async function mount(ctx: DemoContext): Promise<void> {
     }));
   }
 
+  /** Slides 13 and 17's formulas and the Euler product with the current numbers. */
+  function showFormulas(c: Conversions): void {
+    const [a, b, cc] = [...state.order];
+    const deg = (v: number) => mn(angle(v));
+    const e = c.euler.angles;
+    const product = state.kind === 'intrinsic' ? `R = R_${a}({0})·R_${b}({1})·R_${cc}({2})` : `R = R_${cc}({2})·R_${b}({1})·R_${a}({0})`;
+    replaceChildren(formulaBox,
+      math(formula('q = (cos(θ/2), sin(θ/2)·u) = {0},  θ = {1}', quaternion(c.q, 6), deg(c.angle))),
+      math(formula('q ≡ −q = {0}', quaternion(c.minus, 6))),
+      math(formula('R = {0}', matrix3(c.matrix, 6))),
+      math(formula(product, deg(e[0]!), deg(e[1]!), deg(e[2]!))),
+      math(formula('R = R_y(θ_y)·R_x(θ_p)·R_z(θ_r),  (θ_y, θ_p, θ_r) = ({0}, {1}, {2})', deg(c.ypr.angles[0]!), deg(c.ypr.angles[1]!), deg(c.ypr.angles[2]!))));
+  }
+
   function update(): void {
     let read: Read | null = null;
     try {
@@ -89,6 +105,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
     const c = convert(m, last.q, state);
     replaceChildren(outputs, rows(c));
     showSnippets(c);
+    showFormulas(c);
     const scene = new SceneBuilder().body({ rotation: c.q, scale: 1.3, axes: 1.4, up: 1 });
     void view.then((v) => v.setScene(scene.build()));
   }
@@ -112,6 +129,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
   ], [
     host,
     h('figure', {}, h('h2', {}, s('outputs')), outputs),
+    h('figure', {}, h('h2', {}, s('formulas')), formulaBox),
     h('figure', {}, h('h2', {}, s('snippets')), codeBox),
   ]);
   update();

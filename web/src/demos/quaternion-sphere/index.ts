@@ -20,7 +20,7 @@ const HANGAR = [1.6, 0.8, 0, -0.8, -1.6].map((y) => [RADIUS + 0.5, y, 0] as cons
 
 export async function mount(ctx: DemoContext): Promise<void> {
   const { m, s, L, state } = begin(ctx, S, readState);
-  const { host, view } = view3d(ctx, s('view'), { grid: false, camera: { target: [0.8, 0, 0], azimuth: 0.35, elevation: 0.3, distance: 6, fit: 2.4 } });
+  const { host, view } = view3d(ctx, s('view'), { grid: false, camera: { target: [0.8, 0, 0], azimuth: 0.35, elevation: 0.3, distance: 6, fit: 2.7 } });
   const values = h('div', { 'data-testid': 'sphere-readout' });
   const notes = h('div');
   const formulaBox = h('div', { 'data-value': 'sphere-formulas' });
