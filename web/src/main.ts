@@ -3,7 +3,7 @@
 
 import { t, type Lang, type StringKey } from './app/i18n';
 import { describeError } from './app/errors';
-import { lastPanic, loadRuntime, wasmBytes, type MathApi } from './app/runtime';
+import { lastPanic, loadBodies, loadRuntime, wasmBytes, withBodies, type BodiesApi, type MathApi } from './app/runtime';
 import { readPageParams, writePageParams, type PageParams } from './app/params';
 import { findDemo } from './demos/registry';
 import { VIEWS } from './gpu/views';
@@ -16,6 +16,8 @@ const app = document.getElementById('app') as HTMLElement;
 const page: PageParams = readPageParams(location.search, navigator.languages ?? [navigator.language]);
 const L = (k: StringKey) => t(page.lang, k);
 let demoState: Record<string, string> = {};
+/** On an exercise's page, the parameters that keep it one (the exercise, its seed, the set): the demo's own state is the exercise's. */
+let sessionLink: Record<string, string> | null = null;
 
 document.documentElement.lang = page.lang;
 setNumberLanguage(page.lang);
@@ -27,8 +29,8 @@ function href(changes: Partial<Pick<PageParams, 'demo' | 'lang'>>, state: Record
 }
 
 function setUrlState(state: Record<string, string>): void {
-  demoState = state;
-  history.replaceState(null, '', href({}, state));
+  demoState = sessionLink ?? state;
+  history.replaceState(null, '', href({}, demoState));
 }
 
 function langSwitch(): HTMLElement {
@@ -80,7 +82,30 @@ async function index(): Promise<HTMLElement> {
   return indexPage(page.lang, (demo) => href({ demo }));
 }
 
+/** Whether the page is an exercise, a problem set or the set builder (their code loads only then). */
+const wantsExercises = page.search.has('exercise') || page.search.has('set');
+
 async function start(): Promise<void> {
+  if (page.search.get('page') === 'sets') {
+    const { builderPage } = await import('./exercises/builder');
+    shell(builderPage(page));
+    return;
+  }
+  const exercises = wantsExercises ? await import('./exercises/session') : null;
+  const place = exercises ? exercises.readSet(page) : null;
+  if (place === 'bad') page.invalid.push('set');
+  else if (place) {
+    const it = place.set.items[place.item];
+    if (!it) {
+      // Past the last item: the summary, from the link alone.
+      const [{ summaryPage }, { math }, bodies] = await Promise.all([import('./exercises/summary'), loadRuntime(page.backend), loadBodies()]);
+      sessionLink = exercises!.setLink(place, place.item, place.answers, page.search.get('set')!);
+      shell(summaryPage(withBodies(math, bodies), page, place));
+      setUrlState({});
+      return;
+    }
+    page.demo = it.demo;
+  }
   if (!page.demo) {
     shell(await index());
     return;
@@ -96,7 +121,32 @@ async function start(): Promise<void> {
   replaceChildren(root, h('p', { class: 'view-status' }, L('loading')));
   const [{ math, order }, module] = await Promise.all([loadRuntime(page.backend), info.load()]);
   exposeForConsole(math);
-  await module.mount({ root, page, math, backends: order, setUrlState, markReady: () => (root.dataset.ready = 'true') });
+  let prepared = null;
+  let api = math as BodiesApi;
+  if (exercises) {
+    const at = place && place !== 'bad' ? place : null;
+    // The demos of bodies' exercises compute with the bodies module's classes (the demo loads it too).
+    if (exercises.exerciseFor(page, at)?.bodies) api = withBodies(math, await loadBodies());
+    try {
+      prepared = exercises.prepare(page, api, at);
+    } catch {
+      page.invalid.push('exercise');
+    }
+  }
+  if (prepared) sessionLink = prepared.link;
+  const mounted = module.mount({ root, page, math, backends: order, setUrlState, markReady: () => (root.dataset.ready = 'true') });
+  if (prepared && exercises) {
+    const p = prepared;
+    // The panel goes in as soon as the demo has laid itself out (before its first 3D frame).
+    await Promise.resolve();
+    exercises.attach(root, p, api, page.lang, (answered) => {
+      if (!p.place) return null;
+      const answers = [...p.place.answers];
+      answers[p.place.item] = answered;
+      return href({}, exercises.setLink(p.place, p.place.item + 1, answers, page.search.get('set')!));
+    });
+  }
+  await mounted;
   showNotices();
 }
 

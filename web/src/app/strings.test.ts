@@ -5,12 +5,15 @@ import { expect, test } from 'vitest';
 import { PAGE_TABLES } from './i18n';
 import type { Strings } from './strings';
 import { DEMOS } from '../demos/registry';
+import { BUILDER, S as EXERCISE_WORDS } from '../exercises/strings';
 import { englishWords } from '../../../tests/lib/polish-words.mjs';
 
 const modules = import.meta.glob<{ S: Strings<string> }>('../demos/*/strings.ts', { eager: true });
 
 const tables: [string, { pl: Record<string, string>; en: Record<string, string> }][] = [
   ['app/i18n.ts', PAGE_TABLES],
+  ['exercises/strings.ts', EXERCISE_WORDS.tables],
+  ['exercises/strings.ts (builder)', BUILDER.tables],
   ...Object.entries(modules).map(([path, m]) => [path, m.S.tables] as [string, { pl: Record<string, string>; en: Record<string, string> }]),
 ];
 
