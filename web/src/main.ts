@@ -137,8 +137,7 @@ async function start(): Promise<void> {
   const mounted = module.mount({ root, page, math, backends: order, setUrlState, markReady: () => (root.dataset.ready = 'true') });
   if (prepared && exercises) {
     const p = prepared;
-    // The panel goes in as soon as the demo has laid itself out (before its first 3D frame).
-    await Promise.resolve();
+    // The question goes in as soon as the demo has laid itself out (before its first 3D frame).
     exercises.attach(root, p, api, page.lang, (answered) => {
       if (!p.place) return null;
       const answers = [...p.place.answers];

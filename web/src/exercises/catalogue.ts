@@ -3,6 +3,7 @@
 
 import type { MathApi } from '../app/runtime';
 import { DEG } from '../app/units';
+import { fmtShort } from '../ui/numbers';
 import { BODY_EXERCISES } from './catalogue-bodies';
 import type { Exercise, Params } from './types';
 
@@ -19,6 +20,9 @@ const AXIS_NAMES = ['x', 'y', 'z'];
 /** Unit quaternions for the sphere's commuting question: i, j, k and the 90° turns about x, y, z. */
 const UNITS = [[0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1], [R, R, 0, 0], [R, 0, R, 0], [R, 0, 0, R]];
 const UNIT_NAMES = ['i', 'j', 'k', '(1 + i)/√2', '(1 + j)/√2', '(1 + k)/√2'];
+
+/** α as the slide writes its own, 1/3, and any other as the page writes numbers. */
+const thirdOr = (v: number) => (Math.abs(v - 1 / 3) < 1e-12 ? '1/3' : fmtShort(v, 4));
 
 /** The four triples of the twins question: the true other triple and three that are not the same pose. */
 function twinOptions(m: MathApi, p: Params): number[][] {
@@ -219,7 +223,7 @@ const LECTURE_EXERCISES: readonly Exercise[] = [
     },
     ranges: { t: { min: 0.1, max: 0.9, step: 0.05 } }, defaults: { t: 1 / 3 },
     answer: { kind: 'quaternion', sign: 'exact', tolerance: 0.002 },
-    show: { t: (v, lang) => (Math.abs(v - 1 / 3) < 1e-12 ? '1/3' : (lang === 'pl' ? String(v).replace('.', ',') : String(v))) },
+    show: { t: thirdOr },
     setup: (m, p) => ({ q0: '0,0,0', q1: list(deg(m.quatToYpr([0, 1, 0, 0]))), t: url(p.t!), way: 'slide' }),
     truth: (m, p) => Array.from(m.slerp([1, 0, 0, 0], [0, 1, 0, 0], p.t!)),
   },
@@ -245,7 +249,7 @@ const LECTURE_EXERCISES: readonly Exercise[] = [
     },
     ranges: { t: { min: 0.1, max: 0.9, step: 0.05 } }, defaults: { t: 1 / 3 },
     answer: { kind: 'vector', n: 3, tolerance: 0.005 },
-    show: { t: (v, lang) => (Math.abs(v - 1 / 3) < 1e-12 ? '1/3' : (lang === 'pl' ? String(v).replace('.', ',') : String(v))) },
+    show: { t: thirdOr },
     setup: (_m, p) => ({ q1: '1,0,0,0', q2: '0,1,0,0', t: url(p.t!), pole: '-1' }),
     truth: (m, p) => Array.from(m.stereographic(m.slerp([1, 0, 0, 0], [0, 1, 0, 0], p.t!), [-1, 0, 0, 0])!),
   },

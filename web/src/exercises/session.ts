@@ -7,7 +7,7 @@ import type { PageParams } from '../app/params';
 import type { BodiesApi } from '../app/runtime';
 import { button } from '../ui/controls';
 import { h, replaceChildren, setText } from '../ui/dom';
-import { fmt, fmtList } from '../ui/numbers';
+import { fmt, fmtList, fmtShort } from '../ui/numbers';
 import { ReadError, readValue } from '../ui/values';
 import { findExercise } from './catalogue';
 import { check } from './check';
@@ -99,7 +99,7 @@ export function promptText(p: Pick<Prepared, 'exercise' | 'params'>, lang: Lang)
   return p.exercise.prompt[lang].replace(/\{(\w+)\}/g, (_w, k: string) => {
     const v = p.params[k];
     if (v === undefined) return `{${k}}`;
-    return p.exercise.show?.[k]?.(v, lang) ?? fmt(v, 4);
+    return p.exercise.show?.[k]?.(v, lang) ?? fmtShort(v, 4);
   });
 }
 
@@ -114,10 +114,9 @@ export function attach(root: HTMLElement, p: Prepared, m: BodiesApi, lang: Lang,
   const fill = (t: string, v: Record<string, string | number>) => t.replace(/\{(\w+)\}/g, (_w, k: string) => String(v[k] ?? ''));
   const choices = kind.kind === 'choice' ? kind.options(m, p.params, lang) : [];
   const labels = new Map(choices.map((c) => [c.id, c.label]));
-  const body = root.querySelector('.demo-body');
-  const controls = root.querySelector('.demo-body .controls');
+  // Hidden from the start: the demo's numbers never show before the answer, even while it lays itself out.
   root.classList.add('exercise-hiding');
-  controls?.setAttribute('inert', '');
+  let controls: Element | null = null;
 
   const result = h('div', { class: 'exercise-result', role: 'status', 'data-value': 'exercise-result' });
   let input: HTMLElement;
@@ -201,7 +200,22 @@ export function attach(root: HTMLElement, p: Prepared, m: BodiesApi, lang: Lang,
     h('p', { class: 'caption' }, s('predict')),
     form, result);
   result.tabIndex = -1;
-  root.querySelector('.demo-head')?.after(panel);
-  if (!body) root.append(panel);
   setText(checkButton, s('check'));
+  // The demo lays itself out once (some after loading the bodies module): the question goes in above it then.
+  whenLaidOut(root, () => {
+    controls = root.querySelector('.demo-body .controls');
+    if (!done) controls?.setAttribute('inert', '');
+    root.querySelector('.demo-head')?.after(panel);
+  });
+}
+
+/** Calls `f` once `root` holds a demo's layout (its header), now or when the demo has put it in. */
+function whenLaidOut(root: HTMLElement, f: () => void): void {
+  if (root.querySelector('.demo-head')) { f(); return; }
+  const watch = new MutationObserver(() => {
+    if (!root.querySelector('.demo-head')) return;
+    watch.disconnect();
+    f();
+  });
+  watch.observe(root, { childList: true });
 }

@@ -1,0 +1,163 @@
+// Exercises in headless Chromium: every demo's first exercise answered wrong and then right (the right answer the
+// page revealed, and for the slides' own numbers also computed here with the math API); a problem set of three
+// exercises from three demos worked through to its summary; embedded on another origin, the README's course-page
+// snippet receives the versioned messages; keyboard only; Polish and axe.
+import { describe, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { ready, usePlayground } from './lib/app.mjs';
+import { axeViolations, pageText, polishFaults } from './lib/audit.mjs';
+import { DEMOS } from './lib/demos.mjs';
+import { serve } from './lib/server.mjs';
+
+const app = usePlayground();
+const README = readFileSync(join(import.meta.dirname, '..', '..', 'README.md'), 'utf8');
+
+/** A set as its link carries it (base64url of its JSON). */
+const encodeSet = (set) => Buffer.from(JSON.stringify(set), 'utf8').toString('base64url');
+
+/** Every demo's exercise ids, as the set builder lists them. */
+async function catalogue() {
+  const { page } = await app.page();
+  await page.goto(`${app.url}?page=sets&lang=en`);
+  await page.waitForSelector('main.builder[data-ready="true"]');
+  const out = {};
+  for (const demo of await page.$$eval('select[name="set-demo"] option', (os) => os.map((o) => o.value))) {
+    await page.locator('select[name="set-demo"]').selectOption(demo);
+    out[demo] = await page.$$eval('select[name="set-exercise"] option', (os) => os.map((o) => o.value));
+  }
+  return out;
+}
+
+/** Answers the open exercise: `text` typed, or the option labelled `text` picked; returns the score shown. */
+async function answer(page, text) {
+  const radios = page.locator('input[name="exercise-choice"]');
+  if ((await radios.count()) > 0) {
+    const labels = await page.$$eval('fieldset.choices label', (ls) => ls.map((l) => l.textContent.trim()));
+    const i = text === null ? 0 : labels.indexOf(text);
+    assert.ok(i >= 0, `no option “${text}” in ${labels}`);
+    await radios.nth(i).check();
+  } else {
+    // A wrong answer of the right count: the hint starts with the count, or says one number.
+    const n = Number((await page.locator('#exercise-hint').textContent()).match(/^\d+/)?.[0] ?? 1);
+    await page.locator('input[name="exercise-answer"]').fill(text ?? Array(n).fill('99999').join(' '));
+  }
+  await page.locator('button[name="exercise-check"]').click();
+  await page.waitForSelector('[data-score]', { timeout: 5000 }).catch(async (e) => { throw new Error(`${e.message}\n${await page.locator('section.exercise').innerHTML()}`); });
+  return {
+    score: Number(await page.locator('[data-score]').getAttribute('data-score')),
+    truth: (await page.locator('[data-value="exercise-truth"]').textContent()).trim(),
+    yours: (await page.locator('[data-value="exercise-answer"]').textContent()).trim(),
+  };
+}
+
+describe('exercises', () => {
+  test('every demo: an exercise hides the numbers, scores a wrong answer 0 and the revealed truth 1', async () => {
+    const all = await catalogue();
+    assert.deepEqual(Object.keys(all).sort(), Object.keys(DEMOS).sort(), 'every demo has exercises');
+    for (const [demo, ids] of Object.entries(all)) {
+      assert.ok(ids.length >= 2, `${demo} has ${ids.length} exercises`);
+      const link = `demo=${demo}&exercise=${ids[0]}&seed=4242&lang=en&backend=webgl2`;
+      const { page } = await app.open(link);
+      assert.ok(await page.locator('[data-value="exercise-prompt"]').isVisible());
+      assert.equal(await page.locator('.demo-body .main .readout').first().isVisible().catch(() => false), false, `${demo}: a readout shows before the answer`);
+      assert.equal(await page.locator('.demo-body .controls').getAttribute('inert'), '', `${demo}: controls not locked`);
+      const wrong = await answer(page, null);
+      assert.equal(wrong.score, wrong.yours === wrong.truth ? 1 : 0, `${demo}: ${wrong.yours} against ${wrong.truth}`);
+      assert.equal(await page.locator('.demo-body .controls').getAttribute('inert'), null, `${demo}: controls still locked after the check`);
+      const again = await app.open(link);
+      const right = await answer(again.page, wrong.truth);
+      assert.equal(right.score, 1, `${demo}/${ids[0]}: the revealed truth ${wrong.truth} scored ${right.score}`);
+      await again.page.close();
+      await page.close();
+    }
+  });
+
+  test('the slides’ own numbers: the truths the page reveals are the math API’s', async () => {
+    const cases = [
+      ['slerp', 'third', (m) => [...m.slerp([1, 0, 0, 0], [0, 1, 0, 0], 1 / 3)]],
+      ['quaternions', 'product', (m) => [...m.quatMul([Math.SQRT1_2, 0, Math.SQRT1_2, 0], [Math.SQRT1_2, 0, 0, Math.SQRT1_2])]],
+      ['hermite', 'basis', (m) => [...m.hermiteBasis(0.25)]],
+    ];
+    for (const [demo, id] of cases) {
+      const { page } = await app.open(`demo=${demo}&exercise=${id}&lang=en&backend=webgl2`);
+      const { truth } = await answer(page, null);
+      const shown = JSON.parse(truth.replaceAll('−', '-'));
+      const f = cases.find((c) => c[0] === demo)[2];
+      const want = await page.evaluate(`(${f.toString()})(globalThis.playground.math)`);
+      shown.forEach((v, i) => assert.ok(Math.abs(v - want[i]) < 1e-6, `${demo}/${id}: ${shown} vs ${want}`));
+      await page.close();
+    }
+  });
+
+  test('a problem set of three exercises from three demos, worked through to the summary (Polish, axe)', async () => {
+    const items = [{ demo: 'slerp', exercise: 'third', seed: 0 }, { demo: 'ypr', exercise: 'entry', seed: 0 }, { demo: 'follow', exercise: 'filter', seed: 0, note: 'bez kalkulatora' }];
+    // The truths, from each exercise alone with the slide's numbers (a set item of seed 0 is the same question).
+    const truths = [];
+    for (const it of items) {
+      const { page } = await app.open(`demo=${it.demo}&exercise=${it.exercise}&lang=pl&backend=webgl2`);
+      truths.push((await answer(page, null)).truth);
+      await page.close();
+    }
+    const { page } = await app.page();
+    await page.goto(`${app.url}?set=${encodeSet({ v: 1, title: 'Kartkówka', items })}&lang=pl&backend=webgl2`);
+    for (let i = 0; i < items.length; i++) {
+      await ready(page);
+      assert.match(await page.locator('.exercise-progress').textContent(), new RegExp(`Zadanie ${i + 1}\\sz\\s3`));
+      if (i === 0) {
+        assert.deepEqual(await axeViolations(page), []);
+        polishFaults(await pageText(page), 'an exercise of a set (pl)');
+      }
+      if (i === 2) assert.match(await page.locator('.exercise-note').textContent(), /bez kalkulatora/);
+      const r = await answer(page, i < 2 ? truths[i] : '12345');
+      assert.equal(r.score, i < 2 ? 1 : 0);
+      await page.locator('a[data-next]').click();
+    }
+    await page.waitForSelector('main.summary[data-ready="true"]');
+    assert.match(await page.locator('[data-value="set-score"]').textContent(), /Wynik: 2\sz\s3/);
+    assert.equal(await page.locator('tr[data-score="1"]').count(), 2);
+    assert.deepEqual(await axeViolations(page), []);
+    await page.close();
+  });
+
+  test('embedded on another origin, the README’s snippet receives version 1 messages', async () => {
+    const snippet = README.match(/<!-- course-page-snippet -->\s*```html\n([\s\S]*?)```/)[1];
+    const src = `${app.url}?demo=slerp&exercise=way&seed=11&embed=1&lang=en&backend=webgl2`;
+    const site = mkdtempSync(join(tmpdir(), 'course-scores-'));
+    writeFileSync(join(site, 'index.html'), `<!doctype html><html lang="en"><head><meta charset="utf-8"><link rel="icon" href="data:,"><title>Course</title></head><body>${snippet.replace(/src="[^"]*"/, `src="${src}"`)}<script>addEventListener('message', (e) => { (window.__messages ??= []).push({ origin: e.origin, data: e.data }); });</script></body></html>`);
+    const course = await serve(site);
+    try {
+      const { page } = await app.page({ origins: [new URL(course.url).origin] });
+      await page.goto(`${course.url}index.html`);
+      const frame = page.frameLocator('iframe');
+      await frame.locator('main.demo[data-ready="true"]').waitFor({ timeout: 30_000 });
+      await frame.locator('input[name="exercise-choice"]').first().check();
+      await frame.locator('button[name="exercise-check"]').click();
+      await page.waitForFunction(() => document.querySelectorAll('#scores li').length === 1);
+      const [msg] = await page.evaluate(() => window.__messages);
+      assert.equal(msg.origin, new URL(app.url).origin);
+      assert.equal(msg.data.type, 'animation-basics-playground');
+      assert.equal(msg.data.version, 1);
+      assert.equal(msg.data.event, 'result');
+      assert.equal(msg.data.exercise, 'slerp/way');
+      assert.equal(msg.data.seed, 11);
+      assert.ok([0, 1].includes(msg.data.score) && msg.data.time >= 0);
+      assert.match(await page.locator('#scores li').textContent(), /^slerp\/way \(variant 11\): (right|wrong), \d+ s$/);
+    } finally {
+      await course.close();
+    }
+  });
+
+  test('keyboard only: Tab to the answer, type, Enter checks it', async () => {
+    const { page } = await app.open('demo=ypr&exercise=entry&lang=en&backend=webgl2');
+    for (let k = 0; k < 40 && !(await page.evaluate(() => document.activeElement?.getAttribute('name') === 'exercise-answer')); k++) await page.keyboard.press('Tab');
+    assert.equal(await page.evaluate(() => document.activeElement?.getAttribute('name')), 'exercise-answer');
+    await page.keyboard.type('0,5');
+    await page.keyboard.press('Enter');
+    await page.waitForSelector('[data-score]');
+    assert.ok(await page.locator('[data-value="exercise-truth"]').isVisible());
+    await page.close();
+  });
+});
