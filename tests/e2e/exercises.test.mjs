@@ -87,7 +87,7 @@ describe('exercises', () => {
       const shown = JSON.parse(truth.replaceAll('−', '-'));
       const f = cases.find((c) => c[0] === demo)[2];
       const want = await page.evaluate(`(${f.toString()})(globalThis.playground.math)`);
-      shown.forEach((v, i) => assert.ok(Math.abs(v - want[i]) < 1e-6, `${demo}/${id}: ${shown} vs ${want}`));
+      shown.forEach((v, i) => { assert.ok(Math.abs(v - want[i]) < 1e-6, `${demo}/${id}: ${shown} vs ${want}`); });
       await page.close();
     }
   });
