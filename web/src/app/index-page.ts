@@ -13,6 +13,7 @@ export function indexPage(lang: Lang, link: (demo: string | null) => string): HT
   return h('main', { class: 'index', 'data-ready': 'true' },
     h('h1', {}, L('siteTitle')),
     h('p', { class: 'lead' }, L('siteSubtitle')),
+    h('p', { class: 'for-lecturers' }, L('forLecturers'), ' ', h('a', { href: `?page=sets&lang=${lang}`, 'data-builder': 'true' }, L('setsLink'))),
     outline(lang, link),
     h('h2', {}, L('allDemos')),
     h('ul', { class: 'cards' }, ...DEMOS.map((d) =>

@@ -8,6 +8,8 @@ import { join } from 'node:path';
 import { expect, test } from 'vitest';
 
 const DEMOS = new URL('.', import.meta.url).pathname;
+/** The exercises: their truths are the math API's too. */
+const EXERCISES = new URL('../exercises/', import.meta.url).pathname;
 const FORBIDDEN = [
   /\bMath\.(sin|cos|tan|asin|acos|atan|atan2|sinh|cosh|tanh|hypot|sqrt|cbrt|exp|expm1|log|log1p|log10|log2|pow)\b/,
   // `x ** y`: a power (a square is a formula too).
@@ -34,13 +36,13 @@ function sources(dir: string): string[] {
   });
 }
 
-test('no demo computes a formula of its own', () => {
-  const files = sources(DEMOS);
+test('no demo and no exercise computes a formula of its own', () => {
+  const files = [...sources(DEMOS), ...sources(EXERCISES)];
   expect(files.length).toBeGreaterThan(9);
   const found = files.flatMap((f) =>
     readFileSync(f, 'utf8')
       .split('\n')
-      .map((line, i) => ({ line, at: `${f.slice(DEMOS.length)}:${i + 1}` }))
+      .map((line, i) => ({ line, at: `${f}:${i + 1}` }))
       .filter(({ line }) => forbidden(line))
       .map(({ line, at }) => `${at}: ${line.trim()}`),
   );

@@ -37,7 +37,7 @@ export interface Prepared {
   link: Record<string, string>;
 }
 
-const seedParam = (v: string | null): number | null => (v !== null && /^\d{1,10}$/.test(v) && Number(v) > 0 && Number(v) < 2 ** 31 ? Number(v) : null);
+const seedParam = (v: string | null): number | null => (v !== null && /^\d{1,10}$/.test(v) && Number(v) > 0 && Number(v) <= 2147483647 ? Number(v) : null);
 
 /** The set a page's URL carries, with the student's seed (a new one when the link has none). */
 export function readSet(page: PageParams): SetPlace | 'bad' | null {
