@@ -150,6 +150,23 @@ describe('exercises', () => {
     }
   });
 
+  test('an orientation: the ghost airplane turned by the sliders, scored by the angle between the rotations', async () => {
+    for (const [yaw, want] of [[90, 1], [45, 0]]) {
+      // quaternions/turn with the slide's numbers: q = (cos 45°, 0, sin 45°, 0), a 90° turn about y, the lecture's yaw.
+      const { page } = await app.open('demo=quaternions&exercise=turn&lang=en&backend=webgl2');
+      const ghost = page.locator('.exercise-view canvas.view3d');
+      await page.waitForFunction(() => Number(document.querySelector('.exercise-view canvas.view3d')?.dataset.frames ?? 0) > 0);
+      assert.ok(await ghost.isVisible());
+      await page.locator('input[type="range"][name="exercise-yaw"]').fill(String(yaw));
+      await page.locator('button[name="exercise-check"]').click();
+      await page.waitForSelector('[data-score]');
+      assert.equal(Number(await page.locator('[data-score]').getAttribute('data-score')), want);
+      const error = Number((await page.locator('[data-value="exercise-error"]').textContent()).match(/[\d.]+/)[0]);
+      assert.ok(Math.abs(error - Math.abs(90 - yaw)) < 0.2, `error ${error}° for yaw ${yaw}°`);
+      await page.close();
+    }
+  });
+
   test('keyboard only: Tab to the answer, type, Enter checks it', async () => {
     const { page } = await app.open('demo=ypr&exercise=entry&lang=en&backend=webgl2');
     for (let k = 0; k < 40 && !(await page.evaluate(() => document.activeElement?.getAttribute('name') === 'exercise-answer')); k++) await page.keyboard.press('Tab');

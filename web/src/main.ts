@@ -138,7 +138,7 @@ async function start(): Promise<void> {
   if (prepared && exercises) {
     const p = prepared;
     // The question goes in as soon as the demo has laid itself out (before its first 3D frame).
-    exercises.attach(root, p, api, page.lang, (answered) => {
+    exercises.attach(root, p, api, page.lang, order, (answered) => {
       if (!p.place) return null;
       const answers = [...p.place.answers];
       answers[p.place.item] = answered;

@@ -294,8 +294,89 @@ const LECTURE_EXERCISES: readonly Exercise[] = [
   },
 ];
 
+
+/** The quaternion demo's turn: about axis `axis` (x, y, z) by `angle` degrees. */
+const turnOf = (m: MathApi, p: Params) => m.quatFromAxisAngle(AXES[p.axis!]!, p.angle! * DEG);
+/** The quat-matrix demo's rotation: its axis from azimuth and elevation, as the demo turns +z to it. */
+const axisOf = (m: MathApi, p: Params) => m.quatRotate(m.yprToQuat(p.az! * DEG, -p.el! * DEG, 0), [0, 0, 1]);
+const matrixOf = (m: MathApi, p: Params) => m.quatToMat3(m.quatFromAxisAngle(axisOf(m, p), p.angle! * DEG));
+const round4 = (v: number) => Number(v.toFixed(4));
+
+/** Orientation questions: the student turns a ghost airplane; scored by the angle between the guess and the truth. */
+const TURNS: readonly Exercise[] = [
+  {
+    id: 'turn', demo: 'quaternions', slide: '13, 16',
+    title: { pl: 'Obróć samolot do kwaternionu', en: 'Turn the airplane to a quaternion' },
+    prompt: {
+      pl: 'q = ({q0}, {q1}, {q2}, {q3}). Obróć swój samolot do orientacji q (θ = 2·arccos q₀, oś u = (q₁, q₂, q₃)/sin(θ/2)).',
+      en: 'q = ({q0}, {q1}, {q2}, {q3}). Turn your airplane to the orientation q (θ = 2·arccos q₀, axis u = (q₁, q₂, q₃)/sin(θ/2)).',
+    },
+    ranges: { angle: { min: 30, max: 330, step: 30 }, axis: { values: [0, 1, 2] } }, defaults: { angle: 90, axis: 1 },
+    answer: { kind: 'orientation', tolerance: 10 },
+    given: (m, p) => { const q = turnOf(m, p); return { q0: round4(q[0]!), q1: round4(q[1]!), q2: round4(q[2]!), q3: round4(q[3]!) }; },
+    setup: (_m, p) => ({ axis: AXES[p.axis!]!.join(','), angle: String(p.angle) }),
+    truth: (m, p) => Array.from(turnOf(m, p)),
+  },
+  {
+    id: 'turn', demo: 'quat-matrix', slide: '17',
+    title: { pl: 'Obróć samolot do macierzy', en: 'Turn the airplane to a matrix' },
+    prompt: {
+      pl: 'R = [{m11} {m12} {m13}; {m21} {m22} {m23}; {m31} {m32} {m33}] (wierszami). Jej kolumny to obrazy osi x, y, z. Obróć swój samolot do orientacji R.',
+      en: 'R = [{m11} {m12} {m13}; {m21} {m22} {m23}; {m31} {m32} {m33}] (by rows). Its columns are the images of the x, y, z axes. Turn your airplane to the orientation R.',
+    },
+    ranges: { angle: { min: 30, max: 180, step: 30 }, az: { min: -180, max: 180, step: 45 }, el: { min: -45, max: 45, step: 45 } },
+    defaults: { angle: 90, az: 90, el: 0 },
+    answer: { kind: 'orientation', tolerance: 10 },
+    given: (m, p) => {
+      const r = matrixOf(m, p);
+      return Object.fromEntries([0, 1, 2].flatMap((i) => [0, 1, 2].map((j) => [`m${i + 1}${j + 1}`, round4(r[3 * i + j]!)])));
+    },
+    setup: (_m, p) => ({ axis: `${p.az},${p.el}`, angle: String(p.angle) }),
+    truth: (m, p) => Array.from(m.mat3ToQuat(matrixOf(m, p))),
+  },
+  {
+    id: 'halfway', demo: 'slerp', slide: '18',
+    title: { pl: 'Samolot w połowie slerp', en: 'The airplane halfway through slerp' },
+    prompt: {
+      pl: 'q₁: odchylenie {y1}°; q₂: odchylenie {y2}°, pochylenie {p2}° (przechylenia 0°). Obróć swój samolot do slerp(q₁, q₂, ½) po najkrótszym łuku.',
+      en: 'q₁: yaw {y1}°; q₂: yaw {y2}°, pitch {p2}° (rolls 0°). Turn your airplane to slerp(q₁, q₂, ½) by the shortest arc.',
+    },
+    ranges: { y1: { min: -90, max: 90, step: 30 }, y2: { min: -150, max: 150, step: 30 }, p2: { min: -60, max: 60, step: 30 } },
+    defaults: { y1: -30, y2: 120, p2: -30 },
+    answer: { kind: 'orientation', tolerance: 10 },
+    setup: (_m, p) => ({ q0: list([p.y1!, 0, 0]), q1: list([p.y2!, p.p2!, 0]), t: '0.5', way: 'short' }),
+    truth: (m, p) => Array.from(m.slerpShortest(m.yprToQuat(p.y1! * DEG, 0, 0), m.yprToQuat(p.y2! * DEG, p.p2! * DEG, 0), 0.5)),
+  },
+  {
+    id: 'aviation-turn', demo: 'ypr', slide: '10',
+    title: { pl: 'Obróć samolot według kątów lotniczych', en: 'Turn the airplane by aviation’s angles' },
+    prompt: {
+      pl: 'Kąty lotnicze z podpisu slajdu 10: ψ = {psi}° (w prawo), θ = {theta}° (nosem w górę), φ = {phi}° (prawym skrzydłem w dół). Obróć swój samolot do tej orientacji suwakami odchylenia, pochylenia i przechylenia z wykładu.',
+      en: 'Aviation’s angles from slide 10’s caption: ψ = {psi}° (to the right), θ = {theta}° (nose up), φ = {phi}° (right wing down). Turn your airplane to this orientation with the lecture’s yaw, pitch and roll sliders.',
+    },
+    ranges: { psi: { min: -90, max: 90, step: 30 }, theta: { min: -60, max: 60, step: 30 }, phi: { min: -90, max: 90, step: 30 } },
+    defaults: { psi: 30, theta: 20, phi: -45 },
+    answer: { kind: 'orientation', tolerance: 10 },
+    setup: (m, p) => ({ ypr: list(deg(m.yprFromAviation(p.psi! * DEG, p.theta! * DEG, p.phi! * DEG))), aviation: '1' }),
+    truth: (m, p) => { const y = m.yprFromAviation(p.psi! * DEG, p.theta! * DEG, p.phi! * DEG); return Array.from(m.yprToQuat(y[0]!, y[1]!, y[2]!)); },
+  },
+  {
+    id: 'unity', demo: 'convert', slide: '10–11',
+    title: { pl: 'Orientacja z Unity', en: 'An orientation from Unity' },
+    prompt: {
+      pl: 'W Unity (lewoskrętnym: x w prawo, y w górę, z do przodu) obiekt ma Quaternion.Euler({x}, {y}, {z}): najpierw z wokół z, potem x wokół x, potem y wokół y. Obróć nasz samolot (nos +z, góra +y, lewe skrzydło +x) do tej samej orientacji.',
+      en: 'In Unity (left-handed: x right, y up, z forward) an object has Quaternion.Euler({x}, {y}, {z}): first z about z, then x about x, then y about y. Turn our airplane (nose +z, up +y, left wing +x) to the same orientation.',
+    },
+    ranges: { x: { min: -60, max: 60, step: 30 }, y: { min: -150, max: 150, step: 30 }, z: { min: -60, max: 60, step: 30 } },
+    defaults: { x: 0, y: 90, z: 0 },
+    answer: { kind: 'orientation', tolerance: 10 },
+    setup: (_m, p) => ({ from: 'unity-euler', in: `${p.x}, ${p.y}, ${p.z}` }),
+    truth: (m, p) => Array.from(m.quatMirror(m.eulerToQuat('YXZ', true, p.y! * DEG, p.x! * DEG, p.z! * DEG), 'x')),
+  },
+];
+
 /** Every exercise: the lecture's demos first, then the demos of bodies. */
-export const EXERCISES: readonly Exercise[] = [...LECTURE_EXERCISES, ...BODY_EXERCISES];
+export const EXERCISES: readonly Exercise[] = [...LECTURE_EXERCISES, ...TURNS, ...BODY_EXERCISES];
 
 /** The twins question's options, in an order drawn from its parameters (the true one not always first). */
 export function twinChoices(m: MathApi, p: Params): { id: string; label: string }[] {

@@ -26,6 +26,10 @@ export function check(m: MathApi, kind: AnswerKind, answer: readonly number[] | 
     case 'angles':
       error = largest(a.map((v, i) => Math.abs(m.wrapAngle((v - t[i]!) * DEG)) / DEG));
       break;
+    case 'orientation':
+      // The angle of the rotation from the guess to the truth: q and −q are one orientation.
+      error = m.rotationAngleBetween(a, t) / DEG;
+      break;
     case 'quaternion': {
       const same = largest(a.map((v, i) => Math.abs(v - t[i]!)));
       // q and −q: one rotation, so the nearer sign counts where the exercise asks for a rotation.

@@ -31,6 +31,11 @@ test('the checker: within the tolerance 1, outside 0; q and −q as stated; angl
   expect(check(api, { kind: 'quaternion', sign: 'rotation', tolerance: 1e-3 }, minus, q).score).toBe(1);
   expect(check(api, { kind: 'quaternion', sign: 'exact', tolerance: 1e-3 }, minus, q).score).toBe(0);
   expect(check(api, { kind: 'quaternion', sign: 'exact', tolerance: 1e-3 }, q, q).score).toBe(1);
+  // An orientation: the angle of the rotation between guess and truth, q ≡ −q.
+  const yaw = (d: number) => Array.from(m.yprToQuat((d * Math.PI) / 180, 0, 0));
+  expect(check(api, { kind: 'orientation', tolerance: 10 }, yaw(38), yaw(30))).toEqual({ score: 1, error: expect.closeTo(8, 9) });
+  expect(check(api, { kind: 'orientation', tolerance: 10 }, yaw(41), yaw(30)).score).toBe(0);
+  expect(check(api, { kind: 'orientation', tolerance: 10 }, yaw(30).map((v) => -v), yaw(30)).score).toBe(1);
   // 179° and −179° are 2° apart, not 358°.
   expect(check(api, { kind: 'angles', n: 1, tolerance: 2.5 }, [179], [-179])).toEqual({ score: 1, error: expect.closeTo(2, 9) });
   expect(check(api, { kind: 'angles', n: 1, tolerance: 1 }, [179], [-179]).score).toBe(0);
@@ -95,12 +100,19 @@ for (const ex of EXERCISES) {
         expect(check(api, kind, truth, truth).score).toBe(1);
         expect(check(api, kind, ids.find((i) => i !== truth)!, truth).score).toBe(0);
       } else {
-        const n = kind.kind === 'number' ? 1 : kind.kind === 'quaternion' ? 4 : kind.n;
+        const n = kind.kind === 'number' ? 1 : kind.kind === 'quaternion' || kind.kind === 'orientation' ? 4 : kind.n;
         expect(truth.length, `${seed}`).toBe(n);
         expect((truth as number[]).every(Number.isFinite)).toBe(true);
         expect(check(api, kind, truth as number[], truth).score).toBe(1);
-        const off = (truth as number[]).map((v, i) => (i === 0 ? v + 3 * kind.tolerance : v));
+        // Off by three tolerances: a number moved, or an orientation turned that far about x.
+        const off = kind.kind === 'orientation'
+          ? Array.from(api.quatMul(truth as number[], api.quatFromAxisAngle([1, 0, 0], (3 * kind.tolerance * Math.PI) / 180)))
+          : (truth as number[]).map((v, i) => (i === 0 ? v + 3 * kind.tolerance : v));
         expect(check(api, kind, off, truth).score).toBe(0);
+        if (kind.kind === 'orientation') {
+          // −q is the same orientation: full marks.
+          expect(check(api, kind, (truth as number[]).map((v) => -v), truth).score).toBe(1);
+        }
       }
       const state = ex.setup(api, p);
       const mod = states[`../demos/${ex.demo}/state.ts`];

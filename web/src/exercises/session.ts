@@ -4,8 +4,11 @@
 
 import type { Lang } from '../app/i18n';
 import type { PageParams } from '../app/params';
-import type { BodiesApi } from '../app/runtime';
-import { button } from '../ui/controls';
+import type { Backend, BodiesApi } from '../app/runtime';
+import { Colors, SceneBuilder } from '../gpu/scene';
+import { View3D } from '../gpu/view3d';
+import { DEG } from '../app/units';
+import { button, slider } from '../ui/controls';
 import { h, replaceChildren, setText } from '../ui/dom';
 import { fmt, fmtList, fmtShort } from '../ui/numbers';
 import { ReadError, readValue } from '../ui/values';
@@ -105,8 +108,38 @@ export function promptText(p: Pick<Prepared, 'exercise' | 'params'>, lang: Lang)
 
 const showAnswer = (a: readonly number[] | string, labels: Map<string, string>) => (typeof a === 'string' ? (labels.get(a) ?? a) : a.length === 1 ? fmt(a[0]!, 6) : fmtList(a, 6));
 
+/**
+ * An orientation answer: yaw, pitch and roll sliders (each with its number box, so the keyboard and typed
+ * degrees work too) turning a ghost airplane in a small 3D view of its own; after the check the true
+ * orientation appears in it, translucent orange, over the guess.
+ */
+function orientationInput(m: BodiesApi, lang: Lang, backends: readonly Backend[]): { element: HTMLElement; read: () => number[]; showTruth: (t: readonly number[] | string) => void } {
+  const s = S(lang);
+  const guess = [0, 0, 0];
+  const q = () => m.yprToQuat(guess[0]! * DEG, guess[1]! * DEG, guess[2]! * DEG);
+  const host = h('div', { class: 'view-host short exercise-view' });
+  const view = View3D.mount(host, { backends, lang, label: s('guessView'), grid: true, camera: { azimuth: 0.6, elevation: 0.35, distance: 5 } });
+  let truth: readonly number[] | null = null;
+  const draw = () => {
+    const scene = new SceneBuilder().body({ rotation: q(), scale: 1.2, axes: 1.3, up: 1 });
+    if (truth) scene.body({ rotation: truth, scale: 1.2, tint: Colors.orange, tintAmount: 0.7, opacity: 0.45 });
+    void view.then((v) => v.setScene(scene.build()));
+  };
+  const names = ['yaw', 'pitch', 'roll'] as const;
+  const sliders = names.map((k, i) => slider({
+    label: s(k), name: `exercise-${k}`, min: -180, max: 180, step: 1, value: 0, unit: '°',
+    onInput: (v) => { guess[i] = v; draw(); },
+  }).element);
+  draw();
+  return {
+    element: h('div', { class: 'exercise-orientation' }, h('div', { class: 'triple' }, ...sliders), host),
+    read: () => Array.from(q()),
+    showTruth: (t) => { if (typeof t !== 'string') { truth = t; draw(); } },
+  };
+}
+
 /** The question above the demo in `root`; `next` is the link onward in a set. */
-export function attach(root: HTMLElement, p: Prepared, m: BodiesApi, lang: Lang, next: (answered: Answered) => string | null): void {
+export function attach(root: HTMLElement, p: Prepared, m: BodiesApi, lang: Lang, backends: readonly Backend[], next: (answered: Answered) => string | null): void {
   const s = S(lang);
   const ex = p.exercise;
   const opened = performance.now();
@@ -121,6 +154,8 @@ export function attach(root: HTMLElement, p: Prepared, m: BodiesApi, lang: Lang,
   const result = h('div', { class: 'exercise-result', role: 'status', 'data-value': 'exercise-result' });
   let input: HTMLElement;
   let read: () => number[] | string;
+  /** Shows the truth beside the student's answer where the answer is a picture (the ghost airplane). */
+  let showTruth = (_truth: readonly number[] | string) => undefined as void;
   if (kind.kind === 'choice') {
     input = h('fieldset', { class: 'choices' }, h('legend', {}, s('answer')),
       ...choices.map((c) => h('label', { class: 'row' }, h('input', { type: 'radio', name: 'exercise-choice', value: c.id }), ' ', c.label)));
@@ -129,6 +164,11 @@ export function attach(root: HTMLElement, p: Prepared, m: BodiesApi, lang: Lang,
       if (!picked) throw new Error(s('pick'));
       return picked.value;
     };
+  } else if (kind.kind === 'orientation') {
+    const guess = orientationInput(m, lang, backends);
+    input = guess.element;
+    read = guess.read;
+    showTruth = guess.showTruth;
   } else {
     const n = kind.kind === 'number' ? 1 : kind.kind === 'quaternion' ? 4 : kind.n;
     const hint = kind.kind === 'angles' ? fill(s('anglesHint'), { n }) : n === 1 ? s('numberHint') : fill(s('numbersHint'), { n });
@@ -159,6 +199,7 @@ export function attach(root: HTMLElement, p: Prepared, m: BodiesApi, lang: Lang,
     }
     done = true;
     const truth = ex.truth(m, p.params);
+    showTruth(truth);
     const tol = toleranceOf(p);
     const scored = check(m, tol === null || kind.kind === 'choice' ? kind : { ...kind, tolerance: tol }, answer, truth);
     const ms = Math.round(performance.now() - opened);
@@ -171,7 +212,9 @@ export function attach(root: HTMLElement, p: Prepared, m: BodiesApi, lang: Lang,
       h('dl', { class: 'readout' },
         h('dt', {}, s('yours')), h('dd', { 'data-value': 'exercise-answer' }, showAnswer(answer, labels)),
         h('dt', {}, s('truth')), h('dd', { 'data-value': 'exercise-truth' }, showAnswer(truth, labels)),
-        ...(tol === null ? [] : [h('dt', {}, '±'), h('dd', { 'data-value': 'exercise-error' }, fill(s('error'), { e: fmt(scored.error, 3), t: fmt(tol, 4) }))])),
+        ...(tol === null ? [] : kind.kind === 'orientation'
+          ? [h('dt', {}, s('angleError')), h('dd', { 'data-value': 'exercise-error' }, fill(s('error'), { e: `${fmt(scored.error, 1)}°`, t: `${fmt(tol, 0)}°` }))]
+          : [h('dt', {}, '±'), h('dd', { 'data-value': 'exercise-error' }, fill(s('error'), { e: fmt(scored.error, 3), t: fmt(tol, 4) }))])),
       h('p', { class: 'caption' }, s('revealed')),
       onward ? h('p', {}, h('a', { href: onward, class: 'button primary', 'data-next': 'true' }, p.place && p.place.item + 1 >= p.place.set.items.length ? s('summaryLink') : s('next'))) : null,
       !p.place ? button(s('another'), () => {

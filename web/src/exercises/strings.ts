@@ -35,6 +35,11 @@ export const S = strings(
     badSet: 'Tego zestawu zadań nie można odczytać.',
     predict: 'Najpierw przewidź: liczby demonstracji są ukryte, a suwaki zablokowane, dopóki nie sprawdzisz odpowiedzi.',
     note: 'Uwaga prowadzącego',
+    guessView: 'Twój samolot: obróć go suwakami do przewidywanej orientacji; po sprawdzeniu prawdziwa orientacja jest pomarańczowa',
+    yaw: 'odchylenie',
+    pitch: 'pochylenie',
+    roll: 'przechylenie',
+    angleError: 'kąt obrotu od twojej orientacji do prawdziwej',
   },
   {
     exercise: 'Exercise',
@@ -70,6 +75,11 @@ export const S = strings(
     badSet: 'This problem set cannot be read.',
     predict: 'Predict first: the demo’s numbers are hidden and its sliders locked until you check your answer.',
     note: 'The lecturer’s note',
+    guessView: 'Your airplane: turn it with the sliders to the orientation you predict; after the check the true orientation is orange',
+    yaw: 'yaw',
+    pitch: 'pitch',
+    roll: 'roll',
+    angleError: 'the angle of the rotation from your orientation to the true one',
   },
 );
 

@@ -19,6 +19,9 @@ export type AnswerKind =
   | { kind: 'angles'; n: number; tolerance: number }
   /** A quaternion [w, x, y, z]; `rotation`: q and −q are one answer (the same rotation); `exact`: they are not. */
   | { kind: 'quaternion'; sign: 'rotation' | 'exact'; tolerance: number }
+  /** An orientation, turned by the student (yaw, pitch, roll sliders, a ghost airplane); scored by the angle of the
+   * rotation between the guess and the truth (q and −q one orientation), in degrees. The truth: a quaternion. */
+  | { kind: 'orientation'; tolerance: number }
   /** One of the options' ids. */
   | { kind: 'choice'; options: (m: MathApi, p: Params, lang: Lang) => readonly { id: string; label: string }[] };
 
