@@ -9,6 +9,8 @@
 //! - [`IkMethod::JacobianTranspose`]: `Δθ = α Jᵀe` with Buss's step `α = ⟨e, JJᵀe⟩ / ‖JJᵀe‖²`.
 //! - [`IkMethod::DampedLeastSquares`]: `Δθ = Jᵀ (JJᵀ + λ² I)⁻¹ e`, `λ` = [`IkOptions::damping`].
 //!
+//! [`apply_pole`] turns a solved chain about its root–effector line so that it bends towards a pole target.
+//!
 //! [`two_link`] is the closed form of the two-link planar arm (the law of cosines, elbow up and down): the
 //! reference the four iterative solvers are compared with.
 //!
@@ -23,9 +25,11 @@
 mod ccd;
 mod fabrik;
 mod jacobian;
+mod pole;
 mod two_link;
 
 pub use crate::limits::{JointLimit, TWIST_UNDEFINED_EPSILON, swing_angle, swing_twist, twist_angle};
+pub use pole::{POLE_DEGENERATE, apply_pole};
 pub use two_link::{MAX_TWO_LINK_LENGTH, TwoLink, TwoLinkPose, two_link};
 
 use crate::AnimError;

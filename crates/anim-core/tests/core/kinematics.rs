@@ -394,4 +394,61 @@ tests! {
         ik::solve(&mut s, IkMethod::Ccd, &[IkGoal { effector, target }], &options).unwrap();
         same_rotation(s.local_rotations()[j], want, 1e-12);
     }
+
+    fn pole_target_flips_the_elbow_to_its_side_and_keeps_the_hand() {
+        // The planar arm of the demo reaching (2.2, 2.4): both closed-form elbows, and a pole beyond each.
+        let target = DVec3::new(2.2, 2.4, 0.0);
+        let r = ik::two_link(2.0, 1.6, [target.x, target.y]).unwrap();
+        let elbows = [r.elbow_up.elbow, r.elbow_down.elbow].map(|e| DVec3::new(e[0], e[1], 0.0));
+        for m in IkMethod::ALL {
+            for (side, want) in elbows.iter().enumerate() {
+                let mut s = Skeleton::chain(&[DVec3::ZERO, DVec3::new(0.0, 2.0, 0.0), DVec3::new(0.0, 1.6, 0.0)]).unwrap();
+                s.set_local_rotation(0, DQuat::from_rotation_z(-0.2)).unwrap();
+                s.set_local_rotation(1, DQuat::from_rotation_z(0.2)).unwrap();
+                assert!(solve(&mut s, m, 2, target, 500).reached);
+                // The pole: twice as far out as that elbow, from the shoulder–hand line's middle.
+                let pole = target / 2.0 + (*want - target / 2.0) * 2.0;
+                ik::apply_pole(&mut s, 0, 2, pole).unwrap();
+                let pose = s.forward();
+                assert!((pose.positions[1] - *want).length() < 2e-4, "{m:?} side {side}: elbow {} not {want}", pose.positions[1]);
+                assert!((pose.positions[2] - target).length() < 2e-4, "{m:?}: the hand moved to {}", pose.positions[2]);
+                // Bone lengths as they were.
+                close(pose.positions[1].length(), 2.0, 1e-12);
+                close((pose.positions[2] - pose.positions[1]).length(), 1.6, 1e-12);
+            }
+        }
+    }
+
+    fn pole_target_turns_a_3d_arm_about_its_shoulder_hand_line_only() {
+        let mut rng = Rng::new(31);
+        for _ in 0..200 {
+            let mut s = Skeleton::chain(&[DVec3::ZERO, DVec3::new(0.0, 1.0, 0.0), DVec3::new(0.0, 0.9, 0.0), DVec3::new(0.0, 0.6, 0.0)]).unwrap();
+            for j in 0..3 {
+                s.set_local_rotation(j, rng.unit_quat()).unwrap();
+            }
+            let before = s.forward();
+            let pole = DVec3::new(rng.range(-3.0, 3.0), rng.range(-3.0, 3.0), rng.range(-3.0, 3.0));
+            let angle = ik::apply_pole(&mut s, 0, 3, pole).unwrap();
+            let after = s.forward();
+            // The hand exactly where it was; the chain as one rigid piece (distances between joints kept).
+            assert!((after.positions[3] - before.positions[3]).length() < 1e-12);
+            for (a, b) in [(0, 2), (1, 3), (0, 3)] {
+                close(after.positions[a].distance(after.positions[b]), before.positions[a].distance(before.positions[b]), 1e-12);
+            }
+            // The bend now faces the pole: its offset from the line points the pole's way (a second turn is 0).
+            assert!(angle.abs() <= PI);
+            close(ik::apply_pole(&mut s, 0, 3, pole).unwrap(), 0.0, 1e-9);
+        }
+    }
+
+    fn pole_target_on_the_line_or_of_a_straight_chain_turns_nothing() {
+        let mut s = Skeleton::chain(&[DVec3::ZERO, DVec3::new(0.0, 1.0, 0.0), DVec3::new(0.0, 1.0, 0.0)]).unwrap();
+        assert_eq!(ik::apply_pole(&mut s, 0, 2, DVec3::new(1.0, 0.0, 0.0)).unwrap(), 0.0);
+        s.set_local_rotation(1, DQuat::from_rotation_z(0.5)).unwrap();
+        let on_line = s.forward().positions[2] * 3.0;
+        assert_eq!(ik::apply_pole(&mut s, 0, 2, on_line).unwrap(), 0.0);
+        assert!(matches!(ik::apply_pole(&mut s, 2, 0, DVec3::X), Err(AnimError::OutOfRange { name: "root", .. })));
+        assert!(matches!(ik::apply_pole(&mut s, 0, 9, DVec3::X), Err(AnimError::OutOfRange { name: "effector", .. })));
+        assert!(matches!(ik::apply_pole(&mut s, 0, 2, DVec3::NAN), Err(AnimError::OutOfRange { name: "pole", .. })));
+    }
 }

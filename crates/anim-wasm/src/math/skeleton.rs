@@ -210,6 +210,23 @@ impl Skeleton {
         args::set_field(&o, "history", js_sys::Float64Array::from(report.history.as_slice()));
         Ok(o.into())
     }
+
+    /// A pole target: turns the chain from joint `root` down to `effector` about the line through both so
+    /// that it bends towards `pole` (world `[x, y, z]`; the effector stays where it is); returns the angle
+    /// turned, radians. 0 for a straight chain or a pole on the line. Call it after `solveIk`.
+    #[wasm_bindgen(js_name = applyPole)]
+    pub fn apply_pole(&mut self, root: JsValue, effector: JsValue, pole: NumberArray) -> Result<f64, JsValue> {
+        let n = self.inner.joint_count();
+        let (root, effector) = (index("root", &root, n)?, index("effector", &effector, n)?);
+        let pole = args::vector("pole", &pole)?;
+        let angle = ik::apply_pole(&mut self.inner, root, effector, pole).map_err(|e| {
+            // The argument the error is about: root (not an ancestor of the effector), effector or pole.
+            let name = if let anim_core::AnimError::OutOfRange { name, .. } = &e { *name } else { "root" };
+            args::core_error(name, e)
+        })?;
+        self.inner.forward_into(&mut self.pose);
+        Ok(angle)
+    }
 }
 
 /// One answer of `twoLinkIk` as `{ angles, elbow, tip }` (`Float64Array`s of 2).
