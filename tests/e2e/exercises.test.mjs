@@ -167,6 +167,21 @@ describe('exercises', () => {
     }
   });
 
+  test('a point: the marker moved on the plot by the arrow keys, scored per coordinate', async () => {
+    // hermite/point with the slide's numbers: q(½) = 3·H₁(½) − 2·H₂(½) + H₃(½) = 0.375 + 0.25 + 0.5 = 1.125.
+    const { page } = await app.open('demo=hermite&exercise=point&lang=en&backend=webgl2');
+    const plot = page.locator('canvas[data-value="exercise-plot"]');
+    await plot.focus();
+    // One press moves the point by a hundredth of the y range (4.5): 25 presses from 0 reach 1.125.
+    for (let k = 0; k < 25; k++) await page.keyboard.press('ArrowUp');
+    assert.match(await page.locator('[data-value="exercise-point"]').textContent(), /\(0\.5; 1\.125\)/);
+    await page.locator('button[name="exercise-check"]').click();
+    await page.waitForSelector('[data-score]');
+    assert.equal(await page.locator('[data-score]').getAttribute('data-score'), '1');
+    assert.match(await page.locator('[data-value="exercise-truth"]').textContent(), /0\.500000, 1\.125000/);
+    await page.close();
+  });
+
   test('keyboard only: Tab to the answer, type, Enter checks it', async () => {
     const { page } = await app.open('demo=ypr&exercise=entry&lang=en&backend=webgl2');
     for (let k = 0; k < 40 && !(await page.evaluate(() => document.activeElement?.getAttribute('name') === 'exercise-answer')); k++) await page.keyboard.press('Tab');

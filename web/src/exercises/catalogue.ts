@@ -375,8 +375,55 @@ const TURNS: readonly Exercise[] = [
   },
 ];
 
+/** Questions answered by a point dragged on a plot. */
+const POINTS: readonly Exercise[] = [
+  {
+    id: 'point', demo: 'hermite', slide: '4–5',
+    title: { pl: 'Wskaż punkt krzywej Hermite’a', en: 'Point at a Hermite curve’s point' },
+    prompt: {
+      pl: 'Krzywa q(u) = x₀H₀(u) + v₀H₁(u) + v₁H₂(u) + x₁H₃(u) z x₀ = {x0}, v₀ = {v0}, v₁ = {v1}, x₁ = {x1}: wykres pokazuje jej końce i styczne. Przeciągnij punkt do (u, q(u)) dla u = {u}.',
+      en: 'The curve q(u) = x₀H₀(u) + v₀H₁(u) + v₁H₂(u) + x₁H₃(u) with x₀ = {x0}, v₀ = {v0}, v₁ = {v1}, x₁ = {x1}: the plot shows its ends and tangents. Drag the point to (u, q(u)) at u = {u}.',
+    },
+    ranges: { x0: { min: -1, max: 1, step: 0.5 }, v0: { min: -3, max: 3, step: 1 }, v1: { min: -3, max: 3, step: 1 }, x1: { min: -1, max: 1, step: 0.5 }, u: { min: 0.2, max: 0.8, step: 0.1 } },
+    defaults: { x0: 0, v0: 3, v1: -2, x1: 1, u: 0.5 },
+    answer: {
+      kind: 'point', tolerance: 0.05, start: [0.5, 0],
+      plot: (_m, p) => ({
+        x: [-0.1, 1.1], y: [-2, 2.5], xLabel: 'u', yLabel: 'q',
+        series: [],
+        markers: [{ x: 0, y: p.x0!, color: '#4a8cff', label: 'x₀' }, { x: 1, y: p.x1!, color: '#4a8cff', label: 'x₁' }],
+        arrows: [{ x: 0, y: p.x0!, dx: 0.2, dy: 0.2 * p.v0!, color: '#46b45a', label: 'v₀' }, { x: 1, y: p.x1!, dx: -0.2, dy: -0.2 * p.v1!, color: '#46b45a', label: 'v₁' }],
+      }),
+    },
+    setup: (_m, p) => ({ gen: list([p.x0!, p.v0!, p.v1!, p.x1!]), gu: url(p.u!) }),
+    truth: (m, p) => [p.u!, m.hermite(p.x0!, p.v0!, p.v1!, p.x1!, p.u!) as number],
+  },
+  {
+    id: 'chase', demo: 'follow', slide: '6',
+    title: { pl: 'Gdzie będzie kamera?', en: 'Where will the camera be?' },
+    prompt: {
+      pl: 'Kamera startuje w (0, 0) i goni cel stojący w ({tx}, {tz}) filtrem ze slajdu 6 z α = {alpha}. Przeciągnij punkt tam, gdzie będzie po {n} klatkach.',
+      en: 'The camera starts at (0, 0) and chases a target standing at ({tx}, {tz}) with slide 6’s filter, α = {alpha}. Drag the point to where it is after {n} frames.',
+    },
+    ranges: { tx: { min: 0.5, max: 2, step: 0.25 }, tz: { min: -1, max: 1, step: 0.25 }, alpha: { min: 0.2, max: 0.5, step: 0.05 }, n: { min: 1, max: 5, step: 1 } },
+    defaults: { tx: 2, tz: 1, alpha: 0.3, n: 2 },
+    answer: {
+      kind: 'point', tolerance: 0.03, start: [0, 0],
+      plot: (_m, p) => ({
+        x: [-0.5, 2.5], y: [-1.5, 1.5], xLabel: 'x', yLabel: 'z', series: [],
+        markers: [{ x: 0, y: 0, color: '#4a8cff', label: 'c₀' }, { x: p.tx!, y: p.tz!, color: '#e5534b', label: 'T' }],
+      }),
+    },
+    setup: (_m, p) => ({ path: 'stop', alpha: url(p.alpha!) }),
+    truth: (m, p) => {
+      const c = m.followSimulate([0, 0], Array.from({ length: p.n! }, () => [p.tx!, p.tz!]).flat(), p.alpha!, false);
+      return [c[c.length - 2]!, c[c.length - 1]!];
+    },
+  },
+];
+
 /** Every exercise: the lecture's demos first, then the demos of bodies. */
-export const EXERCISES: readonly Exercise[] = [...LECTURE_EXERCISES, ...TURNS, ...BODY_EXERCISES];
+export const EXERCISES: readonly Exercise[] = [...LECTURE_EXERCISES, ...TURNS, ...POINTS, ...BODY_EXERCISES];
 
 /** The twins question's options, in an order drawn from its parameters (the true one not always first). */
 export function twinChoices(m: MathApi, p: Params): { id: string; label: string }[] {

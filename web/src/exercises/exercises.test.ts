@@ -100,7 +100,7 @@ for (const ex of EXERCISES) {
         expect(check(api, kind, truth, truth).score).toBe(1);
         expect(check(api, kind, ids.find((i) => i !== truth)!, truth).score).toBe(0);
       } else {
-        const n = kind.kind === 'number' ? 1 : kind.kind === 'quaternion' || kind.kind === 'orientation' ? 4 : kind.n;
+        const n = kind.kind === 'number' ? 1 : kind.kind === 'point' ? 2 : kind.kind === 'quaternion' || kind.kind === 'orientation' ? 4 : kind.n;
         expect(truth.length, `${seed}`).toBe(n);
         expect((truth as number[]).every(Number.isFinite)).toBe(true);
         expect(check(api, kind, truth as number[], truth).score).toBe(1);

@@ -9,6 +9,7 @@ import { Colors, SceneBuilder } from '../gpu/scene';
 import { View3D } from '../gpu/view3d';
 import { DEG } from '../app/units';
 import { button, slider } from '../ui/controls';
+import { Plot } from '../ui/plot';
 import { h, replaceChildren, setText } from '../ui/dom';
 import { fmt, fmtList, fmtShort } from '../ui/numbers';
 import { ReadError, readValue } from '../ui/values';
@@ -18,7 +19,7 @@ import { post, MESSAGE_TYPE, MESSAGE_VERSION, type ResultMessage } from './repor
 import { draw, itemSeed, newSeed } from './seed';
 import { decodeAnswers, decodeSet, encodeAnswers, type Answered, type ProblemSet } from './sets';
 import { S } from './strings';
-import type { Exercise, Params } from './types';
+import type { AnswerKind, Exercise, Params } from './types';
 
 /** Where a set stands on this page: the set, the item shown, the answers so far, the student's seed. */
 export interface SetPlace {
@@ -109,6 +110,32 @@ export function promptText(p: Pick<Prepared, 'exercise' | 'params'>, lang: Lang)
 const showAnswer = (a: readonly number[] | string, labels: Map<string, string>) => (typeof a === 'string' ? (labels.get(a) ?? a) : a.length === 1 ? fmt(a[0]!, 6) : fmtList(a, 6));
 
 /**
+ * A point answer: a marker dragged on a plot of what the question gives (or moved by the arrow keys once the
+ * plot has the focus); after the check the true point appears beside it.
+ */
+function pointInput(m: BodiesApi, params: Params, kind: Extract<AnswerKind, { kind: 'point' }>, lang: Lang): { element: HTMLElement; read: () => number[]; showTruth: (t: readonly number[] | string) => void } {
+  const s = S(lang);
+  const guess: [number, number] = [kind.start[0], kind.start[1]];
+  let truth: readonly number[] | null = null;
+  const canvas = h('canvas', { class: 'plot tall', role: 'img', 'aria-label': s('pointPlot'), tabindex: '0', 'data-value': 'exercise-plot' });
+  const spec = kind.plot(m, params);
+  const plot = new Plot(canvas, (_id, x, y) => { guess[0] = x; guess[1] = y; draw(); }, lang);
+  const where = h('p', { class: 'caption', 'data-value': 'exercise-point' });
+  function draw(): void {
+    plot.draw({ ...spec, markers: [...(spec.markers ?? []),
+      { x: guess[0], y: guess[1], color: '#ffd27a', label: s('yourPoint'), handle: 'guess' },
+      ...(truth ? [{ x: truth[0]!, y: truth[1]!, color: '#f08c1a', label: s('truePoint') }] : [])] });
+    where.textContent = `${s('yourPoint')}: (${fmtShort(guess[0], 3)}; ${fmtShort(guess[1], 3)})`;
+  }
+  draw();
+  return {
+    element: h('div', { class: 'exercise-point' }, canvas, where, h('small', { class: 'caption' }, s('pointHint'))),
+    read: () => [guess[0], guess[1]],
+    showTruth: (t) => { if (typeof t !== 'string') { truth = t; draw(); } },
+  };
+}
+
+/**
  * An orientation answer: yaw, pitch and roll sliders (each with its number box, so the keyboard and typed
  * degrees work too) turning a ghost airplane in a small 3D view of its own; after the check the true
  * orientation appears in it, translucent orange, over the guess.
@@ -164,6 +191,11 @@ export function attach(root: HTMLElement, p: Prepared, m: BodiesApi, lang: Lang,
       if (!picked) throw new Error(s('pick'));
       return picked.value;
     };
+  } else if (kind.kind === 'point') {
+    const guess = pointInput(m, p.params, kind, lang);
+    input = guess.element;
+    read = guess.read;
+    showTruth = guess.showTruth;
   } else if (kind.kind === 'orientation') {
     const guess = orientationInput(m, lang, backends);
     input = guess.element;
@@ -244,21 +276,17 @@ export function attach(root: HTMLElement, p: Prepared, m: BodiesApi, lang: Lang,
     form, result);
   result.tabIndex = -1;
   setText(checkButton, s('check'));
-  // The demo lays itself out once (some after loading the bodies module): the question goes in above it then.
+  // The demo lays itself out (some after loading the bodies module, some again when a mode changes): the
+  // question goes in above it each time.
   whenLaidOut(root, () => {
     controls = root.querySelector('.demo-body .controls');
     if (!done) controls?.setAttribute('inert', '');
-    root.querySelector('.demo-head')?.after(panel);
+    if (!panel.isConnected) root.querySelector('.demo-head')?.after(panel);
   });
 }
 
-/** Calls `f` once `root` holds a demo's layout (its header), now or when the demo has put it in. */
+/** Calls `f` whenever `root` holds a demo's layout (its header): now, and after each time the demo lays itself out anew. */
 function whenLaidOut(root: HTMLElement, f: () => void): void {
-  if (root.querySelector('.demo-head')) { f(); return; }
-  const watch = new MutationObserver(() => {
-    if (!root.querySelector('.demo-head')) return;
-    watch.disconnect();
-    f();
-  });
-  watch.observe(root, { childList: true });
+  if (root.querySelector('.demo-head')) f();
+  new MutationObserver(() => { if (root.querySelector('.demo-head')) f(); }).observe(root, { childList: true });
 }

@@ -4,6 +4,7 @@
 
 import type { BodiesApi, MathApi } from '../app/runtime';
 import type { Lang } from '../app/i18n';
+import type { PlotSpec } from '../ui/plot';
 
 /** A parameter's range: whole steps from `min` to `max`, or one of `values`. */
 export type Range = { min: number; max: number; step: number } | { values: readonly number[] };
@@ -22,6 +23,9 @@ export type AnswerKind =
   /** An orientation, turned by the student (yaw, pitch, roll sliders, a ghost airplane); scored by the angle of the
    * rotation between the guess and the truth (q and −q one orientation), in degrees. The truth: a quaternion. */
   | { kind: 'orientation'; tolerance: number }
+  /** A point dragged on a plot (or moved by the arrow keys), `[x, y]`; each coordinate within the tolerance.
+   * `plot` draws what the question gives (the marker is added by the page); `start` is where the marker starts. */
+  | { kind: 'point'; tolerance: number; plot: (m: BodiesApi, p: Params) => PlotSpec; start: readonly [number, number] }
   /** One of the options' ids. */
   | { kind: 'choice'; options: (m: MathApi, p: Params, lang: Lang) => readonly { id: string; label: string }[] };
 

@@ -13,8 +13,10 @@ import { project, unproject } from './project';
 export interface DragHandles {
   /** Where the handles are now, world coordinates. */
   points(): readonly (readonly number[])[];
-  /** Handle `index` was dragged to world point `p`. */
-  drag(index: number, p: [number, number, number]): void;
+  /** Handle `index` was dragged to world point `p`, by a pointer event at `time` (its `timeStamp`, ms). */
+  drag(index: number, p: [number, number, number], time: number): void;
+  /** The pointer let go of handle `index` (a drag ended): for a throw, which needs the pointer's last motion. */
+  release?(index: number): void;
   /** Picking radius in CSS pixels (default 24). */
   radius?: number;
 }
@@ -59,7 +61,7 @@ function dragTo(host: PointerHost, canvas: HTMLCanvasElement, e: PointerEvent, d
   if (!renderer || !host.handles) return;
   const rect = canvas.getBoundingClientRect();
   const p = unproject(renderer.viewProjection(), e.clientX - rect.left, e.clientY - rect.top, d.z, rect.width, rect.height);
-  if (p?.every(Number.isFinite)) host.handles.drag(d.index, p);
+  if (p?.every(Number.isFinite)) host.handles.drag(d.index, p, e.timeStamp);
 }
 
 /** Binds the pointer, wheel and keys of `canvas` to `host`'s handles and camera. */
@@ -80,8 +82,10 @@ export function bindPointer(canvas: HTMLCanvasElement, host: PointerHost): void 
   });
   const release = (e: PointerEvent) => {
     if (dragging?.pointer === e.pointerId) {
+      const index = dragging.index;
       dragging = null;
       canvas.style.cursor = '';
+      host.handles?.release?.(index);
     }
     pointers.delete(e.pointerId);
   };

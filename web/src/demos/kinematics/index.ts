@@ -10,7 +10,7 @@ import { Plot } from '../../ui/plot';
 import { drawSkeleton, drawStick, placed } from '../skeleton-view';
 import { DEG, beginBodies, preloadBodies, fieldset, fmt, layout, plotCanvas, readout, view3d } from '../kit';
 import type { DemoContext } from '../types';
-import { BALL_CONE, HINGE_RANGE, closedForm, forwardPose, rigOf, solveAll, targets, type Rig, type Solved } from './model';
+import { BALL_CONE, HINGE_RANGE, closedForm, forwardPose, hasPole, rigOf, solveAll, targets, type Rig, type Solved } from './model';
 import { METHODS, MAX_JOINTS, readState, writeState, type Method } from './state';
 import { S } from './strings';
 import { withOwned } from '../../app/owned';
@@ -31,14 +31,19 @@ export async function mount(ctx: DemoContext): Promise<void> {
   const { host, view } = view3d(ctx, s('threeLabel'), {
     camera: { target: [0.4, 2, 0], azimuth: 0.55, elevation: 0.28, distance: 8, fit: 3.4 },
     handles: {
-      points: () => (state.mode === 'ik' ? targets(rig, state) : []),
+      points: () => (state.mode === 'ik' ? [...targets(rig, state), ...(hasPole(rig, state) ? [state.pole] : [])] : []),
       drag: (i, p) => {
         const c = p.map((v) => Math.min(LIMIT, Math.max(-LIMIT, Number(v.toFixed(3))))) as [number, number, number];
-        // The planar arm's target stays in its plane.
+        // The planar arm's target and pole stay in its plane.
         if (rig.planar) c[2] = 0;
-        if (i === 0) state.target = c;
-        else state.target2 = c;
-        targetSliders[i]?.forEach((sl, k) => { sl.set(c[k]!); });
+        if (i === rig.effectors.length) {
+          state.pole = c;
+          poleSliders.forEach((sl, k) => { sl.set(c[k]!); });
+        } else {
+          if (i === 0) state.target = c;
+          else state.target2 = c;
+          targetSliders[i]?.forEach((sl, k) => { sl.set(c[k]!); });
+        }
         update();
       },
     },
@@ -49,6 +54,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
   const formulaBox = h('div', { 'data-value': 'kinematics-formula' });
   const convergence = new Plot(plotCanvas(s('convergenceLabel')), undefined, ctx.page.lang);
   let targetSliders: ReturnType<typeof slider>[][] = [];
+  let poleSliders: ReturnType<typeof slider>[] = [];
 
   /** The bones, joint axes and (optionally) limits of one pose; other poses as thin lines. */
   function drawPose(scene: SceneBuilder, pos: Float64Array, rot: Float64Array, limits: boolean): void {
@@ -96,6 +102,12 @@ export async function mount(ctx: DemoContext): Promise<void> {
         drawStick(scene, rig.parents, r.positions, METHOD_COLORS[r.method]);
       }
       for (const t of targets(rig, state)) scene.point(t, Colors.yellow, 0.13);
+      if (hasPole(rig, state)) {
+        // The pole, and a line from the chain's bend (its middle joint) towards it.
+        const mid = Math.floor(rig.effectors[0]! / 2);
+        scene.point(state.pole, Colors.purple, 0.11);
+        scene.segment([chosen.positions[3 * mid]!, chosen.positions[3 * mid + 1]!, chosen.positions[3 * mid + 2]!], state.pole, Colors.purple);
+      }
       const yes = (b: boolean) => (b ? s('yes') : s('no'));
       const p = chosen.positions;
       const e = rig.effectors.map((j) => `(${fmt(p[3 * j]!, 3)}; ${fmt(p[3 * j + 1]!, 3)}; ${fmt(p[3 * j + 2]!, 3)})`).join(', ');
@@ -103,6 +115,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
         [s('effector'), 'effector', e],
         [`${s(state.method)}: ${s('iters')}`, 'iterations', String(chosen.iterations)],
         [s('error'), 'error', fmt(chosen.error, 6)],
+        ...(hasPole(rig, state) ? [[s('poleTurn'), 'pole-turn', `${fmt(chosen.poleTurn / DEG, 2)}°`] as [string, string, string]] : []),
       ]));
       const exact = closedForm(m, rig, state, solved);
       const branch = (b: 'up' | 'down') => s(b === 'up' ? 'elbowUp' : 'elbowDown');
@@ -179,6 +192,13 @@ export async function mount(ctx: DemoContext): Promise<void> {
     }));
     targetSliders = [xyz('t1', state.target, (v) => { state.target = v; })];
     if (rig.effectors.length === 2) targetSliders.push(xyz('t2', state.target2, (v) => { state.target2 = v; }));
+    poleSliders = xyz('pole', state.pole, (v) => { state.pole = v; });
+    const poleBox = h('input', { type: 'checkbox', name: 'bend', checked: state.poleOn });
+    poleBox.addEventListener('change', () => { state.poleOn = poleBox.checked; update(); });
+    // The pole bends one chain: the arm's or the planar arm's (the torso's two hands have a chain each).
+    const poleSet = rig.effectors.length === 1
+      ? fieldset(s('pole'), h('label', { class: 'row' }, poleBox, ' ', s('poleOn')), h('div', { class: 'triple' }, ...poleSliders.map((x) => x.element)), h('p', { class: 'caption' }, s('poleNote')))
+      : null;
     return [
       top,
       fieldset(s('solver'),
@@ -189,6 +209,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
         slider({ label: s('iterations'), name: 'iterations', min: 1, max: 1000, step: 1, value: state.iterations, onInput: (v) => { state.iterations = v; update(); } }).element),
       fieldset(s('target'), h('div', { class: 'triple' }, ...targetSliders[0]!.map((x) => x.element))),
       targetSliders[1] ? fieldset(s('target2'), h('div', { class: 'triple' }, ...targetSliders[1].map((x) => x.element))) : null,
+      poleSet,
       fieldset(s('result'), report, notes),
     ];
   }

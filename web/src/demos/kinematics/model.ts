@@ -113,6 +113,8 @@ export interface Solved {
   reachable: boolean;
   /** The error before and after each iteration. */
   history: Float64Array;
+  /** The turn the pole target made after the solve, radians (0 without a pole). */
+  poleTurn: number;
 }
 
 /** The targets of the state's rig: one for the arm, two for the tree. */
@@ -151,10 +153,17 @@ export function solveWith(m: BodiesApi, rig: Rig, s: KinematicsState, method: Me
   try {
     const options = { maxIterations: s.iterations, tolerance: 1e-4, damping: s.damping };
     const result = sk.solveIk(method, rig.effectors.length === 1 ? rig.effectors[0]! : rig.effectors, targets(rig, s).flat(), options);
-    return { method, positions: sk.worldPositions(), rotations: sk.worldRotations(), ...result };
+    // A pole target turns the solved chain about its root–effector line so that it bends towards the pole.
+    const turned = hasPole(rig, s) ? sk.applyPole(0, rig.effectors[0]!, s.pole) : 0;
+    return { method, positions: sk.worldPositions(), rotations: sk.worldRotations(), ...result, poleTurn: turned };
   } finally {
     sk.free();
   }
+}
+
+/** Whether the pole target applies: it is on, and the rig is one chain (the arm, the planar arm). */
+export function hasPole(rig: Rig, s: Pick<KinematicsState, 'poleOn'>): boolean {
+  return s.poleOn && rig.effectors.length === 1;
 }
 
 /** Every solver's answer, in METHODS's order. */

@@ -1,7 +1,7 @@
 // The kinematics demo's state (slides 2–3): forward or inverse, the rig, the joint angles of forward
 // kinematics, and the solver, limits, start pose and targets of inverse kinematics.
 
-import { choice, int, num, numbers, readParams, triple, writeParams, type Schema } from '../../app/params';
+import { choice, flag, int, num, numbers, readParams, triple, writeParams, type Schema } from '../../app/params';
 
 export type Mode = 'fk' | 'ik';
 /** An arm of 3–8 joints, a torso with two arms, or the two-link planar arm whose closed form is the reference. */
@@ -33,6 +33,10 @@ export interface KinematicsState {
   damping: number;
   /** Iterations at most per solve. */
   iterations: number;
+  /** A pole target for the single chain (arm, planar arm): the chain bends towards it (`bend=1`). */
+  poleOn: boolean;
+  /** The pole, world coordinates (`pole=`). */
+  pole: [number, number, number];
 }
 
 const SCHEMA: Schema<KinematicsState> = {
@@ -45,6 +49,8 @@ const SCHEMA: Schema<KinematicsState> = {
   start: choice<Start>(['bent', 'straight'], 'bent'),
   target: triple([2.2, 2.4, 1.0], -10, 10, 3).at('t1'),
   target2: triple([-1.6, 2.2, 1.2], -10, 10, 3).at('t2'),
+  poleOn: flag(false).at('bend'),
+  pole: triple([3, 0.5, 0], -10, 10, 3),
   damping: num(0.1, 0, 2, 3),
   iterations: int(100, 1, 1000),
 };

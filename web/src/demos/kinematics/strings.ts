@@ -2,6 +2,10 @@ import { strings } from '../../app/strings';
 
 export const S = strings(
   {
+    pole: 'Cel bieguna (kierunek zgięcia)',
+    poleOn: 'zginaj łańcuch w stronę bieguna',
+    poleNote: 'Po rozwiązaniu łańcuch obraca się jako całość wokół prostej od podstawy do efektora, aż jego zgięcie (łokieć) wskaże biegun; efektor zostaje na miejscu. Fioletowy punkt można przeciągać.',
+    poleTurn: 'obrót łańcucha w stronę bieguna',
     lead: 'Kinematyka prosta i odwrotna (slajdy 2–3): przegubowa bryła sztywna jako drzewo przegubów. Każdy przegub to orientacja (kwaternion, slajdy 13–17) w przesunięciu względem rodzica; położenia wszystkich przegubów wynikają z orientacji w jednym przejściu od korzenia. Kinematyka odwrotna szuka orientacji, które doprowadzą efektor końcowy do celu — tu czterema metodami obok siebie.',
     mode: 'Tryb',
     modeFk: 'kinematyka prosta (kąty → położenie)',
@@ -65,6 +69,10 @@ export const S = strings(
     limitNote: 'Łuki i stożki przy przegubach pokazują ograniczenia; po każdym kroku obrót lokalny jest rzutowany na dozwolony (rozkład na wychylenie i skręt).',
   },
   {
+    pole: 'Pole target (the bend’s direction)',
+    poleOn: 'bend the chain towards the pole',
+    poleNote: 'After the solve the chain turns as one piece about the line from its base to the effector until its bend (the elbow) points at the pole; the effector stays put. The purple point can be dragged.',
+    poleTurn: 'the chain’s turn towards the pole',
     lead: 'Forward and inverse kinematics (slides 2–3): an articulated rigid body as a tree of joints. Each joint is an orientation (a quaternion, slides 13–17) at an offset from its parent; the positions of all joints follow from the orientations in one pass from the root. Inverse kinematics looks for the orientations that bring the end effector to a target — here by four methods side by side.',
     mode: 'Mode',
     modeFk: 'forward kinematics (angles → position)',

@@ -12,7 +12,7 @@ import { fmtExp, fmtList } from '../../ui/numbers';
 import { Plot } from '../../ui/plot';
 import { beginBodies, preloadBodies, fieldset, fmt, layout, player, plotCanvas, readout, view3d } from '../kit';
 import type { DemoContext } from '../types';
-import { INTEGRATORS, SIZE, flipInterval, log10Abs, sampleAt, simulate, type IntegratorName, type Runs } from './model';
+import { INTEGRATORS, SIZE, flipInterval, log10Abs, sampleAt, simulate, throwVelocity, type IntegratorName, type Runs } from './model';
 import { DURATION, STEPS_MS, readState, writeState, type SpinAxis } from './state';
 import { S } from './strings';
 
@@ -40,7 +40,38 @@ export async function mount(ctx: DemoContext): Promise<void> {
   const { m, s, L, state } = await beginBodies(ctx, S, readState, bodies);
   let runs: Runs = simulate(m, state);
 
-  const { host, view } = view3d(ctx, s('threeLabel'), { camera: { target: [0, 0, 0], azimuth: 0.3, elevation: 0.3, distance: 9, fit: 4.4 } });
+  /** A box held by the pointer (with the floor on): which one, and the drag's samples (time ms, world point). */
+  let held: { index: number; samples: { t: number; p: number[] }[] } | null = null;
+  const offsetOf = (i: number) => (i - (INTEGRATORS.length - 1) / 2) * SPACING;
+  /** Where box `i` is drawn at sample `k`: its run's position, moved to its place in the row (or held by the pointer). */
+  const boxAt = (i: number, k: number): [number, number, number] => {
+    const grip = held?.samples[held.samples.length - 1];
+    if (held && grip) return [grip.p[0]! - offsetOf(held.index) + offsetOf(i), grip.p[1]!, grip.p[2]!];
+    const p = runs.runs[i]!.position.subarray(3 * k, 3 * k + 3);
+    return [offsetOf(i) + p[0]!, p[1]!, p[2]!];
+  };
+  const { host, view } = view3d(ctx, s('threeLabel'), {
+    camera: { target: [0, 0, 0], azimuth: 0.3, elevation: 0.3, distance: 9, fit: 4.4 },
+    // With the floor on, a box can be grabbed and thrown: the run starts again where it is let go, at the
+    // pointer's velocity then (Ten Minute Physics' pages throw their bodies the same way).
+    handles: {
+      points: () => (state.ground ? runs.runs.map((_, i) => boxAt(i, sampleAt(runs, state.time))) : []),
+      drag: (index, p, t) => {
+        held ??= { index, samples: [] };
+        held.samples.push({ t, p: [...p] });
+        if (held.samples.length > 64) held.samples.shift();
+        drawScene(sampleAt(runs, state.time));
+      },
+      release: () => {
+        if (!held) return;
+        const grip = held.samples[held.samples.length - 1]!;
+        const v = throwVelocity(held.samples);
+        const at = [grip.p[0]! - offsetOf(held.index), grip.p[1]!, grip.p[2]!];
+        held = null;
+        launch([...at, ...v]);
+      },
+    },
+  });
   const spinPlot = new Plot(plotCanvas(s('plotSpinLabel')), undefined, ctx.page.lang);
   const energyPlot = new Plot(plotCanvas(s('plotEnergyLabel')), undefined, ctx.page.lang);
   // With the floor on, E includes m g y and the impacts take energy: the caption says so.
@@ -54,9 +85,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
   function drawScene(k: number): void {
     const scene = new SceneBuilder();
     runs.runs.forEach((r, i) => {
-      const p = r.position.subarray(3 * k, 3 * k + 3);
-      const x = (i - (INTEGRATORS.length - 1) / 2) * SPACING + p[0]!;
-      const [y, z] = [p[1]!, p[2]!];
+      const [x, y, z] = boxAt(i, k);
       scene.body({ kind: 'brick', position: [x, y, z], rotation: r.orientation.subarray(4 * k, 4 * k + 4), tint: COLOR[r.integrator].rgb, tintAmount: 0.12, axes: 0.7 });
       // The matrix as integrated, applied to the brick's corners (row-major: p = R c).
       const R = r.matrix.subarray(9 * k, 9 * k + 9);
@@ -168,7 +197,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
   const spin = slider({ label: s('spin'), name: 'spin', min: 0.5, max: 10, step: 0.1, value: state.spin, unit: 'rad/s', onInput: (v) => { state.spin = v; rerun(); } });
   const tilt = slider({ label: s('tilt'), name: 'tilt', min: 0, max: 30, step: 0.1, value: state.tilt, unit: '°', onInput: (v) => { state.tilt = v; rerun(); } });
   const groundBox = h('input', { type: 'checkbox', name: 'ground', checked: state.ground });
-  groundBox.addEventListener('change', () => { state.ground = groundBox.checked; rerun(); });
+  groundBox.addEventListener('change', () => { state.ground = groundBox.checked; throwSet.hidden = !state.ground; rerun(); });
   const dtSel = h('select', { name: 'dt', 'aria-label': s('step') }, ...STEPS_MS.map((v) => h('option', { value: String(v), selected: v === state.dt }, `${v} ms`)));
   dtSel.addEventListener('change', () => { state.dt = Number(dtSel.value); rerun(); });
   const timeSlider = slider({ label: s('time'), name: 't', min: 0, max: DURATION, step: 0.01, value: state.time, unit: 's', onInput: (v) => { state.time = v; show(); } });
@@ -178,10 +207,25 @@ export async function mount(ctx: DemoContext): Promise<void> {
     show();
   });
   const toStart = button(s('toStart'), () => { state.time = 0; timeSlider.set(0); show(); }, { class: 'small', 'data-action': 'to-start' });
+  /** The keyboard's way to throw: the start's height and velocity on sliders (a drag sets them too). */
+  const throwSliders = ([['throw-y', 1, -1, 5, 'm'], ['throw-vx', 3, -10, 10, 'm/s'], ['throw-vy', 4, -10, 10, 'm/s'], ['throw-vz', 5, -10, 10, 'm/s']] as const).map(([name, k, min, max, unit]) =>
+    slider({ label: s(name.replace('-', '_') as 'throw_y'), name, min, max, step: 0.01, value: state.launch[k]!, unit, onInput: (v) => { const l = [...state.launch]; l[k] = v; launch(l); } }));
+  /** Starts the runs again from `l` = `[x, y, z, vx, vy, vz]` (a throw), from t = 0. */
+  function launch(l: number[]): void {
+    state.launch = l.map((v) => Number(Math.min(100, Math.max(-100, v)).toFixed(3)));
+    ([1, 3, 4, 5] as const).forEach((k, i) => { throwSliders[i]!.set(state.launch[k]!); });
+    state.time = 0;
+    timeSlider.set(0);
+    rerun();
+  }
+  const throwSet = fieldset(s('throw'), h('p', { class: 'caption' }, s('throwNote')), ...throwSliders.map((x) => x.element),
+    button(s('throwReset'), () => launch([0, 0, 0, 0, 0, 0]), { class: 'small', name: 'throw-reset' }));
+  throwSet.hidden = !state.ground;
 
   layout(ctx, L('demoRigid'), s('lead'), [
     fieldset(s('start'), h('label', { class: 'row' }, s('axis'), ' ', axisSel), spin.element, tilt.element, h('label', { class: 'row' }, s('step'), ' ', dtSel), h('label', { class: 'row' }, groundBox, ' ', s('ground')), h('p', { class: 'caption' }, s('groundNote'))),
     fieldset(s('playback'), timeSlider.element, h('div', { class: 'row' }, play, toStart), values, periodOut),
+    throwSet,
     notice,
   ], [
     host,

@@ -6,7 +6,7 @@
 import { readFileSync } from 'node:fs';
 import { beforeAll, expect, test } from 'vitest';
 import init, * as m from '../../wasm/math/anim_math.js';
-import { AXIS_INDEX, flipInterval, sampleAt, simulate, startOmega } from './model';
+import { AXIS_INDEX, GRAVITY, flipInterval, sampleAt, simulate, startOmega, throwVelocity } from './model';
 import { DEFAULT_STATE } from './state';
 
 beforeAll(async () => {
@@ -90,4 +90,22 @@ test('det R = 1 does not make a rotation: a shear has det 1 and is far from SO(3
   // A run's plot shows both: the matrix integrator's orthogonality defect grows with its determinant's.
   const me = byName(simulate(m, DEFAULT_STATE), 'matrix-euler');
   expect(me.orthogonality[me.orthogonality.length - 1]!).toBeGreaterThan(1e-6);
+});
+
+test('a throw: the velocity is the drag’s displacement over its last 80 ms, and the run starts from it', () => {
+  // A drag at 2 m/s along x and −1 m/s along y, sampled every 16 ms for 200 ms (only the last 80 ms count).
+  const samples = Array.from({ length: 13 }, (_, i) => ({ t: 1000 + 16 * i, p: [i < 6 ? 0 : 2 * 0.016 * (i - 6), -0.016 * i, 0.5] }));
+  const v = throwVelocity(samples);
+  expect(v[0]).toBeCloseTo(2, 10);
+  expect(v[1]).toBeCloseTo(-1, 10);
+  expect(v[2]).toBe(0);
+  expect(throwVelocity([])).toEqual([0, 0, 0]);
+  expect(throwVelocity([{ t: 5, p: [1, 1, 1] }])).toEqual([0, 0, 0]);
+  // Thrown from (0, 2, 0) at 3 m/s along x with the floor on: 0.1 s later it is 0.3 m along and has fallen g t²/2.
+  const runs = simulate(m, { ...DEFAULT_STATE, ground: true, dt: 1, launch: [0, 2, 0, 3, 0, 0] });
+  const k = sampleAt(runs, 0.1);
+  const p = runs.runs[3]!.position.subarray(3 * k, 3 * k + 3);
+  expect(p[0]).toBeCloseTo(0.3, 6);
+  expect(p[1]).toBeCloseTo(2 - (GRAVITY * 0.01) / 2, 2);
+  expect(Array.from(runs.runs[3]!.position.subarray(0, 3))).toEqual([0, 2, 0]);
 });

@@ -79,7 +79,7 @@ export function sampleEvery(dtMs: number): number {
 }
 
 /** The runs of every integrator from the state's start, over `DURATION` seconds. */
-export function simulate(m: BodiesApi, s: Pick<RigidState, 'axis' | 'spin' | 'tilt' | 'dt' | 'ground'>, duration = DURATION): Runs {
+export function simulate(m: BodiesApi, s: Pick<RigidState, 'axis' | 'spin' | 'tilt' | 'dt' | 'ground'> & Partial<Pick<RigidState, 'launch'>>, duration = DURATION): Runs {
   const every = sampleEvery(s.dt);
   const dt = s.dt / 1000;
   const perSample = Math.round(every / dt);
@@ -92,7 +92,9 @@ export function simulate(m: BodiesApi, s: Pick<RigidState, 'axis' | 'spin' | 'ti
   const runs = INTEGRATORS.map((integrator) => {
     const b = new m.RigidBody(SIZE, MASS, integrator);
     try {
-      b.setState([0, 0, 0], [1, 0, 0, 0], [0, 0, 0], omega0);
+      // A throw starts the run where the box was let go, with the pointer's velocity.
+      const l = s.launch ?? [0, 0, 0, 0, 0, 0];
+      b.setState(l.slice(0, 3), [1, 0, 0, 0], l.slice(3, 6), omega0);
       if (s.ground) b.setGround(FLOOR);
       if (integrator === 'exponential-map' && !s.ground) period = b.torqueFreePeriod() ?? null;
       const weight = s.ground ? [0, -GRAVITY * MASS, 0] : undefined;
@@ -134,6 +136,23 @@ export function simulate(m: BodiesApi, s: Pick<RigidState, 'axis' | 'spin' | 'ti
     }
   });
   return { every, times, runs, period, omega0, momentum0 };
+}
+
+/** How far back a throw looks at the pointer's motion: its velocity over the last this many milliseconds. */
+export const THROW_WINDOW_MS = 80;
+
+/**
+ * The velocity of a dragged point when it is let go: its displacement over the last `THROW_WINDOW_MS` of the
+ * drag (world units per second), from the samples `(time ms, point)`; at rest with fewer than two samples
+ * in the window or none spread over time.
+ */
+export function throwVelocity(samples: readonly { t: number; p: readonly number[] }[]): [number, number, number] {
+  const last = samples[samples.length - 1];
+  if (!last) return [0, 0, 0];
+  const first = samples.find((x) => x.t >= last.t - THROW_WINDOW_MS) ?? last;
+  const dt = (last.t - first.t) / 1000;
+  if (!(dt > 0)) return [0, 0, 0];
+  return [0, 1, 2].map((k) => (last.p[k]! - first.p[k]!) / dt) as [number, number, number];
 }
 
 /** The sample shown at time `t` (the last one at or before it). */

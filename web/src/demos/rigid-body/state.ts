@@ -2,7 +2,7 @@
 // fast, tilted how far off it), the time step every integrator takes, and the moment shown. The run itself
 // is not state: it is recomputed from these, the same every time (no randomness).
 
-import { choice, flag, num, numberChoice, readParams, writeParams, type Schema } from '../../app/params';
+import { choice, flag, num, numberChoice, numbers, readParams, writeParams, type Schema } from '../../app/params';
 
 /** The principal axis the spin starts about: x has the largest moment, y the intermediate, z the smallest. */
 export type SpinAxis = 'largest' | 'intermediate' | 'smallest';
@@ -23,6 +23,8 @@ export interface RigidState {
   time: number;
   /** Gravity and a floor: the boxes fall, bounce and come to rest (no longer torque-free). */
   ground: boolean;
+  /** Where the run starts and how fast the box moves then: `[x, y, z, vx, vy, vz]` (m, m/s), set by a throw (`throw=`). */
+  launch: number[];
 }
 
 const SCHEMA: Schema<RigidState> = {
@@ -32,6 +34,7 @@ const SCHEMA: Schema<RigidState> = {
   dt: numberChoice(STEPS_MS, 10),
   time: num(0, 0, DURATION, 2).at('t'),
   ground: flag(false),
+  launch: numbers([0, 0, 0, 0, 0, 0], -100, 100, 3).at('throw'),
 };
 
 export const DEFAULT_STATE: RigidState = readParams(SCHEMA, new URLSearchParams(), []);

@@ -2,6 +2,13 @@ import { strings } from '../../app/strings';
 
 export const S = strings(
   {
+    throw: 'Rzut',
+    throwNote: 'Z podłogą każde pudełko można chwycić i rzucić: bieg zaczyna się od nowa tam, gdzie je puszczono, z prędkością wskaźnika z ostatnich 80 ms. Klawiaturą: wysokość i prędkość startu suwakami.',
+    throw_y: 'wysokość startu',
+    throw_vx: 'prędkość wzdłuż x',
+    throw_vy: 'prędkość wzdłuż y',
+    throw_vz: 'prędkość wzdłuż z',
+    throwReset: 'start bez rzutu',
     lead: 'Bryła sztywna (slajd 2) w ruchu swobodnym: prostopadłościan wirujący bez działania sił. Jego orientację symulacja musi całkować krok po kroku — i tu wraca to, co pokazuje slajd 9 (średnia dwóch macierzy obrotu nie jest już obrotem) i slajdy 13–18: macierz obrotu ma 9 liczb, a tylko 3 stopnie swobody; kwaternion obrotu musi mieć normę 1. Ten sam start, ten sam krok czasowy, cztery sposoby całkowania obok siebie.',
     start: 'Początek ruchu',
     axis: 'Oś obrotu na starcie',
@@ -56,6 +63,13 @@ export const S = strings(
     periodFormula: 'Okres dla I₁ < I₂ < I₃ i L² > 2E·I₂ (dla L² < 2E·I₂ zamienić I₁ z I₃); K — całka eliptyczna zupełna:',
   },
   {
+    throw: 'Throw',
+    throwNote: 'With the floor on, any box can be grabbed and thrown: the run starts again where it is let go, at the pointer’s velocity over its last 80 ms. By keyboard: the start’s height and velocity on the sliders.',
+    throw_y: 'start height',
+    throw_vx: 'velocity along x',
+    throw_vy: 'velocity along y',
+    throw_vz: 'velocity along z',
+    throwReset: 'start without a throw',
     lead: 'A rigid body (slide 2) moving freely: a box spinning with no forces on it. A simulation must integrate its orientation step by step — and here what slides 13–18 teach comes back: a rotation matrix has 9 numbers and only 3 degrees of freedom, a rotation quaternion must have norm 1. The same start, the same time step, four ways of integrating side by side.',
     start: 'Start',
     axis: 'Spin axis at the start',
