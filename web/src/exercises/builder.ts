@@ -29,6 +29,9 @@ export function builderPage(page: PageParams): HTMLElement {
   const tolBox = h('input', { type: 'text', name: 'set-tolerance', inputmode: 'decimal', 'aria-label': s('tolerance') });
   const noteBox = h('input', { type: 'text', name: 'set-note', maxlength: '500', 'aria-label': s('note') });
   const preview = h('p', { class: 'caption', 'data-value': 'set-preview' });
+  /** The chosen exercise's parameters, each with its range's ends to narrow. */
+  const rangesBox = h('div', { class: 'set-ranges', 'data-value': 'set-ranges' });
+  let rangeInputs: { key: string; lo: HTMLInputElement; hi: HTMLInputElement; own: [number, number] }[] = [];
   const list = h('ol', { class: 'set-items', 'data-value': 'set-items' });
   const linkBox = h('input', { type: 'text', readonly: true, name: 'set-link', 'aria-label': s('link') });
   const open = h('a', { href: '#', class: 'button', 'data-value': 'set-open' }, s('open'));
@@ -36,6 +39,21 @@ export function builderPage(page: PageParams): HTMLElement {
 
   function fillExercises(): void {
     replaceChildren(exSel, ...ofDemo(demoSel.value).map((e) => h('option', { value: e.id }, `${e.title[lang]} (${s('slide')} ${e.slide})`)));
+    fillRanges();
+  }
+  function fillRanges(): void {
+    const ex = EXERCISES.find((e) => e.demo === demoSel.value && e.id === exSel.value);
+    rangeInputs = Object.entries(ex?.ranges ?? {}).map(([key, r]) => {
+      const own: [number, number] = 'values' in r ? [Math.min(...r.values), Math.max(...r.values)] : [r.min, r.max];
+      const box = (v: number, end: string) => {
+        const i = h('input', { type: 'number', name: `set-range-${key}-${end}`, value: String(v), step: 'any', 'aria-label': `${key}: ${s(end === 'lo' ? 'from' : 'to')}` });
+        i.addEventListener('input', showPreview);
+        return i;
+      };
+      return { key, lo: box(own[0], 'lo'), hi: box(own[1], 'hi'), own };
+    });
+    replaceChildren(rangesBox, ...(rangeInputs.length ? [h('span', {}, s('ranges'))] : []),
+      ...rangeInputs.map((r) => h('label', { class: 'row' }, r.key, ' ', s('from'), ' ', r.lo, ' ', s('to'), ' ', r.hi)));
     showPreview();
   }
   function current(): SetItem {
@@ -45,21 +63,29 @@ export function builderPage(page: PageParams): HTMLElement {
     const tol = Number(tolBox.value.replace(',', '.'));
     if (tolBox.value.trim() !== '' && tol > 0) item.tolerance = tol;
     if (noteBox.value.trim()) item.note = noteBox.value.trim();
+    // Only the ranges the lecturer narrowed (within the exercise's own).
+    const narrowed = rangeInputs.flatMap((r) => {
+      const lo = Math.max(r.own[0], Number(r.lo.value)), hi = Math.min(r.own[1], Number(r.hi.value));
+      return Number.isFinite(lo) && Number.isFinite(hi) && lo <= hi && (lo !== r.own[0] || hi !== r.own[1]) ? [[r.key, [lo, hi]] as const] : [];
+    });
+    if (narrowed.length) item.ranges = Object.fromEntries(narrowed) as Record<string, [number, number]>;
     return item;
   }
   function showPreview(): void {
     const it = current();
     const ex = EXERCISES.find((e) => e.demo === it.demo && e.id === it.exercise);
     if (!ex) return;
-    const params = draw(ex.ranges, ex.defaults, it.seed === undefined ? null : it.seed === 0 ? null : it.seed);
+    // A variant per student: show the first student's, seed 1, as an example.
+    const params = draw(ex.ranges, ex.defaults, it.seed === undefined ? 1 : it.seed === 0 ? null : it.seed, it.ranges);
     setText(preview, `${promptText({ exercise: ex, params }, lang)}${it.seed === undefined ? ` ${s('perStudentNote')}` : ''}`);
   }
   function refresh(): void {
     replaceChildren(list, ...set.items.map((it, i) => {
       const ex = EXERCISES.find((e) => e.demo === it.demo && e.id === it.exercise);
       const variantText = it.seed === undefined ? s('perStudent') : it.seed === 0 ? s('slideNumbers') : `${s('fixed')} ${it.seed}`;
+      const rangeText = it.ranges ? ` · ${Object.entries(it.ranges).map(([k, [lo, hi]]) => `${k} ∈ [${lo}, ${hi}]`).join(', ')}` : '';
       return h('li', {},
-        h('span', {}, `${t(lang, DEMOS.find((d) => d.id === it.demo)!.title)}: ${ex?.title[lang] ?? it.exercise} · ${variantText}${it.tolerance ? ` · ±${it.tolerance}` : ''}${it.note ? ` · ${it.note}` : ''}`),
+        h('span', {}, `${t(lang, DEMOS.find((d) => d.id === it.demo)!.title)}: ${ex?.title[lang] ?? it.exercise} · ${variantText}${it.tolerance ? ` · ±${it.tolerance}` : ''}${rangeText}${it.note ? ` · ${it.note}` : ''}`),
         button('↑', () => { if (i > 0) { [set.items[i - 1], set.items[i]] = [set.items[i]!, set.items[i - 1]!]; refresh(); } }, { class: 'small', 'aria-label': `${s('up')} ${i + 1}` }),
         button('↓', () => { if (i + 1 < set.items.length) { [set.items[i + 1], set.items[i]] = [set.items[i]!, set.items[i + 1]!]; refresh(); } }, { class: 'small', 'aria-label': `${s('down')} ${i + 1}` }),
         button('✕', () => { set.items.splice(i, 1); refresh(); }, { class: 'small', 'aria-label': `${s('remove')} ${i + 1}` }));
@@ -72,7 +98,8 @@ export function builderPage(page: PageParams): HTMLElement {
   }
 
   demoSel.addEventListener('change', fillExercises);
-  for (const e of [exSel, variant, seedBox, tolBox, noteBox]) e.addEventListener('input', showPreview);
+  exSel.addEventListener('change', fillRanges);
+  for (const e of [variant, seedBox, tolBox, noteBox]) e.addEventListener('input', showPreview);
   const add = button(s('add'), () => { set.items.push(current()); refresh(); }, { name: 'set-add', class: 'primary' });
   const copy = button(s('copy'), () => { void navigator.clipboard?.writeText(linkBox.value).then(() => setText(copy, s('copied'))); }, { class: 'small', name: 'set-copy' });
   const save = button(s('save'), () => {
@@ -105,7 +132,7 @@ export function builderPage(page: PageParams): HTMLElement {
       h('label', { class: 'row' }, s('demo'), ' ', demoSel), h('label', { class: 'row' }, s('exercise'), ' ', exSel),
       h('label', { class: 'row' }, s('variant'), ' ', variant, ' ', seedBox),
       h('label', { class: 'row' }, s('tolerance'), ' ', tolBox), h('label', { class: 'row' }, s('note'), ' ', noteBox),
-      preview, add),
+      rangesBox, preview, add),
     h('h2', {}, s('items')), list,
     h('fieldset', {}, h('legend', {}, s('link')), linkBox, h('div', { class: 'row' }, copy, open, save, h('label', { class: 'row' }, s('load'), ' ', load)), message));
 }

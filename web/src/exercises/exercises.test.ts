@@ -12,7 +12,7 @@ import { DEMOS } from '../demos/registry';
 import { englishWords } from '../../../tests/lib/polish-words.mjs';
 import { check } from './check';
 import { EXERCISES } from './catalogue';
-import { draw, generator, itemSeed } from './seed';
+import { draw, generator, itemSeed, narrow } from './seed';
 import { paramsOf, promptText } from './session';
 import { decodeAnswers, decodeSet, encodeAnswers, encodeSet, validSet } from './sets';
 
@@ -65,16 +65,26 @@ test('seeds repeat, stay in their ranges and on their steps; no seed gives the s
   const items = new Set(Array.from({ length: 20 }, (_, i) => itemSeed(12345, i)));
   expect(items.size).toBe(20);
   expect(itemSeed(12345, 3)).toBe(itemSeed(12345, 3));
+  // A lecturer's narrower range: on the same grid, within it; values filtered.
+  expect(narrow({ min: -1, max: 1, step: 0.1 }, [0.25, 0.62])).toEqual({ min: 0.3, max: 0.6, step: 0.1 });
+  expect(narrow({ values: [30, 60, 120] }, [50, 200])).toEqual({ values: [60, 120] });
+  expect(narrow({ min: 0, max: 1, step: 0.5 }, [0.6, 0.9])).toEqual({ min: 0, max: 1, step: 0.5 });
+  for (let seed = 1; seed < 100; seed++) {
+    const p = draw(ranges, { a: 0, b: 30 }, seed, { a: [0.25, 0.62], b: [50, 200] });
+    expect(p.a).toBeGreaterThanOrEqual(0.3 - 1e-12);
+    expect(p.a).toBeLessThanOrEqual(0.6 + 1e-12);
+    expect([60, 120]).toContain(p.b);
+  }
   const g = generator(7), h = generator(7);
   for (let i = 0; i < 10; i++) expect(g()).toBe(h());
 });
 
 test('problem sets and answers travel in the URL and come back; anything else is refused', () => {
-  const set = { v: 1 as const, title: 'Kolokwium — ćwiczenie', items: [{ demo: 'slerp', exercise: 'third' }, { demo: 'ypr', exercise: 'entry', seed: 0, note: 'bez kalkulatora' }, { demo: 'follow', exercise: 'filter', seed: 42, tolerance: 0.01 }] };
+  const set = { v: 1 as const, title: 'Kolokwium — ćwiczenie', items: [{ demo: 'slerp', exercise: 'third' }, { demo: 'ypr', exercise: 'entry', seed: 0, note: 'bez kalkulatora' }, { demo: 'follow', exercise: 'filter', seed: 42, tolerance: 0.01, ranges: { n: [2, 4] as [number, number] } }] };
   expect(decodeSet(encodeSet(set))).toEqual(set);
   expect(encodeSet(set)).toMatch(/^[A-Za-z0-9_-]+$/);
   expect(decodeSet('not base64!')).toBeNull();
-  for (const bad of [{ v: 2, items: set.items }, { v: 1, items: [] }, { v: 1, items: [{ demo: '<b>', exercise: 'x' }] }, { v: 1, items: [{ demo: 'a', exercise: 'b', seed: -1 }] }, { v: 1, items: [{ demo: 'a', exercise: 'b', tolerance: 0 }] }]) {
+  for (const bad of [{ v: 2, items: set.items }, { v: 1, items: [] }, { v: 1, items: [{ demo: '<b>', exercise: 'x' }] }, { v: 1, items: [{ demo: 'a', exercise: 'b', seed: -1 }] }, { v: 1, items: [{ demo: 'a', exercise: 'b', tolerance: 0 }] }, { v: 1, items: [{ demo: 'a', exercise: 'b', ranges: { n: [3, 1] } }] }, { v: 1, items: [{ demo: 'a', exercise: 'b', ranges: { n: 'x' } }] }]) {
     expect(validSet(bad)).toBeNull();
   }
   const answers = [{ a: [0.5, 0.25], ms: 12000 }, null, { a: 'q2', ms: 3000 }];

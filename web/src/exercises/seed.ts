@@ -24,12 +24,33 @@ function pick(r: Range, next: () => number): number {
   return Number((r.min + Math.floor(next() * (steps + 1)) * r.step).toFixed(digits));
 }
 
-/** The parameters for `seed`, each drawn from its range in the ranges' key order; no seed: `defaults`. */
-export function draw(ranges: Record<string, Range>, defaults: Params, seed: number | null): Params {
+/**
+ * `r` narrowed to `[lo, hi]` (a lecturer's choice for a set): steps from the first of `r`'s own grid at or
+ * above `lo`, values within; where nothing of `r` is left, `r` itself.
+ */
+export function narrow(r: Range, [lo, hi]: readonly [number, number]): Range {
+  if ('values' in r) {
+    const kept = r.values.filter((v) => v >= lo && v <= hi);
+    return kept.length ? { values: kept } : r;
+  }
+  const digits = (String(r.step).split('.')[1] ?? '').length;
+  const first = Number((r.min + Math.max(0, Math.ceil((lo - r.min) / r.step - 1e-9)) * r.step).toFixed(digits));
+  const last = Math.min(r.max, hi);
+  return first <= last + 1e-12 ? { min: first, max: Number((first + Math.floor((last - first) / r.step + 1e-9) * r.step).toFixed(digits)), step: r.step } : r;
+}
+
+/**
+ * The parameters for `seed`, each drawn from its range (narrowed by `within` where given) in the ranges' key
+ * order; no seed: `defaults`.
+ */
+export function draw(ranges: Record<string, Range>, defaults: Params, seed: number | null, within: Record<string, [number, number]> = {}): Params {
   if (seed === null) return { ...defaults };
   const next = generator(seed);
   const out: Params = { ...defaults };
-  for (const key of Object.keys(ranges).sort()) out[key] = pick(ranges[key]!, next);
+  for (const key of Object.keys(ranges).sort()) {
+    const w = within[key];
+    out[key] = pick(w ? narrow(ranges[key]!, w) : ranges[key]!, next);
+  }
   return out;
 }
 

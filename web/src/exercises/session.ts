@@ -59,8 +59,8 @@ export function setLink(place: SetPlace, item: number, answers: readonly (Answer
 }
 
 /** An exercise's numbers for `seed`: drawn from its ranges, with what its prompt computes from them. */
-export function paramsOf(m: BodiesApi, exercise: Exercise, seed: number | null): Params {
-  const drawn = draw(exercise.ranges, exercise.defaults, seed);
+export function paramsOf(m: BodiesApi, exercise: Exercise, seed: number | null, within?: Record<string, [number, number]>): Params {
+  const drawn = draw(exercise.ranges, exercise.defaults, seed, within);
   return { ...drawn, ...(exercise.given?.(m, drawn) ?? {}) };
 }
 
@@ -79,9 +79,10 @@ export function exerciseFor(page: PageParams, place: SetPlace | null): Exercise 
  */
 export function prepare(page: PageParams, m: BodiesApi, place: SetPlace | null): Prepared | null {
   let demo = page.demo, id = page.search.get('exercise'), seed: number | null, tolerance: number | null = null, note: string | null = null;
+  let within: Record<string, [number, number]> | undefined;
   if (place) {
     const it = place.set.items[place.item]!;
-    demo = it.demo; id = it.exercise; tolerance = it.tolerance ?? null; note = it.note ?? null;
+    demo = it.demo; id = it.exercise; tolerance = it.tolerance ?? null; note = it.note ?? null; within = it.ranges;
     seed = it.seed === undefined ? itemSeed(place.studentSeed, place.item) : it.seed === 0 ? null : it.seed;
   } else {
     seed = seedParam(page.search.get('seed'));
@@ -89,7 +90,7 @@ export function prepare(page: PageParams, m: BodiesApi, place: SetPlace | null):
   if (id === null || demo === null) return null;
   const exercise = findExercise(demo, id);
   if (!exercise) throw Object.assign(new Error(`unknown exercise ${demo}/${id}`), { code: 'unknown-exercise', id: `${demo}/${id}` });
-  const params = paramsOf(m, exercise, seed);
+  const params = paramsOf(m, exercise, seed, within);
   for (const [k, v] of Object.entries(exercise.setup(m, params))) page.search.set(k, v);
   const link = place ? setLink(place, place.item, place.answers, page.search.get('set')!) : { exercise: id, ...(seed === null ? {} : { seed: String(seed) }) };
   return { exercise, params, seed, tolerance, note, place, link };
@@ -182,7 +183,7 @@ export function attach(root: HTMLElement, p: Prepared, m: BodiesApi, lang: Lang,
   let input: HTMLElement;
   let read: () => number[] | string;
   /** Shows the truth beside the student's answer where the answer is a picture (the ghost airplane). */
-  let showTruth = (_truth: readonly number[] | string) => undefined as void;
+  let showTruth: (truth: readonly number[] | string) => void = () => undefined;
   if (kind.kind === 'choice') {
     input = h('fieldset', { class: 'choices' }, h('legend', {}, s('answer')),
       ...choices.map((c) => h('label', { class: 'row' }, h('input', { type: 'radio', name: 'exercise-choice', value: c.id }), ' ', c.label)));

@@ -8,6 +8,8 @@ export interface SetItem {
   seed?: number;
   /** Replaces the exercise's tolerance. */
   tolerance?: number;
+  /** Narrows the ranges the numbers are drawn from: `[min, max]` per parameter, within the exercise's own. */
+  ranges?: Record<string, [number, number]>;
   note?: string;
 }
 
@@ -64,10 +66,29 @@ export function validSet(raw: unknown): ProblemSet | null {
     if (i.note !== undefined && (typeof i.note !== 'string' || i.note.length > 500)) return null;
     if (i.seed !== undefined && (!Number.isInteger(i.seed) || (i.seed as number) < 0 || (i.seed as number) > 2147483647)) return null;
     if (i.tolerance !== undefined && !((i.tolerance as number) > 0)) return null;
+    const ranges = validRanges(i.ranges);
+    if (ranges === null) return null;
     items.push({ demo: i.demo, exercise: i.exercise, ...(i.seed === undefined ? {} : { seed: i.seed as number }),
-      ...(i.tolerance === undefined ? {} : { tolerance: i.tolerance as number }), ...(i.note === undefined ? {} : { note: i.note as string }) });
+      ...(i.tolerance === undefined ? {} : { tolerance: i.tolerance as number }), ...(i.note === undefined ? {} : { note: i.note as string }),
+      ...(ranges === undefined ? {} : { ranges }) });
   }
   return { v: 1, ...(r.title === undefined ? {} : { title: r.title as string }), items };
+}
+
+/** An item's `ranges` (absent, or up to 12 parameters each `[min, max]` with min ≤ max), or null when malformed. */
+function validRanges(v: unknown): Record<string, [number, number]> | undefined | null {
+  if (v === undefined) return undefined;
+  if (typeof v !== 'object' || v === null || Array.isArray(v)) return null;
+  const entries = Object.entries(v as Record<string, unknown>);
+  if (entries.length > 12) return null;
+  const out: Record<string, [number, number]> = {};
+  for (const [k, r] of entries) {
+    if (!/^\w{1,16}$/.test(k) || !Array.isArray(r) || r.length !== 2) return null;
+    const [lo, hi] = r as unknown[];
+    if (typeof lo !== 'number' || typeof hi !== 'number' || !Number.isFinite(lo) || !Number.isFinite(hi) || lo > hi) return null;
+    out[k] = [lo, hi];
+  }
+  return out;
 }
 
 export const encodeAnswers = (a: readonly (Answered | null)[]): string => toBase64Url(JSON.stringify(a));

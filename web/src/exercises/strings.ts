@@ -121,6 +121,9 @@ export const BUILDER = strings(
     save: 'Zapisz jako JSON',
     load: 'Wczytaj JSON',
     badFile: 'Ten plik nie jest zestawem zadań.',
+    ranges: 'Zakresy liczb (można zawęzić):',
+    from: 'od',
+    to: 'do',
   },
   {
     heading: 'Problem sets',
@@ -150,5 +153,8 @@ export const BUILDER = strings(
     save: 'Save as JSON',
     load: 'Load JSON',
     badFile: 'This file is not a problem set.',
+    ranges: 'The numbers’ ranges (may be narrowed):',
+    from: 'from',
+    to: 'to',
   },
 );

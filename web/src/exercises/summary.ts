@@ -20,7 +20,7 @@ export function results(m: BodiesApi, place: SetPlace, lang: Lang): Omit<ResultM
   return place.set.items.map((it, i) => {
     const ex = findExercise(it.demo, it.exercise);
     const seed = it.seed === undefined ? itemSeed(place.studentSeed, i) : it.seed === 0 ? null : it.seed;
-    const params = ex ? paramsOf(m, ex, seed) : {};
+    const params = ex ? paramsOf(m, ex, seed, it.ranges) : {};
     const truth = ex ? ex.truth(m, params) : [];
     const answered = place.answers[i] ?? null;
     const tolerance = !ex || ex.answer.kind === 'choice' ? null : (it.tolerance ?? ex.answer.tolerance);
