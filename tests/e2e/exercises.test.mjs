@@ -122,6 +122,51 @@ describe('exercises', () => {
     await page.close();
   });
 
+  test('the builder: five exercises from three demos, one narrowed and noted, give a link that opens the set', async () => {
+    const { page } = await app.page();
+    await page.goto(`${app.url}?page=sets&lang=pl`);
+    await page.waitForSelector('main.builder[data-ready="true"]');
+    await page.locator('input[name="set-title"]').fill('Zestaw 1');
+    const add = async (demo, exercise, extra = async () => undefined) => {
+      await page.locator('select[name="set-demo"]').selectOption(demo);
+      await page.locator('select[name="set-exercise"]').selectOption(exercise);
+      await extra();
+      await page.locator('button[name="set-add"]').click();
+    };
+    await add('slerp', 'third');
+    await add('slerp', 'way', async () => { await page.locator('select[name="set-variant"]').selectOption('slide'); });
+    await add('ypr', 'entry', async () => { await page.locator('input[name="set-note"]').fill('bez kalkulatora'); });
+    await add('follow', 'filter', async () => {
+      await page.locator('input[name="set-range-n-lo"]').fill('2');
+      await page.locator('input[name="set-range-n-hi"]').fill('4');
+    });
+    await add('follow', 'tau', async () => { await page.locator('input[name="set-tolerance"]').fill('0,001'); });
+    assert.equal(await page.locator('[data-value="set-items"] li').count(), 5);
+    assert.deepEqual(await axeViolations(page), []);
+    const link = await page.locator('input[name="set-link"]').inputValue();
+    const set = JSON.parse(Buffer.from(new URL(link).searchParams.get('set'), 'base64url').toString('utf8'));
+    assert.equal(set.title, 'Zestaw 1');
+    assert.deepEqual(set.items.map((i) => `${i.demo}/${i.exercise}`), ['slerp/third', 'slerp/way', 'ypr/entry', 'follow/filter', 'follow/tau']);
+    assert.equal(set.items[1].seed, 0);
+    assert.equal(set.items[2].note, 'bez kalkulatora');
+    assert.deepEqual(set.items[3].ranges, { n: [2, 4] });
+    assert.equal(set.items[4].tolerance, 0.001);
+    // A student opens it on a phone: the first exercise, one of five.
+    await page.setViewportSize({ width: 390, height: 800 });
+    await page.goto(`${app.url}${new URL(link).search}&backend=webgl2`);
+    await ready(page);
+    assert.match(await page.locator('.exercise-progress').textContent(), /Zadanie 1\sz\s5/);
+    assert.ok(await page.locator('[data-value="exercise-prompt"]').isVisible());
+    // The student's own seed went into the link, so a reload asks the same question.
+    const seeded = page.url();
+    assert.match(seeded, /[?&]seed=\d+/);
+    const prompt = await page.locator('[data-value="exercise-prompt"]').textContent();
+    await page.reload();
+    await ready(page);
+    assert.equal(await page.locator('[data-value="exercise-prompt"]').textContent(), prompt);
+    await page.close();
+  });
+
   test('embedded on another origin, the README’s snippet receives version 1 messages', async () => {
     const snippet = README.match(/<!-- course-page-snippet -->\s*```html\n([\s\S]*?)```/)[1];
     const src = `${app.url}?demo=slerp&exercise=way&seed=11&embed=1&lang=en&backend=webgl2`;

@@ -105,6 +105,19 @@ function sliceSegments(m: MathApi, units: readonly (readonly number[])[], pole: 
   return out;
 }
 
+/**
+ * The last few paths computed, by what they depend on: α moves only the points, so a frame of play
+ * recomputes those alone and not the hundreds of samples of the slices, arcs and orbits.
+ */
+const memo = new Map<string, unknown>();
+function cached<T>(key: string, f: () => T): T {
+  if (memo.has(key)) return memo.get(key) as T;
+  const v = f();
+  memo.set(key, v);
+  if (memo.size > 32) memo.delete(memo.keys().next().value!);
+  return v;
+}
+
 /** Everything the demo shows for `s`. */
 export function sphereModel(m: MathApi, s: SphereState): SphereModel {
   const pole = poleOf(s.pole);
@@ -126,7 +139,7 @@ export function sphereModel(m: MathApi, s: SphereState): SphereModel {
     const pts = steps(ARC).map((t) => slerpAt(to, t));
     return pts.every((p) => p) ? segments(pts as Float64Array[]) : EMPTY;
   };
-  const chord = segments(steps(ARC).map((t) => m.lerp(q1, end, t)));
+  const chord = () => segments(steps(ARC).map((t) => m.lerp(q1, end, t)));
   const ray = (l: Float64Array, n: Float64Array) => segments([l, n]);
   const thirdPoints = s.third ? { slerp: slerpAt(end, 1 / 3), lerp: m.lerp(q1, end, 1 / 3), nlerp: m.nlerp(q1, end, 1 / 3) } : null;
 
@@ -143,11 +156,11 @@ export function sphereModel(m: MathApi, s: SphereState): SphereModel {
       },
     },
     paths: {
-      circle: circleSegments(m, q1, end, pole), taken: arc(end), other: arc(other), chord,
+      ...cached(`paths ${s.q1} ${s.q2} ${s.way} ${s.pole}`, () => ({ circle: circleSegments(m, q1, end, pole), taken: arc(end), other: arc(other), chord: chord() })),
       ray: m.quatNorm(nlerp) > 0 ? ray(lerp, nlerp) : EMPTY,
       thirdRay: thirdPoints && m.quatNorm(thirdPoints.nlerp) > 0 ? ray(thirdPoints.lerp, thirdPoints.nlerp) : EMPTY,
     },
-    slices: SLICES.filter((c) => s[c.key]).map((c) => ({ key: c.key, image: m.sphereSlice(c.normal, pole), segments: sliceSegments(m, c.units, pole) })),
+    slices: SLICES.filter((c) => s[c.key]).map((c) => cached(`slice ${c.key} ${s.pole}`, () => ({ key: c.key, image: m.sphereSlice(c.normal, pole), segments: sliceSegments(m, c.units, pole) }))),
     mul: s.side === 'off' || !sl ? null : multiplied(m, s, sl, pole),
   };
 }
@@ -156,6 +169,15 @@ export function sphereModel(m: MathApi, s: SphereState): SphereModel {
 function multiplied(m: MathApi, s: SphereState, q: Float64Array, pole: number[]): Multiplied {
   const p = unit(m, s.p);
   const pq = m.quatMul(p, q), qp = m.quatMul(q, p);
+  return {
+    p, pq, qp, apart: m.quatNorm(m.quatSub(pq, qp)),
+    images: { pq: m.stereographic(pq, pole), qp: m.stereographic(qp, pole) },
+    ...cached(`cloud ${s.p} ${s.side} ${s.beta} ${s.pole}`, () => cloudMoved(m, s, p, pole)),
+  };
+}
+
+/** The cloud's points moved by p^β from the chosen side, with their orbits (independent of α). */
+function cloudMoved(m: MathApi, s: SphereState, p: Float64Array, pole: number[]): Pick<Multiplied, 'pBeta' | 'moved' | 'orbits'> {
   const by = (r: ArrayLike<number>, v: ArrayLike<number>) => (s.side === 'left' ? m.quatMul(r, v) : m.quatMul(v, r));
   // p^t = slerp(1, p, t): its angle grows evenly from 0 to p's; p = −1 has no single such path.
   let powers: Float64Array[] | null;
@@ -170,9 +192,5 @@ function multiplied(m: MathApi, s: SphereState, q: Float64Array, pole: number[])
   const all = new Float64Array(orbits.reduce((n, o) => n + o.length, 0));
   let at = 0;
   for (const o of orbits) { all.set(o, at); at += o.length; }
-  return {
-    p, pq, qp, apart: m.quatNorm(m.quatSub(pq, qp)),
-    images: { pq: m.stereographic(pq, pole), qp: m.stereographic(qp, pole) },
-    pBeta: powers ? powers[powers.length - 1]! : null, moved, orbits: all,
-  };
+  return { pBeta: powers ? powers[powers.length - 1]! : null, moved, orbits: all };
 }
