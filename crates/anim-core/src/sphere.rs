@@ -128,7 +128,7 @@ pub fn slice(n: DQuat, pole: DQuat) -> Option<Projected> {
 /// line of ℝ⁴ — lerp's chord from `q₁` to `q₂`, or the ray from the origin through a chord point to nlerp's
 /// point on S³ — becomes a straight line of ℝ³. `pole` is normalised first, `x` is not. `None` for points
 /// with no finite image: on (or past) the 3-space through the pole parallel to the target one (`1 + w` below
-/// 1e-12, the pole itself among them), or non-finite.
+/// 1e-12, the pole itself among them), non-finite, or so far out that the image passes the largest double.
 #[must_use]
 pub fn project_point(x: DVec4, pole: DQuat) -> Option<DVec3> {
     let pole = quat::normalize(pole).ok()?;
@@ -137,12 +137,15 @@ pub fn project_point(x: DVec4, pole: DQuat) -> Option<DVec3> {
     }
     let t = DVec4::from(turn(pole) * DQuat::from_vec4(x));
     // 1 + w written as (|t + 1|² + 1 − |t|²) / 2: the same number, but on S³ (|t| = 1 to round-off) it keeps
-    // the digits that 1 + w loses to cancellation next to the pole.
-    let denom = 0.5 * (t.distance_squared(DVec4::from(MINUS_ONE)) + 1.0 - t.length_squared());
-    if denom < 1e-12 {
+    // the digits that 1 + w loses to cancellation next to the pole. Far from the sphere (|t| beyond 2, where
+    // the squares could overflow) there is nothing to cancel, and 1 + w itself is exact enough.
+    let r2 = t.length_squared();
+    let denom = if r2 < 4.0 { 0.5 * (t.distance_squared(DVec4::from(MINUS_ONE)) + 1.0 - r2) } else { 1.0 + t.w };
+    if !(denom >= 1e-12) {
         return None;
     }
-    Some(t.truncate() / denom)
+    // A point so far out that its image passes the largest double has none either.
+    Some(t.truncate() / denom).filter(|v| v.is_finite())
 }
 
 /// The path through `points` (in ℝ⁴, in order) as straight segments of ℝ³: the [`project_point`] images of

@@ -204,6 +204,15 @@ tests! {
         assert!(project_point(DVec4::new(0.3, 0.0, 0.0, -1.5), MINUS_ONE).is_none());
         assert!(project_point(DVec4::new(f64::NAN, 0.0, 0.0, 0.0), MINUS_ONE).is_none());
         assert!(project_point(DVec4::ZERO, DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0)).is_none());
+        // Far out: finite where the image is (a huge point seen from −1 is at v / (1 + w)), none past the doubles.
+        let far = project_point(DVec4::new(-1e308, 0.0, 0.0, 0.0), MINUS_ONE).unwrap();
+        assert_eq!(far, DVec3::new(-1e308, 0.0, 0.0));
+        assert!(project_point(DVec4::new(-1e308, 0.0, 0.0, -1.0 + 1e-11), MINUS_ONE).is_none());
+        // The full-count fuzz's case: [w, x, y, z] = [−9.35e-128, −1e308, −1.07e-244, 6.95e-231] from the pole
+        // [0, −5.59e-128, 7.06e-294, 1] (about −k… turned): no NaN.
+        let huge = DVec4::new(-1e308, -1.07e-244, 6.95e-231, -9.35e-128);
+        let tilted = DQuat::from_xyzw(-5.59e-128, 7.06e-294, 1.0, 0.0);
+        assert!(project_point(huge, tilted).is_none_or(|v| v.is_finite()));
     }
 
     fn segments_of_a_great_circle_through_the_pole_are_its_line_cut_at_the_radius() {
