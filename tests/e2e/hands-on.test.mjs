@@ -23,14 +23,17 @@ describe('hands on', () => {
     const second = await elbows(page);
     assert.equal(new Set(second).size, 1, `the solvers disagree: ${second}`);
     assert.notEqual(second[0], first[0]);
-    // Dragged back across the line, the pole flips the elbow back; the hand stays on the target.
+    // Dragged back across the line, the pole flips the elbow back; the hand stays on the target. (The sliders
+    // scrolled the page: the view first.)
+    await page.locator('canvas.view3d').scrollIntoViewIfNeeded();
     const from = await screenOf(page, await param(page, 'pole'));
     const to = await screenOf(page, [3, 0.5, 0]);
     await page.mouse.move(from.x, from.y);
     await page.mouse.down();
     for (let k = 1; k <= 10; k++) await page.mouse.move(from.x + ((to.x - from.x) * k) / 10, from.y + ((to.y - from.y) * k) / 10);
     await page.mouse.up();
-    await page.waitForFunction((f) => [...document.querySelectorAll('[data-value$="-elbow"]')].every((e) => e.textContent === f), first[0]);
+    await page.waitForFunction((f) => [...document.querySelectorAll('[data-value$="-elbow"]')].every((e) => e.textContent === f), first[0], { timeout: 5000 })
+      .catch(async () => assert.fail(`after the drag: ${await elbows(page)}, pole ${await param(page, 'pole')}, from ${JSON.stringify(from)} to ${JSON.stringify(to)}`));
     assert.ok(Number((await page.locator('[data-value="error"]').textContent()).replace('−', '-')) < 1e-3);
   });
 
@@ -55,7 +58,8 @@ describe('hands on', () => {
     const launch = await param(page, 'throw');
     const moves = await page.evaluate(() => window.__moves);
     const last = moves[moves.length - 1];
-    const first = moves.find((mv) => mv.t >= last.t - 80);
+    // The page's window: the last 80 ms, or the last two moves where the pointer reported less often.
+    const first = moves[Math.min(moves.findIndex((mv) => mv.t >= last.t - 80), moves.length - 2)];
     // World per client pixel along the drag (a straight line on screen): the release point against the grab.
     const release = [launch[0] + grab[0], launch[1], launch[2]];
     const world = release.map((v, k) => v - grab[k]);

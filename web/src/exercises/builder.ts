@@ -19,7 +19,7 @@ export function builderPage(page: PageParams): HTMLElement {
   const set: ProblemSet = { v: 1, items: [] };
   const demos = DEMOS.filter((d) => ofDemo(d.id).length > 0);
 
-  const title = h('input', { type: 'text', name: 'set-title', maxlength: '200' });
+  const title = h('input', { type: 'text', name: 'set-title', maxlength: '200', 'aria-label': s('setTitle') });
   title.addEventListener('input', () => { set.title = title.value.trim() || undefined as unknown as string; if (!set.title) delete set.title; refresh(); });
   const demoSel = h('select', { name: 'set-demo', 'aria-label': s('demo') }, ...demos.map((d) => h('option', { value: d.id }, t(lang, d.title))));
   const exSel = h('select', { name: 'set-exercise', 'aria-label': s('exercise') });

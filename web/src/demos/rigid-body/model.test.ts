@@ -101,6 +101,8 @@ test('a throw: the velocity is the drag’s displacement over its last 80 ms, an
   expect(v[2]).toBe(0);
   expect(throwVelocity([])).toEqual([0, 0, 0]);
   expect(throwVelocity([{ t: 5, p: [1, 1, 1] }])).toEqual([0, 0, 0]);
+  // Samples 100 ms apart (a slow frame per move): the last two give the velocity.
+  expect(throwVelocity([{ t: 0, p: [0, 0, 0] }, { t: 100, p: [0.1, 0, 0] }, { t: 200, p: [0.3, 0, 0] }])[0]).toBeCloseTo(2, 12);
   // Thrown from (0, 2, 0) at 3 m/s along x with the floor on: 0.1 s later it is 0.3 m along and has fallen g t²/2.
   const runs = simulate(m, { ...DEFAULT_STATE, ground: true, dt: 1, launch: [0, 2, 0, 3, 0, 0] });
   const k = sampleAt(runs, 0.1);
