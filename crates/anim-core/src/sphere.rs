@@ -141,7 +141,7 @@ pub fn project_point(x: DVec4, pole: DQuat) -> Option<DVec3> {
     // the squares could overflow) there is nothing to cancel, and 1 + w itself is exact enough.
     let r2 = t.length_squared();
     let denom = if r2 < 4.0 { 0.5 * (t.distance_squared(DVec4::from(MINUS_ONE)) + 1.0 - r2) } else { 1.0 + t.w };
-    if !(denom >= 1e-12) {
+    if denom.is_nan() || denom < 1e-12 {
         return None;
     }
     // A point so far out that its image passes the largest double has none either.
