@@ -1,11 +1,13 @@
 // The exercises of the demos of bodies and of keyframes (slides 1–5): each one's truth is a run or a closed form
 // of anim-core through the bodies module's classes, freed when done.
 
+import { formatParam } from '../app/params';
 import WALK from '../demos/mocap/walk.bvh?raw';
 import { DEG } from '../app/units';
 import type { Exercise } from './types';
 
-const url = (v: number) => String(Number(v.toFixed(6)));
+/** A number as a URL parameter, as the demos write theirs. */
+const url = (v: number) => formatParam(v, 6);
 const list = (v: ArrayLike<number>) => Array.from(v, url).join(',');
 /** The dynamics demo's rods (model.ts): masses 2 and 1 kg, lengths 1 and 0.8 m. */
 const ROD = { mass: 2, length: 1 };
