@@ -122,6 +122,45 @@ describe('exercises', () => {
     await page.close();
   });
 
+  test('the summary draws each item’s picture: a point on its plot, an orientation’s airplanes, the demo in its state', async () => {
+    const items = [{ demo: 'hermite', exercise: 'point', seed: 0 }, { demo: 'quaternions', exercise: 'turn', seed: 0 }, { demo: 'slerp', exercise: 'third', seed: 0 }];
+    // The answers as the set's link carries them: a point off the curve, the true turn, a quaternion.
+    const ans = Buffer.from(JSON.stringify([{ a: [0.3, -1], ms: 1000 }, { a: [Math.SQRT1_2, 0, Math.SQRT1_2, 0], ms: 2000 }, { a: [0.5, 0.5, 0, 0], ms: 3000 }])).toString('base64url');
+    const { page } = await app.page();
+    await page.goto(`${app.url}?set=${encodeSet({ v: 1, items })}&item=3&ans=${ans}&seed=7&lang=en&backend=webgl2`);
+    await page.waitForSelector('main.summary[data-ready="true"]');
+    const figure = page.locator('[data-value="summary-picture"]');
+    await page.waitForFunction(() => document.querySelector('[data-value="summary-picture"]')?.dataset.item === '0');
+    // The plot holds both markers: the yellow answer and the orange truth.
+    const colours = () => page.evaluate(() => {
+      const c = document.querySelector('[data-value="summary-picture"] canvas.plot');
+      const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+      let yellow = 0, orange = 0;
+      for (let i = 0; i < d.length; i += 4) {
+        const near = (r, g, b) => Math.abs(d[i] - r) + Math.abs(d[i + 1] - g) + Math.abs(d[i + 2] - b) < 30;
+        if (near(255, 210, 122)) yellow++;
+        if (near(240, 140, 26)) orange++;
+      }
+      return { yellow, orange };
+    });
+    await page.waitForFunction(() => (document.querySelector('[data-value="summary-picture"] canvas.plot')?.width ?? 0) > 0);
+    const dots = await colours();
+    assert.ok(dots.yellow > 20 && dots.orange > 20, `the plot's markers: ${JSON.stringify(dots)}`);
+    assert.match(await figure.locator('figcaption').textContent(), /^1\. /);
+    // The orientation: a 3D view that draws.
+    await page.locator('button[data-picture="1"]').click();
+    await page.waitForFunction(() => Number(document.querySelector('[data-value="summary-picture"] canvas.view3d')?.dataset.frames ?? 0) > 0);
+    assert.equal(await page.locator('button[data-picture="1"]').getAttribute('aria-pressed'), 'true');
+    // Any other item: its demo in the item's state, embedded.
+    await page.locator('button[data-picture="2"]').click();
+    const src = await figure.locator('iframe').getAttribute('src');
+    assert.match(src, /demo=slerp/);
+    assert.match(src, /embed=1/);
+    await page.frameLocator('[data-value="summary-picture"] iframe').locator('main[data-ready="true"]').waitFor({ timeout: 15000 });
+    assert.deepEqual(await axeViolations(page), []);
+    await page.close();
+  });
+
   test('the builder: five exercises from three demos, one narrowed and noted, give a link that opens the set', async () => {
     const { page } = await app.page();
     await page.goto(`${app.url}?page=sets&lang=pl`);

@@ -1,6 +1,7 @@
 // Hands on (issue 29's item 5): a pole target flips the planar arm's elbow to its side under every solver,
 // by a slider (the keyboard's way) and by a drag; a box grabbed with the floor on is thrown at the pointer's
-// velocity over its last 80 ms (within 10 %), and the keyboard's sliders throw it too.
+// velocity over its last 80 ms (within 10 %), and the keyboard's sliders throw it too; a cloth's free corner
+// likewise (or held where it is let go, with "hold" ticked).
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { usePlayground } from './lib/app.mjs';
@@ -74,5 +75,58 @@ describe('hands on', () => {
     await page.locator('input[type="range"][name="throw-vy"]').fill('5');
     await page.waitForFunction(() => new URLSearchParams(location.search).get('throw')?.split(',')[4] === '5');
     assert.equal(await page.locator('input[type="range"][name="t"]').inputValue(), '0');
+  });
+
+  test('a cloth corner thrown leaves with the pointer’s velocity (within 10 %); held, it stays; the keyboard throws too', async () => {
+    const { page } = await app.open('demo=elastic&body=cloth&lang=en&backend=webgl2');
+    await page.evaluate(() => {
+      window.__moves = [];
+      document.querySelector('canvas.view3d').addEventListener('pointermove', (e) => window.__moves.push({ t: e.timeStamp, x: e.clientX, y: e.clientY }));
+    });
+    const handles = () => page.evaluate(() => window.playground.views[0].handlePointsForTests());
+    const thrown = async () => (await page.locator('[data-value="thrown"]').textContent()).replace(/−/g, '-');
+    // The Verlet cloth's second free corner (handles: two per body, left to right).
+    const grab = (await handles())[5];
+    const c = await screenOf(page, grab);
+    const before = await thrown();
+    await page.mouse.move(c.x, c.y);
+    await page.mouse.down();
+    for (let k = 1; k <= 12; k++) {
+      await page.mouse.move(c.x - 7 * k, c.y - 5 * k);
+      await page.waitForTimeout(16);
+    }
+    await page.mouse.up();
+    await page.waitForFunction((b) => document.querySelector('[data-value="thrown"]').textContent !== b, before);
+    const got = (await thrown()).match(/\[(.*)\]/)[1].split(/[;,]\s*/).map(Number);
+    const moves = await page.evaluate(() => window.__moves);
+    const last = moves[moves.length - 1];
+    const first = moves[Math.min(moves.findIndex((mv) => mv.t >= last.t - 80), moves.length - 2)];
+    // World per client pixel along the drag: where the corner was let go against where it was grabbed.
+    const release = (await handles())[5];
+    const world = release.map((v, k) => v - grab[k]);
+    const pixels = Math.hypot(last.x - c.x, last.y - c.y);
+    const speed = Math.hypot(last.x - first.x, last.y - first.y) / ((last.t - first.t) / 1000);
+    const want = world.map((d) => (d / pixels) * speed);
+    const miss = Math.hypot(...got.map((v, k) => v - want[k])) / Math.hypot(...want);
+    // The readout has two decimals: 10 % of a throw of at least 0.5 m/s is well above them.
+    assert.ok(Math.hypot(...want) > 0.5, `a throw of ${want} m/s is too slow to tell`);
+    assert.ok(miss < 0.1, `thrown at ${got}, the pointer moved at ${want} (${(miss * 100).toFixed(1)} % off)`);
+    // Held: let go, the corner stays where it is and nothing is thrown.
+    await page.locator('input[name="hold"]').check();
+    const now = await thrown();
+    const c2 = await screenOf(page, (await handles())[1]);
+    await page.mouse.move(c2.x, c2.y);
+    await page.mouse.down();
+    for (let k = 1; k <= 6; k++) await page.mouse.move(c2.x + 6 * k, c2.y + 3 * k);
+    await page.mouse.up();
+    const held = (await handles())[1];
+    await page.locator('[data-action="step"]').click();
+    const after = (await handles())[1];
+    assert.ok(Math.hypot(...after.map((v, k) => v - held[k])) < 1e-6, `a held corner moved: ${held} → ${after}`);
+    assert.equal(await thrown(), now);
+    // The keyboard's way: the velocity on sliders, then the button.
+    await page.locator('input[type="range"][name="fling-y"]').fill('5');
+    await page.locator('[data-action="fling"]').click();
+    assert.match(await thrown(), /\[0(\.00)?[;,] 5(\.00)?[;,] 3(\.00)?\]/);
   });
 });

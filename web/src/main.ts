@@ -98,9 +98,9 @@ async function start(): Promise<void> {
     const it = place.set.items[place.item];
     if (!it) {
       // Past the last item: the summary, from the link alone.
-      const [{ summaryPage }, { math }, bodies] = await Promise.all([import('./exercises/summary'), loadRuntime(page.backend), loadBodies()]);
+      const [{ summaryPage }, { math, order }, bodies] = await Promise.all([import('./exercises/summary'), loadRuntime(page.backend), loadBodies()]);
       sessionLink = exercises!.setLink(place, place.item, place.answers, page.search.get('set')!);
-      shell(summaryPage(withBodies(math, bodies), page, place));
+      shell(summaryPage(withBodies(math, bodies), page, place, order));
       setUrlState({});
       return;
     }

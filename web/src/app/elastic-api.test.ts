@@ -73,6 +73,21 @@ test('a dragged point stays where it is put', () => {
   c.free();
 });
 
+test('a thrown point leaves at the velocity it was let go with, under each integrator', () => {
+  for (const integrator of ['explicit-euler', 'semi-implicit-euler', 'verlet'] as const) {
+    // Soft, no gravity or drag: over the first step the springs barely act, the point moves by v·dt.
+    const c = m.MassSpring.cloth(8, 1, 0.5, 1, integrator, { stiffness: 1e-6, damping: 0, gravity: 0, ground: null });
+    const at = Array.from(c.positions().subarray(189, 192));
+    c.pin(63, at);
+    c.release(63, [2, -1, 0.5], 1e-3);
+    expect(c.isPinned(63)).toBe(false);
+    c.step(1e-3, 1);
+    const moved = Array.from(c.positions().subarray(189, 192), (v, k) => (v - at[k]!) / 1e-3);
+    moved.forEach((v, k) => { expect(v, `${integrator} v[${k}]`).toBeCloseTo([2, -1, 0.5][k]!, 2); });
+    c.free();
+  }
+});
+
 test('bad arguments throw an Error naming them', () => {
   expect(thrown(() => m.MassSpring.cloth(1, 1, 1, 1, 'verlet', {})).argument).toBe('n');
   expect(thrown(() => m.MassSpring.cloth(8.5, 1, 1, 1, 'verlet', {})).argument).toBe('n');
@@ -85,6 +100,10 @@ test('bad arguments throw an Error naming them', () => {
   expect(thrown(() => c.step(0.01, 0)).argument).toBe('steps');
   expect(thrown(() => c.pin(16, null)).argument).toBe('i');
   expect(thrown(() => c.pin(3, [0, Number.NaN, 0])).argument).toMatch(/^at/);
+  expect(thrown(() => c.release(16, [0, 0, 0], 1e-3)).argument).toBe('i');
+  expect(thrown(() => c.release(3, [0, Infinity, 0], 1e-3)).argument).toMatch(/^velocity/);
+  expect(thrown(() => c.release(3, [0, 0], 1e-3)).argument).toMatch(/^velocity/);
+  expect(thrown(() => c.release(3, [0, 0, 0], 0.5)).argument).toBe('dt');
   expect(thrown(() => c.setMaterial({ gravity: Infinity })).argument).toBe('options.gravity');
   c.free();
 });
@@ -102,6 +121,7 @@ test('generated sessions: finite positions or an Error naming the argument', () 
   const call = fc.oneof(
     fc.record({ op: fc.constant('step' as const), dt: fc.oneof(fc.double({ min: 1e-4, max: 5e-3, noNaN: true }), number), n: fc.oneof(fc.integer({ min: 1, max: 30 }), number) }),
     fc.record({ op: fc.constant('pin' as const), i: fc.oneof(fc.integer({ min: 0, max: 30 }), number), at: fc.oneof(fc.constant(null), fc.array(number, { minLength: 3, maxLength: 3 })) }),
+    fc.record({ op: fc.constant('release' as const), i: fc.oneof(fc.integer({ min: 0, max: 30 }), number), v: fc.array(number, { minLength: 2, maxLength: 4 }), dt: fc.oneof(fc.double({ min: 1e-4, max: 5e-3, noNaN: true }), number) }),
     fc.record({ op: fc.constant('material' as const), o: options }),
   );
   let stepped = 0;
@@ -119,6 +139,7 @@ test('generated sessions: finite positions or an Error naming the argument', () 
         try {
           if (c.op === 'step') { s.step(c.dt, c.n); stepped++; }
           else if (c.op === 'pin') s.pin(c.i, c.at);
+          else if (c.op === 'release') s.release(c.i, c.v, c.dt);
           else s.setMaterial(c.o as never);
         } catch (e) {
           const why = named(e);

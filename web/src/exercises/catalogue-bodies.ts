@@ -1,26 +1,24 @@
 // The exercises of the demos of bodies and of keyframes (slides 1–5): each one's truth is a run or a closed form
 // of anim-core through the bodies module's classes, freed when done.
 
-import { formatParam } from '../app/params';
+import { list, url } from './url';
 import WALK from '../demos/mocap/walk.bvh?raw';
+import { withOwned } from '../app/owned';
 import { DEG } from '../app/units';
+import { DEFAULT_STATE as KINEMATICS } from '../demos/kinematics/state';
+import { planarRig, solveWith, startPose } from '../demos/kinematics/model';
 import type { Exercise } from './types';
 
-/** A number as a URL parameter, as the demos write theirs. */
-const url = (v: number) => formatParam(v, 6);
-const list = (v: ArrayLike<number>) => Array.from(v, url).join(',');
 /** The dynamics demo's rods (model.ts): masses 2 and 1 kg, lengths 1 and 0.8 m. */
 const ROD = { mass: 2, length: 1 };
 /** The kinematics demo's planar arm (model.ts): bones 2 and 1.6 long. */
 const PLANAR = [2, 1.6] as const;
 
-/** Frees a wasm object after `f` used it. */
-function using<T extends { free(): void }, R>(o: T, f: (o: T) => R): R {
-  try { return f(o); } finally { o.free(); }
-}
-
 /** The target of the two-link question: at distance r, angle φ from +x (by a turn of [r, 0, 0] about z). */
 const target = (m: Parameters<Exercise['truth']>[0], r: number, phi: number) => m.quatRotate(m.quatFromAxisAngle([0, 0, 1], phi * DEG), [r, 0, 0]);
+
+/** A throw's direction θ° above +x (in the x–y plane): [1, 0, 0] turned by θ about z. */
+const launchDirection = (m: Parameters<Exercise['truth']>[0], th: number) => m.quatRotate(m.quatFromAxisAngle([0, 0, 1], th * DEG), [1, 0, 0]);
 
 /** The keyframes demo's animation with two keys (its JSON, as its URL takes it). */
 function twoKeys(mode: string, orientation: string, keys: { time: number; position: number[]; ypr: number[] }[], duration: number): string {
@@ -53,7 +51,7 @@ export const BODY_EXERCISES: readonly Exercise[] = [
     ranges: {}, defaults: {},
     answer: { kind: 'number', tolerance: 0.5 },
     setup: () => ({ t: '1' }),
-    truth: (m) => [using(m.Bvh.parse(WALK), (b) => b.jointCount)],
+    truth: (m) => [withOwned(m.Bvh.parse(WALK), (b) => b.jointCount)],
   },
   {
     id: 'period', demo: 'dynamics', slide: '3', bodies: true,
@@ -65,7 +63,7 @@ export const BODY_EXERCISES: readonly Exercise[] = [
     ranges: { amp: { min: 10, max: 60, step: 5 } }, defaults: { amp: 20 },
     answer: { kind: 'number', tolerance: 0.005 },
     setup: (_m, p) => ({ mode: 'forward', links: '1', s: list([-90 + p.amp!, 0]), tau: '0,0' }),
-    truth: (m, p) => [using(new m.PlanarArm([ROD.mass], [ROD.length]), (a) => a.pendulumPeriods((-90 + p.amp!) * DEG)!.small)],
+    truth: (m, p) => [withOwned(new m.PlanarArm([ROD.mass], [ROD.length]), (a) => a.pendulumPeriods((-90 + p.amp!) * DEG)!.small)],
   },
   {
     id: 'exact', demo: 'dynamics', slide: '3', bodies: true,
@@ -77,7 +75,7 @@ export const BODY_EXERCISES: readonly Exercise[] = [
     ranges: { amp: { min: 30, max: 150, step: 10 } }, defaults: { amp: 90 },
     answer: { kind: 'number', tolerance: 0.01 },
     setup: (_m, p) => ({ mode: 'forward', links: '1', s: list([-90 + p.amp!, 0]), tau: '0,0' }),
-    truth: (m, p) => [using(new m.PlanarArm([ROD.mass], [ROD.length]), (a) => a.pendulumPeriods((-90 + p.amp!) * DEG)!.exact)],
+    truth: (m, p) => [withOwned(new m.PlanarArm([ROD.mass], [ROD.length]), (a) => a.pendulumPeriods((-90 + p.amp!) * DEG)!.exact)],
   },
   {
     id: 'hold', demo: 'dynamics', slide: '3', bodies: true,
@@ -89,7 +87,7 @@ export const BODY_EXERCISES: readonly Exercise[] = [
     ranges: { th: { min: -80, max: 80, step: 10 } }, defaults: { th: 30 },
     answer: { kind: 'number', tolerance: 0.05 },
     setup: (_m, p) => ({ mode: 'forward', links: '1', s: list([p.th!, 0]), tau: '0,0' }),
-    truth: (m, p) => [using(new m.PlanarArm([ROD.mass], [ROD.length]), (a) => a.inverseDynamics([p.th! * DEG], [0], [0])[0]!)],
+    truth: (m, p) => [withOwned(new m.PlanarArm([ROD.mass], [ROD.length]), (a) => a.inverseDynamics([p.th! * DEG], [0], [0])[0]!)],
   },
   {
     id: 'elbow', demo: 'kinematics', slide: '3', bodies: true,
@@ -114,6 +112,33 @@ export const BODY_EXERCISES: readonly Exercise[] = [
     answer: { kind: 'choice', options: (_m, _p, lang) => [{ id: 'yes', label: lang === 'pl' ? 'tak' : 'yes' }, { id: 'no', label: lang === 'pl' ? 'nie' : 'no' }] },
     setup: (m, p) => ({ mode: 'ik', rig: 'planar', t1: list(target(m, p.r!, 45)) }),
     truth: (m, p) => (m.Skeleton.twoLinkIk(PLANAR[0], PLANAR[1], Array.from(target(m, p.r!, 45)).slice(0, 2)).reachable ? 'yes' : 'no'),
+  },
+  {
+    id: 'ccd', demo: 'kinematics', slide: '3', bodies: true,
+    title: { pl: 'Jedna iteracja CCD', en: 'One iteration of CCD' },
+    prompt: {
+      pl: 'Ramię w płaszczyźnie (człony 2 i 1,6) zaczyna lekko zgięte, cel T leży w odległości {r} od barku, pod kątem {phi}° od osi +x. Jedna iteracja CCD obraca najpierw łokieć, tak by koniec ramienia wskazywał T, potem bark — tak samo. Przeciągnij punkt tam, gdzie będzie koniec ramienia po tej jednej iteracji.',
+      en: 'An arm in the plane (links 2 and 1.6) starts slightly bent; the target T is {r} from the shoulder, {phi}° from the +x axis. One iteration of CCD turns the elbow first so that the arm’s tip points at T, then the shoulder the same way. Drag the point to where the tip is after that one iteration.',
+    },
+    ranges: { r: { min: 1, max: 3.4, step: 0.2 }, phi: { min: -30, max: 180, step: 15 } }, defaults: { r: 2.8, phi: 0 },
+    answer: {
+      kind: 'point', tolerance: 0.1, start: [0, 0],
+      plot: (m, p, lang) => {
+        const arm = withOwned(startPose(m, planarRig(), { start: 'bent', limits: 'none' }), (s) => s.worldPositions());
+        const t = target(m, p.r!, p.phi!);
+        return {
+          x: [-4, 4], y: [-2, 4], xLabel: 'x', yLabel: 'y',
+          series: [{ xs: [arm[0]!, arm[3]!, arm[6]!], ys: [arm[1]!, arm[4]!, arm[7]!], color: '#4a8cff', label: lang === 'pl' ? 'ramię na starcie' : 'the arm at the start', width: 3 }],
+          markers: [{ x: arm[3]!, y: arm[4]!, color: '#4a8cff', label: lang === 'pl' ? 'łokieć' : 'elbow' }, { x: t[0]!, y: t[1]!, color: '#e5534b', label: 'T' }],
+        };
+      },
+    },
+    setup: (m, p) => ({ mode: 'ik', rig: 'planar', iterations: '1', t1: list(target(m, p.r!, p.phi!)) }),
+    truth: (m, p) => {
+      const t = target(m, p.r!, p.phi!);
+      const solved = solveWith(m, planarRig(), { ...KINEMATICS, rig: 'planar', start: 'bent', limits: 'none', iterations: 1, poleOn: false, target: [t[0]!, t[1]!, 0] }, 'ccd');
+      return [solved.positions[6]!, solved.positions[7]!];
+    },
   },
   {
     id: 'det', demo: 'rigid-body', slide: '2, 17', bodies: true,
@@ -148,9 +173,9 @@ export const BODY_EXERCISES: readonly Exercise[] = [
     },
     ranges: { k: { min: 100, max: 2000, step: 100 }, dt: { values: [0.5, 1, 2, 4] } }, defaults: { k: 400, dt: 1 },
     answer: { kind: 'number', tolerance: 0.0005 },
-    given: (m, p) => ({ omega: using(m.MassSpring.cloth(16, 1, 0.5, 1, 'explicit-euler', { stiffness: p.k!, damping: 0.01, ground: -1.2 }), (c) => c.frequencyBound()) }),
+    given: (m, p) => ({ omega: withOwned(m.MassSpring.cloth(16, 1, 0.5, 1, 'explicit-euler', { stiffness: p.k!, damping: 0.01, ground: -1.2 }), (c) => c.frequencyBound()) }),
     setup: (_m, p) => ({ body: 'cloth', k: url(p.k!), dt: String(p.dt) }),
-    truth: (m, p) => [using(m.MassSpring.cloth(16, 1, 0.5, 1, 'explicit-euler', { stiffness: p.k!, damping: 0.01, ground: -1.2 }), (c) => c.explicitEulerGrowth(p.dt! / 1000))],
+    truth: (m, p) => [withOwned(m.MassSpring.cloth(16, 1, 0.5, 1, 'explicit-euler', { stiffness: p.k!, damping: 0.01, ground: -1.2 }), (c) => c.explicitEulerGrowth(p.dt! / 1000))],
   },
   {
     id: 'stable', demo: 'elastic', slide: '2', bodies: true,
@@ -172,7 +197,7 @@ export const BODY_EXERCISES: readonly Exercise[] = [
     truth: (m, p) => {
       const steps = Math.round(2000 / p.dt!);
       const taken = (['explicit-euler', 'semi-implicit-euler', 'verlet'] as const).map((name) => ({
-        name, n: using(m.MassSpring.jelly(5, 0.5, 1, 0.8, name, { stiffness: p.k!, damping: 0.01, ground: 0 }), (j) => j.step(p.dt! / 1000, steps)),
+        name, n: withOwned(m.MassSpring.jelly(5, 0.5, 1, 0.8, name, { stiffness: p.k!, damping: 0.01, ground: 0 }), (j) => j.step(p.dt! / 1000, steps)),
       }));
       const first = taken.filter((t) => t.n < steps).sort((a, b) => a.n - b.n)[0];
       return first ? first.name : 'none';
@@ -188,7 +213,7 @@ export const BODY_EXERCISES: readonly Exercise[] = [
     ranges: { rate: { min: 50, max: 500, step: 50 }, life: { min: 0.5, max: 3, step: 0.5 }, t: { min: 4, max: 8, step: 1 } }, defaults: { rate: 200, life: 1.5, t: 5 },
     answer: { kind: 'number', tolerance: 2.5 },
     setup: () => ({ preset: 'fountain' }),
-    truth: (m, p) => [using(new m.ParticleSystem('fountain', 10_000, 1, p.rate!, 1 / 120), (s) => {
+    truth: (m, p) => [withOwned(new m.ParticleSystem('fountain', 10_000, 1, p.rate!, 1 / 120), (s) => {
       s.setEmitter({ rate: p.rate!, lifetime: [p.life!, p.life!] });
       s.advance(p.t!);
       return s.count;
@@ -204,7 +229,39 @@ export const BODY_EXERCISES: readonly Exercise[] = [
     ranges: { rate: { min: 50, max: 500, step: 50 }, t: { min: 1, max: 8, step: 0.5 } }, defaults: { rate: 200, t: 2.5 },
     answer: { kind: 'number', tolerance: 2.5 },
     setup: () => ({ preset: 'fountain' }),
-    truth: (m, p) => [using(new m.ParticleSystem('fountain', 10_000, 1, p.rate!, 1 / 120), (s) => { s.advance(p.t!); return s.born; })],
+    truth: (m, p) => [withOwned(new m.ParticleSystem('fountain', 10_000, 1, p.rate!, 1 / 120), (s) => { s.advance(p.t!); return s.born; })],
+  },
+  {
+    id: 'landing', demo: 'particles', slide: '2', bodies: true,
+    title: { pl: 'Gdzie spadnie iskra?', en: 'Where will the spark land?' },
+    prompt: {
+      pl: 'Iskra fontanny wylatuje z punktu (0; {h}) m z prędkością {v} m/s pod kątem {th}° nad osią +x; działa tylko ciężkość, g = 9,81 m/s² (bez oporu powietrza). Przeciągnij punkt tam, gdzie pierwszy raz dotknie ziemi (y = 0).',
+      en: 'A fountain’s spark leaves (0, {h}) m at {v} m/s, {th}° above the +x axis; only gravity acts, g = 9.81 m/s² (no air drag). Drag the point to where it first touches the ground (y = 0).',
+    },
+    ranges: { h: { min: 0.5, max: 2, step: 0.5 }, v: { min: 2, max: 6, step: 1 }, th: { min: 15, max: 75, step: 15 } }, defaults: { h: 1, v: 5, th: 45 },
+    answer: {
+      kind: 'point', tolerance: 0.15, start: [0, 0],
+      plot: (m, p, lang) => {
+        const d = launchDirection(m, p.th!);
+        return {
+          x: [-0.5, 6.5], y: [-0.5, 4.5], xLabel: 'x (m)', yLabel: 'y (m)',
+          series: [{ xs: [-0.5, 6.5], ys: [0, 0], color: '#8a8f98', label: lang === 'pl' ? 'ziemia' : 'the ground', width: 2 }],
+          markers: [{ x: 0, y: p.h!, color: '#4a8cff', label: lang === 'pl' ? 'punkt startu' : 'start' }],
+          arrows: [{ x: 0, y: p.h!, dx: 0.2 * p.v! * d[0]!, dy: 0.2 * p.v! * d[1]!, color: '#46b45a', label: lang === 'pl' ? 'v · 0,2 s' : 'v · 0.2 s' }],
+        };
+      },
+    },
+    setup: () => ({ preset: 'fountain' }),
+    // One particle of anim-core's fountain thrown as the question says, on a ground that stops it where it
+    // lands (friction 1: no sliding, restitution 0: no bounce), 5 s later.
+    truth: (m, p) => withOwned(new m.ParticleSystem('fountain', 1, 1, 1000, 1 / 120), (s) => {
+      s.setEmitter({ rate: 1000, lifetime: [10, 10], origin: [0, p.h!, 0], radius: 0, direction: Array.from(launchDirection(m, p.th!)), cone: 0, speed: [p.v!, p.v!] });
+      s.setForces({ gravity: [0, -9.81, 0], drag: 0, turbulence: 0, attractors: [] });
+      s.setGround({ height: 0, restitution: 0, friction: 1 });
+      s.step(600);
+      const st = s.state();
+      return [st[0]!, st[1]!];
+    }),
   },
   {
     id: 'linear', demo: 'sky', slide: '4–5', bodies: true,
@@ -215,13 +272,13 @@ export const BODY_EXERCISES: readonly Exercise[] = [
     },
     ranges: { key: { values: [1, 2, 3, 4, 5] }, at: { min: 0.1, max: 0.9, step: 0.1 } }, defaults: { key: 2, at: 0.5 },
     answer: { kind: 'angles', n: 1, tolerance: 0.5 },
-    given: (m, p) => using(new m.Sky({ interpolation: 'linear' }), (sky) => {
+    given: (m, p) => withOwned(new m.Sky({ interpolation: 'linear' }), (sky) => {
       const k = sky.keys(), a = 10 * (p.key! - 1), b = 10 * p.key!;
       const h0 = k[a]!, h1 = k[b]!;
       return { h0, h1, e0: Number((k[a + 2]! / DEG).toFixed(2)), e1: Number((k[b + 2]! / DEG).toFixed(2)), hour: Number((h0 + p.at! * (h1 - h0)).toFixed(2)) };
     }),
     setup: () => ({ interp: 'linear' }),
-    truth: (m, p) => using(new m.Sky({ interpolation: 'linear' }), (sky) => {
+    truth: (m, p) => withOwned(new m.Sky({ interpolation: 'linear' }), (sky) => {
       const k = sky.keys(), h0 = k[10 * (p.key! - 1)]!, h1 = k[10 * p.key!]!;
       return [sky.light(Number((h0 + p.at! * (h1 - h0)).toFixed(2)))[14]! / DEG];
     }),
@@ -237,7 +294,7 @@ export const BODY_EXERCISES: readonly Exercise[] = [
     answer: { kind: 'choice', options: (_m, _p, lang) => [{ id: 'higher', label: lang === 'pl' ? 'wyżej' : 'higher' }, { id: 'lower', label: lang === 'pl' ? 'niżej albo tak samo' : 'lower or the same' }] },
     setup: (_m, p) => ({ interp: 'catmull-rom', hour: url(p.hour!) }),
     truth: (m, p) => {
-      const at = (interpolation: 'linear' | 'catmull-rom') => using(new m.Sky({ interpolation }), (sky) => sky.light(p.hour!)[14]!);
+      const at = (interpolation: 'linear' | 'catmull-rom') => withOwned(new m.Sky({ interpolation }), (sky) => sky.light(p.hour!)[14]!);
       return at('catmull-rom') > at('linear') ? 'higher' : 'lower';
     },
   },

@@ -1,7 +1,7 @@
 // The exercises, two or more per demo, built from the slides' own examples: each names its slide, draws its
 // numbers from stated ranges, sets its demo to the question's state and takes its truth from the math API.
 
-import { formatParam } from '../app/params';
+import { list, url } from './url';
 import type { MathApi } from '../app/runtime';
 import { DEG } from '../app/units';
 import { fmtShort } from '../ui/numbers';
@@ -9,9 +9,6 @@ import { BODY_EXERCISES } from './catalogue-bodies';
 import type { Exercise, Params } from './types';
 
 const deg = (v: ArrayLike<number>) => Array.from(v, (x) => x / DEG);
-/** A number as a URL parameter, as the demos write theirs. */
-const url = (v: number) => formatParam(v, 6);
-const list = (v: ArrayLike<number>) => Array.from(v, url).join(',');
 /** Slide 15's q_α = √2/2 + √2/2·j, q_β = √2/2 + √2/2·k, q_γ = 2. */
 const R = Math.SQRT1_2;
 const SLIDE15: Record<string, number[]> = { 'q_α': [R, 0, R, 0], 'q_β': [R, 0, 0, R], 'q_γ': [2, 0, 0, 0] };

@@ -138,3 +138,38 @@ for (const ex of EXERCISES) {
     expect(DEMOS.some((d) => d.id === ex.demo)).toBe(true);
   });
 }
+
+test('kinematics/ccd: after one CCD iteration the tip lies on the ray from the shoulder to the target (its last turn)', () => {
+  const ex = EXERCISES.find((e) => e.demo === 'kinematics' && e.id === 'ccd')!;
+  for (const seed of [null, ...Array.from({ length: 20 }, (_, i) => 31 + 97 * i)]) {
+    const p = paramsOf(api, ex, seed);
+    const [x, y] = ex.truth(api, p) as number[];
+    const phi = (p.phi! * Math.PI) / 180;
+    // The shoulder's turn, CCD's last, points the tip at T: the tip's angle is φ.
+    const r = Math.hypot(x!, y!);
+    expect(x! / r, `${seed}`).toBeCloseTo(Math.cos(phi), 9);
+    expect(y! / r, `${seed}`).toBeCloseTo(Math.sin(phi), 9);
+    // The elbow's turn before it kept the links' lengths: the tip within their reach, at least |2 − 1.6|.
+    expect(r).toBeLessThanOrEqual(3.6 + 1e-9);
+    expect(r).toBeGreaterThanOrEqual(0.4 - 1e-9);
+  }
+});
+
+test('particles/landing: anim-core’s spark lands within the tolerance of the projectile’s closed form', () => {
+  const ex = EXERCISES.find((e) => e.demo === 'particles' && e.id === 'landing')!;
+  const kind = ex.answer as Extract<typeof ex.answer, { kind: 'point' }>;
+  let worst = 0;
+  for (const seed of [null, ...Array.from({ length: 30 }, (_, i) => 17 + 101 * i)]) {
+    const p = paramsOf(api, ex, seed);
+    const th = (p.th! * Math.PI) / 180;
+    const [vx, vy] = [p.v! * Math.cos(th), p.v! * Math.sin(th)];
+    // y(t) = h + vy t − g t²/2 = 0 at its positive root.
+    const t = (vy + Math.sqrt(vy * vy + 2 * 9.81 * p.h!)) / 9.81;
+    const [x, y] = ex.truth(api, p) as number[];
+    expect(y).toBe(0);
+    worst = Math.max(worst, Math.abs(x! - vx * t));
+  }
+  // The fixed step (1/120 s) stops the spark within one step's travel of the exact point: a right answer scores.
+  expect(worst).toBeLessThan(kind.tolerance / 2);
+  expect(worst).toBeGreaterThan(0);
+});

@@ -5,7 +5,6 @@
 import type { Lang } from '../app/i18n';
 import type { PageParams } from '../app/params';
 import type { Backend, BodiesApi } from '../app/runtime';
-import { Colors, SceneBuilder } from '../gpu/scene';
 import { View3D } from '../gpu/view3d';
 import { DEG } from '../app/units';
 import { button, slider } from '../ui/controls';
@@ -18,6 +17,7 @@ import { check } from './check';
 import { post, MESSAGE_TYPE, MESSAGE_VERSION, type ResultMessage } from './report';
 import { draw, itemSeed, newSeed } from './seed';
 import { decodeAnswers, decodeSet, encodeAnswers, type Answered, type ProblemSet } from './sets';
+import { orientationPicture, pointPicture } from './pictures';
 import { S } from './strings';
 import type { AnswerKind, Exercise, Params } from './types';
 
@@ -119,13 +119,10 @@ function pointInput(m: BodiesApi, params: Params, kind: Extract<AnswerKind, { ki
   const guess: [number, number] = [kind.start[0], kind.start[1]];
   let truth: readonly number[] | null = null;
   const canvas = h('canvas', { class: 'plot tall', role: 'img', 'aria-label': s('pointPlot'), tabindex: '0', 'data-value': 'exercise-plot' });
-  const spec = kind.plot(m, params);
   const plot = new Plot(canvas, (_id, x, y) => { guess[0] = x; guess[1] = y; draw(); }, lang);
   const where = h('p', { class: 'caption', 'data-value': 'exercise-point' });
   function draw(): void {
-    plot.draw({ ...spec, markers: [...(spec.markers ?? []),
-      { x: guess[0], y: guess[1], color: '#ffd27a', label: s('yourPoint'), handle: 'guess' },
-      ...(truth ? [{ x: truth[0]!, y: truth[1]!, color: '#f08c1a', label: s('truePoint') }] : [])] });
+    plot.draw(pointPicture(m, kind, params, lang, guess, truth, truth === null));
     where.textContent = `${s('yourPoint')}: (${fmtShort(guess[0], 3)}; ${fmtShort(guess[1], 3)})`;
   }
   draw();
@@ -149,9 +146,8 @@ function orientationInput(m: BodiesApi, lang: Lang, backends: readonly Backend[]
   const view = View3D.mount(host, { backends, lang, label: s('guessView'), grid: true, camera: { azimuth: 0.6, elevation: 0.35, distance: 5 } });
   let truth: readonly number[] | null = null;
   const draw = () => {
-    const scene = new SceneBuilder().body({ rotation: q(), scale: 1.2, axes: 1.3, up: 1 });
-    if (truth) scene.body({ rotation: truth, scale: 1.2, tint: Colors.orange, tintAmount: 0.7, opacity: 0.45 });
-    void view.then((v) => v.setScene(scene.build()));
+    const scene = orientationPicture(Array.from(q()), truth);
+    void view.then((v) => v.setScene(scene));
   };
   const names = ['yaw', 'pitch', 'roll'] as const;
   const sliders = names.map((k, i) => slider({

@@ -25,7 +25,7 @@ export type AnswerKind =
   | { kind: 'orientation'; tolerance: number }
   /** A point dragged on a plot (or moved by the arrow keys), `[x, y]`; each coordinate within the tolerance.
    * `plot` draws what the question gives (the marker is added by the page); `start` is where the marker starts. */
-  | { kind: 'point'; tolerance: number; plot: (m: BodiesApi, p: Params) => PlotSpec; start: readonly [number, number] }
+  | { kind: 'point'; tolerance: number; plot: (m: BodiesApi, p: Params, lang: Lang) => PlotSpec; start: readonly [number, number] }
   /** One of the options' ids. */
   | { kind: 'choice'; options: (m: MathApi, p: Params, lang: Lang) => readonly { id: string; label: string }[] };
 

@@ -263,6 +263,27 @@ impl SpringSystem {
         Ok(())
     }
 
+    /// Lets point `i` go moving at `velocity` (m/s): a thrown point, the pointer's velocity when it let go.
+    /// Verlet carries no velocity, only the previous position: it is set to `x − velocity·dt`, so that a step
+    /// of `dt` starts the point at `velocity` under every integrator alike.
+    ///
+    /// # Errors
+    /// [`crate::AnimError::OutOfRange`] for an index that is not a point's, a velocity not finite or beyond
+    /// [`crate::stepping::MAX_STATE`], or `dt` outside `[1e-9, 0.1]` (the steps' own range); nothing changes then.
+    pub fn release(&mut self, i: usize, velocity: DVec3, dt: f64) -> Result<(), crate::AnimError> {
+        if i >= self.len() {
+            return Err(out_of_range("i", i as f64, "a point index"));
+        }
+        finite_vector("velocity", velocity.to_array(), crate::stepping::MAX_STATE, crate::stepping::STATE_RANGE)?;
+        if !(dt.is_finite() && (1e-9..=0.1).contains(&dt)) {
+            return Err(out_of_range("dt", dt, "[1e-9, 0.1]"));
+        }
+        self.pinned[i] = false;
+        self.v[i] = velocity;
+        self.prev[i] = self.x[i] - velocity * dt;
+        Ok(())
+    }
+
     fn accumulate_forces(&mut self) {
         let m = self.material;
         let g = DVec3::new(0.0, -m.gravity * self.mass, 0.0);

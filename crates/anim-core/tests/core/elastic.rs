@@ -274,4 +274,40 @@ common::tests! {
         assert_ne!(stiff.positions(), &before[..]);
         assert!(a.advance(-1.0, &p).is_err());
     }
+
+    fn a_released_point_leaves_at_the_given_velocity_under_every_integrator() {
+        // One free point, nothing acting on it: a step of dt after the release moves it by velocity·dt under
+        // each integrator (Verlet's previous position set from the velocity), and it stays free.
+        let v = DVec3::new(1.5, -2.0, 0.25);
+        let dt = 0.01;
+        for integrator in ALL {
+            let material = Material { stiffness: [0.0; 3], damping: 0.0, drag: 0.0, gravity: 0.0, ground: None };
+            let mut s = SpringSystem::new(&[DVec3::new(0.5, 1.0, 0.0)], 1.0, &[], material, integrator).unwrap();
+            s.pin(0, Some(DVec3::new(0.5, 1.0, 0.0))).unwrap();
+            s.release(0, v, dt).unwrap();
+            assert!(!s.is_pinned(0));
+            for k in 1..=3 {
+                assert_eq!(s.step(dt).unwrap(), Stepped::Ok);
+                let want = DVec3::new(0.5, 1.0, 0.0) + v * (dt * f64::from(k));
+                assert!(s.positions()[0].distance(want) < 1e-12, "{integrator:?} step {k}: {:?} vs {want:?}", s.positions()[0]);
+            }
+        }
+    }
+
+    fn a_release_with_a_bad_index_velocity_or_step_is_named_and_changes_nothing() {
+        let mut s = SpringSystem::cloth(4, 1.0, 0.5, 1.0, Material::default(), Integrator::Verlet).unwrap();
+        s.pin(3, Some(DVec3::new(0.0, 1.0, 0.0))).unwrap();
+        let before = s.clone();
+        let named = |r: Result<(), AnimError>, name: &str| match r {
+            Err(AnimError::OutOfRange { name: n, .. }) => assert_eq!(n, name),
+            other => panic!("{name}: {other:?}"),
+        };
+        named(s.release(16, DVec3::ZERO, 0.01), "i");
+        named(s.release(3, DVec3::new(f64::NAN, 0.0, 0.0), 0.01), "velocity");
+        named(s.release(3, DVec3::new(1e13, 0.0, 0.0), 0.01), "velocity");
+        named(s.release(3, DVec3::ZERO, 0.0), "dt");
+        named(s.release(3, DVec3::ZERO, 0.5), "dt");
+        assert!(s == before, "a refused release changed the system");
+        assert!(s.is_pinned(3));
+    }
 }

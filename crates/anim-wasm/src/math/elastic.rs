@@ -183,6 +183,15 @@ impl MassSpring {
         self.inner.pin(i, at).map_err(err)
     }
 
+    /// Lets point `i` go moving at `velocity` (`[x, y, z]` m/s: a thrown point) for steps of `dt` seconds
+    /// (Verlet's previous position is set from them).
+    pub fn release(&mut self, i: f64, velocity: NumberArray, dt: f64) -> Result<(), JsValue> {
+        let i = args::whole("i", i, 0.0, (self.inner.len() - 1) as f64)?;
+        let velocity = args::vector("velocity", &velocity)?;
+        let dt = args::number("dt", dt)?;
+        self.inner.release(i, velocity, dt).map_err(err)
+    }
+
     /// Whether point `i` is held.
     #[wasm_bindgen(js_name = isPinned)]
     pub fn is_pinned(&self, i: f64) -> bool {

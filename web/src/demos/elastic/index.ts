@@ -4,9 +4,12 @@
 // from anim-core's MassSpring); drawing by View3D (the cloth as a lit surface, the jelly's springs as
 // lines) and a Plot of the energy.
 
+import { concat } from '../../app/arrays';
+import { Grip } from '../../gpu/grip';
 import { type Rgb, SceneBuilder } from '../../gpu/scene';
 import { button, slider } from '../../ui/controls';
 import { h, replaceChildren, setText } from '../../ui/dom';
+import { fmtList } from '../../ui/numbers';
 import { formula, math } from '../../ui/mathml';
 import { Plot } from '../../ui/plot';
 import { beginBodies, preloadBodies, fieldset, fmt, layout, plotCanvas, readout, ticker, view3d } from '../kit';
@@ -30,6 +33,8 @@ export async function mount(ctx: DemoContext): Promise<void> {
   const { m, s, L, state } = await beginBodies(ctx, S, readState, bodies);
   let sims: Sim[] = start(m, state);
   let clock = 0;
+  /** A cloth corner held by the pointer: which handle, and the drag's samples for the throw. */
+  let held: Grip | null = null;
   const offset = (i: number) => (i - (INTEGRATORS.length - 1) / 2) * SPACING;
 
   const { host, view } = view3d(ctx, s('threeLabel'), {
@@ -41,12 +46,23 @@ export async function mount(ctx: DemoContext): Promise<void> {
           return clothHandles().map((k) => [p[3 * k]! + offset(i), p[3 * k + 1]!, p[3 * k + 2]!]);
         })
         : []),
-      drag: (index, p) => {
+      drag: (index, p, t) => {
         const sim = sims[Math.floor(index / 2)];
         if (!sim) return;
         const k = clothHandles()[index % 2]!;
-        sim.system.pin(k, [p[0] - offset(sims.indexOf(sim)), p[1], p[2]]);
+        const at: [number, number, number] = [p[0] - offset(sims.indexOf(sim)), p[1], p[2]];
+        held ??= new Grip(index);
+        held.add(t, at);
+        sim.system.pin(k, at);
         draw();
+      },
+      // Let go: thrown at the pointer's velocity over its last moments, or held there (`hold`).
+      release: (index) => {
+        const grip = held;
+        held = null;
+        const sim = sims[Math.floor(index / 2)];
+        if (!grip || !sim || state.hold) return;
+        throwWith(sim, [clothHandles()[index % 2]!], grip.velocity());
       },
     },
   });
@@ -54,6 +70,13 @@ export async function mount(ctx: DemoContext): Promise<void> {
   const table = h('div', { class: 'table-scroll' });
   const numbers = h('div', {});
   const notice = h('p', { class: 'note', role: 'status', 'data-value': 'elastic-notice', hidden: true });
+  const thrown = h('p', { class: 'caption', 'data-value': 'thrown' }, s('notThrown'));
+
+  /** Lets corners `ks` of `sim` go at velocity `v` (m/s), and says so. */
+  function throwWith(sim: Sim, ks: readonly number[], v: readonly number[]): void {
+    for (const k of ks) sim.system.release(k, v, state.dt / 1000);
+    setText(thrown, `${s('thrown')}: ${fmtList(v, 2)} m/s`);
+  }
 
   function drawScene(): void {
     const scene = new SceneBuilder();
@@ -80,10 +103,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
       }
     });
     const built = scene.build();
-    const size = parts.reduce((n, a) => n + a.length, 0);
-    const surface = new Float32Array(size);
-    let at = 0;
-    for (const part of parts) { surface.set(part, at); at += part.length; }
+    const surface = concat(Float32Array, parts);
     void view.then((v) => v.setScene({ ...built, surface }));
   }
 
@@ -147,7 +167,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
   }
 
   const bodySel = h('select', { name: 'body', 'aria-label': s('body') }, ...(['cloth', 'jelly'] as const).map((b) => h('option', { value: b, selected: b === state.body }, s(b))));
-  bodySel.addEventListener('change', () => { state.body = bodySel.value as BodyKind; restart(); });
+  bodySel.addEventListener('change', () => { state.body = bodySel.value as BodyKind; throwSet.hidden = state.body !== 'cloth'; restart(); });
   const stiffness = slider({ label: s('stiffness'), name: 'k', min: 20, max: 5000, step: 10, value: state.stiffness, unit: 'N/m', onInput: (v) => { state.stiffness = v; restart(); } });
   const damping = slider({ label: s('damping'), name: 'damping', min: 0, max: 0.05, step: 0.001, value: state.damping, unit: 'N·s/m', onInput: (v) => { state.damping = v; restart(); } });
   const dtSel = h('select', { name: 'dt', 'aria-label': s('step') }, ...STEPS_MS.map((v) => h('option', { value: String(v), selected: v === state.dt }, `${fmt(v, 2)} ms`)));
@@ -159,11 +179,26 @@ export async function mount(ctx: DemoContext): Promise<void> {
     for (const sim of sims) for (const k of clothHandles()) if (sim.system.isPinned(k)) sim.system.pin(k, null);
     draw();
   }, { class: 'small', 'data-action': 'release' });
+  const holdBox = h('input', { type: 'checkbox', name: 'hold', checked: state.hold });
+  holdBox.addEventListener('change', () => { state.hold = holdBox.checked; ctx.setUrlState(writeState(state)); });
+  /** The keyboard's way to throw: the velocity on sliders, then every free corner let go with it. */
+  const flingSliders = (['x', 'y', 'z'] as const).map((axis, k) => slider({
+    label: s(`fling_${axis}`), name: `fling-${axis}`, min: -10, max: 10, step: 0.1, value: state.fling[k]!, unit: 'm/s',
+    onInput: (v) => { state.fling[k] = v; ctx.setUrlState(writeState(state)); },
+  }));
+  const fling = button(s('fling'), () => {
+    for (const sim of sims) throwWith(sim, clothHandles(), state.fling);
+    draw();
+  }, { class: 'small', 'data-action': 'fling' });
+  const throwSet = fieldset(s('throw'), h('p', { class: 'caption' }, s('throwNote')),
+    h('label', { class: 'row' }, holdBox, ' ', s('hold')), ...flingSliders.map((x) => x.element), fling, thrown);
+  throwSet.hidden = state.body !== 'cloth';
 
   layout(ctx, L('demoElastic'), s('lead'), [
     fieldset(s('body'), h('label', { class: 'row' }, s('body'), ' ', bodySel)),
     fieldset(s('material'), stiffness.element, damping.element, h('label', { class: 'row' }, s('step'), ' ', dtSel), numbers),
     fieldset(s('run'), h('div', { class: 'row' }, play, once, again), release),
+    throwSet,
     notice,
   ], [
     host,

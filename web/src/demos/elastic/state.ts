@@ -2,7 +2,7 @@
 // time step all three integrators take. The simulation runs live from its start (the same every time), so
 // the moment is not in the link.
 
-import { choice, num, numberChoice, readParams, writeParams, type Schema } from '../../app/params';
+import { choice, flag, num, numberChoice, readParams, triple, writeParams, type Schema } from '../../app/params';
 
 export type BodyKind = 'cloth' | 'jelly';
 /** Time steps on offer, milliseconds. */
@@ -16,6 +16,11 @@ export interface ElasticState {
   damping: number;
   /** The time step, milliseconds. */
   dt: number;
+  /** A dragged cloth corner stays held where the pointer lets it go (`hold=1`); else it is thrown, at the
+   * pointer's velocity then. */
+  hold: boolean;
+  /** The keyboard's throw: the velocity (m/s) the free corners are let go with (`fling=`). */
+  fling: [number, number, number];
 }
 
 const SCHEMA: Schema<ElasticState> = {
@@ -23,6 +28,8 @@ const SCHEMA: Schema<ElasticState> = {
   stiffness: num(400, 20, 5000, 0).at('k'),
   damping: num(0.01, 0, 0.05, 3),
   dt: numberChoice(STEPS_MS, 1),
+  hold: flag(false),
+  fling: triple([0, 2, 3], -10, 10, 2),
 };
 
 export const DEFAULT_STATE: ElasticState = readParams(SCHEMA, new URLSearchParams(), []);

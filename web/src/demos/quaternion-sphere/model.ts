@@ -2,6 +2,7 @@
 // play, their images in ℝ³ from the chosen pole, and the paths (great circles, slerp's two arcs, lerp's chord,
 // the slices' wireframes, the orbits of left or right multiplication) as segments ready to draw. No drawing here.
 
+import { concat } from '../../app/arrays';
 import type { MathApi } from '../../app/runtime';
 import { poleOf, type SphereState } from './state';
 
@@ -99,10 +100,7 @@ function sliceSegments(m: MathApi, units: readonly (readonly number[])[], pole: 
     const eight = m.greatCircle(v, w, 8);
     for (const at of [1, 3]) parts.push(circleSegments(m, u, eight.subarray(4 * at, 4 * at + 4), pole));
   }
-  const out = new Float64Array(parts.reduce((n, p) => n + p.length, 0));
-  let at = 0;
-  for (const p of parts) { out.set(p, at); at += p.length; }
-  return out;
+  return concat(Float64Array, parts);
 }
 
 /**
@@ -189,8 +187,5 @@ function cloudMoved(m: MathApi, s: SphereState, p: Float64Array, pole: number[])
     orbits.push(m.stereographicSegments(flat(powers.map((r) => by(r, v))), pole, RADIUS));
     moved.push(m.stereographic(by(powers[powers.length - 1]!, v), pole));
   }
-  const all = new Float64Array(orbits.reduce((n, o) => n + o.length, 0));
-  let at = 0;
-  for (const o of orbits) { all.set(o, at); at += o.length; }
-  return { pBeta: powers ? powers[powers.length - 1]! : null, moved, orbits: all };
+  return { pBeta: powers ? powers[powers.length - 1]! : null, moved, orbits: concat(Float64Array, orbits) };
 }

@@ -4,6 +4,7 @@
 // its closed-form period. State in `state`; the runs in `model` (numbers from anim-core's RigidBody);
 // drawing by View3D (bricks, the integrated matrix's edges, ω and L) and three Plots.
 
+import { Grip } from '../../gpu/grip';
 import { Colors, SceneBuilder, type Rgb } from '../../gpu/scene';
 import { button, slider } from '../../ui/controls';
 import { h, replaceChildren, setText } from '../../ui/dom';
@@ -12,7 +13,7 @@ import { fmtExp, fmtList } from '../../ui/numbers';
 import { Plot } from '../../ui/plot';
 import { beginBodies, preloadBodies, fieldset, fmt, layout, player, plotCanvas, readout, view3d } from '../kit';
 import type { DemoContext } from '../types';
-import { INTEGRATORS, SIZE, flipInterval, log10Abs, sampleAt, simulate, throwVelocity, type IntegratorName, type Runs } from './model';
+import { INTEGRATORS, SIZE, flipInterval, log10Abs, sampleAt, simulate, type IntegratorName, type Runs } from './model';
 import { DURATION, STEPS_MS, readState, writeState, type SpinAxis } from './state';
 import { S } from './strings';
 
@@ -40,13 +41,13 @@ export async function mount(ctx: DemoContext): Promise<void> {
   const { m, s, L, state } = await beginBodies(ctx, S, readState, bodies);
   let runs: Runs = simulate(m, state);
 
-  /** A box held by the pointer (with the floor on): which one, and the drag's samples (time ms, world point). */
-  let held: { index: number; samples: { t: number; p: number[] }[] } | null = null;
+  /** A box held by the pointer (with the floor on): which one, and the drag's samples. */
+  let held: Grip | null = null;
   const offsetOf = (i: number) => (i - (INTEGRATORS.length - 1) / 2) * SPACING;
   /** Where box `i` is drawn at sample `k`: its run's position, moved to its place in the row (or held by the pointer). */
   const boxAt = (i: number, k: number): [number, number, number] => {
-    const grip = held?.samples[held.samples.length - 1];
-    if (held && grip) return [grip.p[0]! - offsetOf(held.index) + offsetOf(i), grip.p[1]!, grip.p[2]!];
+    const grip = held?.point;
+    if (held && grip) return [grip[0]! - offsetOf(held.index) + offsetOf(i), grip[1]!, grip[2]!];
     const p = runs.runs[i]!.position.subarray(3 * k, 3 * k + 3);
     return [offsetOf(i) + p[0]!, p[1]!, p[2]!];
   };
@@ -57,16 +58,16 @@ export async function mount(ctx: DemoContext): Promise<void> {
     handles: {
       points: () => (state.ground ? runs.runs.map((_, i) => boxAt(i, sampleAt(runs, state.time))) : []),
       drag: (index, p, t) => {
-        held ??= { index, samples: [] };
-        held.samples.push({ t, p: [...p] });
-        if (held.samples.length > 64) held.samples.shift();
+        held ??= new Grip(index);
+        held.add(t, p);
         drawScene(sampleAt(runs, state.time));
       },
       release: () => {
         if (!held) return;
-        const grip = held.samples[held.samples.length - 1]!;
-        const v = throwVelocity(held.samples);
-        const at = [grip.p[0]! - offsetOf(held.index), grip.p[1]!, grip.p[2]!];
+        const grip = held.point;
+        if (!grip) { held = null; return; }
+        const v = held.velocity();
+        const at = [grip[0]! - offsetOf(held.index), grip[1]!, grip[2]!];
         held = null;
         launch([...at, ...v]);
       },

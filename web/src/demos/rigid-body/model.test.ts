@@ -6,7 +6,8 @@
 import { readFileSync } from 'node:fs';
 import { beforeAll, expect, test } from 'vitest';
 import init, * as m from '../../wasm/math/anim_math.js';
-import { AXIS_INDEX, GRAVITY, flipInterval, sampleAt, simulate, startOmega, throwVelocity } from './model';
+import { AXIS_INDEX, GRAVITY, flipInterval, sampleAt, simulate, startOmega } from './model';
+import { throwVelocity } from '../../gpu/grip';
 import { DEFAULT_STATE } from './state';
 
 beforeAll(async () => {

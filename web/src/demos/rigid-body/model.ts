@@ -138,26 +138,6 @@ export function simulate(m: BodiesApi, s: Pick<RigidState, 'axis' | 'spin' | 'ti
   return { every, times, runs, period, omega0, momentum0 };
 }
 
-/** How far back a throw looks at the pointer's motion: its velocity over the last this many milliseconds. */
-export const THROW_WINDOW_MS = 80;
-
-/**
- * The velocity of a dragged point when it is let go: its displacement over the last `THROW_WINDOW_MS` of the
- * drag (world units per second), from the samples `(time ms, point)` — over the last two at least, where the
- * pointer reported less often than that; at rest with fewer than two samples or none spread over time.
- */
-export function throwVelocity(samples: readonly { t: number; p: readonly number[] }[]): [number, number, number] {
-  const last = samples[samples.length - 1];
-  if (!last) return [0, 0, 0];
-  // The earliest sample within the window, or the one before the last where the pointer reported less often
-  // than that (a slow frame): a velocity needs two samples.
-  const at = samples.findIndex((x) => x.t >= last.t - THROW_WINDOW_MS);
-  const first = samples[Math.min(at, samples.length - 2)] ?? last;
-  const dt = (last.t - first.t) / 1000;
-  if (!(dt > 0)) return [0, 0, 0];
-  return [0, 1, 2].map((k) => (last.p[k]! - first.p[k]!) / dt) as [number, number, number];
-}
-
 /** The sample shown at time `t` (the last one at or before it). */
 export function sampleAt(runs: Runs, t: number): number {
   return Math.min(runs.times.length - 1, Math.max(0, Math.floor(t / runs.every + 1e-9)));
