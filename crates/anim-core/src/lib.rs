@@ -54,10 +54,11 @@ pub mod particles;
 pub mod quat;
 pub mod rigid;
 pub mod skeleton;
+pub mod skin;
 pub mod sky;
 pub mod sphere;
 pub mod stepping;
 pub mod track;
 
 pub use error::{AnimError, ErrorParam};
-pub use glam::{DMat3, DQuat, DVec3, DVec4};
+pub use glam::{DMat3, DMat4, DQuat, DVec3, DVec4};

@@ -22,6 +22,7 @@ mod preconditions;
 mod properties;
 mod rigid;
 mod sample_clip;
+mod skin;
 mod sky;
 mod sphere;
 mod vectors;
