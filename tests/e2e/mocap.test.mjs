@@ -1,6 +1,8 @@
 // The mocap demo in the browser, on both backends: the bundled walk plays and scrubs; a BVH file picked
 // or dropped replaces it (counts in the readouts); a bad file is refused with its line in the page's
-// language and the clip shown stays; the jump to the largest slerp–Euler difference lands on the wrap.
+// language and the clip shown stays; the jump to the largest slerp–Euler difference lands on the wrap; the
+// skinned figure under both methods on both backends, and a forearm twisted 180° collapsing into the candy
+// wrapper under the linear blend while the dual quaternions' cross-section stays.
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { canvasShot, framesDrawn, nextFrame, usePlayground } from './lib/app.mjs';
@@ -33,6 +35,26 @@ for (const backend of ['webgpu', 'webgl2']) {
       await page.waitForFunction(() => document.querySelector('[data-testid="mocap-frames"]').textContent === '50');
       assert.equal(await count(page, 'mocap-joints'), '3');
       assert.match(await page.locator('[data-value="mocap-message"]').textContent(), /Loaded: arm\.bvh/);
+    });
+
+    test('the skin: both methods side by side; a twisted forearm changes the linear blend’s picture and not the dual quaternions’ cross-section', async () => {
+      const { page } = await app.open(`demo=mocap&backend=${backend}&lang=en&skin=both&t=0.5`);
+      const pct = async (id) => Number((await page.locator(`[data-value="${id}"]`).textContent()).replace('−', '-').replace(/[^\d.-]/g, ''));
+      assert.ok(/fore|elbow|lowerarm/i.test(await page.locator('select[name="tj"] option:checked').textContent()), 'the twisted joint is a forearm');
+      // Untwisted: both cross-sections whole.
+      assert.ok((await pct('narrowest-linear')) > 95, `linear ${await pct('narrowest-linear')}`);
+      assert.ok((await pct('narrowest-dual')) > 95, `dual ${await pct('narrowest-dual')}`);
+      const frames = await framesDrawn(page);
+      const before = await canvasShot(page, `mocap-skin-${backend}-before`);
+      await page.locator('input[type="range"][name="twist"]').fill('180');
+      await nextFrame(page, frames);
+      const after = await canvasShot(page, `mocap-skin-${backend}-twisted`);
+      assert.ok(differentFraction(before, after, `mocap-skin-${backend}`) > 0.0005, 'the twist did not change the picture');
+      const linear = await pct('narrowest-linear');
+      const dual = await pct('narrowest-dual');
+      assert.ok(linear < 15, `the linear blend kept ${linear} % of the forearm's cross-section`);
+      assert.ok(dual > 99, `the dual quaternions kept ${dual} %`);
+      assert.match(await page.locator('[data-value="screw"]').textContent(), /θ = 180(\.0)?°/);
     });
   });
 }

@@ -16,9 +16,11 @@
 
 pub mod batch;
 mod dual_quat;
+mod frame;
 pub mod procedural;
 
 pub use dual_quat::{DualQuat, Screw};
+pub use frame::{FrameSkin, Twist};
 
 use crate::AnimError;
 use glam::{DMat4, DQuat, DVec3};
@@ -261,6 +263,14 @@ pub fn skinning_duals(
             now.mul(&bind.inverse())
         })
         .collect())
+}
+
+/// `Ok` when every position is a skeleton's coordinate (finite, within ±[`crate::skeleton::MAX_COORDINATE`]:
+/// what `f32` batches and volumes still hold), else the out-of-range error about `name`.
+fn coordinates(name: &'static str, positions: &[DVec3]) -> Result<(), AnimError> {
+    let Some(p) = positions.iter().find(|p| !crate::skeleton::is_coordinate(**p)) else { return Ok(()) };
+    let bad = p.to_array().into_iter().find(|v| !(v.is_finite() && v.abs() <= crate::skeleton::MAX_COORDINATE)).unwrap_or(f64::NAN);
+    Err(crate::bounds::out_of_range(name, bad, "finite, within ±1e12"))
 }
 
 /// The signed volume a closed mesh encloses (the divergence theorem: `Σ a · (b × c) / 6` over its

@@ -85,7 +85,7 @@ fn frame(a: DVec3) -> (DVec3, DVec3) {
 ///
 /// # Errors
 /// [`AnimError::LengthMismatch`] when the parents and positions differ in length; [`AnimError::OutOfRange`]
-/// for a parent that does not come before its child, a position not finite, options out of their ranges
+/// for a parent that does not come before its child, a position not finite or beyond ±1e12, options out of their ranges
 /// (`rings` 2–64, `sides` 3–64, `cap_rings` 0–64, `thickness` and `max_radius` positive and finite, `blend`
 /// 0–½), or a skeleton with no bone.
 pub fn around(parents: &[Option<usize>], positions: &[DVec3], o: &Options) -> Result<ProceduralSkin, AnimError> {
@@ -101,13 +101,7 @@ pub fn around(parents: &[Option<usize>], positions: &[DVec3], o: &Options) -> Re
             return Err(out_of_range("parents", p as f64, "an earlier joint's index"));
         }
     }
-    if let Some(p) = positions.iter().find(|p| !p.is_finite()) {
-        return Err(out_of_range(
-            "positions",
-            p.to_array().into_iter().find(|v| !v.is_finite()).unwrap_or(f64::NAN),
-            "finite numbers",
-        ));
-    }
+    super::coordinates("positions", positions)?;
     let whole = |name: &'static str, v: usize, lo: usize| {
         if (lo..=MAX_DETAIL).contains(&v) {
             Ok(())

@@ -103,6 +103,13 @@ impl Bvh {
         self.inner.joints().iter().map(|j| j.parent.map_or(-1, |p| p as i32)).collect()
     }
 
+    /// World positions in the rest pose (3 numbers per joint, the file's units): the offsets alone, no
+    /// channel applied — the bind pose a skin is made in (`Skin.around(bvh.parents(), bvh.restPositions())`).
+    #[wasm_bindgen(js_name = restPositions)]
+    pub fn rest_positions(&self) -> Vec<f64> {
+        self.inner.skeleton().forward().positions.iter().flat_map(|p| p.to_array()).collect()
+    }
+
     /// 1 for each end site, 0 for the other joints.
     #[wasm_bindgen(js_name = endSites)]
     pub fn end_sites(&self) -> Vec<u8> {

@@ -33,6 +33,8 @@ mod rigid;
 mod scratch;
 #[cfg(feature = "articulated")]
 mod skeleton;
+#[cfg(feature = "articulated")]
+mod skin;
 #[cfg(feature = "sky")]
 mod sky;
 #[cfg(feature = "math")]

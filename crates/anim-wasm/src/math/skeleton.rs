@@ -22,7 +22,36 @@ pub(crate) fn index(name: &str, v: &JsValue, count: usize) -> Result<usize, JsVa
     Ok(x as usize)
 }
 
-fn vec3s(v: &[f64]) -> Vec<DVec3> {
+/// `parents`: each joint's parent, `-1` for a root or an earlier joint's index (1 to `MAX_JOINTS` joints).
+pub(crate) fn parent_list(parents: &JsValue) -> Result<Vec<Option<usize>>, JsValue> {
+    let p = args::any_numbers("parents", parents)?;
+    if p.is_empty() || p.len() > skeleton::MAX_JOINTS {
+        return Err(args::fail(
+            "parents",
+            "out-of-range",
+            format!("parents must list 1 to {} joints, got {}", skeleton::MAX_JOINTS, p.len()),
+            &[],
+        ));
+    }
+    let mut parents_idx = Vec::with_capacity(p.len());
+    for (i, &x) in p.iter().enumerate() {
+        if x == -1.0 {
+            parents_idx.push(None);
+        } else if x.fract() == 0.0 && x >= 0.0 && x < i as f64 {
+            parents_idx.push(Some(x as usize));
+        } else {
+            return Err(args::fail(
+                &format!("parents[{i}]"),
+                "bad-skeleton",
+                format!("parents[{i}] = {}: a parent must be -1 or an earlier joint's index", args::num(x)),
+                &[("joint", ErrorParam::Count(i))],
+            ));
+        }
+    }
+    Ok(parents_idx)
+}
+
+pub(crate) fn vec3s(v: &[f64]) -> Vec<DVec3> {
     v.chunks_exact(3).map(|c| DVec3::new(c[0], c[1], c[2])).collect()
 }
 
@@ -46,31 +75,8 @@ impl Skeleton {
         #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] parents: JsValue,
         offsets: NumberArray,
     ) -> Result<Skeleton, JsValue> {
-        let p = args::any_numbers("parents", &parents)?;
-        if p.is_empty() || p.len() > skeleton::MAX_JOINTS {
-            return Err(args::fail(
-                "parents",
-                "out-of-range",
-                format!("parents must list 1 to {} joints, got {}", skeleton::MAX_JOINTS, p.len()),
-                &[],
-            ));
-        }
-        let mut parents_idx = Vec::with_capacity(p.len());
-        for (i, &x) in p.iter().enumerate() {
-            if x == -1.0 {
-                parents_idx.push(None);
-            } else if x.fract() == 0.0 && x >= 0.0 && x < i as f64 {
-                parents_idx.push(Some(x as usize));
-            } else {
-                return Err(args::fail(
-                    &format!("parents[{i}]"),
-                    "bad-skeleton",
-                    format!("parents[{i}] = {}: a parent must be -1 or an earlier joint's index", args::num(x)),
-                    &[("joint", ErrorParam::Count(i))],
-                ));
-            }
-        }
-        let o = args::numbers("offsets", &offsets, 3 * p.len())?;
+        let parents_idx = parent_list(&parents)?;
+        let o = args::numbers("offsets", &offsets, 3 * parents_idx.len())?;
         let inner = skeleton::Skeleton::new(&parents_idx, &vec3s(&o)).map_err(|e| args::core_error("offsets", e))?;
         let pose = inner.forward();
         Ok(Skeleton { inner, pose })

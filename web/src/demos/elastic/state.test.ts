@@ -7,5 +7,5 @@ stateTests('elastic', state, { body: 'jelly', stiffness: 1250, damping: 0.025, d
   ['damping=x', 'damping'],
   ['dt=3', 'dt'],
   ['fling=1,2', 'fling'],
-  ['fling=0,99,0', 'fling'],
+  ['fling=0,up,0', 'fling'],
 ]);

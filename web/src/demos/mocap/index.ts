@@ -4,6 +4,7 @@
 // plot's numbers in `model`; drawing by View3D (bones, axes, trail) and Plot.
 
 import { errorText } from '../../app/errors';
+import { concat } from '../../app/arrays';
 import { Colors, SceneBuilder } from '../../gpu/scene';
 import { button, slider } from '../../ui/controls';
 import { h, replaceChildren, setText } from '../../ui/dom';
@@ -12,8 +13,8 @@ import { Plot } from '../../ui/plot';
 import { drawSkeleton, drawStick, placed } from '../skeleton-view';
 import { DEG, beginBodies, preloadBodies, fieldset, fmt, layout, player, plotCanvas, readout, view3d } from '../kit';
 import type { DemoContext } from '../types';
-import { checkFileSize, differences, frameAt, openClip, trail, type Clip } from './model';
-import { SPEEDS, readState, writeState, type Interp } from './state';
+import { checkFileSize, defaultTwist, differences, frameAt, openClip, skinOf, trail, twistable, type Clip } from './model';
+import { SKIN_VIEWS, SPEEDS, readState, writeState, type Interp, type SkinView } from './state';
 import { S } from './strings';
 import WALK from './walk.bvh?raw';
 
@@ -23,10 +24,15 @@ const bodies = preloadBodies();
 export async function mount(ctx: DemoContext): Promise<void> {
   const { m, s, L, state } = await beginBodies(ctx, S, readState, bodies);
   let clip: Clip = openClip(m, WALK);
+  let skin = skinOf(m, clip);
   let source = s('sample');
   let diff = differences(m, clip, 0);
+  /** The skins' colours (linear RGB): the linear blend warm, dual quaternions cool. */
+  const SKIN_COLOR = { linear: [0.78, 0.42, 0.3] as [number, number, number], 'dual-quaternion': [0.3, 0.52, 0.82] as [number, number, number] };
 
-  const camera = () => ({ target: [0, 1.6, 0] as [number, number, number], azimuth: 0.6, elevation: 0.32, distance: 10, fit: Math.max(2.2, 0.85 * clip.extent) });
+  /** Both skins side by side: each this far from the middle (world units), along x. */
+  const apart = () => clip.extent + 0.6;
+  const camera = () => ({ target: [0, 1.6, 0] as [number, number, number], azimuth: 0.6, elevation: 0.32, distance: 10, fit: Math.max(2.2, 0.85 * clip.extent + (state.skin === 'both' ? apart() : 0)) });
   const { host, view } = view3d(ctx, s('threeLabel'), { camera: camera() });
   const info = h('div', {});
   const message = h('p', { class: 'note', role: 'status', 'data-value': 'mocap-message' }, source);
@@ -35,10 +41,22 @@ export async function mount(ctx: DemoContext): Promise<void> {
   const toPeak = button(s('toPeak'), () => undefined, { class: 'small', 'data-action': 'to-peak' });
   const plot = new Plot(plotCanvas(s('plotLabel')), undefined, ctx.page.lang);
   const jointSel = h('select', { name: 'joint', 'aria-label': s('joint') });
+  const twistSel = h('select', { name: 'tj', 'aria-label': s('twistJoint') });
+  const skinValues = h('div', {});
 
   function clampState(): void {
     state.time = Math.min(Math.max(0, state.time), clip.bvh.duration);
     if (state.joint >= clip.names.length) state.joint = 0;
+    if (!twistable(clip).some(([j]) => j === state.twistJoint)) state.twistJoint = defaultTwist(clip);
+  }
+
+  /** The twisted joint and its bone's far end, or null (no joint with one bone in this clip). */
+  function twistBone(): [number, number] | null {
+    return twistable(clip).find(([j]) => j === state.twistJoint) ?? null;
+  }
+
+  function fillTwist(): void {
+    replaceChildren(twistSel, ...twistable(clip).map(([j]) => h('option', { value: String(j), selected: j === state.twistJoint }, `${j}: ${clip.names[j]}`)));
   }
 
   function fillJoints(): void {
@@ -60,15 +78,39 @@ export async function mount(ctx: DemoContext): Promise<void> {
     const other: Interp = interp === 'euler' ? 'slerp' : 'euler';
     const look = { scale: clip.scale, origin: clip.origin, joint: 0.045, axes: 0.2, tips: (j: number) => clip.tips[j] === 1 };
     const scene = new SceneBuilder();
-    const pos = b.worldPositions(state.time, interp);
-    drawSkeleton(scene, m, clip.parents, pos, b.worldRotations(state.time, interp), look);
-    drawStick(scene, clip.parents, b.worldPositions(state.time, other), Colors.purple, look);
-    if (state.trail) {
+    const bone = twistBone();
+    const twist = bone && state.twist !== 0 ? { joint: bone[0], child: bone[1], angle: state.twist * DEG } : null;
+    // Both skins each frame (the numbers compare them), drawn as the view asks: one, or both side by side.
+    const surfaces: Float32Array[] = [];
+    const measured = (['linear', 'dual-quaternion'] as const).map((method) => {
+      skin.pose(method, b.worldRotations(state.time, interp), b.worldPositions(state.time, interp), twist);
+      const shown = state.skin === method || state.skin === 'both';
+      if (shown) {
+        const shift = state.skin === 'both' ? (method === 'linear' ? -apart() : apart()) : 0;
+        surfaces.push(skin.surface(SKIN_COLOR[method], clip.scale, [shift - clip.origin[0] * clip.scale, -clip.origin[1] * clip.scale, -clip.origin[2] * clip.scale]));
+      }
+      return { method, narrowest: bone ? (skin.narrowest(bone[0]) ?? null) : null, volume: skin.volume() / skin.restVolume(), screw: bone ? skin.screw(bone[0]) : null };
+    });
+    const pos = skin.jointPositions();
+    if (state.skin === 'bones') drawSkeleton(scene, m, clip.parents, pos, skin.jointRotations(), look);
+    if (state.skin !== 'both') drawStick(scene, clip.parents, b.worldPositions(state.time, other), Colors.purple, look);
+    if (state.trail && state.skin !== 'both') {
       const pts = trail(clip, state.joint, state.time, interp);
       scene.polyline(Array.from({ length: pts.length / 3 }, (_, k) => placed(pts, k, look)), Colors.orange);
       scene.point(placed(pos, state.joint, look), Colors.orange, 0.07);
     }
-    void view.then((v) => v.setScene(scene.build()));
+    const built = scene.build();
+    const surface = concat(Float32Array, surfaces);
+    void view.then((v) => v.setScene({ ...built, surface }));
+    const pct = (v: number | null) => (v === null ? '—' : `${fmt(100 * v, 1)} %`);
+    const [lin, dual] = measured;
+    replaceChildren(skinValues, readout([
+      [`${s('narrowest')} (${s('linearShort')})`, 'narrowest-linear', pct(lin!.narrowest)],
+      [`${s('narrowest')} (${s('dualShort')})`, 'narrowest-dual', pct(dual!.narrowest)],
+      [`${s('volume')} (${s('linearShort')})`, 'volume-linear', pct(lin!.volume)],
+      [`${s('volume')} (${s('dualShort')})`, 'volume-dual', pct(dual!.volume)],
+      ...(dual!.screw ? [[s('screw'), 'screw', `θ = ${fmt(dual!.screw.angle / DEG, 1)}°, d = ${fmt(dual!.screw.pitch, 3)}`] as [string, string, string]] : []),
+    ]));
     const { frame, fraction } = frameAt(clip, state.time);
     const q = b.worldRotations(state.time, interp).subarray(4 * state.joint, 4 * state.joint + 4);
     const qOther = b.worldRotations(state.time, other).subarray(4 * state.joint, 4 * state.joint + 4);
@@ -99,13 +141,17 @@ export async function mount(ctx: DemoContext): Promise<void> {
 
   function useClip(next: Clip, label: string): void {
     clip.bvh.free();
+    skin.free();
     clip = next;
+    skin = skinOf(m, clip);
+    state.twistJoint = defaultTwist(clip);
     source = label;
     state.time = 0;
     state.joint = 0;
     diff = differences(m, clip, 0);
     timeSlider.setRange(clip.bvh.duration);
     fillJoints();
+    fillTwist();
     showInfo();
     void view.then((v) => v.setCameraPose(camera()));
     update();
@@ -168,22 +214,35 @@ export async function mount(ctx: DemoContext): Promise<void> {
   jointSel.addEventListener('change', () => { state.joint = Number(jointSel.value); diff = differences(m, clip, state.joint); update(); });
   const trailBox = h('input', { type: 'checkbox', name: 'trail', checked: state.trail });
   trailBox.addEventListener('change', () => { state.trail = trailBox.checked; update(); });
+  const skinSel = h('select', { name: 'skin', 'aria-label': s('skinView') }, ...SKIN_VIEWS.map((v) => h('option', { value: v, selected: v === state.skin }, s(`view_${v}`))));
+  skinSel.addEventListener('change', () => {
+    state.skin = skinSel.value as SkinView;
+    void view.then((v) => v.setCameraPose(camera()));
+    update();
+  });
+  twistSel.addEventListener('change', () => { state.twistJoint = Number(twistSel.value); update(); });
+  const twistSlider = slider({ label: s('twist'), name: 'twist', min: -180, max: 180, step: 1, value: state.twist, unit: '°', onInput: (v) => { state.twist = v; update(); } });
 
   clampState();
   if (state.joint !== 0) diff = differences(m, clip, state.joint);
   fillJoints();
+  fillTwist();
   showInfo();
   layout(ctx, L('demoMocap'), s('lead'), [
     fieldset(s('clip'), message, h('label', { class: 'file' }, s('file'), ' ', fileIn), h('p', { class: 'caption' }, s('drop')), info),
     fieldset(s('playback'), timeSlider.element, h('div', { class: 'row' }, play, h('label', {}, s('speed'), ' ', speedSel)), h('label', { class: 'row' }, s('interp'), ' ', interpSel), values),
     fieldset(s('joint'), h('label', { class: 'row' }, s('joint'), ' ', jointSel), h('label', { class: 'row' }, trailBox, ' ', s('trailLabel'))),
+    fieldset(s('skin'), h('label', { class: 'row' }, s('skinView'), ' ', skinSel), h('label', { class: 'row' }, s('twistJoint'), ' ', twistSel), twistSlider.element, h('p', { class: 'caption' }, s('twistNote')), skinValues),
   ], [
     host,
     h('p', { class: 'caption' }, s('caption')),
     h('figure', {}, plot.canvas, peak, h('figcaption', {}, s('plot'), ' ', s('wrapNote'))),
     h('figure', {}, h('h2', {}, s('formulas')),
       h('p', {}, s('channels')), math(formula('R = R_z(θ_1) · R_x(θ_2) · R_y(θ_3) ,  P_i = P_{p(i)} + W_{p(i)} · (o_i + t_i)')),
-      h('p', {}, s('between')), math(formula('q(u) = slerp(q_k , q_{k+1} , u)')), math(formula('q_{Euler}(u) = R((1 − u) θ_k + u θ_{k+1})'))),
+      h('p', {}, s('between')), math(formula('q(u) = slerp(q_k , q_{k+1} , u)')), math(formula('q_{Euler}(u) = R((1 − u) θ_k + u θ_{k+1})')),
+      h('p', {}, s('skinFormula')), math(formula('S_j = W_j · B_j^{−1} ,  v′_{LBS} = (Σ_k w_k S_{j_k}) v')),
+      math(formula('q̂_j = r_j + ε ½ t_j r_j ,  b̂ = Σ_k w_k s_k q̂_{j_k} ,  v′_{DQS} = (b̂ / ‖b̂‖)(v)')),
+      h('p', { class: 'caption' }, s('skinFormulaNote'))),
   ]);
   update();
   await view;

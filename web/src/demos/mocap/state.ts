@@ -5,6 +5,9 @@
 import { choice, flag, int, num, numberChoice, readParams, writeParams, type Schema } from '../../app/params';
 
 export type Interp = 'slerp' | 'euler' | 'step';
+/** What is drawn: the bones, the skin by linear blend or dual quaternions, or both skins side by side. */
+export type SkinView = 'bones' | 'linear' | 'dual-quaternion' | 'both';
+export const SKIN_VIEWS: readonly SkinView[] = ['bones', 'linear', 'dual-quaternion', 'both'];
 export const SPEEDS = [0.1, 0.25, 0.5, 1, 2] as const;
 
 export interface MocapState {
@@ -15,6 +18,11 @@ export interface MocapState {
   /** The joint of the trail and the difference plot (an index into the clip's joints). */
   joint: number;
   trail: boolean;
+  skin: SkinView;
+  /** A twist of one joint about its bone (degrees), before skinning: the candy wrapper's test. */
+  twist: number;
+  /** The twisted joint (an index; −1: the first forearm of the clip, or its first joint with one bone). */
+  twistJoint: number;
 }
 
 const SCHEMA: Schema<MocapState> = {
@@ -23,6 +31,9 @@ const SCHEMA: Schema<MocapState> = {
   interp: choice<Interp>(['slerp', 'euler', 'step'], 'slerp'),
   joint: int(0, 0, 1023),
   trail: flag(true),
+  skin: choice<SkinView>(SKIN_VIEWS, 'dual-quaternion'),
+  twist: num(0, -180, 180, 1),
+  twistJoint: int(-1, -1, 1023).at('tj'),
 };
 
 export const DEFAULT_STATE: MocapState = readParams(SCHEMA, new URLSearchParams(), []);
