@@ -92,7 +92,7 @@ describe('hands on', () => {
     await page.mouse.move(c.x, c.y);
     await page.mouse.down();
     for (let k = 1; k <= 12; k++) {
-      await page.mouse.move(c.x - 7 * k, c.y - 5 * k);
+      await page.mouse.move(c.x - 18 * k, c.y - 12 * k);
       await page.waitForTimeout(16);
     }
     await page.mouse.up();
@@ -114,6 +114,8 @@ describe('hands on', () => {
     // Held: let go, the corner stays where it is and nothing is thrown.
     await page.locator('input[name="hold"]').check();
     const now = await thrown();
+    // (Ticking the box scrolled the page: the view back first.)
+    await page.locator('canvas.view3d').scrollIntoViewIfNeeded();
     const c2 = await screenOf(page, (await handles())[1]);
     await page.mouse.move(c2.x, c2.y);
     await page.mouse.down();

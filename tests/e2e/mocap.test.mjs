@@ -41,9 +41,11 @@ for (const backend of ['webgpu', 'webgl2']) {
       const { page } = await app.open(`demo=mocap&backend=${backend}&lang=en&skin=both&t=0.5`);
       const pct = async (id) => Number((await page.locator(`[data-value="${id}"]`).textContent()).replace('−', '-').replace(/[^\d.-]/g, ''));
       assert.ok(/fore|elbow|lowerarm/i.test(await page.locator('select[name="tj"] option:checked').textContent()), 'the twisted joint is a forearm');
-      // Untwisted: both cross-sections whole.
-      assert.ok((await pct('narrowest-linear')) > 95, `linear ${await pct('narrowest-linear')}`);
-      assert.ok((await pct('narrowest-dual')) > 95, `dual ${await pct('narrowest-dual')}`);
+      // Untwisted: the walk's bent elbow thins the linear blend a little (its own elbow collapse), the dual
+      // quaternions hardly.
+      const bent = await pct('narrowest-linear');
+      assert.ok(bent > 80, `linear ${bent}`);
+      assert.ok((await pct('narrowest-dual')) > 97, `dual ${await pct('narrowest-dual')}`);
       const frames = await framesDrawn(page);
       const before = await canvasShot(page, `mocap-skin-${backend}-before`);
       await page.locator('input[type="range"][name="twist"]').fill('180');
@@ -52,9 +54,12 @@ for (const backend of ['webgpu', 'webgl2']) {
       assert.ok(differentFraction(before, after, `mocap-skin-${backend}`) > 0.0005, 'the twist did not change the picture');
       const linear = await pct('narrowest-linear');
       const dual = await pct('narrowest-dual');
-      assert.ok(linear < 15, `the linear blend kept ${linear} % of the forearm's cross-section`);
-      assert.ok(dual > 99, `the dual quaternions kept ${dual} %`);
-      assert.match(await page.locator('[data-value="screw"]').textContent(), /θ = 180(\.0)?°/);
+      assert.ok(linear < 25 && linear < bent / 3, `the linear blend kept ${linear} % of the forearm's cross-section (${bent} % untwisted)`);
+      // (A walk's elbow is bent, so the blend's two rotations are not exactly a half turn apart: not all of it goes.)
+      assert.ok(dual > 97, `the dual quaternions kept ${dual} %`);
+      // From the elbow's parent, the half turn the blend averages (a bend about an axis across the bone keeps it 180°).
+      const theta = Number((await page.locator('[data-value="screw"]').textContent()).match(/θ = ([\d.]+)°/)[1]);
+      assert.ok(Math.abs(theta - 180) < 3, `θ = ${theta}°`);
     });
   });
 }

@@ -57,8 +57,10 @@ test('a forearm twisted 180°: the linear blend’s cross-section collapses, the
   const dual = skin.narrowest(1)!;
   expect(linear).toBeLessThan(0.1);
   expect(dual).toBeGreaterThan(0.99);
-  // The twisted joint's transform: a turn of 180° about the bone, no slide.
-  const screw = skin.screw(1);
+  // The twisted joint's transform: a turn of 180° about the bone, no slide; from its parent (at rest) the same.
+  expect(skin.screw(1, 0).angle).toBeCloseTo(Math.PI, 9);
+  expect(() => skin.screw(1, 9)).toThrow(/from/);
+  const screw = skin.screw(1, undefined);
   expect(screw.angle).toBeCloseTo(Math.PI, 9);
   expect(Math.abs(screw.axis[0]!)).toBeCloseTo(1, 9);
   expect(screw.pitch).toBeCloseTo(0, 9);

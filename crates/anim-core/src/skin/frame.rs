@@ -190,9 +190,16 @@ impl FrameSkin {
         self.rest_volume
     }
 
-    /// Joint `j`'s skinning transform in the last pose as a screw ([`DualQuat::screw`]); None past the joints.
+    /// Joint `j`'s skinning transform in the last pose as a screw ([`DualQuat::screw`]) — or, given `from`,
+    /// the transform from joint `from`'s to `j`'s, `S_from⁻¹ · S_j` (for `from` the parent: what a vertex
+    /// blended between the two must average; the linear blend loses most as its angle nears 180°). None past
+    /// the joints.
     #[must_use]
-    pub fn screw(&self, j: usize) -> Option<Screw> {
-        self.duals.get(j).map(DualQuat::screw)
+    pub fn screw(&self, j: usize, from: Option<usize>) -> Option<Screw> {
+        let q = self.duals.get(j)?;
+        match from {
+            None => Some(q.screw()),
+            Some(f) => self.duals.get(f).map(|p| p.inverse().mul(q).screw()),
+        }
     }
 }

@@ -177,12 +177,15 @@ impl Skin {
 
     /// Joint `joint`'s skinning transform in the last pose as a screw (Chasles): `{ angle, pitch, axis,
     /// moment }` — a turn by `angle` (radians, 0 to π) about the line of direction `axis` and moment
-    /// `moment` (`p × axis` for a point `p` on it) and a slide `pitch` along it.
+    /// `moment` (`p × axis` for a point `p` on it) and a slide `pitch` along it. Given `from` (a joint), the
+    /// transform from that joint's to this one's (`S_from⁻¹ · S_joint`: for the parent, what a vertex blended
+    /// between the two averages).
     #[wasm_bindgen(unchecked_return_type = "{ angle: number; pitch: number; axis: number[]; moment: number[] }")]
-    pub fn screw(&self, joint: JsValue) -> Result<JsValue, JsValue> {
+    pub fn screw(&self, joint: JsValue, from: JsValue) -> Result<JsValue, JsValue> {
         let n = self.inner.posed_positions().len();
         let j = index("joint", &joint, n)?;
-        let Some(s) = self.inner.screw(j) else {
+        let from = if from.is_undefined() || from.is_null() { None } else { Some(index("from", &from, n)?) };
+        let Some(s) = self.inner.screw(j, from) else {
             return Err(args::fail("joint", "out-of-range", "no such joint", &[("value", ErrorParam::Count(j))]));
         };
         let o = js_sys::Object::new();

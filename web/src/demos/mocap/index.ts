@@ -32,7 +32,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
 
   /** Both skins side by side: each this far from the middle (world units), along x. */
   const apart = () => clip.extent + 0.6;
-  const camera = () => ({ target: [0, 1.6, 0] as [number, number, number], azimuth: 0.6, elevation: 0.32, distance: 10, fit: Math.max(2.2, 0.85 * clip.extent + (state.skin === 'both' ? apart() : 0)) });
+  const camera = () => ({ target: [0, 1.6, 0] as [number, number, number], azimuth: state.skin === 'both' ? 0 : 0.6, elevation: 0.32, distance: 10, fit: Math.max(2.2, 0.85 * clip.extent) + (state.skin === 'both' ? apart() + clip.extent : 0) });
   const { host, view } = view3d(ctx, s('threeLabel'), { camera: camera() });
   const info = h('div', {});
   const message = h('p', { class: 'note', role: 'status', 'data-value': 'mocap-message' }, source);
@@ -43,6 +43,10 @@ export async function mount(ctx: DemoContext): Promise<void> {
   const jointSel = h('select', { name: 'joint', 'aria-label': s('joint') });
   const twistSel = h('select', { name: 'tj', 'aria-label': s('twistJoint') });
   const skinValues = h('div', {});
+  /** What the view shows now: the bones, a skin, or both skins. */
+  const caption = h('span', { 'data-value': 'skin-caption' });
+  /** The bones, the other interpolation's lines and the trail: drawn but with both skins. */
+  const baseCaption = h('span', {}, s('caption'));
 
   function clampState(): void {
     state.time = Math.min(Math.max(0, state.time), clip.bvh.duration);
@@ -89,7 +93,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
         const shift = state.skin === 'both' ? (method === 'linear' ? -apart() : apart()) : 0;
         surfaces.push(skin.surface(SKIN_COLOR[method], clip.scale, [shift - clip.origin[0] * clip.scale, -clip.origin[1] * clip.scale, -clip.origin[2] * clip.scale]));
       }
-      return { method, narrowest: bone ? (skin.narrowest(bone[0]) ?? null) : null, volume: skin.volume() / skin.restVolume(), screw: bone ? skin.screw(bone[0]) : null };
+      return { method, narrowest: bone ? (skin.narrowest(bone[0]) ?? null) : null, volume: skin.volume() / skin.restVolume(), screw: bone && clip.parents[bone[0]]! >= 0 ? skin.screw(bone[0], clip.parents[bone[0]]!) : null };
     });
     const pos = skin.jointPositions();
     if (state.skin === 'bones') drawSkeleton(scene, m, clip.parents, pos, skin.jointRotations(), look);
@@ -102,6 +106,8 @@ export async function mount(ctx: DemoContext): Promise<void> {
     const built = scene.build();
     const surface = concat(Float32Array, surfaces);
     void view.then((v) => v.setScene({ ...built, surface }));
+    setText(caption, s(`caption_${state.skin}`));
+    baseCaption.hidden = state.skin === 'both';
     const pct = (v: number | null) => (v === null ? '—' : `${fmt(100 * v, 1)} %`);
     const [lin, dual] = measured;
     replaceChildren(skinValues, readout([
@@ -235,7 +241,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
     fieldset(s('skin'), h('label', { class: 'row' }, s('skinView'), ' ', skinSel), h('label', { class: 'row' }, s('twistJoint'), ' ', twistSel), twistSlider.element, h('p', { class: 'caption' }, s('twistNote')), skinValues),
   ], [
     host,
-    h('p', { class: 'caption' }, s('caption')),
+    h('p', { class: 'caption' }, baseCaption, ' ', caption),
     h('figure', {}, plot.canvas, peak, h('figcaption', {}, s('plot'), ' ', s('wrapNote'))),
     h('figure', {}, h('h2', {}, s('formulas')),
       h('p', {}, s('channels')), math(formula('R = R_z(θ_1) · R_x(θ_2) · R_y(θ_3) ,  P_i = P_{p(i)} + W_{p(i)} · (o_i + t_i)')),
