@@ -32,8 +32,8 @@ for (const backend of ['webgpu', 'webgl2']) {
 }
 
 describe('elastic: dragging, the jelly, the link', () => {
-  test('a dragged corner stays where it was put until let go', async () => {
-    const { page } = await app.open('demo=elastic&backend=webgl2&lang=pl');
+  test('held (hold=1), a dragged corner stays where it was put until let go', async () => {
+    const { page } = await app.open('demo=elastic&backend=webgl2&lang=pl&hold=1');
     // The Verlet cloth's free corner (handle 5), dragged upwards on the screen.
     const handle = () => page.evaluate(() => {
       const v = globalThis.playground.views[0];

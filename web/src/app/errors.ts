@@ -42,6 +42,18 @@ const RANGES_PL: Record<string, string> = {
   "the fluid's own radius and box": 'promień i pudło tej cieczy',
   'joints with a parent': 'przeguby mające przegub nadrzędny',
   '1 (a pendulum)': '1 (wahadło)',
+  'a child at a distance from the joint': 'przegub potomny w pewnej odległości od przegubu',
+  'a child of the joint': 'przegub potomny tego przegubu',
+  'a joint index below the transforms given': 'indeks przegubu mniejszy od liczby podanych przekształceń',
+  'a joint index': 'indeks przegubu',
+  'a positive sum for every vertex': 'dodatnią sumę dla każdego wierzchołka',
+  'a skeleton with at least one bone': 'szkielet z co najmniej jedną kością',
+  'a vertex index': 'indeks wierzchołka',
+  "an earlier joint's index": 'indeks wcześniejszego przegubu',
+  'at most 4194304 vertices': 'co najwyżej 4194304 wierzchołki',
+  finite: 'liczby skończone',
+  'finite, within ±1e12': 'liczby skończone w granicach ±1e12',
+  'unit quaternions (|q| = 1 to 1e-6)': 'kwaterniony jednostkowe (|q| = 1 z dokładnością 1e-6)',
 };
 /** The names that bound some ranges (`[0.002, radius]`), in Polish. */
 const RANGE_WORDS_PL: Record<string, string> = {

@@ -133,7 +133,9 @@ export const BODY_EXERCISES: readonly Exercise[] = [
         };
       },
     },
-    setup: (m, p) => ({ mode: 'ik', rig: 'planar', iterations: '1', t1: list(target(m, p.r!, p.phi!)) }),
+    // The start pose in forward mode (the solved arm would give the answer away); inverse mode, one CCD
+    // iteration and the target are set for the student to switch to after checking.
+    setup: (m, p) => ({ mode: 'fk', rig: 'planar', a: '0,12,0,0,0,0,0,0', method: 'ccd', iterations: '1', t1: list(target(m, p.r!, p.phi!)) }),
     truth: (m, p) => {
       const t = target(m, p.r!, p.phi!);
       const solved = solveWith(m, planarRig(), { ...KINEMATICS, rig: 'planar', start: 'bent', limits: 'none', iterations: 1, poleOn: false, target: [t[0]!, t[1]!, 0] }, 'ccd');

@@ -58,7 +58,8 @@ function pictures(m: BodiesApi, page: PageParams, place: SetPlace, rs: ReturnTyp
     const r = rs[i]!;
     buttons.forEach((b, k) => { b.setAttribute('aria-pressed', String(k === i)); });
     figure.dataset.item = String(i);
-    setText(caption, `${i + 1}. ${ex ? ex.title[lang] : r.exercise} — ${ex?.answer.kind === 'point' || ex?.answer.kind === 'orientation' ? s('pictureBoth') : s('pictureDemo')}`);
+    const what = ex?.answer.kind === 'point' ? s('pictureBoth') : ex?.answer.kind === 'orientation' ? s('pictureAirplanes') : s('pictureDemo');
+    setText(caption, `${i + 1}. ${ex ? ex.title[lang] : r.exercise} — ${what}`);
     if (!ex) { frame.replaceChildren(); return; }
     const answer = typeof r.answer === 'string' || r.answer.length === 0 ? null : r.answer;
     const truth = typeof r.truth === 'string' ? null : r.truth;
@@ -121,9 +122,9 @@ export function summaryPage(m: BodiesApi, page: PageParams, place: SetPlace, bac
   return h('main', { class: 'summary', 'data-ready': 'true' },
     h('h1', {}, place.set.title ? `${s('summary')}: ${place.set.title}` : s('summary')),
     h('p', { class: 'score', 'data-value': 'set-score' }, s('score').replace('{s}', String(total)).replace('{n}', String(rs.length))),
-    h('table', { class: 'readout-table' },
+    h('div', { class: 'table-scroll' }, h('table', { class: 'readout-table' },
       h('thead', {}, h('tr', {}, ...['#', s('item'), s('yours'), s('truth'), '', '', ''].map((t) => h('th', { scope: 'col' }, t)))),
-      h('tbody', {}, ...rows)),
+      h('tbody', {}, ...rows))),
     picture.figure,
     h('div', { class: 'row' }, copy, download));
 }

@@ -49,7 +49,11 @@ impl FrameSkin {
     ///
     /// # Errors
     /// As [`procedural::around`].
-    pub fn around(parents: &[Option<usize>], positions: &[DVec3], options: &procedural::Options) -> Result<Self, AnimError> {
+    pub fn around(
+        parents: &[Option<usize>],
+        positions: &[DVec3],
+        options: &procedural::Options,
+    ) -> Result<Self, AnimError> {
         let ProceduralSkin { skin, rings } = procedural::around(parents, positions, options)?;
         let f = |v: &[DVec3]| v.iter().flat_map(|p| p.as_vec3().to_array()).collect::<Vec<f32>>();
         let n = parents.len();
@@ -94,7 +98,13 @@ impl FrameSkin {
     /// [`AnimError::LengthMismatch`] when the pose is not one rotation and one position per joint; the
     /// twist's errors ([`procedural::twist`]); [`AnimError::OutOfRange`] for a rotation that is not unit (to
     /// 1e-6) or not finite, or a position not finite or beyond ±1e12. Nothing changes then.
-    pub fn pose(&mut self, method: Method, rotations: &[DQuat], positions: &[DVec3], twist: Option<Twist>) -> Result<(), AnimError> {
+    pub fn pose(
+        &mut self,
+        method: Method,
+        rotations: &[DQuat],
+        positions: &[DVec3],
+        twist: Option<Twist>,
+    ) -> Result<(), AnimError> {
         let n = self.parents.len();
         for (name, len) in [("rotations", rotations.len()), ("positions", positions.len())] {
             if len != n {
@@ -116,11 +126,29 @@ impl FrameSkin {
         match method {
             Method::Linear => {
                 self.transforms.extend(self.duals.iter().flat_map(|d| d.to_mat4().as_mat4().to_cols_array()));
-                batch::skin_linear_f32(&self.positions, &self.normals, &self.joints, &self.weights, &self.transforms, &mut self.out_positions, &mut self.out_normals)
+                batch::skin_linear_f32(
+                    &self.positions,
+                    &self.normals,
+                    &self.joints,
+                    &self.weights,
+                    &self.transforms,
+                    &mut self.out_positions,
+                    &mut self.out_normals,
+                )
             }
             Method::DualQuaternion => {
-                self.transforms.extend(self.duals.iter().flat_map(|d| [d.real.w, d.real.x, d.real.y, d.real.z, d.dual.w, d.dual.x, d.dual.y, d.dual.z].map(|v| v as f32)));
-                batch::skin_dual_f32(&self.positions, &self.normals, &self.joints, &self.weights, &self.transforms, &mut self.out_positions, &mut self.out_normals)
+                self.transforms.extend(self.duals.iter().flat_map(|d| {
+                    [d.real.w, d.real.x, d.real.y, d.real.z, d.dual.w, d.dual.x, d.dual.y, d.dual.z].map(|v| v as f32)
+                }));
+                batch::skin_dual_f32(
+                    &self.positions,
+                    &self.normals,
+                    &self.joints,
+                    &self.weights,
+                    &self.transforms,
+                    &mut self.out_positions,
+                    &mut self.out_normals,
+                )
             }
         }
     }

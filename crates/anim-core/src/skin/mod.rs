@@ -269,7 +269,11 @@ pub fn skinning_duals(
 /// what `f32` batches and volumes still hold), else the out-of-range error about `name`.
 fn coordinates(name: &'static str, positions: &[DVec3]) -> Result<(), AnimError> {
     let Some(p) = positions.iter().find(|p| !crate::skeleton::is_coordinate(**p)) else { return Ok(()) };
-    let bad = p.to_array().into_iter().find(|v| !(v.is_finite() && v.abs() <= crate::skeleton::MAX_COORDINATE)).unwrap_or(f64::NAN);
+    let bad = p
+        .to_array()
+        .into_iter()
+        .find(|v| !(v.is_finite() && v.abs() <= crate::skeleton::MAX_COORDINATE))
+        .unwrap_or(f64::NAN);
     Err(crate::bounds::out_of_range(name, bad, "finite, within ±1e12"))
 }
 

@@ -102,16 +102,13 @@ pub fn around(parents: &[Option<usize>], positions: &[DVec3], o: &Options) -> Re
         }
     }
     super::coordinates("positions", positions)?;
-    let whole = |name: &'static str, v: usize, lo: usize| {
-        if (lo..=MAX_DETAIL).contains(&v) {
-            Ok(())
-        } else {
-            Err(out_of_range(name, v as f64, "its range (rings 2–64, sides 3–64, cap_rings 0–64)"))
-        }
+    // Each range as its error quotes it, its lower end beside it (the upper one is MAX_DETAIL).
+    let whole = |name: &'static str, v: usize, lo: usize, range: &'static str| {
+        if (lo..=MAX_DETAIL).contains(&v) { Ok(()) } else { Err(out_of_range(name, v as f64, range)) }
     };
-    whole("rings", o.rings, 2)?;
-    whole("sides", o.sides, 3)?;
-    whole("cap_rings", o.cap_rings, 0)?;
+    whole("rings", o.rings, 2, "[2, 64]")?;
+    whole("sides", o.sides, 3, "[3, 64]")?;
+    whole("cap_rings", o.cap_rings, 0, "[0, 64]")?;
     for (name, v) in [("thickness", o.thickness), ("max_radius", o.max_radius)] {
         if !(v.is_finite() && v > 0.0) {
             return Err(out_of_range(name, v, "(0, ∞)"));

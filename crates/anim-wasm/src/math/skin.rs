@@ -31,7 +31,9 @@ impl Skin {
     pub fn around(
         #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] parents: JsValue,
         positions: NumberArray,
-        #[wasm_bindgen(unchecked_param_type = "{ rings?: number; sides?: number; capRings?: number; thickness?: number; maxRadius?: number; blend?: number } | undefined")]
+        #[wasm_bindgen(
+            unchecked_param_type = "{ rings?: number; sides?: number; capRings?: number; thickness?: number; maxRadius?: number; blend?: number } | undefined"
+        )]
         options: JsValue,
     ) -> Result<Skin, JsValue> {
         let parents = parent_list(&parents)?;
@@ -91,7 +93,9 @@ impl Skin {
             })
         };
         let rotations: Vec<_> = r.chunks_exact(4).map(|c| quat::from_wxyz([c[0], c[1], c[2], c[3]])).collect();
-        self.inner.pose(method, &rotations, &vec3s(&p), twist).map_err(|e| args::core_error_in("twist", &["rotations", "positions"], "rotations", e))
+        self.inner
+            .pose(method, &rotations, &vec3s(&p), twist)
+            .map_err(|e| args::core_error_in("twist", &["rotations", "positions"], "rotations", e))
     }
 
     /// The skinned vertices of the last pose (3 `f32` a vertex; the bind pose before any).
@@ -138,7 +142,12 @@ impl Skin {
     /// colour), in `color` (linear RGB, each in [0, 1]), each position `p · scale + offset` (`scale` in
     /// (0, 1e6], default 1; `offset` `[x, y, z]` within ±1e6, default none: the scene's units, a second
     /// figure beside the first).
-    pub fn surface(&mut self, color: NumberArray, scale: Option<f64>, offset: Option<NumberArray>) -> Result<Vec<f32>, JsValue> {
+    pub fn surface(
+        &mut self,
+        color: NumberArray,
+        scale: Option<f64>,
+        offset: Option<NumberArray>,
+    ) -> Result<Vec<f32>, JsValue> {
         let c = args::numbers("color", &color, 3)?;
         args::fractions("color", &c)?;
         // Within ±1e6 (a figure beside another, not beyond f32's range).
@@ -151,7 +160,12 @@ impl Skin {
         }
         let scale = args::in_range("scale", scale.unwrap_or(1.0), f64::MIN_POSITIVE, 1e6)?;
         let mut out = std::mem::take(&mut self.scratch);
-        self.inner.surface_f32([c[0] as f32, c[1] as f32, c[2] as f32], scale as f32, [at[0] as f32, at[1] as f32, at[2] as f32], &mut out);
+        self.inner.surface_f32(
+            [c[0] as f32, c[1] as f32, c[2] as f32],
+            scale as f32,
+            [at[0] as f32, at[1] as f32, at[2] as f32],
+            &mut out,
+        );
         let result = out.clone();
         self.scratch = out;
         Ok(result)
