@@ -78,9 +78,14 @@ async function kinematicsGroup(context, benchSite) {
   if (k.error) throw new Error(`the kinematics bench page failed: ${k.error}`);
   const parse = k.rows.find((r) => r.op === 'parse');
   const fk = k.rows.find((r) => r.op === 'fk');
+  const skin = k.rows.find((r) => r.op === 'skin');
   const rows = [
     { name: `BVH parse, ${k.joints} joints × ${k.frames.toLocaleString('en')} frames (${(k.textBytes / 1e6).toFixed(1)} MB of text)`, ours: 'Bvh.parse (wasm)', peer: 'three BVHLoader.parse', ours_value: parse.ours, peer_value: parse.three, unit: 'ms', ratio: parse.three / parse.ours },
     { name: `FK of all ${fk.joints} joints at 60 Hz over the clip (${fk.samples.toLocaleString('en')} poses, slerp)`, ours: 'Bvh.samplePositions (wasm)', peer: 'three AnimationMixer + updateMatrixWorld', ours_value: fk.ours, peer_value: fk.three, unit: 'ms', ratio: fk.three / fk.ours },
+    ...(skin ? [
+      { name: `linear blend skinning of ${skin.vertices.toLocaleString('en')} vertices × 4 influences, a frame (pose, skin, read out; budget ≥ 3)`, ours: 'Skin.pose "linear" (wasm)', peer: 'three SkinnedMesh.getVertexPosition per vertex', ours_value: skin.ours, peer_value: skin.three, unit: 'ms', ratio: skin.three / skin.ours },
+      { name: `dual-quaternion skinning of the same, a frame`, ours: 'Skin.pose "dual-quaternion" (wasm)', peer: 'three SkinnedMesh (linear blend: it has no DQS)', ours_value: skin.dual, peer_value: skin.three, unit: 'ms', ratio: skin.three / skin.dual },
+    ] : []),
   ];
   const table = [
     '| measurement | ours | peer | ours | peer | unit | ratio (> 1: ours better) |',

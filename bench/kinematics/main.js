@@ -3,7 +3,7 @@
 // every joint at 60 Hz over the whole clip (three's AnimationMixer + updateMatrixWorld, reading every
 // bone's world position) — and the four IK solvers on one 8-joint chain and the same targets.
 // Medians of RUNS timed runs after WARMUP untimed ones.
-import { AnimationMixer, Vector3 } from 'three';
+import { AnimationMixer, BufferGeometry, Float32BufferAttribute, SkinnedMesh, Uint16BufferAttribute, Vector3 } from 'three';
 import { BVHLoader } from 'three/examples/jsm/loaders/BVHLoader.js';
 import init, * as ours from '../../web/src/wasm/math/anim_math.js';
 import { makeBvh, rng } from '../../web/src/app/bvh.testkit.ts';
@@ -60,6 +60,46 @@ async function run() {
     }
   });
   rows.push({ op: 'fk', ours: fkOurs, three: fkThree, samples: times.length, joints: clip.jointCount });
+
+  // Skinning: the same procedural skin (about 10,000 vertices, 4 influence slots each) posed a frame at a
+  // time over 60 frames of the clip — ours: Bvh's pose, Skin.pose and the vertices read out; three's: the
+  // mixer, updateMatrixWorld and SkinnedMesh.getVertexPosition (applyBoneTransform) per vertex.
+  const skin = ours.Skin.around(clip.parents(), clip.restPositions(), { rings: 20, sides: 17, capRings: 0 });
+  const frames = times.slice(0, 60);
+  const skinFrame = (method) => () => {
+    for (const t of frames) {
+      skin.pose(method, clip.worldRotations(t, 'slerp'), clip.worldPositions(t, 'slerp'), null);
+      skin.positions();
+    }
+  };
+  const lbsOurs = time(skinFrame('linear')) / frames.length;
+  const dqsOurs = time(skinFrame('dual-quaternion')) / frames.length;
+  const { skeleton: sk2, clip: anim2 } = new BVHLoader().parse(text);
+  const geometry = new BufferGeometry();
+  geometry.setAttribute('position', new Float32BufferAttribute(skin.positions(), 3));
+  const inf = skin.influences();
+  geometry.setAttribute('skinIndex', new Uint16BufferAttribute(Uint16Array.from(inf.joints), 4));
+  geometry.setAttribute('skinWeight', new Float32BufferAttribute(inf.weights, 4));
+  const mesh = new SkinnedMesh(geometry);
+  mesh.add(sk2.bones[0]);
+  mesh.bind(sk2);
+  const mixer2 = new AnimationMixer(sk2.bones[0]);
+  mixer2.clipAction(anim2).play();
+  const skinned = new Float32Array(3 * skin.vertexCount);
+  const lbsThree = time(() => {
+    for (const t of frames) {
+      mixer2.setTime(t);
+      mesh.updateMatrixWorld(true);
+      for (let i = 0; i < skin.vertexCount; i++) {
+        mesh.getVertexPosition(i, v);
+        skinned[3 * i] = v.x;
+        skinned[3 * i + 1] = v.y;
+        skinned[3 * i + 2] = v.z;
+      }
+    }
+  }) / frames.length;
+  rows.push({ op: 'skin', ours: lbsOurs, dual: dqsOurs, three: lbsThree, vertices: skin.vertexCount });
+  skin.free();
 
   // IK: an 8-joint chain (7 bones of 1), 50 reachable targets from a seeded generator, from the same bent start.
   const r = rng(5);

@@ -18,7 +18,7 @@ const SOURCE = join(ROOT, 'node_modules', '@fontsource', 'noto-sans-math', 'file
 export const MATH_TEXT =
   ' !()*+,-./0123456789:;<=>?[]{}|~_' +
   'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz' +
-  '°±²³·ΔΠΣαβγδθλπρστφψω‖′…←→↦∈−√∘≈≡⊂⋅×⟨⟩ℓℚℝ' +
+  '°±²³·ΔΠΣαβγδεθλπρστφψω‖′…←→↦∈−√∘≈≡⊂⋅×⟨⟩ℓℚℝ' +
   // The accents a formula's letters carry (θ̇, θ̈, M̂): drawn as <mover> over the letter.
   '¨¯˙ˆ˜';
 

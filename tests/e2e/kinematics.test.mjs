@@ -76,4 +76,18 @@ describe('kinematics: what the solvers say', () => {
     assert.match(await page.locator('h1').textContent(), /Kinematyka prosta\si\sodwrotna/); // a non-breaking space after "i"
     assert.match(page.url(), /a=30,-90,/);
   });
+
+  test('the skin on a straight arm: twisted 180°, the linear blend collapses at the joint, the dual quaternions keep it round', async () => {
+    const { page } = await app.open('demo=kinematics&mode=fk&rig=arm&a=0,0,0,0,0,0,0,0&skin=both&lang=pl&backend=webgpu');
+    const pct = async (id) => Number((await page.locator(`[data-value="${id}"]`).textContent()).replace(/[^\d,]/g, '').replace(',', '.'));
+    assert.equal(await pct('narrowest-linear'), 100);
+    await page.locator('input[type="range"][name="twist"]').fill('180');
+    await page.waitForFunction(() => /^\d,\d %$|^\d{1,2},\d %$/.test(document.querySelector('[data-value="narrowest-linear"]').textContent));
+    const linear = await pct('narrowest-linear');
+    const dual = await pct('narrowest-dual');
+    // About the bone itself, both joints' turns keep its axis: the blend of 0° and 180° leaves nothing of the ring.
+    assert.ok(linear < 2, `linear ${linear} %`);
+    assert.ok(dual > 99.5, `dual ${dual} %`);
+    assert.match(await page.locator('[data-value="screw"]').textContent(), /θ = 180,0°/);
+  });
 });

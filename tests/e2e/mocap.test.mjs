@@ -99,4 +99,25 @@ describe('mocap: files and the slide-12 argument', () => {
     const [, fraction] = (await page.locator('[data-value="frame"]').textContent()).split('+').map((x) => Number(x.trim()));
     assert.ok(fraction > 0 && fraction < 1, `the peak is on a frame (fraction ${fraction})`);
   });
+
+  test('the camera behind the hips: slide 6’s filter with α = 1 − e^(−Δt/τ), lagging as it should, on the hips after a jump', async () => {
+    const { page } = await app.open('demo=mocap&backend=webgl2&lang=en&cam=follow&tau=0.5&t=0');
+    const text = async (id) => (await page.locator(`[data-value="${id}"]`).textContent()).replaceAll('−', '-');
+    // Scrubbing in small steps (the keyboard's way): each is one filter step of Δt.
+    const slider = page.locator('input[type="range"][name="t"]');
+    for (let k = 1; k <= 10; k++) await slider.fill((0.1 * k).toFixed(1));
+    const alpha = await text('alpha');
+    const [, a, dt] = (alpha.match(/^([\d.]+)\s\(Δt\s=\s([\d.]+)\sms,\sτ\s=\s0\.50?\ss\)$/) ?? assert.fail(alpha)).map(Number);
+    assert.ok(Math.abs(a - (1 - Math.exp(-dt / 1000 / 0.5))) < 1e-4, `α ${a} for Δt ${dt} ms`);
+    // The hips walk about a metre a second: a camera with τ = 0.5 s trails them by a visible distance.
+    const lag = Number(await text('lag'));
+    assert.ok(lag > 0.05 && lag < 3, `lag ${lag}`);
+    // A jump (more than half a second) puts the camera on the hips.
+    await slider.fill('3');
+    assert.equal(Number(await text('lag')), 0);
+    assert.equal(await text('alpha'), '—');
+    // Free again: no camera readout.
+    await page.locator('select[name="cam"]').selectOption('free');
+    assert.equal(await page.locator('[data-value="lag"]').count(), 0);
+  });
 });

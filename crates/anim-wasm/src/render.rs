@@ -233,6 +233,19 @@ impl CanvasRenderer {
         Ok(())
     }
 
+    /// Moves the point the orbit camera looks at, keeping its azimuth, elevation and distance (a camera
+    /// that follows a moving body; the student's own orbit stays).
+    #[wasm_bindgen(js_name = setCameraTarget)]
+    pub fn set_camera_target(&mut self, tx: f32, ty: f32, tz: f32) -> Result<(), JsValue> {
+        for (n, v) in [("tx", tx), ("ty", ty), ("tz", tz)] {
+            args::number(n, v as f64)?;
+        }
+        let mut c = self.renderer.camera();
+        c.target = glam::Vec3::new(tx, ty, tz);
+        self.renderer.set_camera(c.clamped());
+        Ok(())
+    }
+
     /// Turns the orbit camera by `(dx, dy)` radians (drag right: positive dx).
     pub fn orbit(&mut self, dx: f32, dy: f32) -> Result<(), JsValue> {
         args::number("dx", dx as f64)?;

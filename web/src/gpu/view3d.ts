@@ -191,6 +191,11 @@ export class View3D {
     this.resetCamera();
   }
 
+  /** Moves the point the camera looks at, its orbit (azimuth, elevation, distance) kept: a camera that follows. */
+  setCameraTarget(p: readonly number[]): void {
+    this.camera((r) => r.setCameraTarget(p[0]!, p[1]!, p[2]!));
+  }
+
   /** Puts the camera at the demo's start pose. */
   resetCamera(): void {
     this.camera((r) => this.applyCamera(r));

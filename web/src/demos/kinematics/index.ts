@@ -8,9 +8,11 @@ import { h, replaceChildren } from '../../ui/dom';
 import { formula, math, mi } from '../../ui/mathml';
 import { Plot } from '../../ui/plot';
 import { drawSkeleton, drawStick, placed } from '../skeleton-view';
+import { SKIN_VIEWS, SkinFigure, defaultTwist, skinFormulas, skinReadout, twistable } from '../skin-view';
+import { concat } from '../../app/arrays';
 import { DEG, beginBodies, preloadBodies, fieldset, fmt, layout, plotCanvas, readout, view3d } from '../kit';
 import type { DemoContext } from '../types';
-import { BALL_CONE, HINGE_RANGE, closedForm, forwardPose, hasPole, rigOf, solveAll, targets, type Rig, type Solved } from './model';
+import { BALL_CONE, HINGE_RANGE, closedForm, forwardPose, hasPole, rigOf, skeleton, solveAll, targets, type Rig, type Solved } from './model';
 import { METHODS, MAX_JOINTS, readState, writeState, type Method } from './state';
 import { S } from './strings';
 import { withOwned } from '../../app/owned';
@@ -27,6 +29,21 @@ const SHORT: Record<Method, string> = { ccd: 'CCD', fabrik: 'FABRIK', 'jacobian-
 export async function mount(ctx: DemoContext): Promise<void> {
   const { m, s, L, state } = await beginBodies(ctx, S, readState, bodies);
   let rig: Rig = rigOf(state);
+  /** The rig's rest pose (world positions), where its skin is made. */
+  const restOf = (r: Rig) => withOwned(skeleton(m, r, 'none'), (sk) => sk.worldPositions());
+  let rest = restOf(rig);
+  let figure = new SkinFigure(m, rig.parents, rest);
+  const skinValues = h('div', {});
+  /** The twisted joint and its bone's far end, or null (the rig has no joint with one bone). */
+  const twistBone = (): [number, number] | null => twistable(rig.parents, rest).find(([j]) => j === state.twistJoint) ?? null;
+  const newRig = () => {
+    rig = rigOf(state);
+    rest = restOf(rig);
+    figure.free();
+    figure = new SkinFigure(m, rig.parents, rest);
+    if (!twistBone()) state.twistJoint = defaultTwist(rig.parents, rest, []);
+  };
+  if (!twistBone()) state.twistJoint = defaultTwist(rig.parents, rest, []);
 
   const { host, view } = view3d(ctx, s('threeLabel'), {
     camera: { target: [0.4, 2, 0], azimuth: 0.55, elevation: 0.28, distance: 8, fit: 3.4 },
@@ -56,10 +73,20 @@ export async function mount(ctx: DemoContext): Promise<void> {
   let targetSliders: ReturnType<typeof slider>[][] = [];
   let poleSliders: ReturnType<typeof slider>[] = [];
 
-  /** The bones, joint axes and (optionally) limits of one pose; other poses as thin lines. */
-  function drawPose(scene: SceneBuilder, pos: Float64Array, rot: Float64Array, limits: boolean): void {
+  /** The skins the last pose drew (the scene's surface). */
+  let surfaces: Float32Array[] = [];
+  /**
+   * The bones, joint axes and (optionally) limits of one pose — or its skin by either method or both, a joint
+   * twisted first — and the skin's numbers; other poses as thin lines.
+   */
+  function drawPose(scene: SceneBuilder, pos0: Float64Array, rot0: Float64Array, limits: boolean): void {
+    const posed = figure.pose(state.skin, rot0, pos0, twistBone(), state.twist, { scale: 1, origin: [0, 0, 0], apart: 2.2 });
+    surfaces = posed.surfaces;
+    replaceChildren(skinValues, skinReadout(posed.measured, s));
+    const pos = posed.positions;
+    const rot = posed.rotations;
     const at = (j: number) => placed(pos, j);
-    drawSkeleton(scene, m, rig.parents, pos, rot);
+    if (state.skin === 'bones') drawSkeleton(scene, m, rig.parents, pos, rot);
     if (!limits) return;
     for (const j of rig.rotating) {
       const p = rig.parents[j]!;
@@ -147,7 +174,9 @@ export async function mount(ctx: DemoContext): Promise<void> {
         series: solved.map((r) => ({ xs: Array.from(r.history, (_, k) => k), ys: Array.from(r.history, lg), color: css(METHOD_COLORS[r.method]), label: SHORT[r.method], width: r.method === state.method ? 3 : 1.5 })),
       });
     }
-    void view.then((v) => v.setScene(scene.build()));
+    const built = scene.build();
+    const surface = concat(Float32Array, surfaces);
+    void view.then((v) => v.setScene({ ...built, surface }));
     showFormulas();
     ctx.setUrlState(writeState(state));
   }
@@ -169,11 +198,17 @@ export async function mount(ctx: DemoContext): Promise<void> {
           math(formula('θ_1 = {0}(y, x) − {0}(l_2 sin θ_2 , l_1 + l_2 cos θ_2)', mi('atan2'))));
       }
     }
+    parts.push(...skinFormulas(s));
     replaceChildren(formulaBox, ...parts);
   }
 
   function controls(): (HTMLElement | null)[] {
-    const rebuild = () => { rig = rigOf(state); render(); };
+    const rebuild = () => { newRig(); render(); };
+    const skinSet = fieldset(s('skin'),
+      select({ name: 'skin', label: s('skinView'), value: state.skin, options: SKIN_VIEWS.map((v) => [v, s(`view_${v}`)] as const), onChange: (v) => { state.skin = v; update(); } }).element,
+      select({ name: 'tj', label: s('twistJoint'), value: String(state.twistJoint), options: twistable(rig.parents, rest).map(([j]) => [String(j), s('jointN').replace('{j}', String(j))] as const), onChange: (v) => { state.twistJoint = Number(v); update(); } }).element,
+      slider({ label: s('twist'), name: 'twist', min: -180, max: 180, step: 1, value: state.twist, unit: '°', onInput: (v) => { state.twist = v; update(); } }).element,
+      h('p', { class: 'caption' }, s('twistNote')), skinValues);
     const top = fieldset(s('rig'),
       select({ name: 'mode', label: s('mode'), value: state.mode, options: [['fk', s('modeFk')], ['ik', s('modeIk')]], onChange: (v) => { state.mode = v; render(); } }).element,
       select({ name: 'rig', label: s('rig'), value: state.rig, options: [['arm', s('rigArm')], ['tree', s('rigTree')], ['planar', s('rigPlanar')]], onChange: (v) => { state.rig = v; rebuild(); } }).element,
@@ -183,7 +218,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
       return [top, fieldset(s('angles'), ...rig.rotating.map((j, k) => slider({
         label: `${s('joint')} ${j} (${axisName(j)})`, name: `a${k}`, min: -180, max: 180, step: 1, value: state.angles[k] ?? 0, unit: '°',
         onInput: (v) => { state.angles[k] = v; update(); },
-      }).element)), report];
+      }).element)), report, skinSet];
     }
     // The planar arm's target has no z: it lies in the arm's plane.
     const xyz = (name: string, value: [number, number, number], set: (v: [number, number, number]) => void) => (rig.planar ? ['x', 'y'] : ['x', 'y', 'z']).map((axis, k) => slider({
@@ -211,6 +246,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
       targetSliders[1] ? fieldset(s('target2'), h('div', { class: 'triple' }, ...targetSliders[1].map((x) => x.element))) : null,
       poleSet,
       fieldset(s('result'), report, notes),
+      skinSet,
     ];
   }
 

@@ -4,7 +4,7 @@ import * as state from './state';
 stateTests(
   'kinematics',
   state,
-  { mode: 'fk', rig: 'tree', joints: 7, angles: [1, 2, 3, 4, 5, 6, 7, -8.5], method: 'dls', limits: 'ball', start: 'straight', target: [1, -2, 3.5], target2: [0, 0, 9], damping: 0.25, iterations: 40, poleOn: true, pole: [1.5, -0.5, 2] },
+  { mode: 'fk', rig: 'tree', joints: 7, angles: [1, 2, 3, 4, 5, 6, 7, -8.5], method: 'dls', limits: 'ball', start: 'straight', target: [1, -2, 3.5], target2: [0, 0, 9], damping: 0.25, iterations: 40, poleOn: true, pole: [1.5, -0.5, 2], skin: 'dual-quaternion', twist: 150, twistJoint: 3 },
   [
     ['mode=both', 'mode'],
     ['joints=x', 'joints'],
@@ -14,5 +14,8 @@ stateTests(
     ['damping=NaN', 'damping'],
     ['bend=yes', 'bend'],
     ['pole=1,2', 'pole'],
+    ['skin=fur', 'skin'],
+    ['twist=lots', 'twist'],
+    ['tj=x', 'tj'],
   ],
 );

@@ -2,6 +2,7 @@
 // kinematics, and the solver, limits, start pose and targets of inverse kinematics.
 
 import { choice, flag, int, num, numbers, readParams, triple, writeParams, type Schema } from '../../app/params';
+import { SKIN_VIEWS, type SkinView } from '../skin-view';
 
 export type Mode = 'fk' | 'ik';
 /** An arm of 3–8 joints, a torso with two arms, or the two-link planar arm whose closed form is the reference. */
@@ -37,6 +38,12 @@ export interface KinematicsState {
   poleOn: boolean;
   /** The pole, world coordinates (`pole=`). */
   pole: [number, number, number];
+  /** The bones, or a skin around them by linear blend or dual quaternions, or both side by side. */
+  skin: SkinView;
+  /** A twist of one joint about its bone (degrees), before skinning. */
+  twist: number;
+  /** The twisted joint (an index; −1: the rig's first joint with one bone). */
+  twistJoint: number;
 }
 
 const SCHEMA: Schema<KinematicsState> = {
@@ -53,6 +60,9 @@ const SCHEMA: Schema<KinematicsState> = {
   pole: triple([3, 0.5, 0], -10, 10, 3),
   damping: num(0.1, 0, 2, 3),
   iterations: int(100, 1, 1000),
+  skin: choice<SkinView>(SKIN_VIEWS, 'bones'),
+  twist: num(0, -180, 180, 1),
+  twistJoint: int(-1, -1, 63).at('tj'),
 };
 
 export const DEFAULT_STATE: KinematicsState = readParams(SCHEMA, new URLSearchParams(), []);

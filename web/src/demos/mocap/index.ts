@@ -13,8 +13,9 @@ import { Plot } from '../../ui/plot';
 import { drawSkeleton, drawStick, placed } from '../skeleton-view';
 import { DEG, beginBodies, preloadBodies, fieldset, fmt, layout, player, plotCanvas, readout, view3d } from '../kit';
 import type { DemoContext } from '../types';
-import { checkFileSize, defaultTwist, differences, frameAt, openClip, skinOf, trail, twistable, type Clip } from './model';
-import { SKIN_VIEWS, SPEEDS, readState, writeState, type Interp, type SkinView } from './state';
+import { checkFileSize, differences, frameAt, openClip, trail, type Clip } from './model';
+import { SKIN_VIEWS, SkinFigure, defaultTwist, skinFormulas, skinReadout, twistable, type SkinView } from '../skin-view';
+import { CAMERA_MODES, SPEEDS, readState, writeState, type CameraMode, type Interp } from './state';
 import { S } from './strings';
 import WALK from './walk.bvh?raw';
 
@@ -24,11 +25,9 @@ const bodies = preloadBodies();
 export async function mount(ctx: DemoContext): Promise<void> {
   const { m, s, L, state } = await beginBodies(ctx, S, readState, bodies);
   let clip: Clip = openClip(m, WALK);
-  let skin = skinOf(m, clip);
+  let figure = new SkinFigure(m, clip.parents, clip.bvh.restPositions());
   let source = s('sample');
   let diff = differences(m, clip, 0);
-  /** The skins' colours (linear RGB): the linear blend warm, dual quaternions cool. */
-  const SKIN_COLOR = { linear: [0.78, 0.42, 0.3] as [number, number, number], 'dual-quaternion': [0.3, 0.52, 0.82] as [number, number, number] };
 
   /** Both skins side by side: each this far from the middle (world units), along x. */
   const apart = () => clip.extent + 0.6;
@@ -43,6 +42,29 @@ export async function mount(ctx: DemoContext): Promise<void> {
   const jointSel = h('select', { name: 'joint', 'aria-label': s('joint') });
   const twistSel = h('select', { name: 'tj', 'aria-label': s('twistJoint') });
   const skinValues = h('div', {});
+  const cameraValues = h('div', {});
+  /** The following camera: where it is, where it was a step before (slide 7's filter), at which clip time. */
+  let follow: { c: number[]; prev: number[]; time: number } | null = null;
+
+  /**
+   * The camera behind the hips (`target`, scene units) by slide 6's filter or slide 7's, one step for the clip
+   * time since the last update with α = 1 − e^(−Δt/τ) (slide 7's frame-rate fix); a jump (scrubbing, a loop)
+   * puts it on the hips. Null with the camera free.
+   */
+  function followCamera(target: number[]): { c: number[]; alpha: number | null; dt: number; lag: number } | null {
+    if (state.cam === 'free') { follow = null; return null; }
+    const dt = follow ? Math.abs(state.time - follow.time) : 0;
+    let alpha: number | null = null;
+    if (!follow || dt > 0.5) follow = { c: target, prev: target, time: state.time };
+    else if (dt > 0) {
+      alpha = m.alphaFromTimeConstant(state.tau, dt);
+      const next = state.cam === 'predictive' ? m.followStepPredictive(follow.prev, follow.c, target, alpha) : m.followStep(follow.c, target, alpha);
+      follow = { c: Array.from(next as ArrayLike<number>), prev: follow.c, time: state.time };
+    }
+    const lag = m.followLagDistances([...follow.prev, ...follow.c], target)[0] ?? 0;
+    return { c: follow.c, alpha, dt, lag };
+  }
+
   /** What the view shows now: the bones, a skin, or both skins. */
   const caption = h('span', { 'data-value': 'skin-caption' });
   /** The bones, the other interpolation's lines and the trail: drawn but with both skins. */
@@ -51,16 +73,17 @@ export async function mount(ctx: DemoContext): Promise<void> {
   function clampState(): void {
     state.time = Math.min(Math.max(0, state.time), clip.bvh.duration);
     if (state.joint >= clip.names.length) state.joint = 0;
-    if (!twistable(clip).some(([j]) => j === state.twistJoint)) state.twistJoint = defaultTwist(clip);
+    if (!twistJoints().some(([j]) => j === state.twistJoint)) state.twistJoint = defaultTwist(clip.parents, clip.bvh.restPositions(), clip.names);
   }
 
+  const twistJoints = () => twistable(clip.parents, clip.bvh.restPositions());
   /** The twisted joint and its bone's far end, or null (no joint with one bone in this clip). */
   function twistBone(): [number, number] | null {
-    return twistable(clip).find(([j]) => j === state.twistJoint) ?? null;
+    return twistJoints().find(([j]) => j === state.twistJoint) ?? null;
   }
 
   function fillTwist(): void {
-    replaceChildren(twistSel, ...twistable(clip).map(([j]) => h('option', { value: String(j), selected: j === state.twistJoint }, `${j}: ${clip.names[j]}`)));
+    replaceChildren(twistSel, ...twistJoints().map(([j]) => h('option', { value: String(j), selected: j === state.twistJoint }, `${j}: ${clip.names[j]}`)));
   }
 
   function fillJoints(): void {
@@ -82,41 +105,33 @@ export async function mount(ctx: DemoContext): Promise<void> {
     const other: Interp = interp === 'euler' ? 'slerp' : 'euler';
     const look = { scale: clip.scale, origin: clip.origin, joint: 0.045, axes: 0.2, tips: (j: number) => clip.tips[j] === 1 };
     const scene = new SceneBuilder();
-    const bone = twistBone();
-    const twist = bone && state.twist !== 0 ? { joint: bone[0], child: bone[1], angle: state.twist * DEG } : null;
     // Both skins each frame (the numbers compare them), drawn as the view asks: one, or both side by side.
-    const surfaces: Float32Array[] = [];
-    const measured = (['linear', 'dual-quaternion'] as const).map((method) => {
-      skin.pose(method, b.worldRotations(state.time, interp), b.worldPositions(state.time, interp), twist);
-      const shown = state.skin === method || state.skin === 'both';
-      if (shown) {
-        const shift = state.skin === 'both' ? (method === 'linear' ? -apart() : apart()) : 0;
-        surfaces.push(skin.surface(SKIN_COLOR[method], clip.scale, [shift - clip.origin[0] * clip.scale, -clip.origin[1] * clip.scale, -clip.origin[2] * clip.scale]));
-      }
-      return { method, narrowest: bone ? (skin.narrowest(bone[0]) ?? null) : null, volume: skin.volume() / skin.restVolume(), screw: bone && clip.parents[bone[0]]! >= 0 ? skin.screw(bone[0], clip.parents[bone[0]]!) : null };
-    });
-    const pos = skin.jointPositions();
-    if (state.skin === 'bones') drawSkeleton(scene, m, clip.parents, pos, skin.jointRotations(), look);
+    const posed = figure.pose(state.skin, b.worldRotations(state.time, interp), b.worldPositions(state.time, interp), twistBone(), state.twist, { scale: clip.scale, origin: clip.origin, apart: apart() });
+    const surfaces = posed.surfaces;
+    const pos = posed.positions;
+    if (state.skin === 'bones') drawSkeleton(scene, m, clip.parents, pos, posed.rotations, look);
     if (state.skin !== 'both') drawStick(scene, clip.parents, b.worldPositions(state.time, other), Colors.purple, look);
     if (state.trail && state.skin !== 'both') {
       const pts = trail(clip, state.joint, state.time, interp);
       scene.polyline(Array.from({ length: pts.length / 3 }, (_, k) => placed(pts, k, look)), Colors.orange);
       scene.point(placed(pos, state.joint, look), Colors.orange, 0.07);
     }
+    const cam = followCamera(placed(pos, 0, look));
+    if (cam) {
+      scene.point(cam.c as [number, number, number], Colors.yellow, 0.05);
+      void view.then((v) => v.setCameraTarget(cam.c));
+    }
+    replaceChildren(cameraValues, cam ? readout([
+      ['c', 'camera', cam.c.map((v) => fmt(v, 3)).join('; ')],
+      ['α', 'alpha', cam.alpha === null ? '—' : `${fmt(cam.alpha, 4)} (Δt = ${fmt(cam.dt * 1000, 1)} ms, τ = ${fmt(state.tau, 2)} s)`],
+      [s('lag'), 'lag', fmt(cam.lag, 3)],
+    ]) : h('p', { class: 'caption' }, s('camFree')));
     const built = scene.build();
     const surface = concat(Float32Array, surfaces);
     void view.then((v) => v.setScene({ ...built, surface }));
     setText(caption, s(`caption_${state.skin}`));
     baseCaption.hidden = state.skin === 'both';
-    const pct = (v: number | null) => (v === null ? '—' : `${fmt(100 * v, 1)} %`);
-    const [lin, dual] = measured;
-    replaceChildren(skinValues, readout([
-      [`${s('narrowest')} (${s('linearShort')})`, 'narrowest-linear', pct(lin!.narrowest)],
-      [`${s('narrowest')} (${s('dualShort')})`, 'narrowest-dual', pct(dual!.narrowest)],
-      [`${s('volume')} (${s('linearShort')})`, 'volume-linear', pct(lin!.volume)],
-      [`${s('volume')} (${s('dualShort')})`, 'volume-dual', pct(dual!.volume)],
-      ...(dual!.screw ? [[s('screw'), 'screw', `θ = ${fmt(dual!.screw.angle / DEG, 1)}°, d = ${fmt(dual!.screw.pitch, 3)}`] as [string, string, string]] : []),
-    ]));
+    replaceChildren(skinValues, skinReadout(posed.measured, s));
     const { frame, fraction } = frameAt(clip, state.time);
     const q = b.worldRotations(state.time, interp).subarray(4 * state.joint, 4 * state.joint + 4);
     const qOther = b.worldRotations(state.time, other).subarray(4 * state.joint, 4 * state.joint + 4);
@@ -147,10 +162,10 @@ export async function mount(ctx: DemoContext): Promise<void> {
 
   function useClip(next: Clip, label: string): void {
     clip.bvh.free();
-    skin.free();
+    figure.free();
     clip = next;
-    skin = skinOf(m, clip);
-    state.twistJoint = defaultTwist(clip);
+    figure = new SkinFigure(m, clip.parents, clip.bvh.restPositions());
+    state.twistJoint = defaultTwist(clip.parents, clip.bvh.restPositions(), clip.names);
     source = label;
     state.time = 0;
     state.joint = 0;
@@ -227,6 +242,14 @@ export async function mount(ctx: DemoContext): Promise<void> {
     update();
   });
   twistSel.addEventListener('change', () => { state.twistJoint = Number(twistSel.value); update(); });
+  const camSel = h('select', { name: 'cam', 'aria-label': s('cam') }, ...CAMERA_MODES.map((v) => h('option', { value: v, selected: v === state.cam }, s(`cam_${v}`))));
+  camSel.addEventListener('change', () => {
+    state.cam = camSel.value as CameraMode;
+    // Free again: the camera back where the demo puts it.
+    if (state.cam === 'free') void view.then((v) => v.setCameraPose(camera()));
+    update();
+  });
+  const tauSlider = slider({ label: s('tau'), name: 'tau', min: 0.02, max: 3, step: 0.01, value: state.tau, unit: 's', onInput: (v) => { state.tau = v; update(); } });
   const twistSlider = slider({ label: s('twist'), name: 'twist', min: -180, max: 180, step: 1, value: state.twist, unit: '°', onInput: (v) => { state.twist = v; update(); } });
 
   clampState();
@@ -238,6 +261,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
     fieldset(s('clip'), message, h('label', { class: 'file' }, s('file'), ' ', fileIn), h('p', { class: 'caption' }, s('drop')), info),
     fieldset(s('playback'), timeSlider.element, h('div', { class: 'row' }, play, h('label', {}, s('speed'), ' ', speedSel)), h('label', { class: 'row' }, s('interp'), ' ', interpSel), values),
     fieldset(s('joint'), h('label', { class: 'row' }, s('joint'), ' ', jointSel), h('label', { class: 'row' }, trailBox, ' ', s('trailLabel'))),
+    fieldset(s('camera'), h('label', { class: 'row' }, s('cam'), ' ', camSel), tauSlider.element, cameraValues),
     fieldset(s('skin'), h('label', { class: 'row' }, s('skinView'), ' ', skinSel), h('label', { class: 'row' }, s('twistJoint'), ' ', twistSel), twistSlider.element, h('p', { class: 'caption' }, s('twistNote')), skinValues),
   ], [
     host,
@@ -246,9 +270,9 @@ export async function mount(ctx: DemoContext): Promise<void> {
     h('figure', {}, h('h2', {}, s('formulas')),
       h('p', {}, s('channels')), math(formula('R = R_z(θ_1) · R_x(θ_2) · R_y(θ_3) ,  P_i = P_{p(i)} + W_{p(i)} · (o_i + t_i)')),
       h('p', {}, s('between')), math(formula('q(u) = slerp(q_k , q_{k+1} , u)')), math(formula('q_{Euler}(u) = R((1 − u) θ_k + u θ_{k+1})')),
-      h('p', {}, s('skinFormula')), math(formula('S_j = W_j · B_j^{−1} ,  v′_{LBS} = (Σ_k w_k S_{j_k}) v')),
-      math(formula('q̂_j = r_j + ε ½ t_j r_j ,  b̂ = Σ_k w_k s_k q̂_{j_k} ,  v′_{DQS} = (b̂ / ‖b̂‖)(v)')),
-      h('p', { class: 'caption' }, s('skinFormulaNote'))),
+      h('p', {}, s('camFormula')), math(formula('c_{n+1} = (1 − α) c_n + α T_{n+1} ,  α = 1 − e^{−Δt/τ}')),
+      math(formula('c_{n+1} = (1 − α)(2 c_n − c_{n−1}) + α T_{n+1}')),
+      ...skinFormulas(s)),
   ]);
   update();
   await view;

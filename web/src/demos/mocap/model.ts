@@ -106,38 +106,3 @@ export function frameAt(clip: Clip, time: number): { frame: number; fraction: nu
   const frame = Math.floor(f);
   return { frame, fraction: f - frame };
 }
-
-type Skin = ReturnType<BodiesApi['Skin']['around']>;
-
-/** The skin's detail: a figure's worth at a frame's cost (about 5,000 vertices for a 30-joint clip). */
-export const SKIN_OPTIONS = { rings: 10, sides: 12, capRings: 2, thickness: 0.2, maxRadius: 0.035, blend: 0.35 } as const;
-
-/** A procedural skin around the clip's skeleton in its rest pose (anim-core's capsules). */
-export function skinOf(m: BodiesApi, clip: Clip): Skin {
-  return m.Skin.around(clip.parents, clip.bvh.restPositions(), SKIN_OPTIONS);
-}
-
-/** The joints a twist can turn: each with exactly one child bone (its axis), as `[joint, child]`. */
-export function twistable(clip: Clip): [number, number][] {
-  const rest = clip.bvh.restPositions();
-  const out: [number, number][] = [];
-  for (let j = 0; j < clip.parents.length; j++) {
-    const children = Array.from(clip.parents.keys()).filter((c) => clip.parents[c] === j && (rest[3 * c] !== rest[3 * j] || rest[3 * c + 1] !== rest[3 * j + 1] || rest[3 * c + 2] !== rest[3 * j + 2]));
-    if (children.length === 1 && clip.parents[j]! >= 0) out.push([j, children[0]!]);
-  }
-  return out;
-}
-
-/** The joint a twist turns by default: the first forearm (elbow) of the clip by name, else its first twistable joint. */
-export function defaultTwist(clip: Clip): number {
-  const joints = twistable(clip);
-  const arm = joints.find(([j]) => /fore|lowerarm|elbow/i.test(clip.names[j] ?? ''));
-  return (arm ?? joints[0])?.[0] ?? -1;
-}
-
-export interface Skinned {
-  /** The narrowest cross-section at the twisted joint, as a share of its radius at rest (null: no bone there). */
-  narrowest: number | null;
-  /** The volume against the rest pose's. */
-  volume: number;
-}

@@ -3,11 +3,12 @@
 // the URL (it is the student's); the link always opens the bundled clip.
 
 import { choice, flag, int, num, numberChoice, readParams, writeParams, type Schema } from '../../app/params';
+import { SKIN_VIEWS, type SkinView } from '../skin-view';
 
 export type Interp = 'slerp' | 'euler' | 'step';
-/** What is drawn: the bones, the skin by linear blend or dual quaternions, or both skins side by side. */
-export type SkinView = 'bones' | 'linear' | 'dual-quaternion' | 'both';
-export const SKIN_VIEWS: readonly SkinView[] = ['bones', 'linear', 'dual-quaternion', 'both'];
+/** The camera: where the student puts it, or following the hips by slide 6's filter or slide 7's. */
+export type CameraMode = 'free' | 'follow' | 'predictive';
+export const CAMERA_MODES: readonly CameraMode[] = ['free', 'follow', 'predictive'];
 export const SPEEDS = [0.1, 0.25, 0.5, 1, 2] as const;
 
 export interface MocapState {
@@ -23,6 +24,9 @@ export interface MocapState {
   twist: number;
   /** The twisted joint (an index; −1: the first forearm of the clip, or its first joint with one bone). */
   twistJoint: number;
+  cam: CameraMode;
+  /** The follow filter's time constant τ (s): α = 1 − e^(−Δt/τ) for a step of Δt of the clip. */
+  tau: number;
 }
 
 const SCHEMA: Schema<MocapState> = {
@@ -34,6 +38,8 @@ const SCHEMA: Schema<MocapState> = {
   skin: choice<SkinView>(SKIN_VIEWS, 'dual-quaternion'),
   twist: num(0, -180, 180, 1),
   twistJoint: int(-1, -1, 1023).at('tj'),
+  cam: choice<CameraMode>(CAMERA_MODES, 'free'),
+  tau: num(0.3, 0.02, 3, 3),
 };
 
 export const DEFAULT_STATE: MocapState = readParams(SCHEMA, new URLSearchParams(), []);
