@@ -120,4 +120,27 @@ describe('mocap: files and the slide-12 argument', () => {
     await page.locator('select[name="cam"]').selectOption('free');
     assert.equal(await page.locator('[data-value="lag"]').count(), 0);
   });
+
+  test('retargeted onto the Mixamo-named and the CMU-named figures: joints matched, the root scaled, in place', async () => {
+    const { page } = await app.open('demo=mocap&backend=webgl2&lang=pl&t=1.2');
+    const frames = await framesDrawn(page);
+    const before = await canvasShot(page, 'mocap-retarget-before');
+    await page.locator('select[name="figure"]').selectOption('mixamo');
+    await nextFrame(page, frames);
+    // 27 joints, the ends (5) following their parents, Spine1 sharing the spine's part.
+    assert.match(await page.locator('[data-value="matched"]').textContent(), /^22 \/ 27$/);
+    const tall = Number((await page.locator('[data-value="root-scale"]').textContent()).replace(/[^\d,]/g, '').replace(',', '.'));
+    assert.ok(tall > 1.1 && tall < 1.5, `the tall figure's root motion ×${tall}`);
+    const after = await canvasShot(page, 'mocap-retarget-mixamo');
+    assert.ok(differentFraction(before, after, 'mocap-retarget') > 0.002, 'the figure did not change');
+    await page.locator('select[name="figure"]').selectOption('cmu');
+    const small = Number((await page.locator('[data-value="root-scale"]').textContent()).replace(/[^\d,]/g, '').replace(',', '.'));
+    assert.ok(small > 0.5 && small < 0.9, `the small figure's root motion ×${small}`);
+    assert.match(page.url(), /figure=cmu/);
+    // In place, on the recording's own skeleton too: the camera's hips readout is not needed, the URL says so.
+    await page.locator('select[name="figure"]').selectOption('clip');
+    await page.locator('input[name="inplace"]').check();
+    assert.match(page.url(), /inplace=1/);
+    assert.match(await page.locator('[data-value="root-scale"]').textContent(), /1(,0+)?$/);
+  });
 });

@@ -52,6 +52,7 @@ pub mod limits;
 pub mod matrix;
 pub mod particles;
 pub mod quat;
+pub mod retarget;
 pub mod rigid;
 pub mod skeleton;
 pub mod skin;

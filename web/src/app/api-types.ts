@@ -6,7 +6,7 @@ export type RenderModule = typeof import('../wasm/webgpu/anim_render_webgpu.js')
 export type MathModule = typeof import('../wasm/math/anim_math.js');
 export type BodiesModule = typeof import('../wasm/bodies/anim_bodies.js');
 /** The classes of the bodies module. */
-export type Bodies = Pick<BodiesModule, 'Skeleton' | 'Bvh' | 'RigidBody' | 'PlanarArm' | 'MassSpring' | 'ParticleSystem' | 'Fluid' | 'Flock' | 'Sky' | 'Skin'>;
+export type Bodies = Pick<BodiesModule, 'Skeleton' | 'Bvh' | 'RigidBody' | 'PlanarArm' | 'MassSpring' | 'ParticleSystem' | 'Fluid' | 'Flock' | 'Sky' | 'Skin' | 'Retarget'>;
 /** The batch paths: only in the math-only module (no page calls them; course authors' bulk work). */
 export type BatchApi = Pick<MathModule, 'slerpBatch' | 'nlerpBatch' | 'quatMulBatch' | 'quatToMat3Batch' | 'QuatBuffer'>;
 /**

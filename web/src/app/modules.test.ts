@@ -10,7 +10,7 @@ function exportsOf(file: string): Set<string> {
   return new Set([...dts.matchAll(/^export (?:function (\w+)\(|class (\w+) |enum (\w+) )/gm)].map((m) => (m[1] ?? m[2] ?? m[3])!));
 }
 
-const BODIES = ['Skeleton', 'Bvh', 'RigidBody', 'PlanarArm', 'MassSpring', 'ParticleSystem', 'Fluid', 'Flock', 'Sky', 'Skin'];
+const BODIES = ['Skeleton', 'Bvh', 'RigidBody', 'PlanarArm', 'MassSpring', 'ParticleSystem', 'Fluid', 'Flock', 'Sky', 'Skin', 'Retarget'];
 const BATCH = ['slerpBatch', 'nlerpBatch', 'quatMulBatch', 'quatToMat3Batch', 'QuatBuffer'];
 const math = exportsOf('math/anim_math.d.ts');
 const bodies = exportsOf('bodies/anim_bodies.d.ts');

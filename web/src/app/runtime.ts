@@ -83,7 +83,7 @@ export function loadBodies(): Promise<Bodies> {
   return once('bodies', async () => {
     const m = await import('../wasm/bodies/anim_bodies.js');
     await instantiated(m, m.default());
-    return { Skeleton: m.Skeleton, Bvh: m.Bvh, RigidBody: m.RigidBody, PlanarArm: m.PlanarArm, MassSpring: m.MassSpring, ParticleSystem: m.ParticleSystem, Fluid: m.Fluid, Flock: m.Flock, Sky: m.Sky, Skin: m.Skin };
+    return { Skeleton: m.Skeleton, Bvh: m.Bvh, RigidBody: m.RigidBody, PlanarArm: m.PlanarArm, MassSpring: m.MassSpring, ParticleSystem: m.ParticleSystem, Fluid: m.Fluid, Flock: m.Flock, Sky: m.Sky, Skin: m.Skin, Retarget: m.Retarget };
   });
 }
 

@@ -20,7 +20,7 @@ beforeAll(async () => {
   await init({ module_or_path: readFileSync(new URL('../wasm/math/anim_math_bg.wasm', import.meta.url)) });
   await initBodies({ module_or_path: readFileSync(new URL('../wasm/bodies/anim_bodies_bg.wasm', import.meta.url)) });
 });
-const api = { ...m, Skeleton: b.Skeleton, Bvh: b.Bvh, RigidBody: b.RigidBody, PlanarArm: b.PlanarArm, MassSpring: b.MassSpring, ParticleSystem: b.ParticleSystem, Fluid: b.Fluid, Flock: b.Flock, Sky: b.Sky, Skin: b.Skin } as unknown as BodiesApi;
+const api = { ...m, Skeleton: b.Skeleton, Bvh: b.Bvh, RigidBody: b.RigidBody, PlanarArm: b.PlanarArm, MassSpring: b.MassSpring, ParticleSystem: b.ParticleSystem, Fluid: b.Fluid, Flock: b.Flock, Sky: b.Sky, Skin: b.Skin, Retarget: b.Retarget } as unknown as BodiesApi;
 const states = import.meta.glob<{ readState(p: URLSearchParams, invalid: string[]): unknown }>('../demos/*/state.ts', { eager: true });
 
 test('the checker: within the tolerance 1, outside 0; q and −q as stated; angles wrapped; choices', () => {

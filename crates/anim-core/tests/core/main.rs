@@ -20,6 +20,7 @@ mod lecture;
 mod particles;
 mod preconditions;
 mod properties;
+mod retarget;
 mod rigid;
 mod sample_clip;
 mod skin;

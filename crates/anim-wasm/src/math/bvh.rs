@@ -103,6 +103,11 @@ impl Bvh {
         self.inner.joints().iter().map(|j| j.parent.map_or(-1, |p| p as i32)).collect()
     }
 
+    /// Each joint's offset from its parent, in the parent's frame (3 numbers a joint, as the file's `OFFSET`s).
+    pub fn offsets(&self) -> Vec<f64> {
+        self.inner.joints().iter().flat_map(|j| j.offset.to_array()).collect()
+    }
+
     /// World positions in the rest pose (3 numbers per joint, the file's units): the offsets alone, no
     /// channel applied — the bind pose a skin is made in (`Skin.around(bvh.parents(), bvh.restPositions())`).
     #[wasm_bindgen(js_name = restPositions)]
@@ -180,6 +185,21 @@ impl Bvh {
 }
 
 impl Bvh {
+    /// The clip (for the retarget, which reads its skeleton and samples its poses).
+    pub(crate) fn clip(&self) -> &bvh::Bvh {
+        &self.inner
+    }
+
+    /// `f` of the clip's world pose at `time` by `mode` (the time and mode checked as `worldPositions` checks them).
+    pub(crate) fn with_pose<R>(&self, time: f64, mode: &JsValue, f: impl FnOnce(&Pose) -> R) -> Result<R, JsValue> {
+        let time = args::number("time", time)?;
+        let interp = interpolation(mode)?;
+        let mut s = self.scratch.borrow_mut();
+        let (locals, pose) = &mut *s;
+        self.inner.world_pose_into(time, interp, locals, pose);
+        Ok(f(pose))
+    }
+
     fn sample(&self, time: f64, mode: &JsValue, out: impl Fn(&Pose) -> Vec<f64>) -> Result<Vec<f64>, JsValue> {
         let time = args::number("time", time)?;
         let interp = interpolation(mode)?;

@@ -27,6 +27,8 @@ mod matrix;
 mod particles;
 #[cfg(feature = "math")]
 mod quat;
+#[cfg(feature = "articulated")]
+mod retarget;
 #[cfg(feature = "dynamics")]
 mod rigid;
 #[cfg(feature = "math")]

@@ -15,7 +15,9 @@ import { DEG, beginBodies, preloadBodies, fieldset, fmt, layout, player, plotCan
 import type { DemoContext } from '../types';
 import { checkFileSize, differences, frameAt, openClip, trail, type Clip } from './model';
 import { SKIN_VIEWS, SkinFigure, defaultTwist, skinFormulas, skinReadout, twistable, type SkinView } from '../skin-view';
-import { CAMERA_MODES, SPEEDS, readState, writeState, type CameraMode, type Interp } from './state';
+import { CAMERA_MODES, FIGURES, SPEEDS, readState, writeState, type CameraMode, type Figure, type Interp } from './state';
+import { CMU_SMALL, MIXAMO_TALL } from './rigs';
+import { withOwned } from '../../app/owned';
 import { S } from './strings';
 import WALK from './walk.bvh?raw';
 
@@ -25,7 +27,31 @@ const bodies = preloadBodies();
 export async function mount(ctx: DemoContext): Promise<void> {
   const { m, s, L, state } = await beginBodies(ctx, S, readState, bodies);
   let clip: Clip = openClip(m, WALK);
-  let figure = new SkinFigure(m, clip.parents, clip.bvh.restPositions());
+  /**
+   * Whom the recording moves: its own skeleton, or a figure it is retargeted onto (anim-core's Retarget; with
+   * "in place", the clip's own skeleton too), with the skin around it.
+   */
+  interface Body { parents: ArrayLike<number>; rest: Float64Array; names: string[]; tips: (j: number) => boolean; retarget: InstanceType<typeof m.Retarget> | null; figure: SkinFigure }
+  function bodyOf(): Body {
+    const rig = state.figure === 'mixamo' ? MIXAMO_TALL : state.figure === 'cmu' ? CMU_SMALL : null;
+    if (!rig) {
+      const rest = clip.bvh.restPositions();
+      const retarget = state.inPlace ? new m.Retarget(clip.bvh, clip.parents, clip.bvh.offsets(), clip.names, { inPlace: true }) : null;
+      return { parents: clip.parents, rest, names: clip.names, tips: (j) => clip.tips[j] === 1, retarget, figure: new SkinFigure(m, clip.parents, rest) };
+    }
+    const rest = withOwned(new m.Skeleton(rig.parents, rig.offsets), (sk) => sk.worldPositions());
+    const retarget = new m.Retarget(clip.bvh, rig.parents, rig.offsets, rig.names, { inPlace: state.inPlace });
+    const leaf = (j: number) => !Array.from(rig.parents).includes(j);
+    return { parents: rig.parents, rest, names: rig.names, tips: leaf, retarget, figure: new SkinFigure(m, rig.parents, rest) };
+  }
+  let body = bodyOf();
+  const retargetValues = h('div', {});
+  function newBody(): void {
+    body.figure.free();
+    body.retarget?.free();
+    body = bodyOf();
+    if (!twistJoints().some(([j]) => j === state.twistJoint)) state.twistJoint = defaultTwist(body.parents, body.rest, body.names);
+  }
   let source = s('sample');
   let diff = differences(m, clip, 0);
 
@@ -73,17 +99,17 @@ export async function mount(ctx: DemoContext): Promise<void> {
   function clampState(): void {
     state.time = Math.min(Math.max(0, state.time), clip.bvh.duration);
     if (state.joint >= clip.names.length) state.joint = 0;
-    if (!twistJoints().some(([j]) => j === state.twistJoint)) state.twistJoint = defaultTwist(clip.parents, clip.bvh.restPositions(), clip.names);
+    if (!twistJoints().some(([j]) => j === state.twistJoint)) state.twistJoint = defaultTwist(body.parents, body.rest, body.names);
   }
 
-  const twistJoints = () => twistable(clip.parents, clip.bvh.restPositions());
+  const twistJoints = () => twistable(body.parents, body.rest);
   /** The twisted joint and its bone's far end, or null (no joint with one bone in this clip). */
   function twistBone(): [number, number] | null {
     return twistJoints().find(([j]) => j === state.twistJoint) ?? null;
   }
 
   function fillTwist(): void {
-    replaceChildren(twistSel, ...twistJoints().map(([j]) => h('option', { value: String(j), selected: j === state.twistJoint }, `${j}: ${clip.names[j]}`)));
+    replaceChildren(twistSel, ...twistJoints().map(([j]) => h('option', { value: String(j), selected: j === state.twistJoint }, `${j}: ${body.names[j]}`)));
   }
 
   function fillJoints(): void {
@@ -103,15 +129,26 @@ export async function mount(ctx: DemoContext): Promise<void> {
     const b = clip.bvh;
     const interp = state.interp;
     const other: Interp = interp === 'euler' ? 'slerp' : 'euler';
-    const look = { scale: clip.scale, origin: clip.origin, joint: 0.045, axes: 0.2, tips: (j: number) => clip.tips[j] === 1 };
+    const look = { scale: clip.scale, origin: clip.origin, joint: 0.045, axes: 0.2, tips: body.tips };
     const scene = new SceneBuilder();
+    // The recording's pose, on the figure it moves (retargeted, or its own skeleton).
+    const source = body.retarget ? body.retarget.pose(b, state.time, interp) : { rotations: b.worldRotations(state.time, interp), positions: b.worldPositions(state.time, interp) };
     // Both skins each frame (the numbers compare them), drawn as the view asks: one, or both side by side.
-    const posed = figure.pose(state.skin, b.worldRotations(state.time, interp), b.worldPositions(state.time, interp), twistBone(), state.twist, { scale: clip.scale, origin: clip.origin, apart: apart() });
+    const posed = body.figure.pose(state.skin, source.rotations, source.positions, twistBone(), state.twist, { scale: clip.scale, origin: clip.origin, apart: apart() });
     const surfaces = posed.surfaces;
     const pos = posed.positions;
-    if (state.skin === 'bones') drawSkeleton(scene, m, clip.parents, pos, posed.rotations, look);
-    if (state.skin !== 'both') drawStick(scene, clip.parents, b.worldPositions(state.time, other), Colors.purple, look);
-    if (state.trail && state.skin !== 'both') {
+    // The other interpolation's pose and the trail belong to the recording's own skeleton where it moves.
+    const own = !body.retarget;
+    if (state.skin === 'bones') drawSkeleton(scene, m, body.parents, pos, posed.rotations, look);
+    if (state.skin !== 'both' && own) drawStick(scene, clip.parents, b.worldPositions(state.time, other), Colors.purple, look);
+    if (body.retarget) {
+      const map = body.retarget.mapping();
+      replaceChildren(retargetValues, readout([
+        [s('matched'), 'matched', `${map.filter((v) => v >= 0).length} / ${map.length}`],
+        [s('rootScale'), 'root-scale', `× ${fmt(body.retarget.scale, 3)}`],
+      ]));
+    } else replaceChildren(retargetValues);
+    if (state.trail && state.skin !== 'both' && own) {
       const pts = trail(clip, state.joint, state.time, interp);
       scene.polyline(Array.from({ length: pts.length / 3 }, (_, k) => placed(pts, k, look)), Colors.orange);
       scene.point(placed(pos, state.joint, look), Colors.orange, 0.07);
@@ -130,7 +167,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
     const surface = concat(Float32Array, surfaces);
     void view.then((v) => v.setScene({ ...built, surface }));
     setText(caption, s(`caption_${state.skin}`));
-    baseCaption.hidden = state.skin === 'both';
+    baseCaption.hidden = state.skin === 'both' || !own;
     replaceChildren(skinValues, skinReadout(posed.measured, s));
     const { frame, fraction } = frameAt(clip, state.time);
     const q = b.worldRotations(state.time, interp).subarray(4 * state.joint, 4 * state.joint + 4);
@@ -162,10 +199,11 @@ export async function mount(ctx: DemoContext): Promise<void> {
 
   function useClip(next: Clip, label: string): void {
     clip.bvh.free();
-    figure.free();
+    body.figure.free();
+    body.retarget?.free();
     clip = next;
-    figure = new SkinFigure(m, clip.parents, clip.bvh.restPositions());
-    state.twistJoint = defaultTwist(clip.parents, clip.bvh.restPositions(), clip.names);
+    body = bodyOf();
+    state.twistJoint = defaultTwist(body.parents, body.rest, body.names);
     source = label;
     state.time = 0;
     state.joint = 0;
@@ -242,6 +280,10 @@ export async function mount(ctx: DemoContext): Promise<void> {
     update();
   });
   twistSel.addEventListener('change', () => { state.twistJoint = Number(twistSel.value); update(); });
+  const figureSel = h('select', { name: 'figure', 'aria-label': s('figure') }, ...FIGURES.map((v) => h('option', { value: v, selected: v === state.figure }, s(`figure_${v}`))));
+  figureSel.addEventListener('change', () => { state.figure = figureSel.value as Figure; newBody(); fillTwist(); update(); });
+  const inPlaceBox = h('input', { type: 'checkbox', name: 'inplace', checked: state.inPlace });
+  inPlaceBox.addEventListener('change', () => { state.inPlace = inPlaceBox.checked; newBody(); update(); });
   const camSel = h('select', { name: 'cam', 'aria-label': s('cam') }, ...CAMERA_MODES.map((v) => h('option', { value: v, selected: v === state.cam }, s(`cam_${v}`))));
   camSel.addEventListener('change', () => {
     state.cam = camSel.value as CameraMode;
@@ -261,6 +303,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
     fieldset(s('clip'), message, h('label', { class: 'file' }, s('file'), ' ', fileIn), h('p', { class: 'caption' }, s('drop')), info),
     fieldset(s('playback'), timeSlider.element, h('div', { class: 'row' }, play, h('label', {}, s('speed'), ' ', speedSel)), h('label', { class: 'row' }, s('interp'), ' ', interpSel), values),
     fieldset(s('joint'), h('label', { class: 'row' }, s('joint'), ' ', jointSel), h('label', { class: 'row' }, trailBox, ' ', s('trailLabel'))),
+    fieldset(s('retarget'), h('label', { class: 'row' }, s('figure'), ' ', figureSel), h('label', { class: 'row' }, inPlaceBox, ' ', s('inPlace')), h('p', { class: 'caption' }, s('retargetNote')), retargetValues),
     fieldset(s('camera'), h('label', { class: 'row' }, s('cam'), ' ', camSel), tauSlider.element, cameraValues),
     fieldset(s('skin'), h('label', { class: 'row' }, s('skinView'), ' ', skinSel), h('label', { class: 'row' }, s('twistJoint'), ' ', twistSel), twistSlider.element, h('p', { class: 'caption' }, s('twistNote')), skinValues),
   ], [

@@ -9,6 +9,9 @@ export type Interp = 'slerp' | 'euler' | 'step';
 /** The camera: where the student puts it, or following the hips by slide 6's filter or slide 7's. */
 export type CameraMode = 'free' | 'follow' | 'predictive';
 export const CAMERA_MODES: readonly CameraMode[] = ['free', 'follow', 'predictive'];
+/** Whom the recording moves: its own skeleton, or a figure it is retargeted onto. */
+export type Figure = 'clip' | 'mixamo' | 'cmu';
+export const FIGURES: readonly Figure[] = ['clip', 'mixamo', 'cmu'];
 export const SPEEDS = [0.1, 0.25, 0.5, 1, 2] as const;
 
 export interface MocapState {
@@ -24,6 +27,9 @@ export interface MocapState {
   twist: number;
   /** The twisted joint (an index; −1: the first forearm of the clip, or its first joint with one bone). */
   twistJoint: number;
+  figure: Figure;
+  /** The root's horizontal motion dropped: the figure walks on the spot. */
+  inPlace: boolean;
   cam: CameraMode;
   /** The follow filter's time constant τ (s): α = 1 − e^(−Δt/τ) for a step of Δt of the clip. */
   tau: number;
@@ -38,6 +44,8 @@ const SCHEMA: Schema<MocapState> = {
   skin: choice<SkinView>(SKIN_VIEWS, 'dual-quaternion'),
   twist: num(0, -180, 180, 1),
   twistJoint: int(-1, -1, 1023).at('tj'),
+  figure: choice<Figure>(FIGURES, 'clip'),
+  inPlace: flag(false).at('inplace'),
   cam: choice<CameraMode>(CAMERA_MODES, 'free'),
   tau: num(0.3, 0.02, 3, 3),
 };
