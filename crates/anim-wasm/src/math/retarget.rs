@@ -151,12 +151,13 @@ fn string_list(name: &str, v: &JsValue, len: usize) -> Result<Vec<String>, JsVal
     let Some(a) = v.dyn_ref::<js_sys::Array>() else {
         return Err(args::fail(name, "not-an-array", format!("{name} must be an array of strings"), &[]));
     };
-    if a.length() as usize != len {
+    let count = a.length() as usize;
+    if count != len {
         return Err(args::fail(
             name,
             "wrong-name-count",
-            format!("{name} must have {len} names (one a joint), got {}", a.length()),
-            &[("expected", ErrorParam::Count(len)), ("actual", ErrorParam::Count(a.length() as usize))],
+            format!("{name} must have {len} names (one a joint), got {count}"),
+            &[("expected", ErrorParam::Count(len)), ("actual", ErrorParam::Count(count))],
         ));
     }
     a.iter()
