@@ -5,6 +5,7 @@
 // wrapper under the linear blend while the dual quaternions' cross-section stays.
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
 import { canvasShot, framesDrawn, nextFrame, usePlayground } from './lib/app.mjs';
 import { differentFraction } from './lib/browser.mjs';
 
@@ -142,5 +143,18 @@ describe('mocap: files and the slide-12 argument', () => {
     await page.locator('input[name="inplace"]').check();
     assert.match(page.url(), /inplace=1/);
     assert.match(await page.locator('[data-value="root-scale"]').textContent(), /1(,0+)?$/);
+  });
+
+  test('the recording with its skin exports as a skinned .glb (STEP when played stepped)', async () => {
+    const { page } = await app.open('demo=mocap&backend=webgl2&lang=en&interp=step');
+    const [file] = await Promise.all([page.waitForEvent('download'), page.click('[data-action="glb-export"]')]);
+    assert.equal(file.suggestedFilename(), 'recording.glb');
+    const glb = readFileSync(await file.path());
+    assert.equal(glb.readUInt32LE(0), 0x46546c67);
+    const doc = JSON.parse(glb.subarray(20, 20 + glb.readUInt32LE(12)).toString('utf8'));
+    assert.equal(doc.skins[0].joints.length, 26);
+    assert.ok(doc.animations[0].samplers.every((s) => s.interpolation === 'STEP'));
+    assert.deepEqual(Object.keys(doc.meshes[0].primitives[0].attributes).sort(), ['JOINTS_0', 'NORMAL', 'POSITION', 'WEIGHTS_0']);
+    assert.match(await page.locator('[data-value="glb-note"]').textContent(), /recording\.glb/);
   });
 });

@@ -154,3 +154,30 @@ test('generated targets and calls: finite poses, or an Error naming the argument
   expect(posed).toBeGreaterThan(0);
   bvh.free();
 });
+
+test('Bvh.sampleLocal under generated times: finite local poses (unit rotations), or an Error naming the argument', () => {
+  const bvh = m.Bvh.parse(WALK);
+  const n = bvh.jointCount;
+  // At a frame the local pose composes to the world pose the clip reports: the root's translation is its position.
+  const at = bvh.sampleLocal([1], 'slerp');
+  expect(at.translations[0]).toBeCloseTo(bvh.worldPositions(1, 'slerp')[0]!, 9);
+  expect(at.rotations.length).toBe(4 * n);
+  const number = fc.oneof(fc.double({ min: -1, max: 10, noNaN: true }), fc.constantFrom(Number.NaN, Infinity, -1e308, 1e308));
+  const out = fc.check(
+    fc.property(fc.oneof(fc.array(number, { maxLength: 6 }), fc.constantFrom(null, 'x', 3)), fc.constantFrom('slerp', 'euler', 'step', 'cubic'), (times, interp) => {
+      try {
+        const p = bvh.sampleLocal(times as number[], interp as 'slerp');
+        if (!p.rotations.every(Number.isFinite) || !p.translations.every(Number.isFinite)) throw new Error('returned, but not finite');
+        for (let i = 0; i < p.rotations.length; i += 4) if (Math.abs(Math.hypot(p.rotations[i]!, p.rotations[i + 1]!, p.rotations[i + 2]!, p.rotations[i + 3]!) - 1) > 1e-9) throw new Error('not a unit rotation');
+      } catch (e) {
+        if ((e as Error).message.startsWith('returned') || (e as Error).message.startsWith('not a unit')) throw e;
+        const a = (e as { argument?: unknown }).argument;
+        if (typeof a !== 'string' || !(e as Error).message.startsWith(a)) throw new Error(`an Error that names no argument: ${(e as Error).message}`);
+      }
+      return true;
+    }),
+    { numRuns: runs(1_000, 200), seed: SEED },
+  );
+  expectNoCounterexample(out);
+  bvh.free();
+});

@@ -87,6 +87,13 @@ impl Bvh {
         Skeleton::new(&parents, &offsets).expect("a parsed hierarchy is a tree")
     }
 
+    /// Joint `j`'s translation in its parent's frame for a local pose: its offset plus its position channels
+    /// (a glTF node's `translation`).
+    #[must_use]
+    pub fn node_translation(&self, j: usize, local: &LocalPose) -> DVec3 {
+        self.joints[j].offset + local.translations.get(j).copied().unwrap_or(DVec3::ZERO)
+    }
+
     /// Every joint's local rotation and translation at `time`, into the given vectors (reused).
     pub fn local_pose_into(&self, time: f64, interp: FrameInterp, local: &mut LocalPose) {
         let LocalPose { rotations, translations } = local;

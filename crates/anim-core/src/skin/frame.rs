@@ -153,6 +153,18 @@ impl FrameSkin {
         }
     }
 
+    /// Each joint's inverse bind matrix `B_j⁻¹` (16 `f32`, column-major: glTF's `inverseBindMatrices`).
+    #[must_use]
+    pub fn inverse_bind_matrices(&self) -> Vec<f32> {
+        self.bind_rotations
+            .iter()
+            .zip(&self.bind_positions)
+            .flat_map(|(r, p)| {
+                DualQuat::from_rotation_translation(*r, *p).inverse().to_mat4().as_mat4().to_cols_array()
+            })
+            .collect()
+    }
+
     /// The skinned vertices of the last pose, 3 `f32` a vertex (the bind pose before any).
     #[must_use]
     pub fn positions_f32(&self) -> &[f32] {
@@ -163,6 +175,12 @@ impl FrameSkin {
     #[must_use]
     pub fn normals_f32(&self) -> &[f32] {
         &self.out_normals
+    }
+
+    /// The bind-pose vertices and normals, 3 `f32` a vertex each (a glTF mesh's `POSITION` and `NORMAL`).
+    #[must_use]
+    pub fn bind_f32(&self) -> (&[f32], &[f32]) {
+        (&self.positions, &self.normals)
     }
 
     /// The last pose's world positions, after the twist.

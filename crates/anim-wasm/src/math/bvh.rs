@@ -147,6 +147,40 @@ impl Bvh {
         self.sample(time, &interpolation, |p| p.rotations.iter().flat_map(|q| quat::to_wxyz(*q)).collect())
     }
 
+    /// Every joint's local pose at each of `times` (each clamped to `[0, duration]`) by `interpolation`, as glTF
+    /// nodes animate: `{ rotations, translations }`, 4 numbers `w, x, y, z` and 3 (offset plus position
+    /// channels, the parent's frame) a joint, joint after joint within a time, time after time.
+    #[wasm_bindgen(js_name = sampleLocal, unchecked_return_type = "{ rotations: Float64Array; translations: Float64Array }")]
+    pub fn sample_local(
+        &self,
+        times: args::NumberArray,
+        #[wasm_bindgen(unchecked_param_type = "'slerp' | 'euler' | 'step'")] interpolation: JsValue,
+    ) -> Result<JsValue, JsValue> {
+        let times = args::any_numbers("times", &times)?;
+        let interp = self::interpolation(&interpolation)?;
+        let n = self.inner.joint_count();
+        if times.len().saturating_mul(n) > 4_000_000 {
+            return Err(args::fail(
+                "times",
+                "out-of-range",
+                "times × jointCount must be at most 4,000,000 poses",
+                &[("max", ErrorParam::Count(4_000_000))],
+            ));
+        }
+        let mut s = self.scratch.borrow_mut();
+        let (locals, _) = &mut *s;
+        let (mut r, mut t) = (Vec::with_capacity(4 * n * times.len()), Vec::with_capacity(3 * n * times.len()));
+        for time in times {
+            self.inner.local_pose_into(time, interp, locals);
+            r.extend(locals.rotations.iter().flat_map(|q| quat::to_wxyz(*q)));
+            t.extend((0..n).flat_map(|j| self.inner.node_translation(j, locals).to_array()));
+        }
+        let o = js_sys::Object::new();
+        args::set_field(&o, "rotations", js_sys::Float64Array::from(r.as_slice()));
+        args::set_field(&o, "translations", js_sys::Float64Array::from(t.as_slice()));
+        Ok(o.into())
+    }
+
     /// World positions at many times in one call: 3 `f32` per joint per time, time after time (what a
     /// trail or a whole clip's playback draws). `times` in seconds, each clamped to `[0, duration]`.
     #[wasm_bindgen(js_name = samplePositions)]

@@ -108,6 +108,22 @@ impl Skin {
         self.inner.normals_f32().to_vec()
     }
 
+    /// Each joint's inverse bind matrix (16 numbers a joint, column-major): glTF's `inverseBindMatrices`.
+    #[wasm_bindgen(js_name = inverseBindMatrices)]
+    pub fn inverse_bind_matrices(&self) -> Vec<f32> {
+        self.inner.inverse_bind_matrices()
+    }
+
+    /// The bind pose's vertices and normals: `{ positions, normals }` (`Float32Array`s, 3 a vertex).
+    #[wasm_bindgen(js_name = bindPose, unchecked_return_type = "{ positions: Float32Array; normals: Float32Array }")]
+    pub fn bind_pose(&self) -> JsValue {
+        let (p, n) = self.inner.bind_f32();
+        let o = js_sys::Object::new();
+        args::set_field(&o, "positions", js_sys::Float32Array::from(p));
+        args::set_field(&o, "normals", js_sys::Float32Array::from(n));
+        o.into()
+    }
+
     /// The triangles, 3 vertex indices each, counter-clockwise from outside.
     pub fn triangles(&self) -> Vec<u32> {
         self.inner.skin().triangles().iter().flatten().copied().collect()

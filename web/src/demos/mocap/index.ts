@@ -17,6 +17,8 @@ import { checkFileSize, differences, frameAt, openClip, trail, type Clip } from 
 import { SKIN_VIEWS, SkinFigure, defaultTwist, skinFormulas, skinReadout, twistable, type SkinView } from '../skin-view';
 import { CAMERA_MODES, FIGURES, SPEEDS, readState, writeState, type CameraMode, type Figure, type Interp } from './state';
 import { CMU_SMALL, MIXAMO_TALL } from './rigs';
+import { exportSkinnedGlb } from './gltf-skin';
+import { SKIN_OPTIONS } from '../skin-view';
 import { withOwned } from '../../app/owned';
 import { S } from './strings';
 import WALK from './walk.bvh?raw';
@@ -241,6 +243,19 @@ export async function mount(ctx: DemoContext): Promise<void> {
     file.text().then((t) => load(t, file.name), (e: unknown) => { setText(message, errorText(e, ctx.page.lang)); });
   }
 
+  /** The recording and its skin as a skinned glTF (.glb), its animation LINEAR (slerp) or STEP as played. */
+  const exportGlb = button(s('glbExport'), () => {
+    const skin = m.Skin.around(clip.parents, clip.bvh.restPositions(), SKIN_OPTIONS);
+    const glb = withOwned(skin, (sk) => exportSkinnedGlb(clip.bvh, sk, state.interp === 'step' ? 'STEP' : 'LINEAR'));
+    const url = URL.createObjectURL(new Blob([glb], { type: 'model/gltf-binary' }));
+    const a = h('a', { href: url, download: 'recording.glb' });
+    document.body.append(a);
+    a.click();
+    a.remove();
+    setTimeout(() => URL.revokeObjectURL(url), 10_000);
+    setText(glbNote, state.interp === 'euler' ? `${s('glbExported')} ${s('glbEuler')}` : s('glbExported'));
+  }, { class: 'small', 'data-action': 'glb-export' });
+  const glbNote = h('p', { class: 'caption', role: 'status', 'data-value': 'glb-note' });
   const fileIn = h('input', { type: 'file', accept: '.bvh,text/plain', name: 'bvh-file', 'aria-label': s('file') });
   fileIn.addEventListener('change', () => {
     const f = fileIn.files?.[0];
@@ -300,7 +315,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
   fillTwist();
   showInfo();
   layout(ctx, L('demoMocap'), s('lead'), [
-    fieldset(s('clip'), message, h('label', { class: 'file' }, s('file'), ' ', fileIn), h('p', { class: 'caption' }, s('drop')), info),
+    fieldset(s('clip'), message, h('label', { class: 'file' }, s('file'), ' ', fileIn), h('p', { class: 'caption' }, s('drop')), info, exportGlb, glbNote),
     fieldset(s('playback'), timeSlider.element, h('div', { class: 'row' }, play, h('label', {}, s('speed'), ' ', speedSel)), h('label', { class: 'row' }, s('interp'), ' ', interpSel), values),
     fieldset(s('joint'), h('label', { class: 'row' }, s('joint'), ' ', jointSel), h('label', { class: 'row' }, trailBox, ' ', s('trailLabel'))),
     fieldset(s('retarget'), h('label', { class: 'row' }, s('figure'), ' ', figureSel), h('label', { class: 'row' }, inPlaceBox, ' ', s('inPlace')), h('p', { class: 'caption' }, s('retargetNote')), retargetValues),
