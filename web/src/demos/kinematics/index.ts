@@ -23,12 +23,18 @@ const bodies = preloadBodies();
 const METHOD_COLORS: Record<Method, Rgb> = { ccd: Colors.blue, fabrik: Colors.orange, 'jacobian-transpose': Colors.purple, dls: [0.1, 0.62, 0.45] };
 const css = (c: Rgb) => `rgb(${c.map((v) => Math.round(255 * v ** (1 / 2.2))).join(',')})`; // pixels only
 const LIMIT = 10;
+/** Both skins side by side: each this far from the middle along x. */
+const SKIN_APART = 2.2;
 /** The methods' short names (the same in both languages), for the table and the plot's legend. */
 const SHORT: Record<Method, string> = { ccd: 'CCD', fabrik: 'FABRIK', 'jacobian-transpose': 'Jᵀ', dls: 'DLS' };
 
 export async function mount(ctx: DemoContext): Promise<void> {
   const { m, s, L, state } = await beginBodies(ctx, S, readState, bodies);
   let rig: Rig = rigOf(state);
+  /** The view's start: wider with both skins side by side (each SKIN_APART from the middle). */
+  function cameraPose() {
+    return { target: [0.4, 2, 0] as [number, number, number], azimuth: state.skin === 'both' ? 0 : 0.55, elevation: 0.28, distance: 8, fit: state.skin === 'both' ? 3.4 + SKIN_APART : 3.4 };
+  }
   /** The rig's rest pose (world positions), where its skin is made. */
   const restOf = (r: Rig) => withOwned(skeleton(m, r, 'none'), (sk) => sk.worldPositions());
   let rest = restOf(rig);
@@ -46,7 +52,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
   if (!twistBone()) state.twistJoint = defaultTwist(rig.parents, rest, []);
 
   const { host, view } = view3d(ctx, s('threeLabel'), {
-    camera: { target: [0.4, 2, 0], azimuth: 0.55, elevation: 0.28, distance: 8, fit: 3.4 },
+    camera: cameraPose(),
     handles: {
       points: () => (state.mode === 'ik' ? [...targets(rig, state), ...(hasPole(rig, state) ? [state.pole] : [])] : []),
       drag: (i, p) => {
@@ -80,7 +86,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
    * twisted first — and the skin's numbers; other poses as thin lines.
    */
   function drawPose(scene: SceneBuilder, pos0: Float64Array, rot0: Float64Array, limits: boolean): void {
-    const posed = figure.pose(state.skin, rot0, pos0, twistBone(), state.twist, { scale: 1, origin: [0, 0, 0], apart: 2.2 });
+    const posed = figure.pose(state.skin, rot0, pos0, twistBone(), state.twist, { scale: 1, origin: [0, 0, 0], apart: SKIN_APART });
     surfaces = posed.surfaces;
     replaceChildren(skinValues, skinReadout(posed.measured, s));
     const pos = posed.positions;
@@ -205,7 +211,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
   function controls(): (HTMLElement | null)[] {
     const rebuild = () => { newRig(); render(); };
     const skinSet = fieldset(s('skin'),
-      select({ name: 'skin', label: s('skinView'), value: state.skin, options: SKIN_VIEWS.map((v) => [v, s(`view_${v}`)] as const), onChange: (v) => { state.skin = v; update(); } }).element,
+      select({ name: 'skin', label: s('skinView'), value: state.skin, options: SKIN_VIEWS.map((v) => [v, s(`view_${v}`)] as const), onChange: (v) => { state.skin = v; void view.then((w) => w.setCameraPose(cameraPose())); update(); } }).element,
       select({ name: 'tj', label: s('twistJoint'), value: String(state.twistJoint), options: twistable(rig.parents, rest).map(([j]) => [String(j), s('jointN').replace('{j}', String(j))] as const), onChange: (v) => { state.twistJoint = Number(v); update(); } }).element,
       slider({ label: s('twist'), name: 'twist', min: -180, max: 180, step: 1, value: state.twist, unit: '°', onInput: (v) => { state.twist = v; update(); } }).element,
       h('p', { class: 'caption' }, s('twistNote')), skinValues);
