@@ -157,4 +157,19 @@ describe('mocap: files and the slide-12 argument', () => {
     assert.deepEqual(Object.keys(doc.meshes[0].primitives[0].attributes).sort(), ['JOINTS_0', 'NORMAL', 'POSITION', 'WEIGHTS_0']);
     assert.match(await page.locator('[data-value="glb-note"]').textContent(), /recording\.glb/);
   });
+
+  test('a second BVH file as the figure to move: its skeleton retargeted onto; one whose joints match nothing is refused', async () => {
+    const { page } = await app.open('demo=mocap&backend=webgl2&lang=pl');
+    const walk = readFileSync(new URL('../../web/src/demos/mocap/walk.bvh', import.meta.url));
+    // No joint of this arm has a humanoid part's name: nothing to match, said in Polish; the figure stays.
+    await page.setInputFiles('input[name="target-file"]', { name: 'ramie.bvh', mimeType: 'text/plain', buffer: Buffer.from(arm(5)) });
+    await page.waitForFunction(() => /ramie\.bvh/.test(document.querySelector('[data-value="target-message"]').textContent));
+    assert.match(await page.locator('[data-value="target-message"]').textContent(), /^ramie\.bvh: names: żaden staw/);
+    assert.equal(await page.locator('select[name="figure"]').inputValue(), 'clip');
+    // The walk's own file: its skeleton, every named joint matched, the root unscaled.
+    await page.setInputFiles('input[name="target-file"]', { name: 'walk.bvh', mimeType: 'text/plain', buffer: walk });
+    await page.waitForFunction(() => document.querySelector('select[name="figure"]').value === 'file');
+    assert.match(await page.locator('[data-value="matched"]').textContent(), /^21 \/ 26$/);
+    assert.match(await page.locator('[data-value="root-scale"]').textContent(), /× 1(,0+)?$/);
+  });
 });

@@ -193,6 +193,7 @@ const TEXTS: Record<string, { pl: Text; en: Text }> = {
     en: (a, p) => (p.side === 'source' ? `${a}: the recording has no joint of that name` : `${a}: the target skeleton has no joint of that name`),
   },
   'wrong-name-count': { pl: (a, p) => `${a}: potrzeba ${n(p.expected)} nazw (po jednej na staw), jest ${n(p.actual)}`, en: (a, p) => `${a} must have ${n(p.expected)} names (one a joint), got ${n(p.actual)}` },
+  'no-joint-matched': { pl: (a) => `${a}: żaden staw szkieletu docelowego nie pasuje do stawu nagrania (ani nazwą, ani przez options.map)`, en: (a) => `${a}: no joint of the target matches a joint of the recording (by name or by options.map)` },
   'wrong-clip': { pl: (a, p) => `${a}: to nagranie ma ${n(p.actual)} stawów, a przeniesienie zrobiono dla nagrania z ${n(p.expected)}`, en: (a, p) => `${a} has ${n(p.actual)} joints; the retarget was made for a clip of ${n(p.expected)}` },
   'gltf-syntax': { pl: () => 'to nie jest ani JSON glTF, ani plik .glb', en: () => 'this is neither glTF JSON nor a .glb file' },
   'gltf-version': { pl: () => 'czytany jest tylko glTF 2.0 (asset.version musi być „2.0”)', en: () => 'only glTF 2.0 is read (asset.version must be “2.0”)' },

@@ -91,7 +91,8 @@ test('a hand-made map is used, and what it names must exist; bad arguments name 
   const r = new m.Retarget(bvh, parents, offsets, ['root', 'a', 'b'], { map: { a: 'Spine', b: 'Chest' } });
   expect(Array.from(r.mapping())).toEqual([0, 1, 2]);
   r.free();
-  expect(thrown(() => new m.Retarget(bvh, parents, offsets, ['x', 'y', 'z'], {})).argument).toBe('names');
+  const none = thrown(() => new m.Retarget(bvh, parents, offsets, ['x', 'y', 'z'], {}));
+  expect([none.argument, none.code]).toEqual(['names', 'no-joint-matched']);
   const e = thrown(() => new m.Retarget(bvh, parents, offsets, ['root', 'a', 'b'], { map: { a: 'Tail' } }));
   expect([e.argument, e.code]).toEqual(['options.map.a', 'unknown-joint']);
   expect(thrown(() => new m.Retarget(bvh, parents, offsets, ['root', 'a', 'b'], { map: { c: 'Spine' } })).argument).toBe('options.map.c');

@@ -88,7 +88,12 @@ impl Retarget {
         }
         let inner =
             retarget::Retarget::new(&clip.skeleton(), &source_names, &target, &names, &pairs).map_err(|e| match e {
-                anim_core::AnimError::OutOfRange { name: "target_names", .. } => args::core_error("names", e),
+                anim_core::AnimError::OutOfRange { name: "target_names", .. } => args::fail(
+                    "names",
+                    "no-joint-matched",
+                    "names: no joint of the target matches a joint of the clip (by name or by options.map)",
+                    &[],
+                ),
                 e => args::core_error_in("options", &[], "names", e),
             })?;
         Ok(Retarget {

@@ -16,7 +16,7 @@ import type { DemoContext } from '../types';
 import { checkFileSize, differences, frameAt, openClip, trail, type Clip } from './model';
 import { SKIN_VIEWS, SkinFigure, defaultTwist, skinFormulas, skinReadout, twistable, type SkinView } from '../skin-view';
 import { CAMERA_MODES, FIGURES, SPEEDS, readState, writeState, type CameraMode, type Figure, type Interp } from './state';
-import { CMU_SMALL, MIXAMO_TALL } from './rigs';
+import { CMU_SMALL, MIXAMO_TALL, type Rig } from './rigs';
 import { exportSkinnedGlb } from './gltf-skin';
 import { SKIN_OPTIONS } from '../skin-view';
 import { withOwned } from '../../app/owned';
@@ -34,8 +34,11 @@ export async function mount(ctx: DemoContext): Promise<void> {
    * "in place", the clip's own skeleton too), with the skin around it.
    */
   interface Body { parents: ArrayLike<number>; rest: Float64Array; names: string[]; tips: (j: number) => boolean; retarget: InstanceType<typeof m.Retarget> | null; figure: SkinFigure }
+  /** The skeleton of a second BVH file, to retarget onto (the student's own rig). */
+  let fileRig: { name: string; rig: Rig } | null = null;
   function bodyOf(): Body {
-    const rig = state.figure === 'mixamo' ? MIXAMO_TALL : state.figure === 'cmu' ? CMU_SMALL : null;
+    if (state.figure === 'file' && !fileRig) state.figure = 'clip';
+    const rig = state.figure === 'mixamo' ? MIXAMO_TALL : state.figure === 'cmu' ? CMU_SMALL : state.figure === 'file' ? fileRig!.rig : null;
     if (!rig) {
       const rest = clip.bvh.restPositions();
       const retarget = state.inPlace ? new m.Retarget(clip.bvh, clip.parents, clip.bvh.offsets(), clip.names, { inPlace: true }) : null;
@@ -48,10 +51,12 @@ export async function mount(ctx: DemoContext): Promise<void> {
   }
   let body = bodyOf();
   const retargetValues = h('div', {});
+  /** The body for the state now; the old one is freed only once the new one is made (a refused file keeps it). */
   function newBody(): void {
+    const next = bodyOf();
     body.figure.free();
     body.retarget?.free();
-    body = bodyOf();
+    body = next;
     if (!twistJoints().some(([j]) => j === state.twistJoint)) state.twistJoint = defaultTwist(body.parents, body.rest, body.names);
   }
   let source = s('sample');
@@ -201,10 +206,19 @@ export async function mount(ctx: DemoContext): Promise<void> {
 
   function useClip(next: Clip, label: string): void {
     clip.bvh.free();
+    clip = next;
+    // The figure moved by the new recording (a retarget its joints do not match falls back to its own skeleton).
+    let fresh: Body;
+    try {
+      fresh = bodyOf();
+    } catch {
+      state.figure = 'clip';
+      fresh = bodyOf();
+    }
     body.figure.free();
     body.retarget?.free();
-    clip = next;
-    body = bodyOf();
+    body = fresh;
+    fillFigures();
     state.twistJoint = defaultTwist(body.parents, body.rest, body.names);
     source = label;
     state.time = 0;
@@ -295,8 +309,43 @@ export async function mount(ctx: DemoContext): Promise<void> {
     update();
   });
   twistSel.addEventListener('change', () => { state.twistJoint = Number(twistSel.value); update(); });
-  const figureSel = h('select', { name: 'figure', 'aria-label': s('figure') }, ...FIGURES.map((v) => h('option', { value: v, selected: v === state.figure }, s(`figure_${v}`))));
+  const figureSel = h('select', { name: 'figure', 'aria-label': s('figure') });
+  function fillFigures(): void {
+    replaceChildren(figureSel, ...FIGURES.filter((v) => v !== 'file' || fileRig).map((v) => h('option', { value: v, selected: v === state.figure }, v === 'file' ? `${s('figure_file')}: ${fileRig!.name}` : s(`figure_${v}`))));
+  }
   figureSel.addEventListener('change', () => { state.figure = figureSel.value as Figure; newBody(); fillTwist(); update(); });
+  // A second BVH file's skeleton to retarget onto: its hierarchy only (its motion is not used).
+  const targetMessage = h('p', { class: 'note', role: 'status', 'data-value': 'target-message' });
+  const targetIn = h('input', { type: 'file', accept: '.bvh,text/plain', name: 'target-file', 'aria-label': s('targetFile') });
+  targetIn.addEventListener('change', () => {
+    const file = targetIn.files?.[0];
+    targetIn.value = '';
+    if (!file) return;
+    file.text().then((text) => {
+      try {
+        checkFileSize(file.size);
+        const before = { fileRig, figure: state.figure };
+        fileRig = { name: file.name, rig: withOwned(m.Bvh.parse(text), (t) => ({ names: t.jointNames(), parents: Array.from(t.parents()), offsets: Array.from(t.offsets()) })) };
+        state.figure = 'file';
+        try {
+          newBody();
+        } catch (e) {
+          fileRig = before.fileRig;
+          state.figure = before.figure;
+          throw e;
+        }
+        fillFigures();
+        fillTwist();
+        setText(targetMessage, `${s('loaded')}: ${file.name}`);
+        targetMessage.classList.remove('error');
+        update();
+      } catch (e) {
+        // The figure shown stays; the message says why, in the page's language.
+        setText(targetMessage, `${file.name}: ${errorText(e, ctx.page.lang)}`);
+        targetMessage.classList.add('error');
+      }
+    }, (e: unknown) => { setText(targetMessage, errorText(e, ctx.page.lang)); });
+  });
   const inPlaceBox = h('input', { type: 'checkbox', name: 'inplace', checked: state.inPlace });
   inPlaceBox.addEventListener('change', () => { state.inPlace = inPlaceBox.checked; newBody(); update(); });
   const camSel = h('select', { name: 'cam', 'aria-label': s('cam') }, ...CAMERA_MODES.map((v) => h('option', { value: v, selected: v === state.cam }, s(`cam_${v}`))));
@@ -313,12 +362,13 @@ export async function mount(ctx: DemoContext): Promise<void> {
   if (state.joint !== 0) diff = differences(m, clip, state.joint);
   fillJoints();
   fillTwist();
+  fillFigures();
   showInfo();
   layout(ctx, L('demoMocap'), s('lead'), [
     fieldset(s('clip'), message, h('label', { class: 'file' }, s('file'), ' ', fileIn), h('p', { class: 'caption' }, s('drop')), info, exportGlb, glbNote),
     fieldset(s('playback'), timeSlider.element, h('div', { class: 'row' }, play, h('label', {}, s('speed'), ' ', speedSel)), h('label', { class: 'row' }, s('interp'), ' ', interpSel), values),
     fieldset(s('joint'), h('label', { class: 'row' }, s('joint'), ' ', jointSel), h('label', { class: 'row' }, trailBox, ' ', s('trailLabel'))),
-    fieldset(s('retarget'), h('label', { class: 'row' }, s('figure'), ' ', figureSel), h('label', { class: 'row' }, inPlaceBox, ' ', s('inPlace')), h('p', { class: 'caption' }, s('retargetNote')), retargetValues),
+    fieldset(s('retarget'), h('label', { class: 'row' }, s('figure'), ' ', figureSel), h('label', { class: 'file' }, s('targetFile'), ' ', targetIn), targetMessage, h('label', { class: 'row' }, inPlaceBox, ' ', s('inPlace')), h('p', { class: 'caption' }, s('retargetNote')), retargetValues),
     fieldset(s('camera'), h('label', { class: 'row' }, s('cam'), ' ', camSel), tauSlider.element, cameraValues),
     fieldset(s('skin'), h('label', { class: 'row' }, s('skinView'), ' ', skinSel), h('label', { class: 'row' }, s('twistJoint'), ' ', twistSel), twistSlider.element, h('p', { class: 'caption' }, s('twistNote')), skinValues),
   ], [

@@ -9,9 +9,10 @@ export type Interp = 'slerp' | 'euler' | 'step';
 /** The camera: where the student puts it, or following the hips by slide 6's filter or slide 7's. */
 export type CameraMode = 'free' | 'follow' | 'predictive';
 export const CAMERA_MODES: readonly CameraMode[] = ['free', 'follow', 'predictive'];
-/** Whom the recording moves: its own skeleton, or a figure it is retargeted onto. */
-export type Figure = 'clip' | 'mixamo' | 'cmu';
-export const FIGURES: readonly Figure[] = ['clip', 'mixamo', 'cmu'];
+/** Whom the recording moves: its own skeleton, a figure it is retargeted onto, or the skeleton of a second BVH
+ * file the student loaded (not kept by the link: without the file it is the recording's own). */
+export type Figure = 'clip' | 'mixamo' | 'cmu' | 'file';
+export const FIGURES: readonly Figure[] = ['clip', 'mixamo', 'cmu', 'file'];
 export const SPEEDS = [0.1, 0.25, 0.5, 1, 2] as const;
 
 export interface MocapState {
