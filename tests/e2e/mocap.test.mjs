@@ -172,4 +172,18 @@ describe('mocap: files and the slide-12 argument', () => {
     assert.match(await page.locator('[data-value="matched"]').textContent(), /^21 \/ 26$/);
     assert.match(await page.locator('[data-value="root-scale"]').textContent(), /× 1(,0+)?$/);
   });
+
+  test('the hand-made map: a pair adds a match; a name the recording lacks is refused in Polish and the map stays', async () => {
+    const { page } = await app.open('demo=mocap&backend=webgl2&lang=pl&figure=cmu');
+    assert.match(await page.locator('[data-value="matched"]').textContent(), /^21 \/ 26$/);
+    await page.locator('textarea[name="retarget-map"]').fill('headEnd = Head');
+    await page.locator('textarea[name="retarget-map"]').blur();
+    await page.waitForFunction(() => document.querySelector('[data-value="matched"]').textContent.startsWith('22'));
+    assert.match(await page.locator('[data-value="map-message"]').textContent(), /Użyto 1/);
+    await page.locator('textarea[name="retarget-map"]').fill('headEnd = Ogon');
+    await page.locator('textarea[name="retarget-map"]').blur();
+    await page.waitForFunction(() => /Ogon|headEnd/.test(document.querySelector('[data-value="map-message"]').textContent));
+    assert.match(await page.locator('[data-value="map-message"]').textContent(), /^options\.map\.headEnd: nagranie\snie\sma\sstawu\so\stej\snazwie$/);
+    assert.match(await page.locator('[data-value="matched"]').textContent(), /^22 \/ 26$/);
+  });
 });

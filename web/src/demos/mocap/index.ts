@@ -34,6 +34,8 @@ export async function mount(ctx: DemoContext): Promise<void> {
    * "in place", the clip's own skeleton too), with the skin around it.
    */
   interface Body { parents: ArrayLike<number>; rest: Float64Array; names: string[]; tips: (j: number) => boolean; retarget: InstanceType<typeof m.Retarget> | null; figure: SkinFigure }
+  /** The hand-made pairs of the retarget (target joint → the recording's joint), from the page's text box. */
+  let handMap: Record<string, string> = {};
   /** The skeleton of a second BVH file, to retarget onto (the student's own rig). */
   let fileRig: { name: string; rig: Rig } | null = null;
   function bodyOf(): Body {
@@ -45,7 +47,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
       return { parents: clip.parents, rest, names: clip.names, tips: (j) => clip.tips[j] === 1, retarget, figure: new SkinFigure(m, clip.parents, rest) };
     }
     const rest = withOwned(new m.Skeleton(rig.parents, rig.offsets), (sk) => sk.worldPositions());
-    const retarget = new m.Retarget(clip.bvh, rig.parents, rig.offsets, rig.names, { inPlace: state.inPlace });
+    const retarget = new m.Retarget(clip.bvh, rig.parents, rig.offsets, rig.names, { inPlace: state.inPlace, map: handMap });
     const leaf = (j: number) => !Array.from(rig.parents).includes(j);
     return { parents: rig.parents, rest, names: rig.names, tips: leaf, retarget, figure: new SkinFigure(m, rig.parents, rest) };
   }
@@ -346,6 +348,25 @@ export async function mount(ctx: DemoContext): Promise<void> {
       }
     }, (e: unknown) => { setText(targetMessage, errorText(e, ctx.page.lang)); });
   });
+  // The hand-made map: a line "target = source" a pair; applied when it changes, refused (and kept as it was) when a
+  // name is not found.
+  const mapBox = h('textarea', { name: 'retarget-map', rows: 3, spellcheck: 'false', 'aria-label': s('mapLabel'), placeholder: 'mixamorig:Spine1 = Chest' });
+  const mapMessage = h('p', { class: 'note', role: 'status', 'data-value': 'map-message' });
+  mapBox.addEventListener('change', () => {
+    const before = handMap;
+    handMap = Object.fromEntries(mapBox.value.split('\n').map((l) => l.split('=').map((x) => x.trim())).filter((p) => p.length === 2 && p[0] && p[1]).map((p) => [p[0]!, p[1]!]));
+    try {
+      newBody();
+      setText(mapMessage, Object.keys(handMap).length ? s('mapUsed').replace('{n}', String(Object.keys(handMap).length)) : '');
+      mapMessage.classList.remove('error');
+      fillTwist();
+      update();
+    } catch (e) {
+      handMap = before;
+      setText(mapMessage, errorText(e, ctx.page.lang));
+      mapMessage.classList.add('error');
+    }
+  });
   const inPlaceBox = h('input', { type: 'checkbox', name: 'inplace', checked: state.inPlace });
   inPlaceBox.addEventListener('change', () => { state.inPlace = inPlaceBox.checked; newBody(); update(); });
   const camSel = h('select', { name: 'cam', 'aria-label': s('cam') }, ...CAMERA_MODES.map((v) => h('option', { value: v, selected: v === state.cam }, s(`cam_${v}`))));
@@ -368,7 +389,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
     fieldset(s('clip'), message, h('label', { class: 'file' }, s('file'), ' ', fileIn), h('p', { class: 'caption' }, s('drop')), info, exportGlb, glbNote),
     fieldset(s('playback'), timeSlider.element, h('div', { class: 'row' }, play, h('label', {}, s('speed'), ' ', speedSel)), h('label', { class: 'row' }, s('interp'), ' ', interpSel), values),
     fieldset(s('joint'), h('label', { class: 'row' }, s('joint'), ' ', jointSel), h('label', { class: 'row' }, trailBox, ' ', s('trailLabel'))),
-    fieldset(s('retarget'), h('label', { class: 'row' }, s('figure'), ' ', figureSel), h('label', { class: 'file' }, s('targetFile'), ' ', targetIn), targetMessage, h('label', { class: 'row' }, inPlaceBox, ' ', s('inPlace')), h('p', { class: 'caption' }, s('retargetNote')), retargetValues),
+    fieldset(s('retarget'), h('label', { class: 'row' }, s('figure'), ' ', figureSel), h('label', { class: 'file' }, s('targetFile'), ' ', targetIn), targetMessage, h('label', { class: 'row' }, inPlaceBox, ' ', s('inPlace')), h('label', { class: 'stack' }, s('mapLabel'), mapBox), mapMessage, h('p', { class: 'caption' }, s('retargetNote')), retargetValues),
     fieldset(s('camera'), h('label', { class: 'row' }, s('cam'), ' ', camSel), tauSlider.element, cameraValues),
     fieldset(s('skin'), h('label', { class: 'row' }, s('skinView'), ' ', skinSel), h('label', { class: 'row' }, s('twistJoint'), ' ', twistSel), twistSlider.element, h('p', { class: 'caption' }, s('twistNote')), skinValues),
   ], [
