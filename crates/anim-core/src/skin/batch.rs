@@ -59,6 +59,10 @@ pub fn skin_linear_f32(
         let mut m = [0.0f32; 12];
         for k in 0..4 {
             let w = weights[4 * v + k];
+            // An unused slot (most vertices of a skin follow one or two joints): nothing to add.
+            if w == 0.0 {
+                continue;
+            }
             let j = 16 * joints[4 * v + k] as usize;
             // The upper 3×4 (columns 0–3, rows 0–2); the last row of a transform is 0 0 0 1.
             for c in 0..4 {
@@ -122,6 +126,9 @@ pub fn skin_dual_f32(
         let mut b = [0.0f32; 8];
         for k in 0..4 {
             let w = weights[4 * v + k];
+            if w == 0.0 {
+                continue;
+            }
             let j = 8 * joints[4 * v + k] as usize;
             let dot = first[0] * duals[j] + first[1] * duals[j + 1] + first[2] * duals[j + 2] + first[3] * duals[j + 3];
             let s = if dot < 0.0 { -w } else { w };
