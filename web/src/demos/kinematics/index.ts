@@ -41,10 +41,13 @@ export async function mount(ctx: DemoContext): Promise<void> {
   let figure = new SkinFigure(m, rig.parents, rest);
   const skinValues = h('div', {});
   /** The twisted joint and its bone's far end, or null (the rig has no joint with one bone). */
-  const twistBone = (): [number, number] | null => twistable(rig.parents, rest).find(([j]) => j === state.twistJoint) ?? null;
+  /** The joints a twist can turn (made once a rig, read every update). */
+  let twistJoints = twistable(rig.parents, rest);
+  const twistBone = (): [number, number] | null => twistJoints.find(([j]) => j === state.twistJoint) ?? null;
   const newRig = () => {
     rig = rigOf(state);
     rest = restOf(rig);
+    twistJoints = twistable(rig.parents, rest);
     figure.free();
     figure = new SkinFigure(m, rig.parents, rest);
     if (!twistBone()) state.twistJoint = defaultTwist(rig.parents, rest, []);
@@ -212,7 +215,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
     const rebuild = () => { newRig(); render(); };
     const skinSet = fieldset(s('skin'),
       select({ name: 'skin', label: s('skinView'), value: state.skin, options: SKIN_VIEWS.map((v) => [v, s(`view_${v}`)] as const), onChange: (v) => { state.skin = v; void view.then((w) => w.setCameraPose(cameraPose())); update(); } }).element,
-      select({ name: 'tj', label: s('twistJoint'), value: String(state.twistJoint), options: twistable(rig.parents, rest).map(([j]) => [String(j), s('jointN').replace('{j}', String(j))] as const), onChange: (v) => { state.twistJoint = Number(v); update(); } }).element,
+      select({ name: 'tj', label: s('twistJoint'), value: String(state.twistJoint), options: twistJoints.map(([j]) => [String(j), s('jointN').replace('{j}', String(j))] as const), onChange: (v) => { state.twistJoint = Number(v); update(); } }).element,
       slider({ label: s('twist'), name: 'twist', min: -180, max: 180, step: 1, value: state.twist, unit: '°', onInput: (v) => { state.twist = v; update(); } }).element,
       h('p', { class: 'caption' }, s('twistNote')), skinValues);
     const top = fieldset(s('rig'),

@@ -33,7 +33,8 @@ export async function mount(ctx: DemoContext): Promise<void> {
    * Whom the recording moves: its own skeleton, or a figure it is retargeted onto (anim-core's Retarget; with
    * "in place", the clip's own skeleton too), with the skin around it.
    */
-  interface Body { parents: ArrayLike<number>; rest: Float64Array; names: string[]; tips: (j: number) => boolean; retarget: InstanceType<typeof m.Retarget> | null; figure: SkinFigure }
+  /** `twist`: the joints a twist can turn, `[joint, child]` (made once a body, read every frame). */
+  interface Body { parents: ArrayLike<number>; rest: Float64Array; names: string[]; tips: (j: number) => boolean; twist: [number, number][]; retarget: InstanceType<typeof m.Retarget> | null; figure: SkinFigure }
   /** The hand-made pairs of the retarget (target joint → the recording's joint), from the page's text box. */
   let handMap: Record<string, string> = {};
   /** The skeleton of a second BVH file, to retarget onto (the student's own rig). */
@@ -44,12 +45,12 @@ export async function mount(ctx: DemoContext): Promise<void> {
     if (!rig) {
       const rest = clip.bvh.restPositions();
       const retarget = state.inPlace ? new m.Retarget(clip.bvh, clip.parents, clip.bvh.offsets(), clip.names, { inPlace: true }) : null;
-      return { parents: clip.parents, rest, names: clip.names, tips: (j) => clip.tips[j] === 1, retarget, figure: new SkinFigure(m, clip.parents, rest) };
+      return { parents: clip.parents, rest, names: clip.names, tips: (j) => clip.tips[j] === 1, twist: twistable(clip.parents, rest), retarget, figure: new SkinFigure(m, clip.parents, rest) };
     }
     const rest = withOwned(new m.Skeleton(rig.parents, rig.offsets), (sk) => sk.worldPositions());
     const retarget = new m.Retarget(clip.bvh, rig.parents, rig.offsets, rig.names, { inPlace: state.inPlace, map: handMap });
-    const leaf = (j: number) => !Array.from(rig.parents).includes(j);
-    return { parents: rig.parents, rest, names: rig.names, tips: leaf, retarget, figure: new SkinFigure(m, rig.parents, rest) };
+    const withChildren = new Set(rig.parents);
+    return { parents: rig.parents, rest, names: rig.names, tips: (j) => !withChildren.has(j), twist: twistable(rig.parents, rest), retarget, figure: new SkinFigure(m, rig.parents, rest) };
   }
   let body = bodyOf();
   const retargetValues = h('div', {});
@@ -111,7 +112,7 @@ export async function mount(ctx: DemoContext): Promise<void> {
     if (!twistJoints().some(([j]) => j === state.twistJoint)) state.twistJoint = defaultTwist(body.parents, body.rest, body.names);
   }
 
-  const twistJoints = () => twistable(body.parents, body.rest);
+  const twistJoints = () => body.twist;
   /** The twisted joint and its bone's far end, or null (no joint with one bone in this clip). */
   function twistBone(): [number, number] | null {
     return twistJoints().find(([j]) => j === state.twistJoint) ?? null;
